@@ -1,0 +1,119 @@
+"""Augmented models: road filter, HPA filter, integral states, Padé delay.
+
+Two models are built from the same blocks:
+
+* the **design model** of eqs 59-61 (no wheelbase preview, disturbances
+  ``xi_f, xi_r`` independent) or eqs 71-72 (wheelbase preview: the rear
+  white noise is the Padé-delayed front one, single disturbance ``xi_f``);
+* the **truth model** used to evaluate a design on any road: the same states,
+  but the rear road filter is always driven by its own input ``xi_r``; the
+  Padé states, when present, are the controller's internal delay model driven
+  by ``xi_f`` only. Feeding ``xi_r = G(s) xi_f`` with ``G`` the Padé form gives
+  back the design model exactly; ``G = exp(-s tau)`` is the exact delay.
+
+State order follows eq 60 and 72: plant, road ``xo1, xo2`` (m), HPA filter
+``q1, q2``, integrals ``p1, p2`` (m s), Padé ``pade1, pade2``.
+"""
+
+from __future__ import annotations
+
+from .linear import Lin, StateSpace, assemble
+from .models import plant as build_plant
+from .params import Road, Vehicle, check_speed
+from .readings import Readings
+from .road import pade_coefficients
+
+L = Lin.of
+
+ROAD_STATES = ("xo1", "xo2")
+HPA_STATES = ("q1", "q2")
+INTEGRAL_STATES = ("p1", "p2")
+PADE_STATES = ("pade1", "pade2")
+
+# Eq 58 (Muller et al., 1979): vertical human-perception shaping filter,
+# a_p = h_q^T q with q' = A_q q + g_q a_d; transfer (50 s + 500) / (s^2 + 50 s + 1200).
+HPA_FILTER = {"a21": -1200.0, "a22": -50.0, "h1": 500.0, "h2": 50.0}
+
+
+def hpa_block(a_d: Lin) -> tuple[dict[str, Lin], Lin]:
+    """Rates of the HPA filter states driven by ``a_d``, and the HPA signal (m/s^2)."""
+    f = HPA_FILTER
+    rates = {"q1": L("q2"), "q2": L("q1", f["a21"]) + L("q2", f["a22"]) + a_d}
+    return rates, L("q1", f["h1"]) + L("q2", f["h2"])
+
+
+def road_block(road: Road, speed: float, front: Lin, rear: Lin) -> dict[str, Lin]:
+    """Shaping filters of eq 39/42 for the front and rear road displacement."""
+    pole = -road.alpha * speed
+    return {"xo1": L("xo1", pole) + front, "xo2": L("xo2", pole) + rear}
+
+
+def pade_block(tau: float, order: int, front: Lin) -> tuple[dict[str, Lin], Lin, tuple[str, ...]]:
+    """Rates of the Padé delay states (eq 63, 65) and the delayed output (eq 64).
+
+    ``order=2`` is the paper's eq 65; ``order=1`` realises the first-order ratio
+    printed in eq 62, ``(2 - tau s) / (2 + tau s)``, only to measure the effect
+    of that misprint.
+    """
+    if order == 2:
+        a0, a1 = pade_coefficients(tau)
+        rates = {
+            "pade1": L("pade2") + front * (-2.0 * a1),
+            "pade2": L("pade1", -a0) + L("pade2", -a1) + front * (6.0 * a0),
+        }
+        return rates, L("pade1") + front, PADE_STATES
+    if order == 1:
+        pole = -2.0 / tau
+        rates = {"pade1": L("pade1", pole) + front * (-4.0 / tau)}
+        return rates, L("pade1") + front, PADE_STATES[:1]
+    raise ValueError(f"Padé order {order!r} is not 1 or 2")
+
+
+def augmented(
+    plant_kind: str,
+    vehicle: Vehicle,
+    road: Road,
+    speed: float,
+    *,
+    cr: bool = False,
+    truth: bool = False,
+    readings: Readings = Readings(),
+) -> StateSpace:
+    """The augmented model of a plant at ``speed`` (m/s).
+
+    ``cr``: include the Padé wheelbase-delay states. ``truth``: build the
+    evaluation model (rear road input kept as its own disturbance ``xi_r``)
+    rather than the design model. The passive plant gets no integral states
+    (it has no controller to use them).
+    """
+    speed = check_speed(speed)
+    base = build_plant(plant_kind, vehicle, readings.driver_side)
+    rates = dict(base.rates)
+    signals = dict(base.signals)
+    states = list(base.states) + list(ROAD_STATES) + list(HPA_STATES)
+    disturbances = ["xi_f", "xi_r"]
+
+    rear = L("xi_r")
+    if cr:
+        pade_rates, delayed, pade_states = pade_block(vehicle.delay(speed), readings.pade_order, L("xi_f"))
+        rates.update(pade_rates)
+        if not truth:
+            rear = delayed
+            disturbances = ["xi_f"]
+    rates.update(road_block(road, speed, L("xi_f"), rear))
+
+    hpa_rates, hpa_signal = hpa_block(signals["a_d"])
+    rates.update(hpa_rates)
+    signals["HPA"] = hpa_signal
+
+    if base.inputs:
+        integrand = {"suspension_deflection": ("FSD", "RSD"), "actuator_stroke": ("act1", "act2")}[readings.integral_signal]
+        if integrand[0] not in signals:
+            integrand = ("FSD", "RSD")  # the fully active car has no actuator stroke distinct from FSD
+        for p, name in zip(INTEGRAL_STATES, integrand):
+            rates[p] = signals[name]
+            signals[p] = L(p)
+        states += list(INTEGRAL_STATES)
+    if cr:
+        states += list(pade_states)
+    return assemble(rates, states, base.inputs, disturbances, signals)

@@ -1,0 +1,69 @@
+"""Readings of the paper's ambiguous passages (DESIGN.md "Known issues").
+
+Each field is one choice the paper leaves open; the defaults are the readings
+this replication uses, chosen on the evidence written into the ambiguity
+register (``report/tables/ambiguities.csv``). The pipeline's config may
+override any of them (``readings:`` in ``workflow/config.yaml``) to measure the
+alternative.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import Any, Mapping
+
+from .models import DRIVER_SIDES
+from .params import InputError
+
+WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
+INTEGRAL_SIGNALS = ("suspension_deflection", "actuator_stroke")
+PREVIEW_KERNELS = ("closed_loop_transpose", "as_printed")
+PADE_ORDERS = (2, 1)
+
+
+@dataclass(frozen=True)
+class Readings:
+    """The chosen reading of each ambiguity.
+
+    driver_side: where the seat is relative to the CG (issue 2, eq 56).
+    weighted_acceleration: what rho1 weights, the human-perceived
+        acceleration ``HPA`` or the raw ``a_d`` of eq 73 (issue 3).
+    integral_signal: what the integral states of eq 32 integrate (issue 6).
+    preview_kernel: ``e^{A_c^T s}`` of eq 83 or the ``e^{A_c s}`` printed in
+        eqs 85 and 88 (issue 4).
+    pade_order: order of the wheelbase-delay model in the design (issue 5).
+    """
+
+    driver_side: str = "rear"
+    weighted_acceleration: str = "hpa"
+    integral_signal: str = "suspension_deflection"
+    preview_kernel: str = "closed_loop_transpose"
+    pade_order: int = 2
+
+    def __post_init__(self):
+        allowed = {
+            "driver_side": DRIVER_SIDES,
+            "weighted_acceleration": WEIGHTED_ACCELERATIONS,
+            "integral_signal": INTEGRAL_SIGNALS,
+            "preview_kernel": PREVIEW_KERNELS,
+            "pade_order": PADE_ORDERS,
+        }
+        for key, options in allowed.items():
+            value = getattr(self, key)
+            if value not in options:
+                raise InputError("readings", key, value, f"must be one of {list(options)}")
+
+    @classmethod
+    def from_mapping(cls, data: Mapping[str, Any] | None, source: str = "readings") -> "Readings":
+        data = dict(data or {})
+        known = {f.name for f in fields(cls)}
+        for key in data:
+            if key not in known:
+                raise InputError(source, f"readings.{key}", data[key], f"unknown reading; known are {sorted(known)}")
+        return cls(**data)
+
+    def replace(self, **changes) -> "Readings":
+        return Readings(**{**asdict(self), **changes})
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)

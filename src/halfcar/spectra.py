@@ -1,0 +1,311 @@
+"""Closed-loop frequency responses, output PSDs and RMS (paper section 3.3).
+
+The frequency engine evaluates, for thousands of frequencies at once, the
+response of named outputs to the two road white noises ``xi_f`` and ``xi_r``
+of the truth model (see :mod:`halfcar.augment`), with the look-ahead preview
+feed-forward of eq 83 in closed form:
+
+    r(jw) = F(w) P D_prev xi_prev(jw),
+    F(w)  = (A_c' + jw I)^-1 (exp((A_c' + jw I) t_p) - I),
+
+which is eq 83 for a stationary input (the misprints ``A_sc`` and
+``e^{A_c s}`` of eqs 84-88 are DESIGN.md known issue 4). The state equation
+is ``x' = A_c x - B K2 r + D xi`` and an output ``y = c_x x + c_u u`` with
+``u = -K1 x - K2 r``.
+
+Two routes give the same numbers: one eigendecomposition of the closed loop
+and of ``A_c'`` (fast, vectorised) and, when an eigenbasis is ill-conditioned,
+batched linear solves on a Hessenberg form with ``exp(A_c' t_p)`` computed
+once (``exp((A_c' + jwI) t) = e^{jwt} exp(A_c' t)`` because ``jwI`` commutes).
+
+Road modes combine the two channels into the output PSD:
+``independent`` (front and rear white noises uncorrelated, each with PSD
+``S_Q``), ``pade`` (rear = second-order Padé delay of front) and ``exact``
+(rear = front delayed by ``tau = L / v``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.integrate import simpson
+
+from .augment import augmented
+from .linear import StateSpace
+from .params import InputError, Road, Vehicle, check_preview_time, check_speed
+from .readings import Readings
+from .road import exact_delay_response, pade_response, pade_state_space, white_noise_intensity, white_noise_psd
+from .synthesis import Design
+
+CRITERIA = ("FTD", "RTD", "FSD", "RSD", "HPA")
+UNITS = {"FTD": "m", "RTD": "m", "FSD": "m", "RSD": "m", "HPA": "g", "a_d": "g"}
+ROAD_MODES = ("independent", "pade", "exact")
+GRAVITY = 9.81  # m/s^2 per g, as the paper reports accelerations in g
+EIGENBASIS_COND_LIMIT = 1e8
+
+
+class SpectrumError(RuntimeError):
+    """A PSD could not be computed reliably (non-finite, or not converged on the grid)."""
+
+
+def frequency_grid(band_hz: tuple[float, float], n_freq: int) -> np.ndarray:
+    """Log-spaced angular frequencies (rad/s) covering ``band_hz`` (Hz) with ``n_freq`` points."""
+    f1, f2 = float(band_hz[0]), float(band_hz[1])
+    if not (0 < f1 < f2):
+        raise InputError("band_hz", "band_hz", [f1, f2], "must satisfy 0 < f1 < f2 (Hz)")
+    if int(n_freq) < 16:
+        raise InputError("n_freq", "n_freq", n_freq, "must be at least 16 points")
+    return 2.0 * np.pi * np.geomspace(f1, f2, int(n_freq))
+
+
+def output_scale(name: str) -> float:
+    """Factor from SI to the reporting unit (accelerations in g)."""
+    return 1.0 / GRAVITY if UNITS.get(name) == "g" else 1.0
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """A design (or the passive car) wired to its truth model.
+
+    ``A`` is the closed-loop matrix of the truth model, ``D`` its input matrix
+    for the channels ``(xi_f, xi_r)``; ``C`` are the output rows after
+    substituting the feedback, ``Cu`` the output rows on ``u`` (for the preview
+    term). When the design has look-ahead preview, ``G = B K2`` injects the
+    preview vector ``r`` and ``H = P D_prev M`` maps the true channels to it
+    (``M`` drops ``xi_r`` when only the front is previewed through the delay
+    model).
+    """
+
+    A: np.ndarray
+    D: np.ndarray
+    C: np.ndarray
+    outputs: tuple[str, ...]
+    Ac_design: np.ndarray | None = None
+    G: np.ndarray | None = None
+    H: np.ndarray | None = None
+    CuK2: np.ndarray | None = None
+    preview_time: float = 0.0
+    kernel: str = "closed_loop_transpose"
+
+    @property
+    def has_preview(self) -> bool:
+        return self.G is not None and self.preview_time > 0.0
+
+    def _kernel_matrix(self) -> np.ndarray:
+        return self.Ac_design.T if self.kernel == "closed_loop_transpose" else self.Ac_design
+
+    def response(self, omega: np.ndarray, method: str = "auto") -> np.ndarray:
+        """Complex response ``Y[f, output, channel]`` per unit white noise.
+
+        ``method``: ``"eig"`` (eigendecomposition), ``"solve"`` (batched
+        Hessenberg solves) or ``"auto"`` (eig unless an eigenbasis has a
+        condition number above :data:`EIGENBASIS_COND_LIMIT`).
+        """
+        omega = np.asarray(omega, dtype=float)
+        if method == "auto":
+            method = "eig" if self._eigen_ok() else "solve"
+        Y = self._response_eig(omega) if method == "eig" else self._response_solve(omega)
+        if not np.all(np.isfinite(Y)):
+            raise SpectrumError("non-finite frequency response")
+        return Y
+
+    def _eigen_ok(self) -> bool:
+        lam, V = np.linalg.eig(self.A)
+        if np.linalg.cond(V) > EIGENBASIS_COND_LIMIT:
+            return False
+        if self.has_preview:
+            mu, W = np.linalg.eig(self._kernel_matrix())
+            if np.linalg.cond(W) > EIGENBASIS_COND_LIMIT:
+                return False
+        return True
+
+    def _response_eig(self, omega: np.ndarray) -> np.ndarray:
+        lam, V = np.linalg.eig(self.A)
+        Vinv = np.linalg.inv(V)
+        jw = 1j * omega[:, None]
+        resolvent = 1.0 / (jw - lam[None, :])  # (F, n)
+        Ct = self.C @ V
+        Y = np.einsum("on,fn,nc->foc", Ct, resolvent, Vinv @ self.D, optimize=True)
+        if self.has_preview:
+            mu, W = np.linalg.eig(self._kernel_matrix())
+            Winv = np.linalg.inv(W)
+            s = mu[None, :] + jw  # (F, n): eigenvalues of A_c' + jw I
+            g = np.expm1(s * self.preview_time) / s
+            Ht = Winv @ self.H
+            Gt = Vinv @ self.G @ W
+            inner = np.einsum("nk,fk,kc->fnc", Gt, g, Ht, optimize=True)
+            Y -= np.einsum("on,fn,fnc->foc", Ct, resolvent, inner, optimize=True)
+            Y -= np.einsum("ok,fk,kc->foc", self.CuK2 @ W, g, Ht, optimize=True)
+        return Y
+
+    def preview_vector(self, omega: np.ndarray) -> np.ndarray:
+        """``F(w) H`` by batched solves: shape (F, n, channels)."""
+        K = self._kernel_matrix()
+        n = K.shape[0]
+        Hh, Z = sla.hessenberg(K, calc_q=True)
+        E = sla.expm(Hh * self.preview_time)
+        rhs0 = Z.T @ self.H
+        jw = 1j * np.asarray(omega, dtype=float)
+        lhs = Hh[None, :, :] + jw[:, None, None] * np.eye(n)[None, :, :]
+        rhs = np.exp(jw * self.preview_time)[:, None, None] * (E @ rhs0)[None] - rhs0[None]
+        return np.einsum("ij,fjc->fic", Z, np.linalg.solve(lhs, rhs))
+
+    def _response_solve(self, omega: np.ndarray) -> np.ndarray:
+        n = self.A.shape[0]
+        Hh, Z = sla.hessenberg(self.A, calc_q=True)
+        jw = 1j * omega
+        lhs = jw[:, None, None] * np.eye(n)[None] - Hh[None]
+        rhs = np.broadcast_to((Z.T @ self.D)[None], (omega.size,) + self.D.shape).astype(complex)
+        if self.has_preview:
+            FH = self.preview_vector(omega)
+            rhs = rhs - np.einsum("ij,fjc->fic", Z.T @ self.G, FH)
+        X = np.einsum("ij,fjc->fic", Z, np.linalg.solve(lhs, rhs))
+        Y = np.einsum("oj,fjc->foc", self.C, X)
+        if self.has_preview:
+            Y -= np.einsum("oj,fjc->foc", self.CuK2, FH)
+        return Y
+
+
+def closed_loop(
+    truth: StateSpace,
+    outputs: tuple[str, ...] = CRITERIA,
+    design: Design | None = None,
+    preview_time: float | None = None,
+) -> ClosedLoop:
+    """Wire ``design`` (``None`` for the passive car) to its truth model."""
+    Cx, Cu, _ = truth.output_matrices(outputs)
+    if design is None:
+        return ClosedLoop(truth.A, truth.D, Cx, tuple(outputs))
+    if truth.states != design.model.states:
+        raise ValueError("truth and design models have different states")
+    K1 = design.K1
+    A = truth.A - truth.B @ K1
+    C = Cx - Cu @ K1
+    tp = design.preview_time if preview_time is None else check_preview_time(preview_time)
+    if not design.system.la or tp == 0.0:
+        return ClosedLoop(A, truth.D, C, tuple(outputs))
+    # Map the true channels (xi_f, xi_r) to the previewed design disturbances.
+    M = np.array([[1.0 if d == c else 0.0 for c in truth.disturbances] for d in design.model.disturbances])
+    H = design.P @ design.model.D @ M
+    return ClosedLoop(
+        A, truth.D, C, tuple(outputs),
+        Ac_design=design.Ac, G=truth.B @ design.K2, H=H, CuK2=Cu @ design.K2,
+        preview_time=tp, kernel=design.readings.preview_kernel,
+    )
+
+
+def channel_weights(mode: str, tau: float, omega: np.ndarray) -> np.ndarray | None:
+    """``G(jw)`` with ``xi_r = G xi_f``, or ``None`` for independent channels."""
+    if mode == "independent":
+        return None
+    if mode == "pade":
+        return pade_response(tau, omega, 2)
+    if mode == "exact":
+        return exact_delay_response(tau, omega)
+    raise ValueError(f"road mode {mode!r} is not one of {ROAD_MODES}")
+
+
+def psd_from_response(Y: np.ndarray, S_Q: float, mode: str, tau: float, omega: np.ndarray) -> np.ndarray:
+    """One-sided output PSDs ``S[f, output]`` (unit^2 per rad/s) from the channel responses."""
+    G = channel_weights(mode, tau, omega)
+    if G is None:
+        return S_Q * np.sum(np.abs(Y) ** 2, axis=2)
+    return S_Q * np.abs(Y[:, :, 0] + G[:, None] * Y[:, :, 1]) ** 2
+
+
+def rms_from_psd(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """``sqrt(integral S dw)`` over the grid (Simpson's rule in ``w``), per output."""
+    return np.sqrt(simpson(S, x=omega, axis=0))
+
+
+@dataclass(frozen=True)
+class Spectra:
+    """PSDs (reporting units^2 per rad/s) and RMS (reporting units) of named outputs."""
+
+    omega: np.ndarray
+    outputs: tuple[str, ...]
+    psd: np.ndarray  # (F, O)
+    rms: dict
+
+    def frequency_hz(self) -> np.ndarray:
+        return self.omega / (2.0 * np.pi)
+
+
+def spectra(
+    vehicle: Vehicle,
+    road: Road,
+    speed: float,
+    omega: np.ndarray,
+    mode: str,
+    design: Design | None = None,
+    outputs: tuple[str, ...] = CRITERIA,
+    preview_time: float | None = None,
+    method: str = "auto",
+    readings: Readings | None = None,
+) -> Spectra:
+    """Output PSDs and RMS of the passive car (``design=None``) or a design on a road mode.
+
+    ``readings`` applies to the passive car (a design carries its own).
+    """
+    speed = check_speed(speed)
+    readings = design.readings if design is not None else (readings or Readings())
+    plant = design.system.plant if design is not None else "passive"
+    cr = design.system.cr if design is not None else False
+    truth = augmented(plant, vehicle, road, speed, cr=cr, truth=True, readings=readings)
+    loop = closed_loop(truth, outputs, design, preview_time)
+    Y = loop.response(omega, method)
+    scale = np.array([output_scale(o) for o in outputs])
+    S = psd_from_response(Y, white_noise_psd(road, speed), mode, vehicle.delay(speed), omega) * scale**2
+    rms = rms_from_psd(omega, S)
+    if not np.all(np.isfinite(rms)):
+        raise SpectrumError(f"non-finite RMS for {design.system.id if design else 'passive'} at {speed:g} m/s")
+    return Spectra(omega, tuple(outputs), S, dict(zip(outputs, rms.tolist())))
+
+
+def lyapunov_variance(A: np.ndarray, Bw: np.ndarray, C: np.ndarray, intensity: float) -> np.ndarray:
+    """Stationary variances ``diag(C X C')`` with ``A X + X A' + W Bw Bw' = 0``."""
+    X = sla.solve_continuous_lyapunov(A, -intensity * Bw @ Bw.T)
+    return np.einsum("oi,ij,oj->o", C, X, C)
+
+
+def lyapunov_rms(
+    vehicle: Vehicle,
+    road: Road,
+    speed: float,
+    mode: str,
+    design: Design | None = None,
+    outputs: tuple[str, ...] = CRITERIA,
+    readings: Readings | None = None,
+) -> dict:
+    """Exact full-band RMS (reporting units) from a Lyapunov equation.
+
+    Available for the finite-dimensional road modes ``independent`` and
+    ``pade`` and without look-ahead preview; the band-limited PSD integral must
+    approach it as the band widens.
+    """
+    if mode not in ("independent", "pade"):
+        raise ValueError("the Lyapunov route needs a finite-dimensional road (independent or pade)")
+    if design is not None and design.system.la and design.preview_time > 0:
+        raise ValueError("the Lyapunov route does not include the finite preview window")
+    readings = design.readings if design is not None else (readings or Readings())
+    plant = design.system.plant if design is not None else "passive"
+    cr = design.system.cr if design is not None else False
+    truth = augmented(plant, vehicle, road, speed, cr=cr, truth=True, readings=readings)
+    loop = closed_loop(truth, outputs, design, 0.0)
+    A, D, C = loop.A, loop.D, loop.C
+    W = white_noise_intensity(road, speed)
+    if mode == "independent":
+        var = lyapunov_variance(A, D, C, W)
+    else:
+        Ap, Bp, Cp, Dp = pade_state_space(vehicle.delay(speed))
+        n = A.shape[0]
+        # xi_r = Cp eta + Dp xi_f drives the rear channel; eta is driven by xi_f.
+        A_big = np.block([[A, np.outer(D[:, 1], Cp)], [np.zeros((2, n)), Ap]])
+        B_big = np.concatenate([D[:, 0] + Dp * D[:, 1], Bp])[:, None]
+        C_big = np.hstack([C, np.zeros((C.shape[0], 2))])
+        var = lyapunov_variance(A_big, B_big, C_big, W)
+    scale = np.array([output_scale(o) for o in outputs])
+    return dict(zip(outputs, (np.sqrt(var) * scale).tolist()))
+

@@ -1,0 +1,208 @@
+"""LQR synthesis with preview (paper section 3, eqs 73-83).
+
+The performance index of eq 74 is a weighted sum of mean squares of named
+signals; :func:`cost_matrices` turns it into ``Q, R, N`` of eq 77 by writing
+each weighted signal as ``c_x x + c_u u``. :func:`lqr` solves the Riccati
+equation with the cross term through scipy and checks the answer.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+
+from .augment import augmented
+from .linear import StateSpace
+from .params import Road, Vehicle, Weights
+from .readings import Readings
+from .systems import System, get
+
+
+class SynthesisError(RuntimeError):
+    """The Riccati problem has no stabilising solution, or the answer fails a check."""
+
+
+def weighted_signals(weights: Weights, readings: Readings) -> list[tuple[str, float]]:
+    """The terms of eq 74 as ``(signal name, weight)``."""
+    acceleration = "HPA" if readings.weighted_acceleration == "hpa" else "a_d"
+    return [
+        (acceleration, weights.rho1),
+        ("FTD", weights.rho2),
+        ("RTD", weights.rho2),
+        ("FSD", weights.rho3),
+        ("RSD", weights.rho3),
+        ("p1", weights.rho4),
+        ("p2", weights.rho4),
+    ]
+
+
+def cost_matrices(model: StateSpace, weights: Weights, readings: Readings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``Q, R, N`` of eq 77 with ``J = E[x'Qx + u'Ru + 2x'Nu]``."""
+    n, m = model.n, len(model.inputs)
+    Q, N, R = np.zeros((n, n)), np.zeros((n, m)), weights.rhoR * np.eye(m)
+    for name, rho in weighted_signals(weights, readings):
+        cx, cu, cw = model.output(name)
+        if np.any(cw):
+            raise SynthesisError(f"weighted signal {name} depends on the white noise directly")
+        Q += rho * np.outer(cx, cx)
+        N += rho * np.outer(cx, cu)
+        R += rho * np.outer(cu, cu)
+    return Q, R, N
+
+
+def _stabilisable(A: np.ndarray, B: np.ndarray, tol: float = 1e-9) -> bool:
+    """PBH test on every eigenvalue with non-negative real part."""
+    n = A.shape[0]
+    for lam in np.linalg.eigvals(A):
+        if lam.real >= -tol:
+            M = np.hstack([A - lam * np.eye(n), B])
+            s = np.linalg.svd(M, compute_uv=False)
+            if s[-1] <= tol * max(1.0, s[0]):
+                return False
+    return True
+
+
+@dataclass(frozen=True)
+class LqrSolution:
+    P: np.ndarray
+    K: np.ndarray
+    Ac: np.ndarray
+    checks: dict = field(default_factory=dict)
+
+
+def riccati_residual(A, B, Q, R, N, P) -> float:
+    """Relative residual of ``A'P + PA - (PB + N) R^-1 (B'P + N') + Q = 0``."""
+    G = P @ B + N
+    res = A.T @ P + P @ A - G @ np.linalg.solve(R, G.T) + Q
+    scale = np.linalg.norm(A.T @ P, 2) * 2 + np.linalg.norm(Q, 2) + np.linalg.norm(G @ np.linalg.solve(R, G.T), 2)
+    return float(np.linalg.norm(res, 2) / scale)
+
+
+def lqr(A, B, Q, R, N, *, context: str = "design", residual_tol: float = 1e-8) -> LqrSolution:
+    """Solve the LQR problem with cross term and check the answer.
+
+    Checks recorded in ``checks``: relative Riccati residual, largest real part
+    of the closed-loop eigenvalues, smallest eigenvalue of ``[Q N; N' R]``
+    relative to its largest, and stabilisability of ``(A, B)``.
+    Raises :class:`SynthesisError` naming ``context`` when one fails.
+    """
+    joint = np.block([[Q, N], [N.T, R]])
+    joint_eigs = np.linalg.eigvalsh(0.5 * (joint + joint.T))
+    psd_margin = float(joint_eigs[0] / max(joint_eigs[-1], 1e-300))
+    if psd_margin < -1e-10:
+        raise SynthesisError(f"{context}: [Q N; N' R] is not positive semidefinite (min/max eigenvalue {psd_margin:.3g})")
+    if np.linalg.eigvalsh(R)[0] <= 0:
+        raise SynthesisError(f"{context}: R is not positive definite")
+    if not _stabilisable(A, B):
+        raise SynthesisError(f"{context}: (A, B) is not stabilisable")
+    try:
+        P = sla.solve_continuous_are(A, B, Q, R, s=N)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise SynthesisError(f"{context}: the Riccati equation has no stabilising solution ({exc})") from None
+    P = 0.5 * (P + P.T)
+    K = np.linalg.solve(R, B.T @ P + N.T)
+    Ac = A - B @ K
+    eigs = np.linalg.eigvals(Ac)
+    checks = {
+        "riccati_residual": riccati_residual(A, B, Q, R, N, P),
+        "max_real_closed_loop": float(eigs.real.max()),
+        "joint_weight_min_eig_ratio": psd_margin,
+        "stabilisable": True,
+        "P_min_eig": float(np.linalg.eigvalsh(P)[0]),
+    }
+    if not np.all(np.isfinite(P)):
+        raise SynthesisError(f"{context}: the Riccati solution is not finite")
+    if checks["max_real_closed_loop"] >= 0:
+        raise SynthesisError(f"{context}: the closed loop is not stable (max real part {checks['max_real_closed_loop']:.3g})")
+    if checks["riccati_residual"] > residual_tol:
+        raise SynthesisError(f"{context}: Riccati residual {checks['riccati_residual']:.3g} exceeds {residual_tol:g}")
+    return LqrSolution(P, K, Ac, checks)
+
+
+@dataclass(frozen=True)
+class Design:
+    """A synthesised controller: ``u = -K1 x - K2 r`` (eq 78-80).
+
+    ``model`` is the design model (eq 59 or 71); ``preview_time`` is zero for
+    systems without look-ahead preview.
+    """
+
+    system: System
+    speed: float
+    preview_time: float
+    model: StateSpace
+    Q: np.ndarray
+    R: np.ndarray
+    N: np.ndarray
+    P: np.ndarray
+    K1: np.ndarray
+    K2: np.ndarray
+    Ac: np.ndarray
+    checks: dict
+    readings: Readings
+
+    @property
+    def closed_loop_eigenvalues(self) -> np.ndarray:
+        return np.linalg.eigvals(self.Ac)
+
+
+def design(
+    system: System | str,
+    vehicle: Vehicle,
+    road: Road,
+    weights: dict[str, Weights] | Weights,
+    speed: float,
+    preview_time: float = 0.0,
+    readings: Readings = Readings(),
+) -> Design:
+    """Synthesise the controller of ``system`` at ``speed`` (m/s).
+
+    ``weights`` is either the family's :class:`Weights` or the mapping of
+    both families as loaded by :func:`halfcar.params.load_weights`.
+    ``preview_time`` (s) is kept only for systems with look-ahead preview.
+    """
+    from .params import check_preview_time
+
+    sys = get(system) if isinstance(system, str) else system
+    if not sys.controlled:
+        raise ValueError("the passive system has no controller to design")
+    w = weights[sys.plant] if isinstance(weights, dict) else weights
+    preview_time = check_preview_time(preview_time) if sys.la else 0.0
+    model = augmented(sys.plant, vehicle, road, speed, cr=sys.cr, readings=readings)
+    Q, R, N = cost_matrices(model, w, readings)
+    context = f"{sys.id} at {speed:g} m/s"
+    sol = lqr(model.A, model.B, Q, R, N, context=context)
+    K2 = np.linalg.solve(R, model.B.T)
+    return Design(sys, speed, preview_time, model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings)
+
+
+def design_to_dict(d: Design) -> dict:
+    """Everything a downstream job needs to use the design, JSON-ready."""
+    from .linear import to_dict
+
+    eigs = d.closed_loop_eigenvalues
+    order = np.lexsort((eigs.imag, eigs.real))
+    return {
+        "system": d.system.id,
+        "speed": d.speed,
+        "preview_time": d.preview_time,
+        "readings": d.readings.as_dict(),
+        "model": to_dict(d.model),
+        "Q": d.Q, "R": d.R, "N": d.N, "P": d.P, "K1": d.K1, "K2": d.K2,
+        "checks": d.checks,
+        "closed_loop_eigenvalues": {"real": eigs.real[order], "imag": eigs.imag[order]},
+    }
+
+
+def design_from_dict(data: dict) -> Design:
+    """Rebuild a :class:`Design` from :func:`design_to_dict` output."""
+    from .linear import from_dict
+
+    model = from_dict(data["model"])
+    arr = {k: np.asarray(data[k], dtype=float) for k in ("Q", "R", "N", "P", "K1", "K2")}
+    Ac = model.A - model.B @ arr["K1"]
+    return Design(get(data["system"]), float(data["speed"]), float(data["preview_time"]), model,
+                  arr["Q"], arr["R"], arr["N"], arr["P"], arr["K1"], arr["K2"], Ac, dict(data["checks"]),
+                  Readings(**data["readings"]))

@@ -1,0 +1,70 @@
+"""Tables 4 and 5 of the paper and the comparison against its values."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .linear import StateSpace
+from .modal import modes
+from .params import Road, Vehicle
+from .readings import Readings
+from .spectra import CRITERIA, UNITS, lyapunov_rms, spectra
+
+TABLE5_ROAD = "exact"
+
+
+def table4(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
+    """Passive modes (DESIGN.md columns), named by mode shape."""
+    rows = [{"mode": md.name, "wn_rad_s": md.wn_rad_s, "zeta": md.zeta, "real": md.eigenvalue.real, "imag": md.eigenvalue.imag}
+            for md in modes(model, vehicle)]
+    return pd.DataFrame(rows)
+
+
+def mode_shapes(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
+    """Kinetic-energy share of each degree of freedom in each mode (the evidence for the names)."""
+    return pd.DataFrame([{"mode": md.name, "wn_rad_s": md.wn_rad_s, **{f"share_{k}": v for k, v in md.energy_share.items()}}
+                         for md in modes(model, vehicle)])
+
+
+def table5(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, readings: Readings = Readings()) -> pd.DataFrame:
+    """Passive RMS over the band on the exact-delay road (DESIGN.md columns)."""
+    rms = spectra(vehicle, road, speed, omega, TABLE5_ROAD, readings=readings).rms
+    return pd.DataFrame([{"criterion": c, "unit": UNITS[c], "rms": rms[c]} for c in CRITERIA])
+
+
+def passive_cross_check(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, wide_omega: np.ndarray,
+                        readings: Readings = Readings()) -> pd.DataFrame:
+    """Band RMS, wide-band PSD integral and exact Lyapunov RMS on the finite-dimensional roads."""
+    rows = []
+    for mode in ("pade", "independent"):
+        band = spectra(vehicle, road, speed, omega, mode, readings=readings).rms
+        wide = spectra(vehicle, road, speed, wide_omega, mode, readings=readings).rms
+        lyap = lyapunov_rms(vehicle, road, speed, mode, readings=readings)
+        for c in CRITERIA:
+            rows.append({"road": mode, "criterion": c, "unit": UNITS[c], "band_rms": band[c], "wide_band_rms": wide[c],
+                         "lyapunov_rms": lyap[c], "wide_vs_lyapunov_rel": wide[c] / lyap[c] - 1.0})
+    return pd.DataFrame(rows)
+
+
+def compare_table4(table: pd.DataFrame, reference: dict) -> pd.DataFrame:
+    """Our modes beside the paper's, matched by mode shape, with relative errors."""
+    ours = table.set_index("mode")
+    rows = []
+    for ref in reference["modes"]:
+        o = ours.loc[ref["mode"]]
+        rows.append({
+            "paper_label": ref["paper_label"], "mode_by_shape": ref["mode"],
+            "wn_paper": ref["wn_rad_s"], "wn_ours": o["wn_rad_s"], "wn_err_pct": 100 * (o["wn_rad_s"] / ref["wn_rad_s"] - 1),
+            "zeta_paper": ref["zeta"], "zeta_ours": o["zeta"], "zeta_err_pct": 100 * (o["zeta"] / ref["zeta"] - 1),
+        })
+    return pd.DataFrame(rows)
+
+
+def compare_table5(table: pd.DataFrame, reference: dict) -> pd.DataFrame:
+    ours = table.set_index("criterion")["rms"]
+    rows = []
+    for crit, ref in reference["rms"].items():
+        rows.append({"criterion": crit, "unit": ref["unit"], "paper": ref["value"], "ours": ours[crit],
+                     "err_pct": 100 * (ours[crit] / ref["value"] - 1)})
+    return pd.DataFrame(rows)

@@ -1,0 +1,35 @@
+"""Table 5 (passive RMS), the passive PSDs and the Lyapunov cross-check."""
+import pandas as pd
+import yaml
+
+from halfcar.io import markdown_table, write_csv, write_text
+from halfcar.pipeline import grid, job, readings, vehicle_road
+from halfcar.spectra import frequency_grid, spectra
+from halfcar.tables import compare_table5, passive_cross_check, table5
+
+WIDE_BAND_HZ = (1e-4, 1e4)  # wide enough for the band integral to meet the Lyapunov variance
+
+
+def main(sm, log):
+    vehicle, road = vehicle_road(sm.input)
+    omega, rd, speed = grid(sm.params), readings(sm.params), sm.params.speed
+    table = table5(vehicle, road, speed, omega, rd)
+    write_csv(sm.output.csv, table)
+    write_text(sm.output.md, markdown_table(table))
+    reference = yaml.safe_load(open(sm.input.reference))["table5"]
+    compare = compare_table5(table, reference)
+    write_csv(sm.output.compare, compare)
+    log.info("\n%s", compare.to_string())
+    frames = []
+    for mode in ("exact", "pade", "independent"):
+        s = spectra(vehicle, road, speed, omega, mode, readings=rd)
+        df = pd.DataFrame(s.psd, columns=list(s.outputs))
+        df.insert(0, "f_hz", s.frequency_hz())
+        df.insert(0, "mode", mode)
+        frames.append(df)
+    write_csv(sm.output.psd, pd.concat(frames, ignore_index=True))
+    wide = frequency_grid(WIDE_BAND_HZ, 40000)
+    write_csv(sm.output.cross_check, passive_cross_check(vehicle, road, speed, omega, wide, rd))
+
+
+job(snakemake, main)  # noqa: F821

@@ -1,0 +1,15 @@
+"""RMS of one look-ahead system against preview time, both evaluation modes."""
+from halfcar.evaluation import preview_sweep
+from halfcar.io import write_csv
+from halfcar.pipeline import grid, job, readings, vehicle_road, weights
+
+
+def main(sm, log):
+    vehicle, road = vehicle_road(sm.input)
+    table = preview_sweep(sm.wildcards.system, vehicle, road, weights(sm.input), sm.params.speed, sm.params.preview_times,
+                          grid(sm.params), readings(sm.params))
+    write_csv(sm.output[0], table)
+    log.info("%d rows", len(table))
+
+
+job(snakemake, main)  # noqa: F821
