@@ -11,6 +11,9 @@ min_version("9.0")
 configfile: "workflow/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 from halfcar.config import check_run_settings
 
 # Validates the config and every data file it names before any job runs.
@@ -33,6 +36,6 @@ rule all:
     input:
         ALL_FIGURES,
         ALL_TABLES,
-
-
-
+        "report/report.md",
+        "report/report.tex",
+        PDF_TARGETS,

@@ -56,21 +56,32 @@ def wheelbase_preview_metrics(vehicle: Vehicle, road: Road, weights: dict[str, W
             ic, cr = (evaluate(sid, vehicle, road, weights, v, omega, m, readings=readings, the_design=designs[sid]).rms
                       for sid in ("sa_ic", "sa_ic_cr"))
             rows[m].append({"passive": passive, "ic": ic, "cr": cr})
+    return {m: wheelbase_metrics(speeds, [r["passive"] for r in mode_rows], [r["ic"] for r in mode_rows],
+                                 [r["cr"] for r in mode_rows]) for m, mode_rows in rows.items()}
+
+
+def wheelbase_metrics(speeds, passive: list[dict], ic: list[dict], cr: list[dict]) -> dict:
+    """Fig 6 and conclusion 1 quantities from RMS at each speed of passive, SA+IC and SA+IC+Cr.
+
+    ``rsd_peak_7_10_pct``: best RSD improvement of SA+IC+Cr over passive in 7-10 m/s;
+    ``rsd_peak_speed_m_s``: the speed of its best improvement over all speeds;
+    ``limit_speed_m_s``: see :func:`limit_speed` (gain of SA+IC+Cr over SA+IC);
+    ``cr_*_7p5``: the gain, ride (HPA) loss and largest tyre-deflection change at 7.5 m/s.
+    """
+    speeds = np.asarray(speeds, float)
+    cr_impr = np.array([improvement_pct(c, p)["RSD"] for c, p in zip(cr, passive)])
+    gain = np.array([improvement_pct(c, i)["RSD"] for c, i in zip(cr, ic)])
     band = (speeds >= 7.0) & (speeds <= 10.0)
     i75 = int(np.argmin(np.abs(speeds - 7.5)))
-    out = {}
-    for m, mode_rows in rows.items():
-        cr_impr = np.array([improvement_pct(r["cr"], r["passive"])["RSD"] for r in mode_rows])
-        gain = np.array([improvement_pct(r["cr"], r["ic"])["RSD"] for r in mode_rows])
-        at = improvement_pct(mode_rows[i75]["cr"], mode_rows[i75]["ic"])
-        out[m] = {
-            "rsd_peak_7_10_pct": float(cr_impr[band].max()),
-            "limit_speed_m_s": limit_speed(speeds, gain),
-            "cr_rsd_gain_7p5_pct": float(gain[i75]),
-            "cr_ride_loss_7p5_pct": float(-at["HPA"]),
-            "cr_handling_change_7p5_pct": float(max(abs(at["FTD"]), abs(at["RTD"]))),
-        }
-    return out
+    at = improvement_pct(cr[i75], ic[i75])
+    return {
+        "rsd_peak_7_10_pct": float(cr_impr[band].max()),
+        "rsd_peak_speed_m_s": float(speeds[int(np.argmax(cr_impr))]),
+        "limit_speed_m_s": limit_speed(speeds, gain),
+        "cr_rsd_gain_7p5_pct": float(gain[i75]),
+        "cr_ride_loss_7p5_pct": float(-at["HPA"]),
+        "cr_handling_change_7p5_pct": float(max(abs(at["FTD"]), abs(at["RTD"]))),
+    }
 
 
 def ranking_violations(vehicle: Vehicle, road: Road, weights: dict[str, Weights], speed: float, omega: np.ndarray,
@@ -101,7 +112,7 @@ def rho_r_search(vehicle: Vehicle, road: Road, weights: dict[str, Weights], cand
             metrics = per_mode[evaluation]
             fails, impr = ranking_violations(vehicle, road, w, speed, omega, evaluation, readings)
             score = sum(abs(metrics[k] - targets[k]["value"]) / SCORE_SCALES[k] for k in SCORE_SCALES) + fails
-            rows.append({"rhoR": float(rho), "mode": evaluation, **metrics, "ranking_fails": fails,
+            rows.append({"rhoR": float(rho), "mode": evaluation, **{k: metrics[k] for k in SCORE_SCALES}, "ranking_fails": fails,
                          **{f"sa_{c}_impr_pct": impr["sa"][c] for c in CRITERIA}, "score": score})
     df = pd.DataFrame(rows)
     df["total_score"] = df.groupby("rhoR")["score"].transform("sum")

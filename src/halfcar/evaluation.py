@@ -19,9 +19,9 @@ import pandas as pd
 
 from .params import Road, Vehicle, Weights, check_speed
 from .readings import Readings
-from .spectra import CRITERIA, UNITS, Spectra, spectra
+from .spectra import CRITERIA, Spectra, spectra
 from .synthesis import Design, design
-from .systems import SYSTEMS, System, get
+from .systems import System, get
 
 EVALUATION_MODES = ("paper", "exact")
 
@@ -63,55 +63,57 @@ def improvement_pct(rms: dict, reference: dict) -> dict:
     return {k: 100.0 * (1.0 - rms[k] / reference[k]) for k in rms}
 
 
-def rms_table(
+def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
+    """A spectra result as a table: the ``labels`` columns, f_hz, then one column per output."""
+    df = pd.DataFrame(s.psd, columns=list(s.outputs))
+    df.insert(0, "f_hz", s.frequency_hz())
+    for k, v in reversed(list(labels.items())):
+        df.insert(0, k, v)
+    return df
+
+
+def nominal_results(
     system_ids: Iterable[str],
     vehicle: Vehicle,
     road: Road,
-    weights: dict[str, Weights],
+    weights: dict[str, Weights] | None,
     speed: float,
     preview_time: float,
     omega: np.ndarray,
     readings: Readings = Readings(),
-) -> pd.DataFrame:
-    """``rms_v20.csv``: one row per system and evaluation mode (DESIGN.md columns)."""
-    rows = []
+    designs: dict[str, Design] | None = None,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """``rms_v20.csv`` (DESIGN.md columns) and the long PSD table, both evaluation modes.
+
+    ``designs`` supplies ready designs by system id (the pipeline loads them
+    from the synthesis stage); missing ones are synthesised from ``weights``.
+    """
+    designs = dict(designs or {})
+    for sid in system_ids:
+        if get(sid).controlled and sid not in designs:
+            designs[sid] = design(sid, vehicle, road, weights, speed, preview_time, readings)
+    rows, frames = [], []
     for evaluation in EVALUATION_MODES:
-        passive = evaluate("passive", vehicle, road, weights, speed, omega, evaluation, readings=readings).rms
+        passive = evaluate("passive", vehicle, road, weights, speed, omega, evaluation, readings=readings)
         for sid in system_ids:
             sys = get(sid)
-            rms = passive if not sys.controlled else evaluate(sys, vehicle, road, weights, speed, omega, evaluation, preview_time, readings).rms
-            impr = improvement_pct(rms, passive)
+            s = passive if not sys.controlled else evaluate(sys, vehicle, road, weights, speed, omega, evaluation, preview_time,
+                                                            readings, the_design=designs[sid])
+            impr = improvement_pct(s.rms, passive.rms)
             rows.append({
                 "system": sid,
                 "mode": evaluation,
                 "preview_s": preview_time if sys.la else 0.0,
-                **{k: rms[k] for k in CRITERIA},
+                **{k: s.rms[k] for k in CRITERIA},
                 **{f"{k}_impr_pct": impr[k] for k in CRITERIA},
             })
-    return pd.DataFrame(rows)
+            frames.append(psd_frame(s, system=sid, mode=evaluation))
+    return pd.DataFrame(rows), pd.concat(frames, ignore_index=True)
 
 
-def psd_table(
-    system_ids: Iterable[str],
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights],
-    speed: float,
-    preview_time: float,
-    omega: np.ndarray,
-    readings: Readings = Readings(),
-) -> pd.DataFrame:
-    """Long table of PSDs: system, mode, f_hz, then one column per criterion (unit^2 per rad/s)."""
-    frames = []
-    for evaluation in EVALUATION_MODES:
-        for sid in system_ids:
-            s = evaluate(sid, vehicle, road, weights, speed, omega, evaluation, preview_time, readings)
-            df = pd.DataFrame(s.psd, columns=list(s.outputs))
-            df.insert(0, "f_hz", s.frequency_hz())
-            df.insert(0, "mode", evaluation)
-            df.insert(0, "system", sid)
-            frames.append(df)
-    return pd.concat(frames, ignore_index=True)
+def rms_table(system_ids, vehicle, road, weights, speed, preview_time, omega, readings: Readings = Readings()) -> pd.DataFrame:
+    """``rms_v20.csv`` alone (see :func:`nominal_results`)."""
+    return nominal_results(system_ids, vehicle, road, weights, speed, preview_time, omega, readings)[0]
 
 
 def speed_sweep(
@@ -158,11 +160,3 @@ def preview_sweep(
             rms = spectra(vehicle, road, speed, omega, mode, base, CRITERIA, float(tp)).rms
             rows.append({"system": system_id, "preview_s": float(tp), "mode": evaluation, **rms})
     return pd.DataFrame(rows)
-
-
-def criteria_units() -> dict:
-    return {k: UNITS[k] for k in CRITERIA}
-
-
-def all_system_ids(include_la: bool = True) -> list[str]:
-    return [s for s, sys in SYSTEMS.items() if include_la or not sys.la]

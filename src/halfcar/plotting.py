@@ -51,6 +51,7 @@ LABELS = {
     "RSD": "rear suspension deflection",
     "HPA": "human perceived acceleration",
 }
+SHORT_LABELS = {"FTD": "front tyre defl.", "RTD": "rear tyre defl.", "FSD": "front susp. defl.", "RSD": "rear susp. defl.", "HPA": "HPA"}
 PSD_UNITS = {"FTD": "m$^2$/(rad/s)", "RTD": "m$^2$/(rad/s)", "FSD": "m$^2$/(rad/s)", "RSD": "m$^2$/(rad/s)", "HPA": "g$^2$/(rad/s)"}
 MODE_TITLES = {"paper": "paper mode (own design road)", "exact": "exact delay road"}
 
@@ -76,12 +77,17 @@ def psd_panels(psd: pd.DataFrame, systems: list[str], criteria: list[str], modes
                 ax.loglog(sub["f_hz"], sub[crit], color=COLORS[sid], label=_label(sid),
                           lw=1.6 if sid == "passive" else 1.1)
             ax.set_xlim(sub["f_hz"].min(), sub["f_hz"].max())
-            ax.set_title(f"({chr(97 + j)}) {LABELS[crit]}" + (f"\n{MODE_TITLES[mode]}" if len(modes) > 1 else ""))
+            ax.set_title(f"({chr(97 + j)}) {SHORT_LABELS[crit]}" + (f", {mode}" if len(modes) > 1 else ""))
             ax.set_xlabel("frequency, Hz")
             ax.set_ylabel(f"PSD, {PSD_UNITS[crit]}")
-    axes[0, 0].legend(loc="lower left", frameon=False)
-    fig.suptitle(title, fontsize=9.5)
+    _bottom_legend(fig, axes[0, 0], len(systems))
+    fig.suptitle(title + ("\nrows: " + "; ".join(MODE_TITLES[m] for m in modes) if len(modes) > 1 else ""), fontsize=9.5)
     return fig
+
+
+def _bottom_legend(fig, ax, ncol: int) -> None:
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=ncol, frameon=False)
 
 
 def passive_psd(psd: pd.DataFrame, speed: float):
@@ -94,12 +100,13 @@ def passive_psd(psd: pd.DataFrame, speed: float):
         for mode, (ls, lab) in styles.items():
             sub = psd[psd["mode"] == mode]
             ax.loglog(sub["f_hz"], sub[crit], ls, color="black" if mode == "exact" else "0.55", label=lab)
-        ax.set_title(LABELS[crit])
+        ax.set_title(SHORT_LABELS[crit])
         ax.set_xlabel("frequency, Hz")
         ax.set_ylabel(f"PSD, {PSD_UNITS[crit]}")
         ax.set_xlim(psd["f_hz"].min(), psd["f_hz"].max())
-    axes.flat[0].legend(loc="lower left", frameon=False)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
     axes.flat[-1].axis("off")
+    axes.flat[-1].legend(handles, labels, loc="center", frameon=False)
     fig.suptitle(f"Passive half car, output PSDs at {speed:g} m/s", fontsize=9.5)
     return fig
 
@@ -120,7 +127,7 @@ def improvement_bars(rms: pd.DataFrame, systems: list[str]):
         ax.set_xticks(x, crits)
         ax.set_ylabel("improvement over passive, %")
         ax.set_title(MODE_TITLES[mode])
-    axes[0, 0].legend(loc="upper left", frameon=False, ncol=2)
+    _bottom_legend(fig, axes[0, 0], len(systems))
     fig.suptitle("RMS improvement of active systems over passive, 0.1-30 Hz", fontsize=9.5)
     return fig
 
@@ -140,14 +147,14 @@ def rsd_vs_speed(sweeps: pd.DataFrame, systems: list[str]):
         ax.set_xlabel("vehicle speed, m/s")
         ax.set_ylabel("RSD improvement over passive, %")
         ax.set_title(MODE_TITLES[mode])
-    axes[0, 0].legend(loc="lower right", frameon=False)
+    _bottom_legend(fig, axes[0, 0], len(systems))
     fig.suptitle("Rear suspension deflection: wheelbase preview against speed (shaded 7-10 m/s, dotted 17 m/s)", fontsize=9.5)
     return fig
 
 
 def improvement_vs_preview(sweep: pd.DataFrame, baseline: pd.DataFrame):
     """Fig 8: improvement over the no-preview design against preview time."""
-    groups = [("tyre deflections", ["FTD", "RTD"]), ("suspension deflections", ["FSD", "RSD"]), ("human perceived acceleration", ["HPA"])]
+    groups = [("tyre deflections", ["FTD", "RTD"]), ("suspension deflections", ["FSD", "RSD"]), ("HPA", ["HPA"])]
     fig, axes = _figure(1, 3, height=2.8)
     line_colors = {"FTD": "#1f77b4", "RTD": "#d62728", "FSD": "#1f77b4", "RSD": "#d62728", "HPA": "#2ca02c"}
     for k, (ax, (title, crits)) in enumerate(zip(axes[0], groups)):

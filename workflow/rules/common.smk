@@ -1,5 +1,7 @@
 # Shared names, paths and parameters of the rules.
+import glob
 import shutil
+from pathlib import Path
 
 DERIVED = "data/derived"
 LOGS = f"{DERIVED}/logs"
@@ -20,6 +22,7 @@ ALL_TABLES = [
     "report/tables/bump_peaks.csv",
     "report/tables/ambiguities.csv",
     "report/tables/rho_r_search.csv",
+    "report/tables/claims.csv",
 ]
 HAVE_PDFLATEX = shutil.which("pdflatex") is not None and shutil.which("latexmk") is not None
 PDF_TARGETS = ["report/report.pdf"] if HAVE_PDFLATEX else []
@@ -35,3 +38,13 @@ def settings(*keys):
 # The rho_R search evaluates hundreds of designs; a coarser grid keeps it quick
 # (its RMS agree with the full grid to about 1e-4 relative, far below the scores' scale).
 SEARCH_N_FREQ = 400
+
+# Library code as rule inputs, so that editing the science reruns the
+# computations and editing only the plotting reruns only the figures.
+LIB = "src/halfcar"
+PLOT_CODE = [f"{LIB}/plotting.py", f"{LIB}/io.py"]
+REPORT_CODE = [f"{LIB}/report.py", f"{LIB}/io.py"]
+SCIENCE_CODE = sorted(
+    f for f in glob.glob(f"{LIB}/*.py") + glob.glob(f"{LIB}/schemas/*.json")
+    if Path(f).name not in ("plotting.py", "report.py", "bench.py", "__init__.py")
+)

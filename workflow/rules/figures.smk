@@ -3,11 +3,14 @@
 
 
 def figure_outputs(name):
-    return [f"figures/{name}.png", f"figures/{name}.pdf"]
+    """PNG (flagged for `snakemake --report`, with its caption) and PDF."""
+    png = report(f"figures/{name}.png", caption=f"../report/{name}.rst", category="Figures")
+    return [png, f"figures/{name}.pdf"]
 
 
 rule fig_passive_psd:
     input:
+        code=PLOT_CODE,
         psd=f"{DERIVED}/spectra/passive_psd.csv",
     output:
         figure_outputs("fig_passive_psd"),
@@ -21,6 +24,7 @@ rule fig_passive_psd:
 
 rule fig4_psd_passive_active:
     input:
+        code=PLOT_CODE,
         psd=f"{DERIVED}/spectra/psd_nominal.csv",
     output:
         figure_outputs("fig4_psd_passive_active"),
@@ -34,6 +38,7 @@ rule fig4_psd_passive_active:
 
 rule fig5_rms_improvements:
     input:
+        code=PLOT_CODE,
         rms="report/tables/rms_v20.csv",
     output:
         figure_outputs("fig5_rms_improvements"),
@@ -45,6 +50,7 @@ rule fig5_rms_improvements:
 
 rule fig6_rsd_vs_speed:
     input:
+        code=PLOT_CODE,
         sweeps=expand(f"{DERIVED}/sweeps/speed_{{system}}.csv", system=SPEED_SWEEP_SYSTEMS),
     output:
         figure_outputs("fig6_rsd_vs_speed"),
@@ -56,6 +62,7 @@ rule fig6_rsd_vs_speed:
 
 rule fig7_psd_preview:
     input:
+        code=PLOT_CODE,
         psd=f"{DERIVED}/spectra/psd_nominal.csv",
     output:
         figure_outputs("fig7_psd_preview"),
@@ -69,6 +76,7 @@ rule fig7_psd_preview:
 
 rule fig8_improvement_vs_preview_time:
     input:
+        code=PLOT_CODE,
         sweep=f"{DERIVED}/sweeps/preview_sa_ic_cr_la.csv",
         rms="report/tables/rms_v20.csv",
     output:
@@ -81,6 +89,7 @@ rule fig8_improvement_vs_preview_time:
 
 rule fig9_bump_response:
     input:
+        code=PLOT_CODE,
         histories=f"{DERIVED}/sim/bump_histories.csv",
     output:
         figure_outputs("fig9_bump_response"),

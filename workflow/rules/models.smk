@@ -1,6 +1,7 @@
 rule models:
     """Plant matrices with named states and signals (eqs 2-31, section 2.4)."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
     output:
         expand(f"{DERIVED}/models/{{plant}}.json", plant=["passive", "slow_active", "fully_active"]),
@@ -15,6 +16,7 @@ rule models:
 rule table4:
     """Passive modes named by mode shape (Table 4)."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         model=f"{DERIVED}/models/passive.json",
         reference=DATA["reference"],

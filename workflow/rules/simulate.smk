@@ -1,6 +1,7 @@
 rule simulate:
     """RK4 response to the sine bump (section 4.2), checked against an exact discretisation."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         bump=DATA["bump"],

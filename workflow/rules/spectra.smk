@@ -1,6 +1,7 @@
 rule passive_spectra:
     """Passive PSDs and RMS (Table 5) with the Lyapunov cross-check."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         reference=DATA["reference"],
@@ -21,6 +22,7 @@ rule passive_spectra:
 rule evaluate:
     """RMS and PSDs of every system at the nominal speed, paper and exact modes."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],

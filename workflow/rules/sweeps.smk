@@ -1,6 +1,7 @@
 rule speed_sweep:
     """RMS against speed for one system (Fig 6); one design per speed, vectorised over frequency."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
@@ -19,6 +20,7 @@ rule speed_sweep:
 rule preview_sweep:
     """RMS against look-ahead preview time for one system (Fig 8)."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],

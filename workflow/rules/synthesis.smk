@@ -1,6 +1,7 @@
 rule design:
     """LQR synthesis with preview at the nominal speed (eqs 73-82), with checks."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],

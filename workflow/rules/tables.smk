@@ -1,6 +1,7 @@
 rule rho_r_search:
     """Score candidate slow-active rho_R values against the paper's stated results (known issue 1)."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
@@ -19,6 +20,7 @@ rule rho_r_search:
 rule ambiguities:
     """The ambiguity register with generated sensitivity numbers, and the HPA readings table."""
     input:
+        code=SCIENCE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
@@ -38,3 +40,26 @@ rule ambiguities:
         f"{LOGS}/ambiguities.log",
     script:
         "../scripts/ambiguities.py"
+
+
+rule claims:
+    """The claims ledger: our value and a computed verdict for every claim of the paper."""
+    input:
+        code=SCIENCE_CODE,
+        claims=DATA["claims"],
+        weights=DATA["weights"],
+        table4="report/tables/table4_passive_modes.csv",
+        table5="report/tables/table5_passive_rms.csv",
+        rms="report/tables/rms_v20.csv",
+        psd=f"{DERIVED}/spectra/psd_nominal.csv",
+        speed=expand(f"{DERIVED}/sweeps/speed_{{system}}.csv", system=SPEED_SWEEP_SYSTEMS),
+        preview=f"{DERIVED}/sweeps/preview_sa_ic_cr_la.csv",
+        bump="report/tables/bump_peaks.csv",
+        rho_search="report/tables/rho_r_search.csv",
+    output:
+        csv="report/tables/claims.csv",
+        md="report/tables/claims.md",
+    log:
+        f"{LOGS}/claims.log",
+    script:
+        "../scripts/claims.py"

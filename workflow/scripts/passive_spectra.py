@@ -2,6 +2,7 @@
 import pandas as pd
 import yaml
 
+from halfcar.evaluation import psd_frame
 from halfcar.io import markdown_table, write_csv, write_text
 from halfcar.pipeline import grid, job, readings, vehicle_road
 from halfcar.spectra import frequency_grid, spectra
@@ -20,13 +21,7 @@ def main(sm, log):
     compare = compare_table5(table, reference)
     write_csv(sm.output.compare, compare)
     log.info("\n%s", compare.to_string())
-    frames = []
-    for mode in ("exact", "pade", "independent"):
-        s = spectra(vehicle, road, speed, omega, mode, readings=rd)
-        df = pd.DataFrame(s.psd, columns=list(s.outputs))
-        df.insert(0, "f_hz", s.frequency_hz())
-        df.insert(0, "mode", mode)
-        frames.append(df)
+    frames = [psd_frame(spectra(vehicle, road, speed, omega, mode, readings=rd), mode=mode) for mode in ("exact", "pade", "independent")]
     write_csv(sm.output.psd, pd.concat(frames, ignore_index=True))
     wide = frequency_grid(WIDE_BAND_HZ, 40000)
     write_csv(sm.output.cross_check, passive_cross_check(vehicle, road, speed, omega, wide, rd))

@@ -8,6 +8,8 @@ from halfcar.pipeline import job, readings, vehicle_road, weights
 from halfcar.simulate import SIM_OUTPUTS, bump_response, peak_table
 from halfcar.synthesis import design
 
+REFINE = 8
+
 
 def main(sm, log):
     vehicle, road = vehicle_road(sm.input)
@@ -17,11 +19,12 @@ def main(sm, log):
     for sid in sm.params.systems:
         d = None if sid == "passive" else design(sid, vehicle, road, w, speed, tp, rd)
         resp = bump_response(vehicle, road, bump, speed, duration, d)
-        exact = bump_response(vehicle, road, bump, speed, duration, d, dt=resp.dt, method="foh")
+        # Exact (first-order-hold) discretisation on a grid REFINE times finer as the reference.
+        exact = bump_response(vehicle, road, bump, speed, duration, d, dt=resp.dt / REFINE, method="foh")
         for name in SIM_OUTPUTS:
-            scale = np.abs(exact.outputs[name]).max()
-            checks.append({"system": sid, "signal": name, "dt_s": resp.dt,
-                           "max_abs_diff_rel": float(np.abs(resp.outputs[name] - exact.outputs[name]).max() / scale)})
+            ref = exact.outputs[name][::REFINE][: resp.time.size]
+            checks.append({"system": sid, "signal": name, "dt_s": resp.dt, "reference_dt_s": resp.dt / REFINE,
+                           "max_abs_diff_rel": float(np.abs(resp.outputs[name] - ref).max() / np.abs(ref).max())})
         responses.append(resp)
         frames.append(pd.DataFrame({"system": sid, "t_s": resp.time, "road_front": resp.road_front, "road_rear": resp.road_rear,
                                     **resp.outputs}))

@@ -1,0 +1,105 @@
+"""The plants and the augmented models: structure and physics."""
+
+import numpy as np
+import pytest
+
+from halfcar.augment import augmented
+from halfcar.linear import Lin, assemble, from_dict, to_dict
+from halfcar.models import fully_active, passive, slow_active
+from halfcar.readings import Readings
+
+
+def steady_state(model, inputs=None, road=(1.0, 1.0)):
+    """x with A x + B u + D w = 0."""
+    u = np.zeros(len(model.inputs)) if inputs is None else np.asarray(inputs, float)
+    rhs = model.B @ u + model.D @ np.asarray(road, float)
+    return np.linalg.solve(model.A, -rhs)
+
+
+def test_state_names_follow_eq29(vehicle):
+    assert slow_active(vehicle).states == ("theta", "theta_dot", "x", "x_dot", "x1", "x1_dot", "x2", "x2_dot",
+                                           "x3", "x3_dot", "x4", "x4_dot", "lpf1", "lpf1_dot", "lpf2", "lpf2_dot")
+    assert passive(vehicle).n == 8 and fully_active(vehicle).n == 8
+
+
+@pytest.mark.parametrize("builder", [passive, slow_active])
+def test_constant_road_rise_lifts_every_body_equally(vehicle, builder):
+    model = builder(vehicle)
+    x = steady_state(model, road=(0.01, 0.01))
+    for s in ("x", "x1", "x2"):
+        assert x[model.index(s)] == pytest.approx(0.01, rel=1e-12)
+    assert x[model.index("theta")] == pytest.approx(0.0, abs=1e-14)
+    if builder is slow_active:
+        assert x[model.index("x3")] == pytest.approx(0.01, rel=1e-12)
+
+
+def test_passive_eigenvalues_stable(vehicle):
+    lam = np.linalg.eigvals(passive(vehicle).A)
+    assert np.all(lam.real < 0)
+    assert np.sum(lam.imag > 0) == 4
+
+
+def test_slow_active_with_zero_demand_is_passive_plus_filter_poles(vehicle):
+    from scipy.optimize import linear_sum_assignment
+
+    sa = np.linalg.eigvals(slow_active(vehicle).A)
+    wc, z = vehicle.omega_c, vehicle.zeta_c
+    filt = np.roots([1.0, 2 * z * wc, wc**2])
+    expected = np.concatenate([np.linalg.eigvals(passive(vehicle).A), np.tile(filt, 4)])
+    dist = np.abs(sa[:, None] - expected[None, :])
+    rows, cols = linear_sum_assignment(dist)
+    # the filter poles are repeated (two filters per wheel), so allow the
+    # sqrt(eps) perturbation a double root suffers
+    assert dist[rows, cols].max() < 1e-5 * wc
+
+
+def test_slow_active_static_gain_demand_to_stroke_is_one(vehicle):
+    model = slow_active(vehicle)
+    for demand, stroke in (("u1", "act1"), ("u2", "act2")):
+        u = np.array([1.0 if name == demand else 0.0 for name in model.inputs])
+        x = steady_state(model, inputs=u, road=(0.0, 0.0))
+        cx, _, _ = model.output(stroke)
+        assert cx @ x == pytest.approx(1.0, rel=1e-12)
+
+
+def test_fully_active_force_balance(vehicle):
+    """No springs or dampers: heave and pitch have no stiffness; the forces enter as in eqs 2-5."""
+    model = fully_active(vehicle)
+    lam = np.linalg.eigvals(model.A)
+    assert np.sum(np.abs(lam) < 1e-9) == 4  # rigid body heave and pitch without springs
+    B = model.B[:, model.inputs.index("u1")]
+    assert B[model.index("x_dot")] == pytest.approx(-1 / vehicle.m)
+    assert B[model.index("theta_dot")] == pytest.approx(-vehicle.a / vehicle.I)
+    assert B[model.index("x1_dot")] == pytest.approx(1 / vehicle.m1)
+
+
+@pytest.mark.parametrize("plant,cr,n", [("slow_active", False, 22), ("slow_active", True, 24),
+                                        ("fully_active", False, 14), ("fully_active", True, 16)])
+def test_augmented_dimensions(vehicle, road, plant, cr, n):
+    model = augmented(plant, vehicle, road, 20.0, cr=cr)
+    assert model.n == n
+    assert model.disturbances == (("xi_f",) if cr else ("xi_f", "xi_r"))
+
+
+def test_driver_acceleration_readings(vehicle):
+    model = passive(vehicle)
+    heave, pitch = model.A[model.index("x_dot")], model.A[model.index("theta_dot")]
+    rear, front = passive(vehicle, "rear"), passive(vehicle, "front")
+    assert np.allclose(rear.output("a_d")[0], heave - vehicle.d * pitch)
+    assert np.allclose(front.output("a_d")[0], heave + vehicle.d * pitch)
+
+
+def test_outputs_by_name_refuse_unknown_names(vehicle):
+    with pytest.raises(KeyError, match="unknown"):
+        passive(vehicle).output(Lin.of("q1"))
+
+
+def test_model_round_trip(vehicle, road):
+    model = augmented("slow_active", vehicle, road, 20.0, cr=True, readings=Readings())
+    back = from_dict(to_dict(model))
+    assert back.states == model.states and np.array_equal(back.A, model.A) and np.array_equal(back.D, model.D)
+
+
+def test_assemble_rejects_unknown_names():
+    with pytest.raises(KeyError, match="unknown"):
+        assemble({"x": Lin.of("y")}, ["x"], [], [])

@@ -1,0 +1,85 @@
+"""Time domain: RK4 order, exact discretisation, step checks, the bump response."""
+
+import numpy as np
+import pytest
+import scipy.linalg as sla
+
+from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, rk4
+from halfcar.synthesis import design
+
+
+@pytest.fixture(scope="module")
+def closed_loop_A(vehicle, road, weights):
+    d = design("sa_ic", vehicle, road, weights, 10.0)
+    return d.Ac, d.model.D[:, 0]
+
+
+def exact_sine_response(A, b, w, t):
+    """x' = A x + b sin(w t), x(0) = 0, in closed form."""
+    z = np.linalg.solve(1j * w * np.eye(A.shape[0]) - A, b)
+    xp = lambda tt: np.imag(np.outer(np.exp(1j * w * tt), z))  # noqa: E731
+    return xp(t) - np.array([sla.expm(A * tk) @ xp(np.array([0.0]))[0] for tk in t])
+
+
+def test_rk4_converges_at_fourth_order(closed_loop_A):
+    A, b = closed_loop_A
+    w, T = 2 * np.pi * 1.5, 0.5
+    errors = []
+    for steps in (200, 400, 800):
+        dt = T / steps
+        t_half = np.arange(2 * steps + 1) * dt / 2
+        X = rk4(A, np.outer(np.sin(w * t_half), b), dt)
+        exact = exact_sine_response(A, b, w, np.array([T]))[0]
+        errors.append(np.abs(X[-1] - exact).max() / np.abs(exact).max())
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(orders > 3.85) and np.all(orders < 4.15), orders
+
+
+def test_foh_is_exact_for_piecewise_linear_input(closed_loop_A):
+    A, b = closed_loop_A
+    dt, n = 0.01, 60
+    ramp = np.minimum(np.arange(n + 1) * dt, 0.3)  # linear then constant, breakpoint on the grid
+    X = foh_simulate(A, np.outer(ramp, b), dt)
+    # reference: the same recursion with a 10x finer grid of the same piecewise-linear input
+    fine = np.minimum(np.arange(10 * n + 1) * dt / 10, 0.3)
+    Xf = foh_simulate(A, np.outer(fine, b), dt / 10)[::10]
+    assert np.abs(X - Xf).max() <= 1e-10 * np.abs(Xf).max()
+
+
+def test_step_outside_the_stability_region_is_refused(closed_loop_A):
+    A, _ = closed_loop_A
+    fastest = np.abs(np.linalg.eigvals(A)).max()
+    assert check_step(A, 0.5 / fastest) < 1.0
+    with pytest.raises(StepError, match="unstable"):
+        check_step(A, 3.0 / fastest)
+
+
+@pytest.mark.parametrize("sid", [None, "sa_ic", "sa_ic_cr_la", "fa_ic_cr_la"])
+def test_bump_rk4_matches_a_fine_exact_discretisation(vehicle, road, weights, bump, sid):
+    """The bump's white noise has kinks (bump start and end) off the grid, which
+    limit RK4 to about 1e-4 relative at the chosen step; the FOH reference at dt/8
+    is within 3e-6."""
+    d = design(sid, vehicle, road, weights, 10.0, 0.3) if sid else None
+    r = bump_response(vehicle, road, bump, 10.0, 3.0, d)
+    fine = bump_response(vehicle, road, bump, 10.0, 3.0, d, dt=r.dt / 8, method="foh")
+    for name, y in r.outputs.items():
+        ref = fine.outputs[name][::8][: y.size]
+        assert np.abs(y - ref).max() <= 1e-4 * np.abs(ref).max(), name
+
+
+def test_bump_response_returns_to_rest(vehicle, road, weights, bump):
+    d = design("sa_ic_cr_la", vehicle, road, weights, 10.0, 0.3)
+    r = bump_response(vehicle, road, bump, 10.0, 3.0, d)
+    for name, y in r.outputs.items():
+        assert abs(y[-1]) < 1e-3 * np.abs(y).max(), name
+    # the rear wheel meets the bump tau = L / v after the front
+    tau = vehicle.delay(10.0)
+    assert r.time[np.argmax(r.road_rear)] - r.time[np.argmax(r.road_front)] == pytest.approx(tau, abs=r.dt)
+
+
+def test_preview_quadrature_converges(vehicle, road, weights, bump):
+    d = design("sa_ic_cr_la", vehicle, road, weights, 10.0, 0.3)
+    coarse = bump_response(vehicle, road, bump, 10.0, 2.0, d)
+    finer = bump_response(vehicle, road, bump, 10.0, 2.0, d, dt=coarse.dt / 2)
+    y, z = coarse.outputs["FSD"], finer.outputs["FSD"][::2][: coarse.outputs["FSD"].size]
+    assert np.abs(y - z).max() < 1e-4 * np.abs(z).max()

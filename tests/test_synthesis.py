@@ -1,0 +1,89 @@
+"""LQR synthesis: Riccati residuals, stability, weights, independent routes."""
+
+import numpy as np
+import pytest
+import scipy.linalg as sla
+
+from halfcar.readings import Readings
+from halfcar.synthesis import SynthesisError, design, design_from_dict, design_to_dict, lqr
+from halfcar.systems import SYSTEMS
+
+CONTROLLED = [s for s, sys in SYSTEMS.items() if sys.controlled]
+
+
+@pytest.fixture(scope="module")
+def designs(vehicle, road, weights):
+    return {s: design(s, vehicle, road, weights, 20.0, 0.2) for s in CONTROLLED}
+
+
+@pytest.mark.parametrize("sid", CONTROLLED)
+def test_every_design_is_stable_with_small_residual(designs, sid):
+    d = designs[sid]
+    assert d.checks["riccati_residual"] < 1e-8
+    assert np.linalg.eigvals(d.Ac).real.max() < 0
+    joint = np.block([[d.Q, d.N], [d.N.T, d.R]])
+    assert np.linalg.eigvalsh(joint)[0] >= -1e-10 * np.linalg.eigvalsh(joint)[-1]
+    assert np.allclose(d.P, d.P.T)
+    assert np.linalg.eigvalsh(d.P)[0] >= -1e-9 * np.linalg.eigvalsh(d.P)[-1]
+
+
+@pytest.mark.parametrize("sid", ["sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"])
+def test_matches_the_transformed_problem(designs, sid):
+    """Eq 81-82: the cross term removed by A_n = A - B R^-1 N', Q_n = Q - N R^-1 N'."""
+    d = designs[sid]
+    A, B = d.model.A, d.model.B
+    Rinv = np.linalg.inv(d.R)
+    An = A - B @ Rinv @ d.N.T
+    Qn = d.Q - d.N @ Rinv @ d.N.T
+    P = sla.solve_continuous_are(An, B, 0.5 * (Qn + Qn.T), d.R)
+    assert np.allclose(P, d.P, rtol=1e-7, atol=1e-9 * np.abs(d.P).max())
+    K = Rinv @ (d.N.T + B.T @ P)  # eq 79
+    assert np.allclose(K, d.K1, rtol=1e-7, atol=1e-9 * np.abs(d.K1).max())
+
+
+@pytest.mark.parametrize("sid", ["sa_ic", "fa_ic_cr"])
+def test_matches_python_control(designs, sid):
+    control = pytest.importorskip("control")
+    d = designs[sid]
+    K, S, E = control.lqr(d.model.A, d.model.B, d.Q, d.R, d.N)
+    assert np.allclose(np.asarray(K), d.K1, rtol=1e-6, atol=1e-8 * np.abs(d.K1).max())
+    from scipy.optimize import linear_sum_assignment
+
+    E, ours = np.asarray(E), d.closed_loop_eigenvalues
+    dist = np.abs(E[:, None] - ours[None, :])
+    rows, cols = linear_sum_assignment(dist)
+    assert (dist[rows, cols] / np.abs(ours[cols])).max() < 1e-6
+
+
+def test_cost_weights_come_from_named_signals(designs, weights):
+    """Q has exactly the tyre-deflection weight on the wheel state x1 (no other term touches x1^2)."""
+    d = designs["fa_ic"]
+    i = d.model.index("x1")
+    # FTD = x1 - xo1 weighted by rho2; FSD = x + a theta - x1 by rho3; rho1 = 0 for the fully active car
+    assert d.Q[i, i] == pytest.approx(weights["fully_active"].rho2 + weights["fully_active"].rho3)
+    assert d.R[0, 0] == pytest.approx(weights["fully_active"].rhoR)
+
+
+def test_feedforward_gain_is_eq80(designs):
+    d = designs["sa_ic_cr_la"]
+    assert np.allclose(d.K2, np.linalg.solve(d.R, d.model.B.T))
+
+
+def test_design_round_trip(designs):
+    d = designs["sa_ic_cr_la"]
+    back = design_from_dict(design_to_dict(d))
+    assert back.system == d.system and back.preview_time == d.preview_time
+    assert np.array_equal(back.K1, d.K1) and np.allclose(back.Ac, d.Ac)
+
+
+def test_unstabilisable_problem_is_refused():
+    A = np.array([[1.0, 0.0], [0.0, -1.0]])
+    B = np.array([[0.0], [1.0]])
+    with pytest.raises(SynthesisError, match="stabilisable"):
+        lqr(A, B, np.eye(2), np.eye(1), np.zeros((2, 1)), context="toy")
+
+
+def test_readings_change_the_gains(vehicle, road, weights):
+    a = design("sa_ic", vehicle, road, weights, 20.0)
+    b = design("sa_ic", vehicle, road, weights, 20.0, readings=Readings(weighted_acceleration="a_d"))
+    assert not np.allclose(a.K1, b.K1)
