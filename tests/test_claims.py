@@ -83,3 +83,10 @@ def test_a_changed_weight_changes_the_affected_verdicts(built_project, tmp_path)
     assert len(changed) >= 3
     # the passive car does not depend on the weights
     assert all(before[k] == after[k] for k in before if k.startswith(("T4-", "T5-")))
+    # and `make repro`'s golden comparison names what moved, row by row
+    from repro import compare_golden
+
+    problems = compare_golden(root)
+    assert problems and all("rms_v20.csv" in p or "bump_peaks.csv" in p for p in problems)
+    assert any("('sa_ic', 'exact') HPA: golden" in p and "rel diff" in p for p in problems)
+    assert compare_golden(built_project) == []

@@ -11,8 +11,8 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
-from typing import Iterable
+from functools import lru_cache
+from typing import Callable, Iterable
 
 import numpy as np
 import pandas as pd
@@ -42,17 +42,20 @@ def limit_speed(speeds: np.ndarray, gain_pct: np.ndarray, threshold: float = LIM
 
 
 def wheelbase_preview_metrics(vehicle: Vehicle, road: Road, weights: dict[str, Weights], omega: np.ndarray,
-                              readings: Readings = Readings(), speeds: Iterable[float] = SEARCH_SPEEDS) -> dict:
+                              readings: Readings = Readings(), speeds: Iterable[float] = SEARCH_SPEEDS,
+                              reference: Callable[[str, float, str], dict] | None = None) -> dict:
     """The slow-active wheelbase-preview results of Fig 6 and conclusion 1, per evaluation mode.
 
-    One design per system and speed serves both modes.
+    One design per system and speed serves both modes. ``reference(system, speed, mode)``
+    may supply RMS of systems that do not depend on the slow-active weights (the passive car).
     """
+    reference = reference or _reference_rms(vehicle, road, weights, omega, readings)
     speeds = np.array(list(speeds), float)
     rows = {m: [] for m in EVALUATION_MODES}
     for v in speeds:
         designs = {sid: design(sid, vehicle, road, weights, v, 0.0, readings) for sid in ("sa_ic", "sa_ic_cr")}
         for m in EVALUATION_MODES:
-            passive = evaluate("passive", vehicle, road, weights, v, omega, m, readings=readings).rms
+            passive = reference("passive", float(v), m)
             ic, cr = (evaluate(sid, vehicle, road, weights, v, omega, m, readings=readings, the_design=designs[sid]).rms
                       for sid in ("sa_ic", "sa_ic_cr"))
             rows[m].append({"passive": passive, "ic": ic, "cr": cr})
@@ -84,12 +87,22 @@ def wheelbase_metrics(speeds, passive: list[dict], ic: list[dict], cr: list[dict
     }
 
 
+def _reference_rms(vehicle, road, weights, omega, readings) -> Callable[[str, float, str], dict]:
+    """Memoised RMS of a system that the slow-active rho_R cannot change."""
+    @lru_cache(maxsize=None)
+    def rms(system: str, speed: float, evaluation: str) -> dict:
+        return evaluate(system, vehicle, road, weights, speed, omega, evaluation, readings=readings).rms
+    return rms
+
+
 def ranking_violations(vehicle: Vehicle, road: Road, weights: dict[str, Weights], speed: float, omega: np.ndarray,
-                       evaluation: str, readings: Readings = Readings()) -> tuple[int, dict]:
+                       evaluation: str, readings: Readings = Readings(),
+                       reference: Callable[[str, float, str], dict] | None = None) -> tuple[int, dict]:
     """How many of Fig 5's five family comparisons fail, and the improvements compared."""
-    passive = evaluate("passive", vehicle, road, weights, speed, omega, evaluation, readings=readings).rms
-    impr = {fam: improvement_pct(evaluate(f"{fam}_ic", vehicle, road, weights, speed, omega, evaluation, readings=readings).rms, passive)
-            for fam in ("sa", "fa")}
+    reference = reference or _reference_rms(vehicle, road, weights, omega, readings)
+    passive = reference("passive", speed, evaluation)
+    impr = {"sa": improvement_pct(evaluate("sa_ic", vehicle, road, weights, speed, omega, evaluation, readings=readings).rms, passive),
+            "fa": improvement_pct(reference("fa_ic", speed, evaluation), passive)}
     other = {"sa": "fa", "fa": "sa"}
     fails = sum(1 for crit, winner in RANKING_COMPARISONS if impr[winner][crit] < impr[other[winner]][crit])
     return fails, impr
@@ -104,13 +117,14 @@ def rho_r_search(vehicle: Vehicle, road: Road, weights: dict[str, Weights], cand
     ``total_score`` adds both modes, so the choice does not hinge on one mode.
     """
     rows = []
+    reference = _reference_rms(vehicle, road, weights, omega, readings)
     for rho in candidates:
         w = dict(weights)
         w["slow_active"] = weights["slow_active"].replace(rhoR=float(rho))
-        per_mode = wheelbase_preview_metrics(vehicle, road, w, omega, readings)
+        per_mode = wheelbase_preview_metrics(vehicle, road, w, omega, readings, reference=reference)
         for evaluation in EVALUATION_MODES:
             metrics = per_mode[evaluation]
-            fails, impr = ranking_violations(vehicle, road, w, speed, omega, evaluation, readings)
+            fails, impr = ranking_violations(vehicle, road, w, speed, omega, evaluation, readings, reference)
             score = sum(abs(metrics[k] - targets[k]["value"]) / SCORE_SCALES[k] for k in SCORE_SCALES) + fails
             rows.append({"rhoR": float(rho), "mode": evaluation, **{k: metrics[k] for k in SCORE_SCALES}, "ranking_fails": fails,
                          **{f"sa_{c}_impr_pct": impr["sa"][c] for c in CRITERIA}, "score": score})

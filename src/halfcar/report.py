@@ -130,6 +130,7 @@ def load_context(paths: dict, settings: dict) -> dict:
         "versions": versions(),
         "label": label,
         "shift": shift,
+        "claims_for": lambda *prefixes: ledger[ledger.id.str.startswith(tuple(prefixes))],
     }
 
 

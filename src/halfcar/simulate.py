@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
+from scipy.signal import fftconvolve
 
 from .augment import augmented
 from .params import Bump, Road, Vehicle, check_preview_time, check_speed
@@ -194,9 +195,9 @@ def bump_response(
         Eh = sla.expm(design.Ac.T * h)
         for k in range(intervals):
             kernels[k + 1] = Eh @ kernels[k]
-        w = simpson_weights(intervals, h)
-        windows = np.lib.stride_tricks.sliding_window_view(xi[:, prev_cols], intervals + 1, axis=0)[: 2 * steps + 1]
-        r = np.einsum("jck,knc->jn", windows * w, kernels, optimize=True)
+        weighted = kernels * simpson_weights(intervals, h)[:, None, None]
+        # r[j] = sum_k weighted[k] xi_prev[j + k]: a correlation along time, done by FFT
+        r = fftconvolve(xi[:, None, prev_cols], weighted[::-1], mode="valid", axes=0).sum(axis=2)[: 2 * steps + 1]
         forcing = forcing - r @ (truth.B @ design.K2).T
     if method == "rk4":
         X = rk4(A, forcing, step)
