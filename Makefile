@@ -8,6 +8,11 @@ CORES ?= 2
 export SOURCE_DATE_EPOCH ?= 1700000000
 export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
+# The matrices are small (<= 24 states) and Snakemake runs jobs side by side:
+# threaded BLAS only adds contention (a 24x24 expm runs 5x slower with it).
+export OPENBLAS_NUM_THREADS := 1
+export OMP_NUM_THREADS := 1
+export MKL_NUM_THREADS := 1
 
 .PHONY: all test bench repro lock clean
 
@@ -23,8 +28,11 @@ $(STAMP): requirements.lock pyproject.toml
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
+# Timings go to data/derived/benchmarks/ and, as the snapshot the report quotes,
+# to report/benchmarks/ (commit it to update the report's numbers).
 bench: $(STAMP)
 	$(BIN)/python -m halfcar.bench
+	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
 
 repro: $(STAMP)
 	$(BIN)/python tests/repro.py

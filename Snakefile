@@ -3,9 +3,15 @@
 #   snakemake -c2                                  everything
 #   snakemake -c2 figures/fig6_rsd_vs_speed.png    one figure and what it needs
 #   snakemake -c2 --config vehicle=my_car.yaml     another car
+import os
+
 from snakemake.utils import min_version
 
 min_version("9.0")
+
+# Small matrices, jobs side by side: one BLAS thread per job (inherited by every job).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 
 configfile: "workflow/config.yaml"

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")  # before numpy loads: small matrices, no threading overhead
 import shutil
 import subprocess
 import sys

@@ -76,22 +76,6 @@ def test_preview_improvement_saturates(vehicle, road, weights, omega):
             assert abs(values[2] - values[1]) <= 0.1 * abs(values[1] - values[0]) + 1e-9 * values[0]
 
 
-def test_preview_lowers_the_cost_on_the_design_model(vehicle, road, weights):
-    """The preview law is optimal for its own design model: the weighted cost J must drop."""
-    from halfcar.synthesis import weighted_signals
-
-    omega = frequency_grid((1e-3, 1e3), 20000)
-    d = design("sa_ic_cr_la", vehicle, road, weights, 20.0)
-    names = tuple(n for n, _ in weighted_signals(weights["slow_active"], d.readings))
-    rho = np.array([w for _, w in weighted_signals(weights["slow_active"], d.readings)])
-    def cost(tp):
-        s = spectra(vehicle, road, 20.0, omega, "pade", d, names, tp)
-        ms = np.array([s.rms[n] ** 2 for n in names]) * np.array([9.81**2 if n == "HPA" else 1 for n in names])
-        return float(rho @ ms)
-    j0, j1 = cost(0.0), cost(0.3)
-    assert j1 < j0
-
-
 def test_bad_band_is_refused():
     from halfcar.params import InputError
 

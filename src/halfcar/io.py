@@ -77,7 +77,14 @@ def write_json(path: str | Path, data: Any) -> None:
 
 
 def save_figure(fig, paths: list[str | Path]) -> None:
-    """Save a matplotlib figure to each path (PNG/PDF) without timestamps or tool versions."""
+    """Save a matplotlib figure to each path (PNG/PDF) without timestamps or tool versions.
+
+    The layout engine runs once and is then frozen: it would otherwise run
+    again for every file, and it costs more than the drawing itself.
+    """
+    if fig.get_layout_engine() is not None:
+        fig.canvas.draw()
+        fig.set_layout_engine("none")
     for path in paths:
         path = Path(path)
         fmt = path.suffix.lstrip(".")

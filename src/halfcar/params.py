@@ -3,13 +3,16 @@
 Values come from YAML files (``data/paper/*.yaml`` for the paper's car) and are
 checked against the JSON schemas shipped with the package, so the library API
 and the Snakemake pipeline refuse the same bad inputs with the same message:
-``<file>: <key> = <value>: <what is allowed>``.
+``<file>: <key> = <value>: <what is allowed>``. Besides the schemas' types and
+bounds, every number must be finite, a key may not be written twice in a file,
+and a number YAML read as text (``1e-4``) is pointed out as such.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import numbers
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 from importlib import resources
@@ -34,6 +37,33 @@ def schema(kind: str) -> dict:
     return json.loads(text)
 
 
+def is_number(value: Any) -> bool:
+    """A real number (Python or NumPy), not a bool: what the schemas call ``number``."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def _looks_numeric(value: Any) -> bool:
+    if not isinstance(value, str):
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return True
+
+
+def _key(path) -> str:
+    """``speeds[3]``, ``slow_active.rho4``: a readable key for a path of names and list indices."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+TYPE_WORDS = {"number": "a number", "integer": "a whole number", "string": "text (a file name or word)",
+              "array": "a list [a, b, ...]", "object": "a mapping of keys to values", "boolean": "true or false"}
+
+
 def _describe(error) -> str:
     """Turn a jsonschema error into 'what is allowed', with the unit if known."""
     s = error.schema
@@ -48,65 +78,140 @@ def _describe(error) -> str:
     if v == "exclusiveMaximum":
         return f"must be < {error.validator_value}{unit}"
     if v == "type":
-        return f"must be of type {error.validator_value}{unit}"
+        expected = error.validator_value
+        hint = ""
+        if _looks_numeric(error.instance) and expected in ("number", "integer"):
+            # PyYAML reads 1e-4 (no dot) as text: the usual cause of a quoted-looking number.
+            hint = "; this value is text, not a number (YAML reads 1e-4 as text: write 1.0e-4)"
+        what = TYPE_WORDS.get(expected, f"of type {expected}") if isinstance(expected, str) else f"of type {expected}"
+        return f"must be {what}{unit}{hint}"
+    if v == "minItems" and s.get("maxItems") == error.validator_value:
+        return f"must be a list of exactly {error.validator_value} entries{unit}"
+    if v == "maxItems" and s.get("minItems") == error.validator_value:
+        return f"must be a list of exactly {error.validator_value} entries{unit}"
     if v == "minItems":
-        return f"must have at least {error.validator_value} entries"
+        return f"must be a list of at least {error.validator_value} entries{unit}"
+    if v == "maxItems":
+        return f"must be a list of at most {error.validator_value} entries{unit}"
     if v == "enum":
-        return f"must be one of {error.validator_value}"
+        return f"must be one of {error.validator_value}{unit}"
     return error.message
+
+
+def _non_finite(data: Any, path: tuple = ()) -> tuple[tuple, float] | None:
+    """The first NaN or infinite number in nested mappings and lists, with its path."""
+    if isinstance(data, Mapping):
+        for key, value in data.items():
+            found = _non_finite(value, path + (key,))
+            if found:
+                return found
+    elif isinstance(data, (list, tuple)):
+        for i, value in enumerate(data):
+            found = _non_finite(value, path + (i,))
+            if found:
+                return found
+    elif is_number(data) and not math.isfinite(float(data)):
+        return path, data
+    return None
+
+
+@lru_cache(maxsize=None)
+def _validator_class():
+    """Draft 2020-12 with NumPy scalars accepted as numbers and integers (bools are never numbers)."""
+    import jsonschema
+
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine_many({
+        "number": lambda _, v: is_number(v),
+        "integer": lambda _, v: is_number(v) and float(v).is_integer(),
+    })
+    return jsonschema.validators.extend(base, type_checker=checker)
 
 
 def validate(data: Any, kind: str | Mapping, source: str) -> None:
     """Check ``data`` against the schema ``kind`` (a name or a schema); raise one :class:`InputError`.
 
-    Missing and unknown keys are reported first (they are the usual typo),
-    then the first violated bound in schema order.
+    Order of the checks: the file must be a mapping; then missing and unknown
+    keys (the usual typo); then NaN or infinity anywhere; then the first
+    violated type or bound in key order. The key of a list entry is written
+    ``speeds[3]``, of a nested entry ``slow_active.rho4``.
     """
-    import jsonschema
-
     if not isinstance(data, Mapping):
-        raise InputError(source, "<file>", type(data).__name__, "must be a mapping of keys to values")
-    validator = jsonschema.Draft202012Validator(schema(kind) if isinstance(kind, str) else kind)
-    errors = sorted(validator.iter_errors(data), key=lambda e: (e.validator not in ("required", "additionalProperties"), list(e.path)))
+        if data is None:
+            raise InputError(source, "<file>", "<empty>", "must be a mapping of keys to values (key: value lines), not empty")
+        shown = data if isinstance(data, (str, int, float, list)) and len(repr(data)) < 80 else type(data).__name__
+        raise InputError(source, "<file>", shown, f"must be a mapping of keys to values (key: value lines), not a {type(data).__name__}")
+    validator = _validator_class()(schema(kind) if isinstance(kind, str) else kind)
+    errors = list(validator.iter_errors(data))
+    structural = [e for e in errors if e.validator in ("required", "additionalProperties")]
+    structural.sort(key=lambda e: (len(e.path), [str(p) for p in e.path]))
+    if structural:
+        err = structural[0]
+        prefix = _key(err.path)
+        if err.validator == "required":
+            missing = [k for k in err.validator_value if k not in err.instance]
+            key = ".".join(filter(None, [prefix, missing[0]]))
+            raise InputError(source, key, "<missing>", "required key is missing")
+        allowed = set(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - allowed, key=str)
+        key = ".".join(filter(None, [prefix, str(extra[0])]))
+        raise InputError(source, key, err.instance[extra[0]], f"unknown key; allowed keys are {sorted(allowed)}")
+    bad = _non_finite(data)
+    if bad:
+        raise InputError(source, _key(bad[0]) or "<file>", bad[1], "must be a finite number (not NaN or infinity)")
     if not errors:
         return
+    # The error on the first key in the schema's (or the file's) order, deepest cause first.
+    order = {k: i for i, k in enumerate((schema(kind) if isinstance(kind, str) else kind).get("properties", {}))}
+    errors.sort(key=lambda e: (order.get(e.path[0], len(order)) if e.path else -1, [str(p) for p in e.path]))
     err = errors[0]
-    prefix = ".".join(str(p) for p in err.path)
-    if err.validator == "required":
-        missing = [k for k in err.validator_value if k not in err.instance]
-        key = ".".join(filter(None, [prefix, missing[0]]))
-        raise InputError(source, key, "<missing>", "required key is missing")
-    if err.validator == "additionalProperties":
-        allowed = set(err.schema.get("properties", {}))
-        extra = sorted(set(err.instance) - allowed)
-        key = ".".join(filter(None, [prefix, extra[0]]))
-        raise InputError(source, key, err.instance[extra[0]], f"unknown key; allowed keys are {sorted(allowed)}")
-    value = err.instance
-    if isinstance(value, float) and not math.isfinite(value):
-        raise InputError(source, prefix, value, "must be a finite number")
-    raise InputError(source, prefix or "<file>", value, _describe(err))
+    raise InputError(source, _key(err.path) or "<file>", err.instance, _describe(err))
 
 
-def _finite(data: Mapping[str, Any], source: str, prefix: str = "") -> None:
-    for key, value in data.items():
-        if isinstance(value, Mapping):
-            _finite(value, source, f"{prefix}{key}.")
-        elif isinstance(value, float) and not math.isfinite(value):
-            raise InputError(source, f"{prefix}{key}", value, "must be a finite number")
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """A safe YAML loader that refuses a key written twice in one mapping (PyYAML keeps the last silently)."""
+
+
+def _construct_mapping(loader, node, deep=False):
+    seen = []
+    for key_node, _ in node.value:
+        if key_node.tag == "tag:yaml.org,2002:merge":
+            continue  # "<<: *anchor" entries may be overridden by the mapping's own keys
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise _DuplicateKey(key, key_node.start_mark.line + 1)
+        seen.append(key)
+    return yaml.SafeLoader.construct_mapping(loader, node, deep)
+
+
+class _DuplicateKey(Exception):
+    def __init__(self, key, line):
+        self.key, self.line = key, line
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
 def read_yaml(path: str | Path, kind: str) -> dict:
     """Read and validate a data file; the error names ``path``."""
     path = Path(path)
+    if not path.exists():
+        raise InputError(path, "<file>", str(path), f"{kind} file does not exist")
+    if not path.is_file():
+        raise InputError(path, "<file>", str(path), f"{kind} file must be a regular file")
     try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise InputError(path, "<file>", str(path), f"{kind} file does not exist") from None
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(path, "<file>", str(path), f"cannot be read as UTF-8 text ({exc.__class__.__name__})") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_UniqueKeyLoader)
+    except _DuplicateKey as dup:
+        raise InputError(path, str(dup.key), f"<written twice, line {dup.line}>", "each key may appear only once") from None
     except yaml.YAMLError as exc:
-        raise InputError(path, "<file>", "unparsable", f"is not valid YAML ({exc.__class__.__name__})") from None
-    _finite(data if isinstance(data, Mapping) else {}, str(path))
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or exc.__class__.__name__
+        raise InputError(path, "<file>", "unparsable", f"is not valid YAML{where} ({problem})") from None
     validate(data, kind, str(path))
     return data
 
@@ -197,7 +302,7 @@ class Weights:
     rhoR: float
 
     def __post_init__(self):
-        validate({"fully_active": asdict(self), "slow_active": asdict(self)}, "weights", "Weights(...)")
+        validate(asdict(self), schema("weights")["$defs"]["family"], "Weights(...)")
 
     def replace(self, **changes) -> "Weights":
         return Weights(**{**asdict(self), **changes})
@@ -224,12 +329,14 @@ def load_weights(path: str | Path) -> dict[str, Weights]:
 
 
 def check_speed(speed: float, source: str = "speed") -> float:
-    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
+    """``speed`` (m/s) as a float; refuses anything that is not a finite number > 0."""
+    if not (is_number(speed) and math.isfinite(float(speed)) and speed > 0):
         raise InputError(source, "speed", speed, "must be a finite number > 0 m/s (the wheelbase delay is L/v)")
     return float(speed)
 
 
 def check_preview_time(preview_time: float, source: str = "preview_time") -> float:
-    if not (isinstance(preview_time, (int, float)) and math.isfinite(preview_time) and preview_time >= 0):
+    """``preview_time`` (s) as a float; refuses anything that is not a finite number >= 0."""
+    if not (is_number(preview_time) and math.isfinite(float(preview_time)) and preview_time >= 0):
         raise InputError(source, "preview_time", preview_time, "must be a finite number >= 0 s")
     return float(preview_time)

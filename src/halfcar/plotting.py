@@ -62,6 +62,18 @@ def _figure(nrows: int, ncols: int, width: float = 7.2, height: float = 2.3):
     return fig, axes
 
 
+MAX_LINE_POINTS = 1000  # per PSD line: the log grid stays far finer than any resonance width
+
+
+def _thin(df: pd.DataFrame) -> pd.DataFrame:
+    """Every k-th row so a PSD line has at most MAX_LINE_POINTS points (keeps both band edges)."""
+    step = max(1, int(np.ceil(len(df) / MAX_LINE_POINTS)))
+    keep = np.zeros(len(df), dtype=bool)
+    keep[::step] = True
+    keep[-1] = True
+    return df[keep]
+
+
 def _label(system_id: str) -> str:
     return get(system_id).label
 
@@ -73,7 +85,7 @@ def psd_panels(psd: pd.DataFrame, systems: list[str], criteria: list[str], modes
         for j, crit in enumerate(criteria):
             ax = axes[i, j]
             for sid in systems:
-                sub = psd[(psd["system"] == sid) & (psd["mode"] == mode)]
+                sub = _thin(psd[(psd["system"] == sid) & (psd["mode"] == mode)])
                 ax.loglog(sub["f_hz"], sub[crit], color=COLORS[sid], label=_label(sid),
                           lw=1.6 if sid == "passive" else 1.1)
             ax.set_xlim(sub["f_hz"].min(), sub["f_hz"].max())
@@ -98,7 +110,7 @@ def passive_psd(psd: pd.DataFrame, speed: float):
     for k, crit in enumerate(crits):
         ax = axes.flat[k]
         for mode, (ls, lab) in styles.items():
-            sub = psd[psd["mode"] == mode]
+            sub = _thin(psd[psd["mode"] == mode])
             ax.loglog(sub["f_hz"], sub[crit], ls, color="black" if mode == "exact" else "0.55", label=lab)
         ax.set_title(SHORT_LABELS[crit])
         ax.set_xlabel("frequency, Hz")

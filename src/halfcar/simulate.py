@@ -20,7 +20,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.signal import fftconvolve
 
 from .augment import augmented
 from .params import Bump, Road, Vehicle, check_preview_time, check_speed
@@ -195,6 +194,8 @@ def bump_response(
         Eh = sla.expm(design.Ac.T * h)
         for k in range(intervals):
             kernels[k + 1] = Eh @ kernels[k]
+        from scipy.signal import fftconvolve  # heavy import, only needed with preview
+
         weighted = kernels * simpson_weights(intervals, h)[:, None, None]
         # r[j] = sum_k weighted[k] xi_prev[j + k]: a correlation along time, done by FFT
         r = fftconvolve(xi[:, None, prev_cols], weighted[::-1], mode="valid", axes=0).sum(axis=2)[: 2 * steps + 1]

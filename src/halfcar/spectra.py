@@ -111,60 +111,141 @@ class ClosedLoop:
             raise SpectrumError("non-finite frequency response")
         return Y
 
+    def _eigensystem(self, which: str) -> tuple[np.ndarray, np.ndarray]:
+        """Eigenvalues and eigenvectors of ``A`` (``"A"``) or of the preview kernel (``"K"``), computed once.
+
+        :meth:`_eigen_ok` and :meth:`_response_eig` share them. The matrices of
+        this frozen dataclass are not to be modified in place, so the result is
+        kept in the instance ``__dict__`` (not a field: equality, ``repr`` and
+        ``dataclasses.replace`` do not see it).
+        """
+        cache = self.__dict__.setdefault("_eigen_cache", {})
+        if which not in cache:
+            cache[which] = np.linalg.eig(self.A if which == "A" else self._kernel_matrix())
+        return cache[which]
+
     def _eigen_ok(self) -> bool:
-        lam, V = np.linalg.eig(self.A)
+        lam, V = self._eigensystem("A")
         if np.linalg.cond(V) > EIGENBASIS_COND_LIMIT:
             return False
         if self.has_preview:
-            mu, W = np.linalg.eig(self._kernel_matrix())
+            mu, W = self._eigensystem("K")
             if np.linalg.cond(W) > EIGENBASIS_COND_LIMIT:
                 return False
         return True
 
     def _response_eig(self, omega: np.ndarray) -> np.ndarray:
-        lam, V = np.linalg.eig(self.A)
+        # Modal coordinates of A (and of the kernel for the preview). The
+        # frequencies sit on the last, contiguous axis and are taken in blocks
+        # that keep every temporary small (cache-resident, no page faults of
+        # fresh large allocations); each contraction is one matrix product and
+        # no transcendental function runs on the (states x frequencies) grid.
+        block = 512
+        lam, V = self._eigensystem("A")
         Vinv = np.linalg.inv(V)
-        jw = 1j * omega[:, None]
-        resolvent = 1.0 / (jw - lam[None, :])  # (F, n)
         Ct = self.C @ V
-        Y = np.einsum("on,fn,nc->foc", Ct, resolvent, Vinv @ self.D, optimize=True)
+        n_out, n_ch = self.C.shape[0], self.D.shape[1]
+        # Y_direct[o, c] = sum_n Ct[o, n] (Vinv D)[n, c] / (jw - lam_n): one product with the resolvent
+        M = (Ct[:, None, :] * (Vinv @ self.D).T[None, :, :]).reshape(n_out * n_ch, -1)
+        lam_re2 = lam.real[:, None] ** 2
+        lam_re = -lam.real[:, None]
+        lam_im = lam.imag[:, None]
         if self.has_preview:
-            mu, W = np.linalg.eig(self._kernel_matrix())
+            mu, W = self._eigensystem("K")
             Winv = np.linalg.inv(W)
-            s = mu[None, :] + jw  # (F, n): eigenvalues of A_c' + jw I
-            g = np.expm1(s * self.preview_time) / s
-            Ht = Winv @ self.H
+            tp = self.preview_time
+            # g = expm1(s tp) / s for s = mu + jw, the eigenvalues of A_c' + jw I, from
+            # expm1(x + iy) = expm1(x) + 2i e^x sin(y/2) e^{iy/2} (no cancellation for small s)
+            # with e^{iy/2} = e^{i Im(mu) tp / 2} e^{i w tp / 2}.
+            rot = np.exp(0.5j * tp * mu.imag)[:, None]
+            x = tp * mu.real[:, None]
+            two_j_ex = 2j * np.exp(x)
+            ex_m1 = np.expm1(x)
+            mu_re = mu.real[:, None]
+            mu_re2 = mu_re**2
+            mu_im = mu.imag[:, None]
+            Ht = (Winv @ self.H).T[:, :, None]  # (channel, k, 1)
             Gt = Vinv @ self.G @ W
-            inner = np.einsum("nk,fk,kc->fnc", Gt, g, Ht, optimize=True)
-            Y -= np.einsum("on,fn,fnc->foc", Ct, resolvent, inner, optimize=True)
-            Y -= np.einsum("ok,fk,kc->foc", self.CuK2 @ W, g, Ht, optimize=True)
+            CuW = self.CuK2 @ W
+        Y = np.empty((omega.size, n_out, n_ch), dtype=complex)
+        for start in range(0, omega.size, block):
+            part = slice(start, start + block)
+            w = omega[None, part]
+            # resolvent 1 / (jw - lam) = (-Re lam - i (w - Im lam)) / |jw - lam|^2, shape (n, F)
+            im = w - lam_im
+            d = im * im
+            d += lam_re2
+            resolvent = np.empty(im.shape, dtype=complex)
+            np.divide(lam_re, d, out=resolvent.real)
+            np.divide(im, d, out=resolvent.imag)
+            np.negative(resolvent.imag, out=resolvent.imag)
+            Yp = (M @ resolvent).reshape(n_out, n_ch, -1)  # (output, channel, F)
+            if self.has_preview:
+                half = rot * np.exp(0.5j * tp * w)
+                g = two_j_ex * half.imag
+                g *= half
+                g += ex_m1
+                im = mu_im + w
+                d = im * im
+                d += mu_re2
+                inv_s = np.empty(im.shape, dtype=complex)
+                np.divide(mu_re, d, out=inv_s.real)
+                np.divide(im, d, out=inv_s.imag)
+                np.negative(inv_s.imag, out=inv_s.imag)
+                g *= inv_s  # (k, F)
+                gH = Ht * g[None]  # F(w) H in the kernel eigenbasis: (channel, k, F)
+                P = Gt @ gH  # (channel, n, F)
+                P *= resolvent[None]  # modal states driven by the preview
+                Q = Ct @ P
+                Q += CuW @ gH  # (channel, output, F)
+                Yp -= Q.transpose(1, 0, 2)
+            Y[part] = Yp.transpose(2, 0, 1)  # (F, output, channel)
         return Y
 
     def preview_vector(self, omega: np.ndarray) -> np.ndarray:
         """``F(w) H`` by batched solves: shape (F, n, channels)."""
+        block = 512  # frequencies per batched solve: keeps the stack of matrices cache-sized
         K = self._kernel_matrix()
         n = K.shape[0]
         Hh, Z = sla.hessenberg(K, calc_q=True)
         E = sla.expm(Hh * self.preview_time)
         rhs0 = Z.T @ self.H
+        ERhs0 = E @ rhs0
         jw = 1j * np.asarray(omega, dtype=float)
-        lhs = Hh[None, :, :] + jw[:, None, None] * np.eye(n)[None, :, :]
-        rhs = np.exp(jw * self.preview_time)[:, None, None] * (E @ rhs0)[None] - rhs0[None]
-        return np.einsum("ij,fjc->fic", Z, np.linalg.solve(lhs, rhs))
+        diagonal = np.arange(n)
+        out = np.empty((jw.size, n, rhs0.shape[1]), dtype=complex)
+        for start in range(0, jw.size, block):
+            part = slice(start, start + block)
+            lhs = np.empty((jw[part].size, n, n), dtype=complex)  # Hh + jw I, one matrix per frequency
+            lhs[...] = Hh
+            lhs[:, diagonal, diagonal] += jw[part, None]
+            rhs = np.exp(jw[part] * self.preview_time)[:, None, None] * ERhs0[None] - rhs0[None]
+            out[part] = Z @ np.linalg.solve(lhs, rhs)
+        return out
 
     def _response_solve(self, omega: np.ndarray) -> np.ndarray:
+        block = 512  # frequencies per batched solve: keeps the stack of matrices cache-sized
         n = self.A.shape[0]
         Hh, Z = sla.hessenberg(self.A, calc_q=True)
-        jw = 1j * omega
-        lhs = jw[:, None, None] * np.eye(n)[None] - Hh[None]
-        rhs = np.broadcast_to((Z.T @ self.D)[None], (omega.size,) + self.D.shape).astype(complex)
+        ZD = Z.T @ self.D
+        CZ = self.C @ Z
         if self.has_preview:
             FH = self.preview_vector(omega)
-            rhs = rhs - np.einsum("ij,fjc->fic", Z.T @ self.G, FH)
-        X = np.einsum("ij,fjc->fic", Z, np.linalg.solve(lhs, rhs))
-        Y = np.einsum("oj,fjc->foc", self.C, X)
-        if self.has_preview:
-            Y -= np.einsum("oj,fjc->foc", self.CuK2, FH)
+            ZG = Z.T @ self.G
+        diagonal = np.arange(n)
+        Y = np.empty((omega.size, self.C.shape[0], self.D.shape[1]), dtype=complex)
+        for start in range(0, omega.size, block):
+            part = slice(start, start + block)
+            lhs = np.empty((omega[part].size, n, n), dtype=complex)  # jw I - Hh, one matrix per frequency
+            lhs[...] = -Hh
+            lhs[:, diagonal, diagonal] += 1j * omega[part, None]
+            rhs = np.empty((omega[part].size,) + self.D.shape, dtype=complex)
+            rhs[...] = ZD
+            if self.has_preview:
+                rhs -= ZG @ FH[part]
+            Y[part] = CZ @ np.linalg.solve(lhs, rhs)
+            if self.has_preview:
+                Y[part] -= self.CuK2 @ FH[part]
         return Y
 
 
@@ -244,10 +325,20 @@ def spectra(
     preview_time: float | None = None,
     method: str = "auto",
     readings: Readings | None = None,
+    convergence_tol: float | None = 1e-3,
 ) -> Spectra:
     """Output PSDs and RMS of the passive car (``design=None``) or a design on a road mode.
 
     ``readings`` applies to the passive car (a design carries its own).
+
+    Guards (each raises :class:`SpectrumError` naming the system, speed,
+    preview time and road): the closed loop on the truth model must be
+    stable; the PSDs and RMS must be finite; and, on grids of at least 16
+    points, each mean square must have converged on the grid: Simpson's rule
+    on every other point differs from the full grid by ``15 E`` where ``E``
+    estimates the full grid's error (Richardson, fourth order), and ``E`` must
+    not exceed ``convergence_tol`` times the mean square (``None`` skips this
+    check).
     """
     speed = check_speed(speed)
     readings = design.readings if design is not None else (readings or Readings())
@@ -255,12 +346,34 @@ def spectra(
     cr = design.system.cr if design is not None else False
     truth = augmented(plant, vehicle, road, speed, cr=cr, truth=True, readings=readings)
     loop = closed_loop(truth, outputs, design, preview_time)
-    Y = loop.response(omega, method)
+    omega = np.asarray(omega, dtype=float)
+    tp = loop.preview_time if loop.has_preview else 0.0
+    where = f"{design.system.id if design is not None else 'passive'} at {speed:g} m/s, t_p = {tp:g} s, {mode} road"
+    worst = float(loop._eigensystem("A")[0].real.max())
+    if not worst < 0:
+        raise SpectrumError(f"{where}: the closed loop is not stable (largest real part of its eigenvalues {worst:.3g} 1/s)")
+    try:
+        Y = loop.response(omega, method)
+    except SpectrumError as exc:
+        raise SpectrumError(f"{where}: {exc}") from None
     scale = np.array([output_scale(o) for o in outputs])
     S = psd_from_response(Y, white_noise_psd(road, speed), mode, vehicle.delay(speed), omega) * scale**2
     rms = rms_from_psd(omega, S)
-    if not np.all(np.isfinite(rms)):
-        raise SpectrumError(f"non-finite RMS for {design.system.id if design else 'passive'} at {speed:g} m/s")
+    if not (np.all(np.isfinite(rms)) and np.all(np.isfinite(S))):
+        raise SpectrumError(f"{where}: non-finite PSD or RMS")
+    if convergence_tol is not None and omega.size >= 16:
+        full = rms**2
+        half = simpson(S[::2], x=omega[::2], axis=0)
+        error = np.abs(half - full) / 15.0
+        bad = np.nonzero(error > convergence_tol * np.abs(full))[0]
+        if bad.size:
+            i = int(bad[np.argmax(error[bad] / np.maximum(np.abs(full[bad]), 1e-300))])
+            f_lo, f_hi = omega[0] / (2.0 * np.pi), omega[-1] / (2.0 * np.pi)
+            raise SpectrumError(
+                f"{where}: the PSD of {outputs[i]} has not converged on the grid of {omega.size} points over "
+                f"{f_lo:.4g}-{f_hi:.4g} Hz (estimated relative error of the mean square {error[i] / max(abs(full[i]), 1e-300):.2g} "
+                f"> {convergence_tol:g}); use more frequency points (n_freq)"
+            )
     return Spectra(omega, tuple(outputs), S, dict(zip(outputs, rms.tolist())))
 
 

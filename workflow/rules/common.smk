@@ -1,5 +1,6 @@
 # Shared names, paths and parameters of the rules.
 import glob
+import math
 import shutil
 from pathlib import Path
 
@@ -36,8 +37,9 @@ def settings(*keys):
     return {key: config[key] for key in keys}
 
 # The rho_R search evaluates hundreds of designs; a coarser grid keeps it quick
-# (its RMS agree with the full grid to about 1e-4 relative, far below the scores' scale).
-SEARCH_N_FREQ = 400
+# (its RMS agree with the full grid to about 1e-4 relative, far below the scores' scale),
+# with at least 160 points per decade of the band.
+SEARCH_N_FREQ = max(400, math.ceil(160 * math.log10(config["band_hz"][1] / config["band_hz"][0])))
 
 # Library code as rule inputs, so that editing the science reruns the
 # computations and editing only the plotting reruns only the figures.

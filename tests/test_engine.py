@@ -1,0 +1,130 @@
+"""The frequency engine (halfcar.spectra.ClosedLoop.response).
+
+Three independent checks of eq 83 in closed form: the eigendecomposition path
+against the Hessenberg-solve path on the whole grid, both against eq 83
+evaluated literally at single frequencies (solve + expm, the reference of the
+benchmark in halfcar.bench), and the closed-form preview term against
+numerical quadrature of its integral.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import scipy.linalg as sla
+from scipy.integrate import simpson
+
+from halfcar.augment import augmented
+from halfcar.bench import max_relative_difference, naive_response
+from halfcar.spectra import CRITERIA, closed_loop
+from halfcar.synthesis import design
+from halfcar.systems import SYSTEMS
+
+SPEED = 20.0
+PREVIEW_TIME = 0.2
+TOLERANCE = 1e-10
+QUADRATURE_TOLERANCE = 1e-8  # the quadrature's own error is far smaller
+LOOK_AHEAD = [sid for sid, s in SYSTEMS.items() if s.la]
+
+
+def make_loop(system_id, vehicle, road, weights, speed=SPEED, preview_time=PREVIEW_TIME):
+    """The closed loop of a system on its truth model (the passive car without a controller)."""
+    system = SYSTEMS[system_id]
+    if not system.controlled:
+        return closed_loop(augmented("passive", vehicle, road, speed, truth=True))
+    d = design(system, vehicle, road, weights, speed, preview_time)
+    truth = augmented(system.plant, vehicle, road, speed, cr=system.cr, truth=True, readings=d.readings)
+    return closed_loop(truth, CRITERIA, d, preview_time if system.la else None)
+
+
+@pytest.fixture(scope="module")
+def loops(vehicle, road, weights):
+    return {sid: make_loop(sid, vehicle, road, weights) for sid in SYSTEMS}
+
+
+@pytest.fixture(scope="module")
+def spot_omega(omega):
+    """A handful of grid frequencies from 0.1 Hz to 30 Hz."""
+    return omega[[0, 400, 1300, 2200, 3100, omega.size - 1]]
+
+
+def test_every_look_ahead_loop_has_preview(loops):
+    for sid, loop in loops.items():
+        assert loop.has_preview == SYSTEMS[sid].la, sid
+        assert np.all(np.linalg.eigvals(loop.A).real < 0), f"{sid}: closed loop not stable"
+
+
+@pytest.mark.parametrize("system_id", list(SYSTEMS))
+def test_eig_path_matches_hessenberg_solve(loops, omega, system_id):
+    loop = loops[system_id]
+    Y_eig = loop.response(omega, "eig")
+    Y_solve = loop.response(omega, "solve")
+    assert Y_eig.shape == Y_solve.shape == (omega.size, len(loop.outputs), 2)
+    assert max_relative_difference(Y_eig, Y_solve) <= TOLERANCE
+
+
+@pytest.mark.parametrize("system_id", list(SYSTEMS))
+def test_engine_matches_eq83_per_frequency(loops, spot_omega, system_id):
+    loop = loops[system_id]
+    reference = naive_response(loop, spot_omega)
+    for method in ("eig", "solve"):
+        assert max_relative_difference(loop.response(spot_omega, method), reference) <= TOLERANCE, method
+
+
+@pytest.mark.parametrize("preview_time", [0.005, 0.025, 0.8])
+@pytest.mark.parametrize("system_id", ["sa_ic_cr_la", "fa_ic_cr_la"])
+def test_engine_matches_eq83_other_preview_times(loops, spot_omega, system_id, preview_time):
+    # The gains do not depend on t_p: only the preview window changes.
+    loop = dataclasses.replace(loops[system_id], preview_time=preview_time)
+    reference = naive_response(loop, spot_omega)
+    for method in ("eig", "solve"):
+        assert max_relative_difference(loop.response(spot_omega, method), reference) <= TOLERANCE, method
+
+
+def quadrature_preview(loop, freqs: np.ndarray, intervals: int = 4000) -> np.ndarray:
+    """``int_0^t_p e^{A_c' s} e^{jws} ds H`` (eq 83 for a stationary input) by Simpson's rule.
+
+    ``e^{A_c' s} H`` on the uniform grid comes from powers of ``expm(A_c' h)``
+    (no inverse of ``A_c' + jwI``, no eigenvectors); the rule's error is about
+    ``t_p h^4 (|A_c'| + w)^4 / 180``, below 1e-10 relative here.
+    """
+    K = loop._kernel_matrix()
+    s = np.linspace(0.0, loop.preview_time, intervals + 1)
+    step = sla.expm(K * (loop.preview_time / intervals))
+    kernel = np.empty((s.size,) + loop.H.shape)
+    kernel[0] = loop.H
+    for i in range(1, s.size):
+        kernel[i] = step @ kernel[i - 1]
+    integrand = np.exp(1j * np.outer(freqs, s))[:, :, None, None] * kernel[None]
+    return simpson(integrand, x=s, axis=1)
+
+
+@pytest.mark.parametrize("system_id", LOOK_AHEAD)
+def test_closed_form_preview_matches_quadrature(loops, system_id):
+    loop = loops[system_id]
+    freqs = 2.0 * np.pi * np.array([0.1, 1.3, 9.0, 30.0])
+    r_quad = quadrature_preview(loop, freqs)
+    # The Hessenberg/expm closed form of F(w) H.
+    assert max_relative_difference(loop.preview_vector(freqs), r_quad) <= QUADRATURE_TOLERANCE
+    # The eigendecomposition closed form, through the outputs it drives.
+    n = loop.A.shape[0]
+    Y_quad = np.array([
+        loop.C @ np.linalg.solve(1j * w * np.eye(n) - loop.A, loop.D - loop.G @ r) - loop.CuK2 @ r
+        for w, r in zip(freqs, r_quad)
+    ])
+    for method in ("eig", "solve"):
+        assert max_relative_difference(loop.response(freqs, method), Y_quad) <= QUADRATURE_TOLERANCE, method
+
+
+def test_eigendecomposition_is_computed_once(loops, omega):
+    loop = dataclasses.replace(loops["sa_ic_cr_la"])  # a fresh instance, nothing cached yet
+    assert loop._eigen_ok()
+    first = loop._eigensystem("A"), loop._eigensystem("K")
+    Y_auto = loop.response(omega, "auto")
+    assert loop._eigensystem("A") is first[0] and loop._eigensystem("K") is first[1]
+    np.testing.assert_array_equal(Y_auto, loop.response(omega, "eig"))
+    # The cache is not a field: copies start empty and compare equal fields only.
+    assert "_eigen_cache" not in dataclasses.replace(loop).__dict__
+    assert "_eigen_cache" not in repr(loop)

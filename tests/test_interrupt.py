@@ -1,0 +1,114 @@
+"""No partial or stale outputs: an interrupted run resumes to the same bytes, and an edit reruns only what it affects.
+
+One scratch copy goes through the whole story: a run is interrupted (SIGTERM
+to the Snakemake process group, as a scheduler or ``kill`` sends it) once the
+first outputs exist; what it leaves behind must be complete files only, each
+equal to the uninterrupted build's; a plain rerun completes it and the tables
+and figures are byte-identical to the uninterrupted build (the session
+fixture ``built_project``); a second rerun has nothing to do; and after a
+change to ``data/paper/bump.yaml`` a dry run schedules exactly the jobs that
+read the bump and what depends on them.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import copy_project, snakemake
+
+ENV = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg"}
+COMPARED = ("report/tables/*.csv", "figures/*.png")
+GENERATED = ("data/derived", "report/tables", "figures")
+
+# Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
+UNAFFECTED_BY_BUMP = {
+    "models", "table4", "design", "passive_spectra", "evaluate", "speed_sweep", "preview_sweep", "rho_r_search",
+    "fig_passive_psd", "fig4_psd_passive_active", "fig5_rms_improvements", "fig6_rsd_vs_speed", "fig7_psd_preview",
+    "fig8_improvement_vs_preview_time",
+}
+# Jobs that read the bump (simulate: the time response; ambiguities: its sensitivity runs include the bump peaks).
+READ_THE_BUMP = {"simulate", "ambiguities"}
+DOWNSTREAM = {"fig9_bump_response", "claims", "report", "pdf", "all"}
+
+
+def generated_files(project: Path) -> list[Path]:
+    files = []
+    for folder in GENERATED:
+        files += [p for p in (project / folder).rglob("*") if p.is_file() and p.name != ".gitkeep" and "logs" not in p.parts]
+    return files
+
+
+def scheduled_rules(dry_run_output: str) -> set[str]:
+    return set(re.findall(r"^\s*(?:local)?rule (\w+):", dry_run_output, flags=re.M))
+
+
+def interrupt_after_first_outputs(project: Path, timeout: float = 300.0) -> int:
+    """Start ``snakemake -c2``; SIGTERM its process group once a first job has finished; return its exit code."""
+    log = (project / "interrupted_run.log").open("w")
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2"], cwd=project, env=ENV, stdout=log,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        deadline = time.monotonic() + timeout
+        while not re.search(r"\b[1-9]\d* of \d+ steps \(\d+%\) done", (project / "interrupted_run.log").read_text()):
+            if proc.poll() is not None:
+                pytest.fail(f"the run ended ({proc.returncode}) before any output:\n{(project / 'interrupted_run.log').read_text()[-3000:]}")
+            if time.monotonic() > deadline:
+                pytest.fail("no output appeared in time")
+            time.sleep(0.02)
+        time.sleep(0.5)  # let the next jobs start, so that some are killed mid-way
+        os.killpg(proc.pid, signal.SIGTERM)
+        return proc.wait(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        log.close()
+
+
+@pytest.mark.workflow
+def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_they_affect(built_project, tmp_path):
+    project = copy_project(tmp_path / "project")
+    rc = interrupt_after_first_outputs(project)
+    assert rc != 0, "the run finished before it could be interrupted"
+
+    # What the interrupted run left: complete files only, each exactly the uninterrupted build's.
+    left = generated_files(project)
+    assert left, "the run was interrupted before any output"
+    complete = {str(p.relative_to(built_project)) for p in generated_files(built_project)}
+    assert {str(p.relative_to(project)) for p in left} < complete, "it did not stop mid-way, or wrote unknown files"
+    for path in left:
+        rel = path.relative_to(project)
+        assert not path.name.startswith("."), f"temporary file left behind: {rel}"
+        assert path.read_bytes() == (built_project / rel).read_bytes(), f"partial or different output left behind: {rel}"
+    assert not any((project / ".snakemake" / "locks").glob("*")), "the interrupted run left its lock"
+
+    # A plain rerun completes it: the same bytes as the uninterrupted build.
+    snakemake(project, "-c2", "--quiet")
+    for pattern in COMPARED:
+        ours = sorted(p.name for p in project.glob(pattern))
+        theirs = sorted(p.name for p in built_project.glob(pattern))
+        assert ours == theirs and ours, pattern
+        for name in ours:
+            rel = Path(pattern).parent / name
+            assert (project / rel).read_bytes() == (built_project / rel).read_bytes(), f"{rel} differs after the resumed run"
+
+    # Nothing stale and nothing left to do.
+    again = snakemake(project, "-c1", "-n")
+    assert "Nothing to be done" in again.stdout + again.stderr, (again.stdout + again.stderr)[-2000:]
+
+    # A changed bump reruns exactly the jobs that read it and their dependants.
+    bump = project / "data" / "paper" / "bump.yaml"
+    bump.write_text(bump.read_text().replace("h: 0.05 ", "h: 0.06 ", 1))
+    dry = snakemake(project, "-c1", "-n")
+    jobs = scheduled_rules(dry.stdout + dry.stderr)
+    assert {"simulate", "fig9_bump_response"} <= jobs, jobs
+    assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
+    assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
