@@ -17,7 +17,7 @@ export MKL_NUM_THREADS := 1
 .PHONY: all test bench repro lock clean
 
 all: $(STAMP)
-	$(BIN)/snakemake -c$(CORES)
+	$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
 
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

@@ -6,20 +6,18 @@ import os
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # before numpy loads: small matrices, no threading overhead
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
+from halfcar.bench import copy_project as _copy_project
 from halfcar.params import load_bump, load_road, load_vehicle, load_weights
-from halfcar.spectra import frequency_grid
+from halfcar.frequency import frequency_grid
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "paper"
-# Files and folders a pipeline run needs; generated folders are left out.
-PROJECT_ENTRIES = ("Snakefile", "workflow", "src", "data/paper", "report/templates", "report/benchmarks", "figures/.gitkeep", "pyproject.toml")
 
 
 @pytest.fixture(scope="session")
@@ -50,17 +48,7 @@ def omega():
 def copy_project(dest: Path) -> Path:
     """Copy what the pipeline needs (not the generated outputs) into ``dest``."""
     dest.mkdir(parents=True, exist_ok=True)
-    for entry in PROJECT_ENTRIES:
-        src = ROOT / entry
-        if not src.exists():
-            continue
-        target = dest / entry
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if src.is_dir():
-            shutil.copytree(src, target, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, target)
-    return dest
+    return _copy_project(ROOT, dest)
 
 
 def snakemake(cwd: Path, *args: str, timeout: float = 600, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:

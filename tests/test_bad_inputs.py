@@ -29,7 +29,7 @@ from halfcar.evaluation import road_mode
 from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
 from halfcar.readings import Readings
 from halfcar.simulate import StepError, bump_response, check_step
-from halfcar.spectra import ClosedLoop, SpectrumError, frequency_grid, spectra
+from halfcar.frequency import ClosedLoop, SpectrumError, frequency_grid, spectra
 from halfcar.synthesis import SynthesisError, design, lqr
 from halfcar.systems import SYSTEMS, get
 
@@ -350,7 +350,7 @@ def test_ill_conditioned_eigenbasis_falls_back_to_solves():
 def test_solve_route_agrees_with_the_eigen_route(vehicle, road, weights, omega, monkeypatch):
     import importlib
 
-    sp = importlib.import_module("halfcar.spectra")  # the module (the package exports a function of that name)
+    sp = importlib.import_module("halfcar.frequency")  # the module (the package exports a function of that name)
 
     d = design("fa_ic_cr_la", vehicle, road, weights, 20.0, 0.2)
     eig = spectra(vehicle, road, 20.0, omega, "exact", d, method="eig")

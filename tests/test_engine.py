@@ -1,4 +1,4 @@
-"""The frequency engine (halfcar.spectra.ClosedLoop.response).
+"""The frequency engine (halfcar.frequency.ClosedLoop.response).
 
 Three independent checks of eq 83 in closed form: the eigendecomposition path
 against the Hessenberg-solve path on the whole grid, both against eq 83
@@ -18,7 +18,7 @@ from scipy.integrate import simpson
 
 from halfcar.augment import augmented
 from halfcar.bench import max_relative_difference, naive_response
-from halfcar.spectra import CRITERIA, closed_loop
+from halfcar.frequency import CRITERIA, closed_loop
 from halfcar.synthesis import design
 from halfcar.systems import SYSTEMS
 

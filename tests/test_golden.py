@@ -14,7 +14,7 @@ import yaml
 from halfcar.evaluation import rms_table
 from halfcar.models import passive
 from halfcar.simulate import bump_response, peak_table
-from halfcar.spectra import CRITERIA, spectra
+from halfcar.frequency import CRITERIA, spectra
 from halfcar.synthesis import design
 from halfcar.systems import SYSTEMS
 from halfcar.tables import table4, table5

@@ -8,7 +8,7 @@ import pytest
 import independent as ind
 from halfcar.models import passive
 from halfcar.modal import modes
-from halfcar.spectra import CRITERIA, spectra
+from halfcar.frequency import CRITERIA, spectra
 from halfcar.synthesis import design
 
 

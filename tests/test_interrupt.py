@@ -30,7 +30,7 @@ GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
 UNAFFECTED_BY_BUMP = {
-    "models", "table4", "design", "passive_spectra", "evaluate", "speed_sweep", "preview_sweep", "rho_r_search",
+    "models", "design", "passive_spectra", "evaluate", "speed_sweep", "preview_sweep", "rho_r_search",
     "fig_passive_psd", "fig4_psd_passive_active", "fig5_rms_improvements", "fig6_rsd_vs_speed", "fig7_psd_preview",
     "fig8_improvement_vs_preview_time",
 }

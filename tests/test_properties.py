@@ -33,7 +33,7 @@ from halfcar.linear import Lin
 from halfcar.models import passive
 from halfcar.params import Vehicle
 from halfcar.road import white_noise_intensity, white_noise_psd
-from halfcar.spectra import CRITERIA, closed_loop, frequency_grid, psd_from_response, spectra
+from halfcar.frequency import CRITERIA, closed_loop, frequency_grid, psd_from_response, spectra
 from halfcar.synthesis import design, riccati_residual, weighted_signals
 from halfcar.systems import get
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from halfcar.evaluation import evaluate, preview_sweep, road_mode
-from halfcar.spectra import CRITERIA, frequency_grid, lyapunov_rms, spectra
+from halfcar.frequency import CRITERIA, frequency_grid, lyapunov_rms, spectra
 from halfcar.synthesis import design
 from halfcar.systems import get
 

@@ -22,22 +22,37 @@ Units: SI throughout (m, s, kg, N, rad); frequencies in rad/s unless a name
 says ``_hz``; accelerations reported in g.
 """
 
-from .evaluation import EVALUATION_MODES, evaluate, improvement_pct, preview_sweep, rms_table, speed_sweep
-from .linear import Lin, StateSpace
-from .modal import Mode, modes
-from .models import fully_active, passive, plant, slow_active
-from .params import Bump, InputError, Road, Vehicle, Weights, load_bump, load_road, load_vehicle, load_weights
-from .readings import Readings
-from .simulate import bump_response
-from .spectra import CRITERIA, ROAD_MODES, frequency_grid, lyapunov_rms, spectra
-from .synthesis import Design, SynthesisError, design
-from .systems import SYSTEMS, System
+import importlib
+
+# Names resolve on first use (PEP 562): a rule script that needs only part of
+# the package does not pay for importing all of it.
+_EXPORTS = {
+    "evaluation": ("EVALUATION_MODES", "evaluate", "improvement_pct", "preview_sweep", "rms_table", "speed_sweep"),
+    "frequency": ("CRITERIA", "ROAD_MODES", "frequency_grid", "lyapunov_rms", "spectra"),
+    "linear": ("Lin", "StateSpace"),
+    "modal": ("Mode", "modes"),
+    "models": ("fully_active", "passive", "plant", "slow_active"),
+    "params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
+    "readings": ("Readings",),
+    "simulate": ("bump_response",),
+    "synthesis": ("Design", "SynthesisError", "design"),
+    "systems": ("SYSTEMS", "System"),
+}
+_WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'halfcar' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))
+
 
 __version__ = "0.1.0"
 
-__all__ = [
-    "Bump", "CRITERIA", "Design", "EVALUATION_MODES", "InputError", "Lin", "Mode", "ROAD_MODES", "Readings", "Road",
-    "SYSTEMS", "StateSpace", "SynthesisError", "System", "Vehicle", "Weights", "bump_response", "design", "evaluate",
-    "frequency_grid", "fully_active", "improvement_pct", "load_bump", "load_road", "load_vehicle", "load_weights",
-    "lyapunov_rms", "modes", "passive", "plant", "preview_sweep", "rms_table", "slow_active", "spectra", "speed_sweep",
-]
+__all__ = sorted(_WHERE)

@@ -20,7 +20,7 @@ import pandas as pd
 from .evaluation import EVALUATION_MODES, evaluate, improvement_pct
 from .params import Road, Vehicle, Weights
 from .readings import Readings
-from .spectra import CRITERIA, spectra
+from .frequency import CRITERIA, spectra
 from .synthesis import design
 
 SEARCH_SPEEDS = (6.0, 7.0, 7.5, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 17.0, 18.0, 20.0, 24.0)
@@ -143,7 +143,7 @@ def hpa_readings(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, 
     """Passive HPA (g) under every reading tried for the Table 5 gap."""
     from .augment import augmented
     from .road import pade_response
-    from .spectra import closed_loop, output_scale, psd_from_response, rms_from_psd, white_noise_psd
+    from .frequency import closed_loop, output_scale, psd_from_response, rms_from_psd, white_noise_psd
 
     rows = []
     roads = {"exact": "exact delay", "pade": "second-order Padé", "pade1": "first-order Padé (eq 62 as printed)",

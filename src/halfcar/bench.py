@@ -5,7 +5,7 @@ tests. Three parts, each written to ``data/derived/benchmarks/<part>.json``
 and summarised on stdout:
 
 ``engine``
-    :meth:`halfcar.spectra.ClosedLoop.response` (``"eig"``, plus ``"solve"``
+    :meth:`halfcar.frequency.ClosedLoop.response` (``"eig"``, plus ``"solve"``
     and ``"auto"``) for the 24-state slow-active design with combined preview
     (``sa_ic_cr_la`` at 20 m/s, t_p = 0.2 s, five outputs, 4000 frequencies),
     against eq 83 evaluated literally at each frequency (:func:`naive_response`)
@@ -54,7 +54,7 @@ from .evaluation import preview_sweep, speed_sweep
 from .io import write_json
 from .params import load_road, load_vehicle, load_weights
 from .readings import Readings
-from .spectra import CRITERIA, ClosedLoop, closed_loop, frequency_grid
+from .frequency import CRITERIA, ClosedLoop, closed_loop, frequency_grid
 from .synthesis import design
 
 TOLERANCE = 1e-10
@@ -67,6 +67,7 @@ PLOTTING_SCRIPT = "workflow/scripts/figures.py"
 # sources that rules list as inputs and the committed benchmark snapshot).
 PROJECT_ENTRIES = ("Snakefile", "workflow", "data/paper", "report/templates", "report/benchmarks",
                    "figures/.gitkeep", "pyproject.toml", "src")
+WORKFLOW_PROFILE = "workflow/profiles/default"
 OUTPUTS = ("data/derived", ".snakemake", "report/tables", "report/report.md", "report/report.tex",
            "report/report.pdf", "report/build")
 TARGETS = {"engine": "engine >= 50x faster than the solve+expm loop and >= 5x faster than python-control",
@@ -334,7 +335,10 @@ def clean_outputs(project: Path) -> None:
 
 def _snakemake(project: Path, env: dict, *args: str) -> tuple[float, subprocess.CompletedProcess]:
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=project, env=env, capture_output=True, text=True)
+    # The same settings as `make` (the local profile: greedy scheduler and friends).
+    profile = ["--workflow-profile", WORKFLOW_PROFILE] if (project / WORKFLOW_PROFILE).is_dir() else []
+    proc = subprocess.run([sys.executable, "-m", "snakemake", *profile, *args], cwd=project, env=env, capture_output=True,
+                          text=True)
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
         raise RuntimeError(f"snakemake {' '.join(args)} failed ({proc.returncode}) in {project}:\n"

@@ -24,7 +24,7 @@ import pandas as pd
 
 from .ambiguity import best_rho_r, wheelbase_metrics
 from .evaluation import EVALUATION_MODES
-from .spectra import CRITERIA
+from .frequency import CRITERIA
 from .systems import get
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"

@@ -19,7 +19,7 @@ import pandas as pd
 
 from .params import Road, Vehicle, Weights, check_speed
 from .readings import Readings
-from .spectra import CRITERIA, Spectra, spectra
+from .frequency import CRITERIA, Spectra, spectra
 from .synthesis import Design, design
 from .systems import System, get
 

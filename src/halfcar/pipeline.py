@@ -14,12 +14,11 @@ import time
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
-
 from .params import load_road, load_vehicle, load_weights
 from .readings import Readings
-from .spectra import frequency_grid
-from .synthesis import Design, design_from_dict
+
+# The science modules (scipy, pandas) load inside the helpers that need them,
+# so a figure job does not import what only the computing jobs use.
 
 
 def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
@@ -43,7 +42,10 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
         handler.close()
 
 
-def grid(params) -> np.ndarray:
+def grid(params):
+    """The frequency grid (rad/s) of the rule's ``band_hz`` and ``n_freq`` params."""
+    from .frequency import frequency_grid
+
     return frequency_grid(params.band_hz, params.n_freq)
 
 
@@ -59,5 +61,8 @@ def weights(inputs):
     return load_weights(inputs.weights)
 
 
-def load_design(path: str | Path) -> Design:
+def load_design(path: str | Path):
+    """A :class:`halfcar.synthesis.Design` written by the synthesis stage."""
+    from .synthesis import design_from_dict
+
     return design_from_dict(json.loads(Path(path).read_text()))

@@ -14,7 +14,7 @@ from .ambiguity import best_rho_r, sensitivity
 from .evaluation import evaluate, improvement_pct
 from .params import Bump, Road, Vehicle, Weights
 from .readings import Readings
-from .spectra import CRITERIA
+from .frequency import CRITERIA
 from .systems import get
 
 REGISTER_COLUMNS = ["id", "known_issue", "paper_text", "reading_chosen", "alternatives", "effect"]

@@ -136,7 +136,7 @@ def load_context(paths: dict, settings: dict) -> dict:
 
 def _largest_mode_shift(rms: pd.DataFrame) -> dict:
     """The system and criterion whose improvement over passive drops most from paper to exact mode."""
-    from .spectra import CRITERIA
+    from .frequency import CRITERIA
 
     paper = rms[rms["mode"] == "paper"].set_index("system")
     exact = rms[rms["mode"] == "exact"].set_index("system")

@@ -24,7 +24,7 @@ import scipy.linalg as sla
 from .augment import augmented
 from .params import Bump, Road, Vehicle, check_preview_time, check_speed
 from .road import bump_profile, bump_white_noise
-from .spectra import GRAVITY
+from .frequency import GRAVITY
 from .synthesis import Design
 
 SIM_OUTPUTS = ("FTD", "RTD", "FSD", "RSD", "HPA")

@@ -9,7 +9,7 @@ from .linear import StateSpace
 from .modal import modes
 from .params import Road, Vehicle
 from .readings import Readings
-from .spectra import CRITERIA, UNITS, lyapunov_rms, spectra
+from .frequency import CRITERIA, UNITS, lyapunov_rms, spectra
 
 TABLE5_ROAD = "exact"
 

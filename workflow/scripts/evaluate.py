@@ -4,7 +4,7 @@ import pandas as pd
 from halfcar.evaluation import nominal_results
 from halfcar.io import markdown_table, write_csv, write_text
 from halfcar.pipeline import grid, job, load_design, readings, vehicle_road
-from halfcar.spectra import CRITERIA
+from halfcar.frequency import CRITERIA
 
 
 def main(sm, log):

@@ -5,7 +5,7 @@ import yaml
 from halfcar.evaluation import psd_frame
 from halfcar.io import markdown_table, write_csv, write_text
 from halfcar.pipeline import grid, job, readings, vehicle_road
-from halfcar.spectra import frequency_grid, spectra
+from halfcar.frequency import frequency_grid, spectra
 from halfcar.tables import compare_table5, passive_cross_check, table5
 
 WIDE_BAND_HZ = (1e-4, 1e4)  # wide enough for the band integral to meet the Lyapunov variance

@@ -1,6 +1,7 @@
-# Local runs (picked up automatically by snakemake from workflow/profiles/default).
+# Local runs: `make` passes this profile (snakemake --workflow-profile workflow/profiles/default).
 cores: 2
+# The DAG is small: the greedy scheduler decides instantly, the ILP one spends
+# tenths of a second per decision.
+scheduler: greedy
 rerun-incomplete: true
-printshellcmds: false
-keep-going: false
 latency-wait: 5

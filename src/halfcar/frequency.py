@@ -65,6 +65,17 @@ def output_scale(name: str) -> float:
     return 1.0 / GRAVITY if UNITS.get(name) == "g" else 1.0
 
 
+def _reciprocal(re: np.ndarray, re2: np.ndarray, im: np.ndarray) -> np.ndarray:
+    """``1 / (re + j im)`` in real arithmetic, ``re2 = re**2`` precomputed (broadcast over frequencies)."""
+    d = im * im
+    d += re2
+    out = np.empty(d.shape, dtype=complex)
+    np.divide(re, d, out=out.real)
+    np.divide(im, d, out=out.imag)
+    np.negative(out.imag, out=out.imag)
+    return out
+
+
 @dataclass(frozen=True)
 class ClosedLoop:
     """A design (or the passive car) wired to its truth model.
@@ -171,28 +182,14 @@ class ClosedLoop:
         for start in range(0, omega.size, block):
             part = slice(start, start + block)
             w = omega[None, part]
-            # resolvent 1 / (jw - lam) = (-Re lam - i (w - Im lam)) / |jw - lam|^2, shape (n, F)
-            im = w - lam_im
-            d = im * im
-            d += lam_re2
-            resolvent = np.empty(im.shape, dtype=complex)
-            np.divide(lam_re, d, out=resolvent.real)
-            np.divide(im, d, out=resolvent.imag)
-            np.negative(resolvent.imag, out=resolvent.imag)
+            resolvent = _reciprocal(lam_re, lam_re2, w - lam_im)  # 1 / (jw - lam), shape (n, F)
             Yp = (M @ resolvent).reshape(n_out, n_ch, -1)  # (output, channel, F)
             if self.has_preview:
                 half = rot * np.exp(0.5j * tp * w)
                 g = two_j_ex * half.imag
                 g *= half
                 g += ex_m1
-                im = mu_im + w
-                d = im * im
-                d += mu_re2
-                inv_s = np.empty(im.shape, dtype=complex)
-                np.divide(mu_re, d, out=inv_s.real)
-                np.divide(im, d, out=inv_s.imag)
-                np.negative(inv_s.imag, out=inv_s.imag)
-                g *= inv_s  # (k, F)
+                g *= _reciprocal(mu_re, mu_re2, mu_im + w)  # divided by s = mu + jw: (k, F)
                 gH = Ht * g[None]  # F(w) H in the kernel eigenbasis: (channel, k, F)
                 P = Gt @ gH  # (channel, n, F)
                 P *= resolvent[None]  # modal states driven by the preview
