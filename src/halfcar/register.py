@@ -22,9 +22,13 @@ REGISTER_COLUMNS = ["id", "known_issue", "paper_text", "reading_chosen", "altern
 
 def _changes(df: pd.DataFrame) -> str:
     """'SA+IC: HPA +2.1 %, RSD -0.3 %; ...' for the criteria that move by 0.05 % or more."""
+    def change(c, pct):
+        # beyond +1000 % a factor reads better than a percentage
+        return f"{c} x{1 + pct / 100:.3g}" if pct >= 1000 else f"{c} {pct:+.1f} %"
+
     parts = []
     for row in df.itertuples(index=False):
-        moved = [f"{c} {getattr(row, f'{c}_change_pct'):+.1f} %" for c in CRITERIA if abs(getattr(row, f"{c}_change_pct")) >= 0.05]
+        moved = [change(c, getattr(row, f"{c}_change_pct")) for c in CRITERIA if abs(getattr(row, f"{c}_change_pct")) >= 0.05]
         parts.append(f"{get(row.system).label}: " + (", ".join(moved) if moved else "no change above 0.05 %"))
     return "; ".join(parts)
 
