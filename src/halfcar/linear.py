@@ -70,13 +70,6 @@ class Lin(dict):
         return np.array([self.get(name, 0.0) for name in basis], dtype=float)
 
 
-def lin_sum(terms: Iterable[Lin]) -> Lin:
-    total = Lin()
-    for term in terms:
-        total = total + term
-    return total
-
-
 @dataclass(frozen=True)
 class StateSpace:
     """``dx/dt = A x + B u + D w`` with named states, inputs and disturbances.

@@ -14,11 +14,11 @@ from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
 from .params import InputError
+from .road import PADE_ORDERS
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
 INTEGRAL_SIGNALS = ("suspension_deflection", "actuator_stroke")
 PREVIEW_KERNELS = ("closed_loop_transpose", "as_printed")
-PADE_ORDERS = (2, 1)
 
 
 @dataclass(frozen=True)

@@ -23,10 +23,6 @@ class System:
         return self.plant != "passive"
 
     @property
-    def family(self) -> str:
-        return self.plant
-
-    @property
     def label(self) -> str:
         if not self.controlled:
             return "Passive"
@@ -34,11 +30,6 @@ class System:
         parts += ["Cr"] if self.cr else []
         parts += ["LA"] if self.la else []
         return "+".join(parts)
-
-    @property
-    def baseline(self) -> str:
-        """The no-preview design of the same family (Fig 8's reference)."""
-        return self.id.split("_")[0] + "_ic" if self.controlled else self.id
 
 
 def _family(prefix: str, plant: str) -> list[System]:
