@@ -126,7 +126,7 @@ CONFIG_CASES = [
     Case("rho_R candidate with no design", "rho_r_candidates[0]", 1e-30, config={"rho_r_candidates": [1e-30, 1.0]}, allowed="no usable"),
     Case("unknown reading", "readings.foo", 1, config={"readings": {"foo": 1}}, allowed="unknown reading"),
     Case("bad reading value", "readings.driver_side", "left", config={"readings": {"driver_side": "left"}}, allowed="'rear'"),
-    Case("bad Padé order", "readings.pade_order", 3, config={"readings": {"pade_order": 3}}, allowed="[2, 1]"),
+    Case("bad Padé order", "readings.pade_order", 3, config={"readings": {"pade_order": 3}}, allowed="[1, 2]"),
     Case("readings not a mapping", "readings", [1], config={"readings": [1]}, allowed="mapping"),
     Case("misspelt config key", "sped", 20.0, config={"sped": 20.0}, allowed="unknown key"),
     Case("missing config key", "n_freq", MISSING, drop=("n_freq",), allowed="required"),
