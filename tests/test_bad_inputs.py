@@ -14,10 +14,9 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import pytest
@@ -31,7 +30,7 @@ from halfcar.readings import Readings
 from halfcar.simulate import StepError, bump_response, check_step
 from halfcar.frequency import ClosedLoop, SpectrumError, frequency_grid, spectra
 from halfcar.synthesis import SynthesisError, design, lqr
-from halfcar.systems import SYSTEMS, get
+from halfcar.systems import SYSTEMS
 
 from conftest import DATA, ROOT, copy_project, snakemake
 

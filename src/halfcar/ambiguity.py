@@ -20,7 +20,7 @@ import pandas as pd
 from .evaluation import EVALUATION_MODES, evaluate, improvement_pct
 from .params import Road, Vehicle, Weights
 from .readings import Readings
-from .frequency import CRITERIA, spectra
+from .frequency import CRITERIA
 from .synthesis import design
 
 SEARCH_SPEEDS = (6.0, 7.0, 7.5, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 17.0, 18.0, 20.0, 24.0)
@@ -141,25 +141,19 @@ def best_rho_r(search: pd.DataFrame) -> float:
 
 def hpa_readings(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, paper_value: float) -> pd.DataFrame:
     """Passive HPA (g) under every reading tried for the Table 5 gap."""
-    from .augment import augmented
-    from .road import pade_response
+    from .augment import truth_model
     from .frequency import closed_loop, output_scale, psd_from_response, rms_from_psd, white_noise_psd
 
     rows = []
     roads = {"exact": "exact delay", "pade": "second-order Padé", "pade1": "first-order Padé (eq 62 as printed)",
              "independent": "independent front/rear"}
+    S_Q = white_noise_psd(road, speed)
     for side in ("rear", "front", "eq56_literal"):
-        rd = Readings(driver_side=side)
-        truth = augmented("passive", vehicle, road, speed, truth=True, readings=rd)
+        truth = truth_model(vehicle, road, speed, readings=Readings(driver_side=side))
         for signal, filtered in (("HPA", "ISO filter of eq 58"), ("a_d", "unfiltered a_d")):
             Y = closed_loop(truth, (signal,)).response(omega)
             for mode, label in roads.items():
-                S_Q = white_noise_psd(road, speed)
-                if mode == "pade1":
-                    G = pade_response(vehicle.delay(speed), omega, 1)
-                    S = S_Q * np.abs(Y[:, :, 0] + G[:, None] * Y[:, :, 1]) ** 2
-                else:
-                    S = psd_from_response(Y, S_Q, mode, vehicle.delay(speed), omega)
+                S = psd_from_response(Y, S_Q, mode, vehicle.delay(speed), omega)
                 value = float(rms_from_psd(omega, S)[0] * output_scale("HPA"))
                 rows.append({"driver_side": side, "signal": filtered, "road": label, "hpa_g": value,
                              "err_pct": 100.0 * (value / paper_value - 1.0)})

@@ -117,3 +117,13 @@ def augmented(
     if cr:
         states += list(pade_states)
     return assemble(rates, states, base.inputs, disturbances, signals)
+
+
+def truth_model(vehicle: Vehicle, road: Road, speed: float, design=None, readings: Readings | None = None) -> StateSpace:
+    """The evaluation model of ``design`` (a :class:`halfcar.synthesis.Design`), or of the passive car for ``None``.
+
+    ``readings`` applies to the passive car; a design carries its own.
+    """
+    if design is None:
+        return augmented("passive", vehicle, road, speed, truth=True, readings=readings or Readings())
+    return augmented(design.system.plant, vehicle, road, speed, cr=design.system.cr, truth=True, readings=design.readings)

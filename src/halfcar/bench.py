@@ -49,7 +49,7 @@ import numpy as np
 import scipy.linalg as sla
 import yaml
 
-from .augment import augmented
+from .augment import truth_model
 from .evaluation import preview_sweep, speed_sweep
 from .io import write_json
 from .params import load_road, load_vehicle, load_weights
@@ -155,8 +155,7 @@ def nominal_loop(root: Path, system_id: str = NOMINAL["system"], speed: float = 
     road = load_road(root / "data/paper/road.yaml")
     weights = load_weights(root / "data/paper/weights.yaml")
     d = design(system_id, vehicle, road, weights, speed, preview_time)
-    truth = augmented(d.system.plant, vehicle, road, speed, cr=d.system.cr, truth=True, readings=d.readings)
-    return closed_loop(truth, CRITERIA, d, preview_time)
+    return closed_loop(truth_model(vehicle, road, speed, d), CRITERIA, d, preview_time)
 
 
 # --------------------------------------------------------------------------- timing helpers

@@ -20,8 +20,9 @@ once (``exp((A_c' + jwI) t) = e^{jwt} exp(A_c' t)`` because ``jwI`` commutes).
 
 Road modes combine the two channels into the output PSD:
 ``independent`` (front and rear white noises uncorrelated, each with PSD
-``S_Q``), ``pade`` (rear = second-order Padé delay of front) and ``exact``
-(rear = front delayed by ``tau = L / v``).
+``S_Q``), ``pade`` (rear = second-order Padé delay of front), ``exact``
+(rear = front delayed by ``tau = L / v``) and ``pade1`` (the first-order form
+eq 62 prints, kept only to measure that misprint).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.integrate import simpson
 
-from .augment import augmented
+from .augment import truth_model
 from .linear import StateSpace
 from .params import InputError, Road, Vehicle, check_preview_time, check_speed
 from .readings import Readings
@@ -41,7 +42,7 @@ from .synthesis import Design
 
 CRITERIA = ("FTD", "RTD", "FSD", "RSD", "HPA")
 UNITS = {"FTD": "m", "RTD": "m", "FSD": "m", "RSD": "m", "HPA": "g", "a_d": "g"}
-ROAD_MODES = ("independent", "pade", "exact")
+ROAD_MODES = ("independent", "pade", "exact", "pade1")
 GRAVITY = 9.81  # m/s^2 per g, as the paper reports accelerations in g
 EIGENBASIS_COND_LIMIT = 1e8
 
@@ -280,6 +281,8 @@ def channel_weights(mode: str, tau: float, omega: np.ndarray) -> np.ndarray | No
         return None
     if mode == "pade":
         return pade_response(tau, omega, 2)
+    if mode == "pade1":  # eq 62 as printed; only to measure that misprint (A5, A9)
+        return pade_response(tau, omega, 1)
     if mode == "exact":
         return exact_delay_response(tau, omega)
     raise ValueError(f"road mode {mode!r} is not one of {ROAD_MODES}")
@@ -338,11 +341,7 @@ def spectra(
     check).
     """
     speed = check_speed(speed)
-    readings = design.readings if design is not None else (readings or Readings())
-    plant = design.system.plant if design is not None else "passive"
-    cr = design.system.cr if design is not None else False
-    truth = augmented(plant, vehicle, road, speed, cr=cr, truth=True, readings=readings)
-    loop = closed_loop(truth, outputs, design, preview_time)
+    loop = closed_loop(truth_model(vehicle, road, speed, design, readings), outputs, design, preview_time)
     omega = np.asarray(omega, dtype=float)
     tp = loop.preview_time if loop.has_preview else 0.0
     where = f"{design.system.id if design is not None else 'passive'} at {speed:g} m/s, t_p = {tp:g} s, {mode} road"
@@ -399,11 +398,7 @@ def lyapunov_rms(
         raise ValueError("the Lyapunov route needs a finite-dimensional road (independent or pade)")
     if design is not None and design.system.la and design.preview_time > 0:
         raise ValueError("the Lyapunov route does not include the finite preview window")
-    readings = design.readings if design is not None else (readings or Readings())
-    plant = design.system.plant if design is not None else "passive"
-    cr = design.system.cr if design is not None else False
-    truth = augmented(plant, vehicle, road, speed, cr=cr, truth=True, readings=readings)
-    loop = closed_loop(truth, outputs, design, 0.0)
+    loop = closed_loop(truth_model(vehicle, road, speed, design, readings), outputs, design, 0.0)
     A, D, C = loop.A, loop.D, loop.C
     W = white_noise_intensity(road, speed)
     if mode == "independent":

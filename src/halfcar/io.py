@@ -93,14 +93,18 @@ def save_figure(fig, paths: list[str | Path]) -> None:
             fig.savefig(tmp, format=fmt, metadata=metadata, dpi=150)
 
 
-def markdown_table(df, float_format: str = "{:.4g}") -> str:
-    """A GitHub-flavoured Markdown table of a DataFrame (no extra dependency)."""
-    cols = list(df.columns)
-    def fmt(v):
-        if isinstance(v, (float, np.floating)):
-            return float_format.format(v)
-        return str(v)
-    lines = ["| " + " | ".join(cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
-    for row in df.itertuples(index=False):
-        lines.append("| " + " | ".join(fmt(v) for v in row) + " |")
-    return "\n".join(lines) + "\n"
+def format_cell(value, spec: str = ".4g") -> str:
+    """Numbers (not bools) with ``spec``, anything else as text."""
+    if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_)):
+        return format(float(value), spec) if np.isfinite(float(value)) else "-"
+    return str(value)
+
+
+def markdown_table(df, columns=None, spec: str = ".4g", headers: dict | None = None) -> str:
+    """A GitHub-flavoured Markdown table of ``columns`` of a DataFrame, headers renamed by ``headers``."""
+    cols = list(columns or df.columns)
+    headers = headers or {}
+    lines = ["| " + " | ".join(headers.get(c, c) for c in cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
+    for _, row in df.iterrows():
+        lines.append("| " + " | ".join(format_cell(row[c], spec).replace("|", "/") for c in cols) + " |")
+    return "\n".join(lines)

@@ -11,7 +11,6 @@ import numpy as np
 import pandas as pd
 
 from .ambiguity import best_rho_r, sensitivity
-from .evaluation import evaluate, improvement_pct
 from .params import Bump, Road, Vehicle, Weights
 from .readings import Readings
 from .frequency import CRITERIA
@@ -36,8 +35,11 @@ def _changes(df: pd.DataFrame) -> str:
 def build_register(entries: list[dict], vehicle: Vehicle, road: Road, weights: dict[str, Weights], bump: Bump,
                    speed: float, preview_time: float, bump_speed: float, bump_preview_time: float, omega: np.ndarray,
                    readings: Readings, rho_search: pd.DataFrame, hpa_table: pd.DataFrame, shapes: pd.DataFrame,
-                   paper_hpa: float) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The register (DESIGN.md columns) and the long table of sensitivity runs behind it."""
+                   paper_hpa: float, rms: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The register (DESIGN.md columns) and the long table of sensitivity runs behind it.
+
+    ``rms`` is the nominal-speed table ``rms_v20.csv`` (both evaluation modes).
+    """
     runs = []
 
     def run(entry_id: str, label: str, systems, alternative=None, alt_weights=None):
@@ -104,13 +106,11 @@ def build_register(entries: list[dict], vehicle: Vehicle, road: Road, weights: d
                      f"({best_row.err_pct:+.1f} %); paper {paper_hpa:g} g.")
     # A10: evaluation road
     texts = []
+    impr = rms.set_index(["system", "mode"])
     for sid in ("sa_ic", "fa_ic"):
-        impr = {}
-        for mode in ("paper", "exact"):
-            p = evaluate("passive", vehicle, road, weights, speed, omega, mode, readings=readings).rms
-            impr[mode] = improvement_pct(evaluate(sid, vehicle, road, weights, speed, omega, mode, readings=readings).rms, p)
-        texts.append(f"{get(sid).label} RSD improvement {impr['paper']['RSD']:.1f} % (paper mode) vs {impr['exact']['RSD']:.1f} % (exact), "
-                     f"HPA {impr['paper']['HPA']:.1f} % vs {impr['exact']['HPA']:.1f} %")
+        paper, exact = impr.loc[(sid, "paper")], impr.loc[(sid, "exact")]
+        texts.append(f"{get(sid).label} RSD improvement {paper['RSD_impr_pct']:.1f} % (paper mode) vs {exact['RSD_impr_pct']:.1f} % (exact), "
+                     f"HPA {paper['HPA_impr_pct']:.1f} % vs {exact['HPA_impr_pct']:.1f} %")
     effects["A10"] = f"At {speed:g} m/s: " + "; ".join(texts)
     # A11: bump start
     effects["A11"] = (f"t_b1 = L_b1 / v = {bump.Lb1 / bump_speed:.3g} s against t_p = {bump_preview_time:g} s; "

@@ -20,6 +20,8 @@ import numpy as np
 import pandas as pd
 
 from .claims import verdict_counts
+from .frequency import CRITERIA
+from .io import format_cell, markdown_table
 from .systems import get
 
 KEY_PACKAGES = ("numpy", "scipy", "pandas", "matplotlib", "snakemake", "jinja2", "PyYAML", "jsonschema")
@@ -41,19 +43,6 @@ def fmt(value, spec: str = ".4g") -> str:
     return format(float(value), spec)
 
 
-def _cell(value, spec):
-    return fmt(value, spec) if isinstance(value, (float, np.floating, int, np.integer)) and not isinstance(value, bool) else str(value)
-
-
-def md_table(df: pd.DataFrame, columns: Iterable[str] | None = None, spec: str = ".4g", headers: dict | None = None) -> str:
-    cols = list(columns or df.columns)
-    headers = headers or {}
-    lines = ["| " + " | ".join(headers.get(c, c) for c in cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
-    for _, row in df.iterrows():
-        lines.append("| " + " | ".join(_cell(row[c], spec).replace("|", "/") for c in cols) + " |")
-    return "\n".join(lines)
-
-
 def tex_table(df: pd.DataFrame, columns: Iterable[str] | None = None, spec: str = ".4g", headers: dict | None = None,
               widths: dict | None = None, size: str = r"\small") -> str:
     """A longtable; columns listed in ``widths`` wrap at the given width."""
@@ -64,7 +53,7 @@ def tex_table(df: pd.DataFrame, columns: Iterable[str] | None = None, spec: str 
     head = " & ".join(r"\textbf{" + tex_escape(headers.get(c, c)) + "}" for c in cols) + r" \\"
     lines = [size, r"\begin{longtable}{" + colspec + "}", r"\toprule", head, r"\midrule", r"\endhead"]
     for _, row in df.iterrows():
-        lines.append(" & ".join(tex_escape(_cell(row[c], spec)) for c in cols) + r" \\")
+        lines.append(" & ".join(tex_escape(format_cell(row[c], spec)) for c in cols) + r" \\")
     lines += [r"\bottomrule", r"\end{longtable}", r"\normalsize"]
     return "\n".join(lines)
 
@@ -136,8 +125,6 @@ def load_context(paths: dict, settings: dict) -> dict:
 
 def _largest_mode_shift(rms: pd.DataFrame) -> dict:
     """The system and criterion whose improvement over passive drops most from paper to exact mode."""
-    from .frequency import CRITERIA
-
     paper = rms[rms["mode"] == "paper"].set_index("system")
     exact = rms[rms["mode"] == "exact"].set_index("system")
     best = None
@@ -161,7 +148,7 @@ def environment(template_dir: str | Path, flavour: str) -> jinja2.Environment:
     else:
         env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir)), trim_blocks=True, lstrip_blocks=True,
                                  undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
-        env.globals["table"] = md_table
+        env.globals["table"] = markdown_table
     env.filters["f"] = fmt
     return env
 

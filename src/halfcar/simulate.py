@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from .augment import augmented
+from .augment import truth_model
 from .params import Bump, Road, Vehicle, check_preview_time, check_speed
 from .road import bump_profile, bump_white_noise
 from .frequency import GRAVITY
@@ -163,12 +163,7 @@ def bump_response(
     """
     speed = check_speed(speed)
     sid = design.system.id if design is not None else "passive"
-    readings = design.readings if design is not None else None
-    truth = augmented(
-        design.system.plant if design else "passive", vehicle, road, speed,
-        cr=design.system.cr if design else False, truth=True,
-        **({"readings": readings} if readings else {}),
-    )
+    truth = truth_model(vehicle, road, speed, design)
     Cx, Cu, _ = truth.output_matrices(SIM_OUTPUTS)
     A = truth.A if design is None else truth.A - truth.B @ design.K1
     tp = 0.0

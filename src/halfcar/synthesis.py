@@ -15,7 +15,7 @@ import scipy.linalg as sla
 
 from .augment import augmented
 from .linear import StateSpace
-from .params import Road, Vehicle, Weights
+from .params import Road, Vehicle, Weights, check_preview_time
 from .readings import Readings
 from .systems import System, get
 
@@ -163,8 +163,6 @@ def design(
     both families as loaded by :func:`halfcar.params.load_weights`.
     ``preview_time`` (s) is kept only for systems with look-ahead preview.
     """
-    from .params import check_preview_time
-
     sys = get(system) if isinstance(system, str) else system
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")

@@ -29,6 +29,7 @@ rule ambiguities:
         entries="data/paper/ambiguities.yaml",
         rho_search="report/tables/rho_r_search.csv",
         shapes="report/tables/table4_mode_shapes.csv",
+        rms="report/tables/rms_v20.csv",
     output:
         register="report/tables/ambiguities.csv",
         md="report/tables/ambiguities.md",

@@ -19,10 +19,10 @@ def main(sm, log):
     entries = yaml.safe_load(open(sm.input.entries))
     register, runs = build_register(entries, vehicle, road, weights(sm.input), load_bump(sm.input.bump), p.speed, p.preview_time,
                                     p.bump_speed, p.bump_preview_time, omega, readings(p), pd.read_csv(sm.input.rho_search),
-                                    hpa, pd.read_csv(sm.input.shapes), paper_hpa)
+                                    hpa, pd.read_csv(sm.input.shapes), paper_hpa, pd.read_csv(sm.input.rms))
     write_csv(sm.output.register, register)
     write_csv(sm.output.sensitivity, runs)
-    write_text(sm.output.md, markdown_table(register[["id", "reading_chosen", "effect"]]))
+    write_text(sm.output.md, markdown_table(register[["id", "reading_chosen", "effect"]]) + "\n")
     log.info("\n%s", register[["id", "effect"]].to_string())
 
 

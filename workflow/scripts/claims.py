@@ -18,7 +18,7 @@ def main(sm, log):
               "weights": weights(i)}
     ledger = check_claims(yaml.safe_load(open(i.claims))["claims"], tables)
     write_csv(sm.output.csv, ledger)
-    write_text(sm.output.md, markdown_table(ledger[["id", "paper_value", "reproduced_value", "unit", "verdict"]]))
+    write_text(sm.output.md, markdown_table(ledger[["id", "paper_value", "reproduced_value", "unit", "verdict"]]) + "\n")
     log.info("verdicts %s", verdict_counts(ledger))
 
 

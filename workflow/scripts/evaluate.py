@@ -13,7 +13,7 @@ def main(sm, log):
     table, psd = nominal_results(["passive", *designs], vehicle, road, None, sm.params.speed, sm.params.preview_time,
                                  grid(sm.params), readings(sm.params), designs)
     write_csv(sm.output.rms, table)
-    write_text(sm.output.md, markdown_table(table[["system", "mode", "preview_s", *CRITERIA, *[f"{k}_impr_pct" for k in CRITERIA]]]))
+    write_text(sm.output.md, markdown_table(table[["system", "mode", "preview_s", *CRITERIA, *[f"{k}_impr_pct" for k in CRITERIA]]]) + "\n")
     write_csv(sm.output.psd, psd)
     eig_rows, check_rows = [], []
     for sid, d in designs.items():

@@ -22,7 +22,7 @@ def main(sm, log):
         write_json(path, to_dict(models[kind]))
     table = table4(models["passive"], vehicle)
     write_csv(sm.output.csv, table)
-    write_text(sm.output.md, markdown_table(table))
+    write_text(sm.output.md, markdown_table(table) + "\n")
     write_csv(sm.output.shapes, mode_shapes(models["passive"], vehicle))
     compare = compare_table4(table, yaml.safe_load(open(sm.input.reference))["table4"])
     write_csv(sm.output.compare, compare)

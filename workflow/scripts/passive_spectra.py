@@ -16,7 +16,7 @@ def main(sm, log):
     omega, rd, speed = grid(sm.params), readings(sm.params), sm.params.speed
     table = table5(vehicle, road, speed, omega, rd)
     write_csv(sm.output.csv, table)
-    write_text(sm.output.md, markdown_table(table))
+    write_text(sm.output.md, markdown_table(table) + "\n")
     reference = yaml.safe_load(open(sm.input.reference))["table5"]
     compare = compare_table5(table, reference)
     write_csv(sm.output.compare, compare)
