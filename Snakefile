@@ -1,14 +1,22 @@
 # halfcar-preview: rebuild every table, figure and the report of
 # "Preview Control of Slow-active Suspension Systems" from its equations.
-#   snakemake -c2                                  everything
-#   snakemake -c2 figures/fig6_rsd_vs_speed.png    one figure and what it needs
-#   snakemake -c2 --config vehicle=my_car.yaml     another car
+#   snakemake -c2                                          everything (the paper's data)
+#   snakemake -c2 figures/fig6_rsd_vs_speed.png            one figure and what it needs
+#   snakemake -c2 --config vehicle=my_car.yaml run=my_car  your own car, into report/runs/my_car/
+#   snakemake -c2 study_smoke                              a population of cars (data/studies/smoke.yaml)
 import os
+import sys
+from pathlib import Path
 
 from snakemake.utils import min_version
 
 min_version("9.0")
 
+# Jobs run the checkout's own src/halfcar, never another installed copy: the
+# path goes first for this parse and, through PYTHONPATH, for every job.
+SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, SRC)
+os.environ["PYTHONPATH"] = os.pathsep.join([SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != SRC])
 # Small matrices, jobs side by side: one BLAS thread per job (inherited by every job).
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
@@ -20,28 +28,27 @@ configfile: "workflow/config.yaml"
 report: "workflow/report/workflow.rst"
 
 
-from halfcar.config import check_run_settings
+from halfcar.glue.settings import check_run_settings
 
-# Validates the config and every data file it names before any job runs.
+# Validates the config, every data file it names and the run name before any job runs (no model is solved here).
 READINGS = check_run_settings(config, "workflow/schemas/config.schema.json")
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/models.smk"
-include: "workflow/rules/synthesis.smk"
-include: "workflow/rules/spectra.smk"
+include: "workflow/rules/passive.smk"
+include: "workflow/rules/nominal.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/simulate.smk"
+include: "workflow/rules/evidence.smk"
+include: "workflow/rules/beyond.smk"
 include: "workflow/rules/figures.smk"
-include: "workflow/rules/tables.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/studies.smk"
 
 
 rule all:
     default_target: True
     input:
-        ALL_FIGURES,
-        ALL_TABLES,
-        "report/report.md",
-        "report/report.tex",
-        PDF_TARGETS,
+        PLAN.all_figures(),
+        REPORT_TABLES.values(),
+        REPORT_OUTPUTS,

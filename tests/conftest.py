@@ -1,4 +1,4 @@
-"""Shared fixtures: the paper's data, a frequency grid, and a scratch copy of the project."""
+"""Shared fixtures: the paper's data as a study case, and a scratch copy of the project."""
 
 from __future__ import annotations
 
@@ -6,17 +6,15 @@ import os
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # before numpy loads: small matrices, no threading overhead
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from halfcar.bench import copy_project as _copy_project
+from halfcar.case import Case, frequency_grid
 from halfcar.params import load_bump, load_road, load_vehicle, load_weights
-from halfcar.frequency import frequency_grid
+from halfcar.systems import load_systems
+from project import ROOT, copy_project, snakemake  # noqa: F401  (re-exported for the tests)
 
-ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "paper"
 
 
@@ -45,25 +43,19 @@ def omega():
     return frequency_grid((0.1, 30.0), 4000)
 
 
-def copy_project(dest: Path) -> Path:
-    """Copy what the pipeline needs (not the generated outputs) into ``dest``."""
-    dest.mkdir(parents=True, exist_ok=True)
-    return _copy_project(ROOT, dest)
+@pytest.fixture(scope="session")
+def case(vehicle, road, weights, omega):
+    return Case(vehicle, road, weights, omega=omega)
 
 
-def snakemake(cwd: Path, *args: str, timeout: float = 600, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:
-    """Run ``python -m snakemake`` in ``cwd`` with the test interpreter."""
-    full_env = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg", **(env or {})}
-    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=timeout, env=full_env)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}")
-    return proc
+@pytest.fixture(scope="session")
+def systems():
+    return load_systems()
 
 
 @pytest.fixture(scope="session")
 def built_project(tmp_path_factory) -> Path:
     """One full pipeline run in a scratch copy, shared by the workflow tests."""
     dest = copy_project(tmp_path_factory.mktemp("built") / "project")
-    snakemake(dest, "-c2", "--quiet")
+    snakemake(dest, "-c2", "--quiet", "all")
     return dest

@@ -9,39 +9,34 @@ numerical quadrature of its integral.
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 import scipy.linalg as sla
 from scipy.integrate import simpson
 
-from halfcar.augment import augmented
-from halfcar.bench import max_relative_difference, naive_response
-from halfcar.frequency import CRITERIA, closed_loop
+from engine_reference import control_response, max_relative_difference, naive_response
+from halfcar.psd import system_loop
 from halfcar.synthesis import design
-from halfcar.systems import SYSTEMS
+from halfcar.systems import load_systems
 
 SPEED = 20.0
 PREVIEW_TIME = 0.2
 TOLERANCE = 1e-10
 QUADRATURE_TOLERANCE = 1e-8  # the quadrature's own error is far smaller
-LOOK_AHEAD = [sid for sid, s in SYSTEMS.items() if s.la]
+SYSTEMS = load_systems()
+PREVIEWING = [sid for sid, s in SYSTEMS.items() if s.preview_windows(PREVIEW_TIME, 0.128)]
 
 
-def make_loop(system_id, vehicle, road, weights, speed=SPEED, preview_time=PREVIEW_TIME):
+def make_loop(system_id, case, speed=SPEED, preview_time=PREVIEW_TIME):
     """The closed loop of a system on its truth model (the passive car without a controller)."""
     system = SYSTEMS[system_id]
-    if not system.controlled:
-        return closed_loop(augmented("passive", vehicle, road, speed, truth=True))
-    d = design(system, vehicle, road, weights, speed, preview_time)
-    truth = augmented(system.plant, vehicle, road, speed, cr=system.cr, truth=True, readings=d.readings)
-    return closed_loop(truth, CRITERIA, d, preview_time if system.la else None)
+    d = design(system, case, speed) if system.controlled else None
+    return system_loop(case, speed, d, preview_time)
 
 
 @pytest.fixture(scope="module")
-def loops(vehicle, road, weights):
-    return {sid: make_loop(sid, vehicle, road, weights) for sid in SYSTEMS}
+def loops(case):
+    return {sid: make_loop(sid, case) for sid in SYSTEMS}
 
 
 @pytest.fixture(scope="module")
@@ -50,9 +45,13 @@ def spot_omega(omega):
     return omega[[0, 400, 1300, 2200, 3100, omega.size - 1]]
 
 
-def test_every_look_ahead_loop_has_preview(loops):
+def test_every_previewing_loop_has_its_windows(loops, case):
+    tau = case.vehicle.delay(SPEED)
     for sid, loop in loops.items():
-        assert loop.has_preview == SYSTEMS[sid].la, sid
+        s = SYSTEMS[sid]
+        assert loop.has_preview == (sid in PREVIEWING), sid
+        if s.wheelbase == "exact":
+            assert loop.windows[1] == pytest.approx(tau + (PREVIEW_TIME if s.look_ahead else 0.0))
         assert np.all(np.linalg.eigvals(loop.A).real < 0), f"{sid}: closed loop not stable"
 
 
@@ -74,10 +73,10 @@ def test_engine_matches_eq83_per_frequency(loops, spot_omega, system_id):
 
 
 @pytest.mark.parametrize("preview_time", [0.005, 0.025, 0.8])
-@pytest.mark.parametrize("system_id", ["sa_ic_cr_la", "fa_ic_cr_la"])
+@pytest.mark.parametrize("system_id", ["sa_ic_cr_la", "fa_ic_cr_la", "fa_ic_la"])
 def test_engine_matches_eq83_other_preview_times(loops, spot_omega, system_id, preview_time):
     # The gains do not depend on t_p: only the preview window changes.
-    loop = dataclasses.replace(loops[system_id], preview_time=preview_time)
+    loop = loops[system_id].with_windows(np.where(loops[system_id].windows > 0, preview_time, 0.0))
     reference = naive_response(loop, spot_omega)
     for method in ("eig", "solve"):
         assert max_relative_difference(loop.response(spot_omega, method), reference) <= TOLERANCE, method
@@ -90,18 +89,21 @@ def quadrature_preview(loop, freqs: np.ndarray, intervals: int = 4000) -> np.nda
     (no inverse of ``A_c' + jwI``, no eigenvectors); the rule's error is about
     ``t_p h^4 (|A_c'| + w)^4 / 180``, below 1e-10 relative here.
     """
-    K = loop._kernel_matrix()
-    s = np.linspace(0.0, loop.preview_time, intervals + 1)
-    step = sla.expm(K * (loop.preview_time / intervals))
-    kernel = np.empty((s.size,) + loop.H.shape)
-    kernel[0] = loop.H
-    for i in range(1, s.size):
-        kernel[i] = step @ kernel[i - 1]
-    integrand = np.exp(1j * np.outer(freqs, s))[:, :, None, None] * kernel[None]
-    return simpson(integrand, x=s, axis=1)
+    out = np.zeros((freqs.size,) + loop.H.shape, dtype=complex)
+    for c in loop.previewed():
+        T = loop.windows[c]
+        s = np.linspace(0.0, T, intervals + 1)
+        step = sla.expm(loop.K * (T / intervals))
+        kernel = np.empty((s.size, loop.H.shape[0]))
+        kernel[0] = loop.H[:, c]
+        for i in range(1, s.size):
+            kernel[i] = step @ kernel[i - 1]
+        integrand = np.exp(1j * np.outer(freqs, s))[:, :, None] * kernel[None]
+        out[:, :, c] = simpson(integrand, x=s, axis=1)
+    return out
 
 
-@pytest.mark.parametrize("system_id", LOOK_AHEAD)
+@pytest.mark.parametrize("system_id", PREVIEWING)
 def test_closed_form_preview_matches_quadrature(loops, system_id):
     loop = loops[system_id]
     freqs = 2.0 * np.pi * np.array([0.1, 1.3, 9.0, 30.0])
@@ -111,7 +113,7 @@ def test_closed_form_preview_matches_quadrature(loops, system_id):
     # The eigendecomposition closed form, through the outputs it drives.
     n = loop.A.shape[0]
     Y_quad = np.array([
-        loop.C @ np.linalg.solve(1j * w * np.eye(n) - loop.A, loop.D - loop.G @ r) - loop.CuK2 @ r
+        loop.C @ np.linalg.solve(1j * w * np.eye(n) - loop.A, loop.D - loop.G @ r) - loop.Cr @ r
         for w, r in zip(freqs, r_quad)
     ])
     for method in ("eig", "solve"):
@@ -119,12 +121,16 @@ def test_closed_form_preview_matches_quadrature(loops, system_id):
 
 
 def test_eigendecomposition_is_computed_once(loops, omega):
-    loop = dataclasses.replace(loops["sa_ic_cr_la"])  # a fresh instance, nothing cached yet
+    loop = loops["sa_ic_cr_la"].with_windows(loops["sa_ic_cr_la"].windows)
     assert loop._eigen_ok()
-    first = loop._eigensystem("A"), loop._eigensystem("K")
+    first = loop.eigensystem("A"), loop.eigensystem("K")
     Y_auto = loop.response(omega, "auto")
-    assert loop._eigensystem("A") is first[0] and loop._eigensystem("K") is first[1]
+    assert loop.eigensystem("A") is first[0] and loop.eigensystem("K") is first[1]
     np.testing.assert_array_equal(Y_auto, loop.response(omega, "eig"))
-    # The cache is not a field: copies start empty and compare equal fields only.
-    assert "_eigen_cache" not in dataclasses.replace(loop).__dict__
-    assert "_eigen_cache" not in repr(loop)
+
+
+@pytest.mark.parametrize("system_id", ["sa_ic_crx_la", "fa_ic_cr_la"])
+def test_engine_matches_python_control(loops, spot_omega, system_id):
+    pytest.importorskip("control")
+    loop = loops[system_id]
+    assert max_relative_difference(loop.response(spot_omega), control_response(loop, spot_omega)) <= TOLERANCE

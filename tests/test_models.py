@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from halfcar.augment import augmented
+from halfcar.augment import augmented, design_model
 from halfcar.linear import Lin, assemble, from_dict, to_dict
 from halfcar.models import fully_active, passive, slow_active
 from halfcar.readings import Readings
@@ -55,7 +55,7 @@ def test_slow_active_with_zero_demand_is_passive_plus_filter_poles(vehicle):
 
 def test_slow_active_static_gain_demand_to_stroke_is_one(vehicle):
     model = slow_active(vehicle)
-    for demand, stroke in (("u1", "act1"), ("u2", "act2")):
+    for demand, stroke in (("u1", "act_stroke1"), ("u2", "act_stroke2")):
         u = np.array([1.0 if name == demand else 0.0 for name in model.inputs])
         x = steady_state(model, inputs=u, road=(0.0, 0.0))
         cx, _, _ = model.output(stroke)
@@ -73,12 +73,34 @@ def test_fully_active_force_balance(vehicle):
     assert B[model.index("x1_dot")] == pytest.approx(1 / vehicle.m1)
 
 
-@pytest.mark.parametrize("plant,cr,n", [("slow_active", False, 22), ("slow_active", True, 24),
-                                        ("fully_active", False, 14), ("fully_active", True, 16)])
-def test_augmented_dimensions(vehicle, road, plant, cr, n):
-    model = augmented(plant, vehicle, road, 20.0, cr=cr)
+@pytest.mark.parametrize("sid,n", [("sa_ic", 22), ("sa_ic_cr", 24), ("sa_ic_crx", 22), ("fa_ic", 14), ("fa_ic_cr", 16),
+                                   ("fa_ic_crx_la", 14)])
+def test_design_model_dimensions(vehicle, road, systems, sid, n):
+    """Eq 59-61 (22 and 14 states) and eq 71-72 (two Padé states more); the exact-delay design needs no delay states."""
+    model = design_model(systems[sid], vehicle, road, 20.0)
     assert model.n == n
-    assert model.disturbances == (("xi_f",) if cr else ("xi_f", "xi_r"))
+    assert model.disturbances == (("xi_f",) if systems[sid].wheelbase == "pade" else ("xi_f", "xi_r"))
+
+
+@pytest.mark.parametrize("order", range(1, 7))
+def test_pade_orders_add_their_states(vehicle, road, systems, order):
+    model = design_model(systems["sa_ic_cr"].replace(pade_order=order), vehicle, road, 20.0)
+    assert model.n == 22 + order
+    assert model.states[-order:] == tuple(f"pade{k}" for k in range(1, order + 1))
+
+
+def test_actuator_power_convention(vehicle):
+    """Push force times extension rate: a fully active actuator acting as a damper (u = c * stroke rate, a tension
+    that grows with extension) absorbs power, and the slow-active actuator carries the spring force."""
+    fa = fully_active(vehicle)
+    force = fa.output("act_force1")[1]
+    rate = fa.output("act_rate1")[0]
+    assert force[fa.inputs.index("u1")] == -1.0  # the push is minus the tension u1
+    xa_dot = fa.index("x_dot"), fa.index("theta_dot"), fa.index("x1_dot")
+    assert rate[xa_dot[0]] == 1.0 and rate[xa_dot[1]] == pytest.approx(vehicle.a) and rate[xa_dot[2]] == -1.0
+    sa = slow_active(vehicle)
+    f = sa.output("act_force2")[0]
+    assert f[sa.index("x2")] == pytest.approx(vehicle.k2) and f[sa.index("x4")] == pytest.approx(-vehicle.k2)
 
 
 def test_driver_acceleration_readings(vehicle):
@@ -95,7 +117,7 @@ def test_outputs_by_name_refuse_unknown_names(vehicle):
 
 
 def test_model_round_trip(vehicle, road):
-    model = augmented("slow_active", vehicle, road, 20.0, cr=True, readings=Readings())
+    model = augmented("slow_active", vehicle, road, 20.0, pade_order=2, readings=Readings())
     back = from_dict(to_dict(model))
     assert back.states == model.states and np.array_equal(back.A, model.A) and np.array_equal(back.D, model.D)
 

@@ -4,13 +4,14 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, rk4
+from halfcar.psd import system_loop
+from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, peak_table, preview_signal, rk4
 from halfcar.synthesis import design
 
 
 @pytest.fixture(scope="module")
-def closed_loop_A(vehicle, road, weights):
-    d = design("sa_ic", vehicle, road, weights, 10.0)
+def closed_loop_A(case):
+    d = design("sa_ic", case, 10.0)
     return d.Ac, d.model.D[:, 0]
 
 
@@ -54,32 +55,63 @@ def test_step_outside_the_stability_region_is_refused(closed_loop_A):
         check_step(A, 3.0 / fastest)
 
 
-@pytest.mark.parametrize("sid", [None, "sa_ic", "sa_ic_cr_la", "fa_ic_cr_la"])
-def test_bump_rk4_matches_a_fine_exact_discretisation(vehicle, road, weights, bump, sid):
+@pytest.mark.parametrize("sid", [None, "sa_ic", "sa_ic_cr_la", "fa_ic_cr_la", "fa_ic_crx_la"])
+def test_bump_rk4_matches_a_fine_exact_discretisation(case, bump, sid):
     """The bump's white noise has kinks (bump start and end) off the grid, which
     limit RK4 to about 1e-4 relative at the chosen step; the FOH reference at dt/8
     is within 3e-6."""
-    d = design(sid, vehicle, road, weights, 10.0, 0.3) if sid else None
-    r = bump_response(vehicle, road, bump, 10.0, 3.0, d)
-    fine = bump_response(vehicle, road, bump, 10.0, 3.0, d, dt=r.dt / 8, method="foh")
+    d = design(sid, case, 10.0) if sid else None
+    r = bump_response(case, bump, 10.0, 3.0, d, 0.3)
+    fine = bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=r.dt / 8, method="foh")
     for name, y in r.outputs.items():
         ref = fine.outputs[name][::8][: y.size]
         assert np.abs(y - ref).max() <= 1e-4 * np.abs(ref).max(), name
 
 
-def test_bump_response_returns_to_rest(vehicle, road, weights, bump):
-    d = design("sa_ic_cr_la", vehicle, road, weights, 10.0, 0.3)
-    r = bump_response(vehicle, road, bump, 10.0, 3.0, d)
+def test_bump_response_returns_to_rest_and_settles(case, bump):
+    d = design("sa_ic_cr_la", case, 10.0)
+    r = bump_response(case, bump, 10.0, 10.0, d, 0.3)
     for name, y in r.outputs.items():
-        assert abs(y[-1]) < 1e-3 * np.abs(y).max(), name
+        assert abs(y[-1]) < 1e-4 * np.abs(y).max(), name
     # the rear wheel meets the bump tau = L / v after the front
-    tau = vehicle.delay(10.0)
+    tau = case.vehicle.delay(10.0)
     assert r.time[np.argmax(r.road_rear)] - r.time[np.argmax(r.road_front)] == pytest.approx(tau, abs=r.dt)
+    rows = peak_table([r])
+    assert not any(row["censored"] for row in rows)
+    short = peak_table([bump_response(case, bump, 10.0, 1.2, None)])
+    assert any(row["censored"] for row in short)  # the passive car has not settled 1.2 s into the run
 
 
-def test_preview_quadrature_converges(vehicle, road, weights, bump):
-    d = design("sa_ic_cr_la", vehicle, road, weights, 10.0, 0.3)
-    coarse = bump_response(vehicle, road, bump, 10.0, 2.0, d)
-    finer = bump_response(vehicle, road, bump, 10.0, 2.0, d, dt=coarse.dt / 2)
+def test_preview_quadrature_converges(case, bump):
+    d = design("sa_ic_cr_la", case, 10.0)
+    coarse = bump_response(case, bump, 10.0, 2.0, d, 0.3)
+    finer = bump_response(case, bump, 10.0, 2.0, d, 0.3, dt=coarse.dt / 2)
     y, z = coarse.outputs["FSD"], finer.outputs["FSD"][::2][: coarse.outputs["FSD"].size]
     assert np.abs(y - z).max() < 1e-4 * np.abs(z).max()
+
+
+@pytest.mark.parametrize("sid", ["sa_ic_cr_la", "fa_ic_crx_la"])
+def test_time_domain_sine_matches_the_frequency_response(case, sid):
+    """A sinusoidal front white noise (the rear one the same, delayed by tau): after the transient, the RK4
+    response with the preview computed from the known road ahead equals the frequency engine's response."""
+    speed, tp, f = 20.0, 0.2, 1.7
+    w = 2 * np.pi * f
+    d = design(sid, case, speed)
+    loop = system_loop(case, speed, d, tp)
+    tau = case.vehicle.delay(speed)
+    delays = (0.0, tau)
+    dt = 1e-3
+    t = np.arange(2 * 12000 + 1) * dt / 2
+
+    def noise(c, times):
+        return np.sin(w * (times - delays[c]))
+
+    r = preview_signal(loop, noise, t, dt / 2)
+    forcing = np.stack([noise(0, t), noise(1, t)], axis=1) @ loop.D.T - r @ loop.G.T
+    X = rk4(loop.A, forcing, dt)
+    Y = X @ loop.C.T - r[::2] @ loop.Cr.T
+    resp = loop.response(np.array([w]))[0]  # per unit noise, channels (front, rear)
+    H = resp[:, 0] + resp[:, 1] * np.exp(-1j * w * tau)
+    tt = t[::2][-2000:]
+    expected = np.imag(np.outer(np.exp(1j * w * tt), H))
+    assert np.abs(Y[-2000:] - expected).max() <= 2e-4 * np.abs(expected).max()

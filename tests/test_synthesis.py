@@ -6,14 +6,14 @@ import scipy.linalg as sla
 
 from halfcar.readings import Readings
 from halfcar.synthesis import SynthesisError, design, design_from_dict, design_to_dict, lqr
-from halfcar.systems import SYSTEMS
+from halfcar.systems import load_systems
 
-CONTROLLED = [s for s, sys in SYSTEMS.items() if sys.controlled]
+CONTROLLED = [sid for sid, s in load_systems().items() if s.controlled]
 
 
 @pytest.fixture(scope="module")
-def designs(vehicle, road, weights):
-    return {s: design(s, vehicle, road, weights, 20.0, 0.2) for s in CONTROLLED}
+def designs(case):
+    return {s: design(s, case, 20.0) for s in CONTROLLED}
 
 
 @pytest.mark.parametrize("sid", CONTROLLED)
@@ -72,7 +72,7 @@ def test_feedforward_gain_is_eq80(designs):
 def test_design_round_trip(designs):
     d = designs["sa_ic_cr_la"]
     back = design_from_dict(design_to_dict(d))
-    assert back.system == d.system and back.preview_time == d.preview_time
+    assert back.system == d.system and back.weights == d.weights
     assert np.array_equal(back.K1, d.K1) and np.allclose(back.Ac, d.Ac)
 
 
@@ -83,7 +83,14 @@ def test_unstabilisable_problem_is_refused():
         lqr(A, B, np.eye(2), np.eye(1), np.zeros((2, 1)), context="toy")
 
 
-def test_readings_change_the_gains(vehicle, road, weights):
-    a = design("sa_ic", vehicle, road, weights, 20.0)
-    b = design("sa_ic", vehicle, road, weights, 20.0, readings=Readings(weighted_acceleration="a_d"))
+def test_readings_change_the_gains(case):
+    a = design("sa_ic", case, 20.0)
+    b = design("sa_ic", case.replace(readings=Readings(weighted_acceleration="a_d")), 20.0)
     assert not np.allclose(a.K1, b.K1)
+
+
+def test_exact_delay_design_is_the_ic_design(designs):
+    """No delay model: the feedback of the exact-delay wheelbase preview is the IC design's (the law is all feed-forward)."""
+    for family in ("sa", "fa"):
+        ic, crx, crx_la = designs[f"{family}_ic"], designs[f"{family}_ic_crx"], designs[f"{family}_ic_crx_la"]
+        assert np.array_equal(ic.K1, crx.K1) and np.array_equal(ic.P, crx_la.P)

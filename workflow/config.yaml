@@ -1,6 +1,11 @@
 # Run settings of the pipeline. Data files hold the paper's numbers; this file
-# only says which files to use and where and how densely to evaluate.
-# Swap a car or weights with: snakemake -c2 --config vehicle=my_car.yaml
+# says which files to use, where and how densely to evaluate, and how to run.
+#
+# Your own car, weights or speed: give the run a name, and it builds into
+# report/runs/<name>/ without touching the paper replication:
+#   snakemake -c2 --config vehicle=my_car.yaml run=my_car
+
+run: paper                  # the paper's data build into figures/ and report/; any other name into report/runs/<run>/
 
 vehicle: data/paper/vehicle.yaml
 road: data/paper/road.yaml
@@ -8,6 +13,8 @@ bump: data/paper/bump.yaml
 weights: data/paper/weights.yaml
 reference: data/paper/reference.yaml
 claims: data/paper/claims.yaml
+wording_rules: data/paper/wording_rules.yaml
+ambiguities: data/paper/ambiguities.yaml
 
 speed: 20.0                 # m/s, nominal speed of section 4.1
 speeds: [5.0, 6.0, 7.0, 7.5, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0]
@@ -18,11 +25,29 @@ n_freq: 4000                # log-spaced points over band_hz
 
 bump_speed: 10.0            # m/s, Fig 9
 bump_preview_time: 0.3      # s, Fig 9
-bump_duration: 3.0          # s, simulated time
+bump_duration: 10.0         # s, simulated time: long enough for every system to settle (Fig 9 shows the first 3 s)
 
-# Candidate slow-active rho_R values for the search of the ambiguity register
-# (DESIGN.md known issue 1), m^-2.
+# Candidate slow-active rho_R values (m^-2) for the calibration of ambiguity A1,
+# scored on a coarser grid (its RMS agree with the full grid to about 1e-4).
 rho_r_candidates: [1.0e-4, 1.3e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2, 3.0e-2, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
+search_n_freq: 600
+
+# Beyond the paper: the Padé-order study and the time-domain Monte Carlo.
+pade_orders: [1, 2, 3, 4, 5, 6]
+monte_carlo:
+  dt: 0.0025                # s, step; the rear noise is the front one delayed by an exact number of steps
+  batch_s: 80.0             # s per batch (batch means)
+  min_batches: 12
+  max_batches: 200          # the longer, more accurate variant: raise this and lower target_halfwidth
+  target_halfwidth: 0.01    # batches are added until every 95 % interval is within +-1 % of its RMS
+  confidence: 0.95
+  warmup_s: 10.0
+  segment_s: 25.0           # Welch segment length
+  seed: 20261214
+
+# How the sweeps fan out: one job per system (a cluster), or the systems of a
+# sweep together in one job (2 cores: fewer job start-ups). The outputs are the same files.
+fanout: grouped
 
 # Overrides of the readings of the paper's ambiguities (halfcar.readings.Readings);
 # empty means the documented defaults.

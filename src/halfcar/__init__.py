@@ -4,19 +4,16 @@ The public API, in the order a study uses it::
 
     import halfcar as hc
 
-    car = hc.load_vehicle("data/paper/vehicle.yaml")     # Table 1, SI units
-    road = hc.load_road("data/paper/road.yaml")          # Table 2
-    weights = hc.load_weights("data/paper/weights.yaml") # Table 6, per family
+    case = hc.Case.from_files("data/paper/vehicle.yaml",  # Table 1, SI units
+                              "data/paper/road.yaml",     # Table 2
+                              "data/paper/weights.yaml")  # Table 6, per family; grid 0.1-30 Hz
+    modes = hc.modes(hc.passive(case.vehicle), case.vehicle)   # named by mode shape (Table 4)
 
-    model = hc.passive(car)                # also hc.slow_active(car), hc.fully_active(car)
-    modes = hc.modes(model, car)           # named by mode shape (Table 4)
+    passive = hc.spectra(case, 20.0, "exact")   # the passive car on the exact-delay road
+    passive.rms                                 # {"FTD": m, "RTD": m, "FSD": m, "RSD": m, "HPA": g}
 
-    omega = hc.frequency_grid((0.1, 30.0), 4000)         # rad/s
-    passive = hc.spectra(car, road, 20.0, omega, "exact")
-    passive.rms                            # {"FTD": m, "RTD": m, "FSD": m, "RSD": m, "HPA": g}
-
-    d = hc.design("sa_ic_cr_la", car, road, weights, speed=20.0, preview_time=0.2)
-    active = hc.evaluate("sa_ic_cr_la", car, road, weights, 20.0, omega, "exact", preview_time=0.2)
+    d = hc.design("sa_ic_cr_la", case, speed=20.0)                     # gains do not depend on t_p
+    active = hc.evaluate("sa_ic_cr_la", case, 20.0, preview_time=0.2)  # {mode: Spectra}, paper/pade/exact
 
 Units: SI throughout (m, s, kg, N, rad); frequencies in rad/s unless a name
 says ``_hz``; accelerations reported in g.
@@ -27,16 +24,22 @@ import importlib
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
 _EXPORTS = {
-    "evaluation": ("EVALUATION_MODES", "evaluate", "improvement_pct", "preview_sweep", "rms_table", "speed_sweep"),
-    "frequency": ("CRITERIA", "ROAD_MODES", "frequency_grid", "lyapunov_rms", "spectra"),
+    "case": ("Case", "frequency_grid"),
+    "covariance": ("output_covariance", "stationary_covariance"),
+    "criteria": ("CRITERIA", "GRAVITY"),
+    "engine": ("ClosedLoop", "SpectrumError", "closed_loop"),
+    "evaluation": ("EVALUATION_MODES", "evaluate", "improvement_pct", "nominal_results", "preview_sweep", "road_mode",
+                   "speed_sweep"),
     "linear": ("Lin", "StateSpace"),
     "modal": ("Mode", "modes"),
     "models": ("fully_active", "passive", "plant", "slow_active"),
     "params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
     "readings": ("Readings",),
+    "road": ("ROAD_MODES",),
     "simulate": ("bump_response",),
+    "psd": ("Spectra", "spectra", "system_loop"),
     "synthesis": ("Design", "SynthesisError", "design"),
-    "systems": ("SYSTEMS", "System"),
+    "systems": ("System", "load_systems"),
 }
 _WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
 

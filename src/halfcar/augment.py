@@ -12,7 +12,7 @@ Two models are built from the same blocks:
   back the design model exactly; ``G = exp(-s tau)`` is the exact delay.
 
 State order follows eq 60 and 72: plant, road ``xo1, xo2`` (m), HPA filter
-``q1, q2``, integrals ``p1, p2`` (m s), Padé ``pade1, pade2``.
+``q1, q2``, integrals ``p1, p2`` (m s), Padé ``pade1 .. padeN``.
 """
 
 from __future__ import annotations
@@ -21,23 +21,24 @@ from .linear import Lin, StateSpace, assemble
 from .models import plant as build_plant
 from .params import Road, Vehicle, check_speed
 from .readings import Readings
-from .road import pade_coefficients
+from .road import pade_block
+from .systems import System
 
 L = Lin.of
 
 ROAD_STATES = ("xo1", "xo2")
 HPA_STATES = ("q1", "q2")
 INTEGRAL_STATES = ("p1", "p2")
-PADE_STATES = ("pade1", "pade2")
+PADE_PREFIX = "pade"
 
 # Eq 58 (Muller et al., 1979): vertical human-perception shaping filter,
 # a_p = h_q^T q with q' = A_q q + g_q a_d; transfer (50 s + 500) / (s^2 + 50 s + 1200).
 HPA_FILTER = {"a21": -1200.0, "a22": -50.0, "h1": 500.0, "h2": 50.0}
+INTEGRANDS = {"suspension_deflection": ("FSD", "RSD"), "actuator_stroke": ("act_stroke1", "act_stroke2")}
 
 
-def hpa_block(a_d: Lin) -> tuple[dict[str, Lin], Lin]:
+def hpa_block(a_d: Lin, f: dict = HPA_FILTER) -> tuple[dict[str, Lin], Lin]:
     """Rates of the HPA filter states driven by ``a_d``, and the HPA signal (m/s^2)."""
-    f = HPA_FILTER
     rates = {"q1": L("q2"), "q2": L("q1", f["a21"]) + L("q2", f["a22"]) + a_d}
     return rates, L("q1", f["h1"]) + L("q2", f["h2"])
 
@@ -48,43 +49,22 @@ def road_block(road: Road, speed: float, front: Lin, rear: Lin) -> dict[str, Lin
     return {"xo1": L("xo1", pole) + front, "xo2": L("xo2", pole) + rear}
 
 
-def pade_block(tau: float, order: int, front: Lin) -> tuple[dict[str, Lin], Lin, tuple[str, ...]]:
-    """Rates of the Padé delay states (eq 63, 65) and the delayed output (eq 64).
-
-    ``order=2`` is the paper's eq 65; ``order=1`` realises the first-order ratio
-    printed in eq 62, ``(2 - tau s) / (2 + tau s)``, only to measure the effect
-    of that misprint.
-    """
-    if order == 2:
-        a0, a1 = pade_coefficients(tau)
-        rates = {
-            "pade1": L("pade2") + front * (-2.0 * a1),
-            "pade2": L("pade1", -a0) + L("pade2", -a1) + front * (6.0 * a0),
-        }
-        return rates, L("pade1") + front, PADE_STATES
-    if order == 1:
-        pole = -2.0 / tau
-        rates = {"pade1": L("pade1", pole) + front * (-4.0 / tau)}
-        return rates, L("pade1") + front, PADE_STATES[:1]
-    raise ValueError(f"Padé order {order!r} is not 1 or 2")
-
-
 def augmented(
     plant_kind: str,
     vehicle: Vehicle,
     road: Road,
     speed: float,
     *,
-    cr: bool = False,
+    pade_order: int | None = None,
     truth: bool = False,
     readings: Readings = Readings(),
 ) -> StateSpace:
     """The augmented model of a plant at ``speed`` (m/s).
 
-    ``cr``: include the Padé wheelbase-delay states. ``truth``: build the
-    evaluation model (rear road input kept as its own disturbance ``xi_r``)
-    rather than the design model. The passive plant gets no integral states
-    (it has no controller to use them).
+    ``pade_order``: include Padé wheelbase-delay states of that order (eq 62-72).
+    ``truth``: build the evaluation model (rear road input kept as its own
+    disturbance ``xi_r``) rather than the design model. The passive plant gets
+    no integral states (it has no controller to use them).
     """
     speed = check_speed(speed)
     base = build_plant(plant_kind, vehicle, readings.driver_side)
@@ -94,8 +74,9 @@ def augmented(
     disturbances = ["xi_f", "xi_r"]
 
     rear = L("xi_r")
-    if cr:
-        pade_rates, delayed, pade_states = pade_block(vehicle.delay(speed), readings.pade_order, L("xi_f"))
+    pade_states: tuple[str, ...] = ()
+    if pade_order is not None:
+        pade_rates, delayed, pade_states = pade_block(vehicle.delay(speed), pade_order, L("xi_f"), PADE_PREFIX)
         rates.update(pade_rates)
         if not truth:
             rear = delayed
@@ -107,23 +88,26 @@ def augmented(
     signals["HPA"] = hpa_signal
 
     if base.inputs:
-        integrand = {"suspension_deflection": ("FSD", "RSD"), "actuator_stroke": ("act1", "act2")}[readings.integral_signal]
+        integrand = INTEGRANDS[readings.integral_signal]
         if integrand[0] not in signals:
-            integrand = ("FSD", "RSD")  # the fully active car has no actuator stroke distinct from FSD
+            integrand = INTEGRANDS["suspension_deflection"]  # the fully active car has no stroke distinct from FSD
         for p, name in zip(INTEGRAL_STATES, integrand):
             rates[p] = signals[name]
             signals[p] = L(p)
         states += list(INTEGRAL_STATES)
-    if cr:
-        states += list(pade_states)
+    states += list(pade_states)
     return assemble(rates, states, base.inputs, disturbances, signals)
 
 
-def truth_model(vehicle: Vehicle, road: Road, speed: float, design=None, readings: Readings | None = None) -> StateSpace:
-    """The evaluation model of ``design`` (a :class:`halfcar.synthesis.Design`), or of the passive car for ``None``.
+def design_model(system: System, vehicle: Vehicle, road: Road, speed: float, readings: Readings = Readings()) -> StateSpace:
+    """The design model of ``system`` (eq 59-61, or eq 71-72 with Padé delay states)."""
+    return augmented(system.plant, vehicle, road, speed, pade_order=system.design_pade_order(readings.pade_order),
+                     readings=readings)
 
-    ``readings`` applies to the passive car; a design carries its own.
-    """
-    if design is None:
-        return augmented("passive", vehicle, road, speed, truth=True, readings=readings or Readings())
-    return augmented(design.system.plant, vehicle, road, speed, cr=design.system.cr, truth=True, readings=design.readings)
+
+def truth_model(system: System | None, vehicle: Vehicle, road: Road, speed: float, readings: Readings = Readings()) -> StateSpace:
+    """The evaluation model of ``system`` (``None``: the passive car): the design model's states, both road noises as inputs."""
+    if system is None or not system.controlled:
+        return augmented("passive", vehicle, road, speed, truth=True, readings=readings)
+    return augmented(system.plant, vehicle, road, speed, pade_order=system.design_pade_order(readings.pade_order),
+                     truth=True, readings=readings)

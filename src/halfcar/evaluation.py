@@ -1,66 +1,71 @@
-"""Evaluation of designs on roads: RMS tables, speed and preview-time sweeps.
+"""Evaluation of systems on roads: the three evaluation modes, RMS tables and sweeps.
 
-Two evaluation modes (DESIGN.md "Evaluation roads"):
+Evaluation modes (each maps a system to the road it is evaluated on):
 
-* ``paper``: each design on its own design model, as eqs 84-88 do: without
-  wheelbase preview the front and rear white noises are independent; with it
-  the rear is the Padé-delayed front. The passive reference uses the
-  Padé-correlated road.
-* ``exact``: every design, and the passive car, on one road whose rear input
-  is the front input delayed exactly by ``L / v``.
+* ``paper``: each design on its own design road, as eqs 84-88 do: designs
+  without wheelbase preview on independent front and rear inputs, Padé designs
+  on the Padé road of their own order, exact-delay designs on the exact road;
+  the passive reference on the paper's Padé road.
+* ``pade``: every system, the passive car included, on one Padé-correlated
+  road (the paper's second-order delay model; the reading ``pade_order``).
+* ``exact``: every system on one road whose rear input is the front input
+  delayed by exactly ``L / v``.
+
+``paper`` against ``pade`` isolates the mixed-road effect of the paper's
+comparisons; ``pade`` against ``exact`` the Padé-phase effect.
 """
 
 from __future__ import annotations
 
 from typing import Iterable
 
-import numpy as np
 import pandas as pd
 
-from .params import Road, Vehicle, Weights, check_speed
-from .readings import Readings
-from .frequency import CRITERIA, Spectra, spectra
+from .case import Case
+from .criteria import CRITERIA
+from .params import check_preview_time, check_speed
+from .psd import Spectra, spectra
 from .synthesis import Design, design
 from .systems import System, get
 
-EVALUATION_MODES = ("paper", "exact")
+EVALUATION_MODES = ("paper", "pade", "exact")
 
 
-def road_mode(system: System, evaluation: str) -> str:
-    """The road a system is evaluated on in an evaluation mode."""
+def road_mode(system: System, evaluation: str, pade_order: int = 2) -> str:
+    """The road (:data:`halfcar.road.ROAD_MODES`) ``system`` is evaluated on in ``evaluation``."""
     if evaluation == "exact":
         return "exact"
-    if evaluation == "paper":
-        return "pade" if (system.cr or not system.controlled) else "independent"
-    raise ValueError(f"evaluation mode {evaluation!r} is not one of {EVALUATION_MODES}")
+    if evaluation == "pade":
+        return f"pade{pade_order}"
+    if evaluation != "paper":
+        raise ValueError(f"evaluation mode {evaluation!r} is not one of {EVALUATION_MODES}")
+    if not system.controlled:
+        return f"pade{pade_order}"
+    if system.wheelbase == "pade":
+        return f"pade{system.design_pade_order(pade_order)}"
+    return "exact" if system.wheelbase == "exact" else "independent"
 
 
-def evaluate(
-    system: System | str,
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights],
-    speed: float,
-    omega: np.ndarray,
-    evaluation: str,
-    preview_time: float = 0.0,
-    readings: Readings = Readings(),
-    outputs: tuple[str, ...] = CRITERIA,
-    the_design: Design | None = None,
-) -> Spectra:
-    """PSDs and RMS of one system at ``speed`` (m/s) in an evaluation mode."""
-    sys = get(system) if isinstance(system, str) else system
+def evaluate(system: System | str, case: Case, speed: float, preview_time: float = 0.0,
+             modes: tuple[str, ...] = EVALUATION_MODES, the_design: Design | None = None,
+             outputs: tuple[str, ...] = CRITERIA) -> dict[str, Spectra]:
+    """PSDs and RMS of ``system`` at ``speed`` (m/s) in each evaluation mode; one response serves all modes.
+
+    ``preview_time`` (s) is the look-ahead window (for look-ahead systems);
+    ``the_design`` a ready design (else one is synthesised).
+    """
+    sys = get(system)
     if sys.controlled and the_design is None:
-        the_design = design(sys, vehicle, road, weights, speed, preview_time, readings)
-    mode = road_mode(sys, evaluation)
-    if not sys.controlled:
-        return spectra(vehicle, road, speed, omega, mode, None, outputs, readings=readings)
-    return spectra(vehicle, road, speed, omega, mode, the_design, outputs, preview_time if sys.la else None)
+        the_design = design(sys, case, speed)
+    roads = {m: road_mode(sys, m, case.readings.pade_order) for m in modes}
+    by_road = spectra(case, speed, tuple(dict.fromkeys(roads.values())), the_design if sys.controlled else None,
+                      preview_time, outputs)
+    return {m: by_road[r] for m, r in roads.items()}
 
 
 def improvement_pct(rms: dict, reference: dict) -> dict:
     """Percentage reduction of each RMS relative to ``reference`` (positive is better)."""
-    return {k: 100.0 * (1.0 - rms[k] / reference[k]) for k in rms}
+    return {k: 100.0 * (1.0 - rms[k] / reference[k]) for k in rms if k in reference}
 
 
 def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
@@ -72,91 +77,70 @@ def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
     return df
 
 
-def nominal_results(
-    system_ids: Iterable[str],
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights] | None,
-    speed: float,
-    preview_time: float,
-    omega: np.ndarray,
-    readings: Readings = Readings(),
-    designs: dict[str, Design] | None = None,
-) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """``rms_v20.csv`` (DESIGN.md columns) and the long PSD table, both evaluation modes.
+def rms_row(system: System, mode: str, preview_s: float, rms: dict, passive: dict) -> dict:
+    """One row of ``rms_v<speed>.csv``: RMS and improvement over passive in the same mode."""
+    impr = improvement_pct(rms, passive)
+    return {"system": system.id, "mode": mode, "preview_s": preview_s,
+            **{k: rms[k] for k in CRITERIA}, **{f"{k}_impr_pct": impr[k] for k in CRITERIA}}
 
-    ``designs`` supplies ready designs by system id (the pipeline loads them
-    from the synthesis stage); missing ones are synthesised from ``weights``.
+
+def nominal_results(systems: Iterable[System | str], case: Case, speed: float, preview_time: float,
+                    designs: dict[str, Design] | None = None,
+                    modes: tuple[str, ...] = EVALUATION_MODES) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """``rms_v<speed>.csv`` (system, mode, preview_s, criteria, improvements) and the long PSD table.
+
+    ``designs`` supplies ready designs by system id; missing ones are
+    synthesised. Look-ahead systems use ``preview_time`` (s).
     """
+    systems = [get(s) for s in systems]
     designs = dict(designs or {})
-    for sid in system_ids:
-        if get(sid).controlled and sid not in designs:
-            designs[sid] = design(sid, vehicle, road, weights, speed, preview_time, readings)
+    passive = evaluate(get("passive"), case, speed, modes=modes)
     rows, frames = [], []
-    for evaluation in EVALUATION_MODES:
-        passive = evaluate("passive", vehicle, road, weights, speed, omega, evaluation, readings=readings)
-        for sid in system_ids:
-            sys = get(sid)
-            s = passive if not sys.controlled else evaluate(sys, vehicle, road, weights, speed, omega, evaluation, preview_time,
-                                                            readings, the_design=designs[sid])
-            impr = improvement_pct(s.rms, passive.rms)
-            rows.append({
-                "system": sid,
-                "mode": evaluation,
-                "preview_s": preview_time if sys.la else 0.0,
-                **{k: s.rms[k] for k in CRITERIA},
-                **{f"{k}_impr_pct": impr[k] for k in CRITERIA},
-            })
-            frames.append(psd_frame(s, system=sid, mode=evaluation))
+    results = {}
+    for sys in systems:
+        if sys.controlled and sys.id not in designs:
+            designs[sys.id] = design(sys, case, speed)
+        results[sys.id] = passive if not sys.controlled else evaluate(sys, case, speed, preview_time, modes, designs.get(sys.id))
+    for mode in modes:
+        for sys in systems:
+            s = results[sys.id][mode]
+            rows.append(rms_row(sys, mode, preview_time if sys.look_ahead else 0.0, s.rms, passive[mode].rms))
+            frames.append(psd_frame(s, system=sys.id, mode=mode))
     return pd.DataFrame(rows), pd.concat(frames, ignore_index=True)
 
 
-def rms_table(system_ids, vehicle, road, weights, speed, preview_time, omega, readings: Readings = Readings()) -> pd.DataFrame:
-    """``rms_v20.csv`` alone (see :func:`nominal_results`)."""
-    return nominal_results(system_ids, vehicle, road, weights, speed, preview_time, omega, readings)[0]
-
-
-def speed_sweep(
-    system_id: str,
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights],
-    speeds: Iterable[float],
-    omega: np.ndarray,
-    preview_time: float = 0.0,
-    readings: Readings = Readings(),
-) -> pd.DataFrame:
-    """RMS of one system at each speed, both evaluation modes (one design per speed)."""
-    sys = get(system_id)
+def speed_sweep(system: System | str, case: Case, speeds: Iterable[float], preview_time: float = 0.0,
+                modes: tuple[str, ...] = EVALUATION_MODES) -> pd.DataFrame:
+    """RMS of one system at each speed (m/s) in each mode; one design per speed."""
+    sys = get(system)
     rows = []
     for speed in speeds:
         speed = check_speed(speed, "speeds")
-        the_design = design(sys, vehicle, road, weights, speed, preview_time, readings) if sys.controlled else None
-        for evaluation in EVALUATION_MODES:
-            rms = evaluate(sys, vehicle, road, weights, speed, omega, evaluation, preview_time, readings, the_design=the_design).rms
-            rows.append({"system": system_id, "speed": speed, "mode": evaluation, **rms})
+        for mode, s in evaluate(sys, case, speed, preview_time, modes).items():
+            rows.append({"system": sys.id, "speed": speed, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
 
-def preview_sweep(
-    system_id: str,
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights],
-    speed: float,
-    preview_times: Iterable[float],
-    omega: np.ndarray,
-    readings: Readings = Readings(),
-) -> pd.DataFrame:
-    """RMS of a look-ahead system against preview time; the gains do not depend on t_p."""
-    sys = get(system_id)
-    if not sys.la:
-        raise ValueError(f"{system_id} has no look-ahead preview to sweep")
-    base = design(sys, vehicle, road, weights, speed, 0.0, readings)
+def preview_sweep(system: System | str, case: Case, speed: float, preview_times: Iterable[float],
+                  modes: tuple[str, ...] = EVALUATION_MODES) -> pd.DataFrame:
+    """RMS of a look-ahead system against preview time (s): one design, the window changes."""
+    sys = get(system)
+    if not sys.look_ahead:
+        raise ValueError(f"{sys.id} has no look-ahead preview to sweep")
+    base = design(sys, case, speed)
     rows = []
     for tp in preview_times:
-        for evaluation in EVALUATION_MODES:
-            mode = road_mode(sys, evaluation)
-            rms = spectra(vehicle, road, speed, omega, mode, base, CRITERIA, float(tp)).rms
-            rows.append({"system": system_id, "preview_s": float(tp), "mode": evaluation, **rms})
+        tp = check_preview_time(tp, "preview_times")
+        for mode, s in evaluate(sys, case, speed, tp, modes, base).items():
+            rows.append({"system": sys.id, "preview_s": tp, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
+
+
+def rms_lookup(table: pd.DataFrame) -> dict:
+    """``{(system, mode): {criterion: rms}}`` of an RMS table."""
+    return {(r.system, r.mode): {c: float(getattr(r, c)) for c in CRITERIA} for r in table.itertuples(index=False)}
+
+
+def designs_for(systems: Iterable[System | str], case: Case, speed: float) -> dict[str, Design]:
+    """Designs of the controlled ``systems`` at ``speed``, by id."""
+    return {s.id: design(s, case, speed) for s in map(get, systems) if s.controlled}

@@ -131,19 +131,32 @@ def slow_active(v: Vehicle, driver_side: str = "rear") -> StateSpace:
         rates[first] = L(f"{first}_dot")
         rates[f"{first}_dot"] = _low_pass(v, L(first), L(f"{first}_dot"), L(demand))
     signals = _signals(rates, v, driver_side)
-    signals["act1"] = xa - L("x3")
-    signals["act2"] = xb - L("x4")
+    # The actuator sits between the body tip and the spring top and carries the spring force:
+    # it pushes its ends apart with k (x_wheel - x_top) while extending at x_tip' - x_top'.
+    for i, (tip, tip_dot, top, wheel, k) in enumerate(((xa, xa_dot, "x3", "x1", v.k1), (xb, xb_dot, "x4", "x2", v.k2)), 1):
+        signals[f"act_force{i}"] = (L(wheel) - L(top)) * k
+        signals[f"act_stroke{i}"] = tip - L(top)
+        signals[f"act_rate{i}"] = tip_dot - L(f"{top}_dot")
+    signals.update({u: L(u) for u in INPUTS})
     return assemble(rates, RIGID_STATES + ACTUATOR_STATES, INPUTS, ROAD_INPUTS, signals)
 
 
 def fully_active(v: Vehicle, driver_side: str = "rear") -> StateSpace:
     """Ideal fully active half car (section 2.4): 8 states, forces ``u1, u2`` (N).
 
-    Springs and dampers are removed; a positive force pushes body and wheel
-    apart like a compressed spring.
+    Springs and dampers are removed and ``u1, u2`` take the place of the
+    suspension forces ``F_a, F_b`` of eqs 2-5: a positive force is a tension,
+    pulling body and wheel together like an extended spring.
     """
     rates = _rigid_body(v, L("u1"), L("u2"))
-    return assemble(rates, RIGID_STATES, INPUTS, ROAD_INPUTS, _signals(rates, v, driver_side))
+    signals = _signals(rates, v, driver_side)
+    xa, xb, xa_dot, xb_dot = _tips(v)
+    for i, (tip, tip_dot, wheel) in enumerate(((xa, xa_dot, "x1"), (xb, xb_dot, "x2")), 1):
+        signals[f"act_force{i}"] = L(f"u{i}", -1.0)  # the push is the negative of the tension u
+        signals[f"act_stroke{i}"] = tip - L(wheel)
+        signals[f"act_rate{i}"] = tip_dot - L(f"{wheel}_dot")
+    signals.update({u: L(u) for u in INPUTS})
+    return assemble(rates, RIGID_STATES, INPUTS, ROAD_INPUTS, signals)
 
 
 def plant(kind: str, v: Vehicle, driver_side: str = "rear") -> StateSpace:

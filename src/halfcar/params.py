@@ -192,19 +192,19 @@ class _DuplicateKey(Exception):
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
-def read_yaml(path: str | Path, kind: str) -> dict:
-    """Read and validate a data file; the error names ``path``."""
+def read_yaml_document(path: str | Path, what: str) -> Any:
+    """The parsed YAML of ``path`` (keys unique in every mapping); an :class:`InputError` names ``path``."""
     path = Path(path)
     if not path.exists():
-        raise InputError(path, "<file>", str(path), f"{kind} file does not exist")
+        raise InputError(path, "<file>", str(path), f"{what} file does not exist")
     if not path.is_file():
-        raise InputError(path, "<file>", str(path), f"{kind} file must be a regular file")
+        raise InputError(path, "<file>", str(path), f"{what} file must be a regular file")
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(path, "<file>", str(path), f"cannot be read as UTF-8 text ({exc.__class__.__name__})") from None
     try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)
+        return yaml.load(text, Loader=_UniqueKeyLoader)
     except _DuplicateKey as dup:
         raise InputError(path, str(dup.key), f"<written twice, line {dup.line}>", "each key may appear only once") from None
     except yaml.YAMLError as exc:
@@ -212,6 +212,11 @@ def read_yaml(path: str | Path, kind: str) -> dict:
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or exc.__class__.__name__
         raise InputError(path, "<file>", "unparsable", f"is not valid YAML{where} ({problem})") from None
+
+
+def read_yaml(path: str | Path, kind: str) -> dict:
+    """Read a data file and check it against the schema ``kind``; the error names ``path``."""
+    data = read_yaml_document(path, kind)
     validate(data, kind, str(path))
     return data
 
@@ -261,6 +266,7 @@ class Vehicle:
         return self.wheelbase / speed
 
     def replace(self, **changes) -> "Vehicle":
+        """A copy with ``changes`` (checked like a new vehicle)."""
         return Vehicle(**{**asdict(self), **changes})
 
 
@@ -305,6 +311,7 @@ class Weights:
         validate(asdict(self), schema("weights")["$defs"]["family"], "Weights(...)")
 
     def replace(self, **changes) -> "Weights":
+        """A copy with ``changes`` (checked)."""
         return Weights(**{**asdict(self), **changes})
 
 
@@ -312,18 +319,22 @@ FAMILIES = ("slow_active", "fully_active")
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
+    """The :class:`Vehicle` of a Table 1 file (``data/paper/vehicle.yaml`` keys, SI units), checked."""
     return Vehicle(**read_yaml(path, "vehicle"))
 
 
 def load_road(path: str | Path) -> Road:
+    """The :class:`Road` of a Table 2 file (``alpha`` in 1/m, ``sigma2`` in m^2), checked."""
     return Road(**read_yaml(path, "road"))
 
 
 def load_bump(path: str | Path) -> Bump:
+    """The :class:`Bump` of a Table 3 file (``h``, ``Lb``, ``Lb1`` in m), checked."""
     return Bump(**read_yaml(path, "bump"))
 
 
 def load_weights(path: str | Path) -> dict[str, Weights]:
+    """The Table 6 weights of both families, ``{"slow_active": Weights, "fully_active": Weights}``, checked."""
     data = read_yaml(path, "weights")
     return {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES}
 

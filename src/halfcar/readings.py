@@ -1,4 +1,4 @@
-"""Readings of the paper's ambiguous passages (DESIGN.md "Known issues").
+"""Readings of the paper's ambiguous passages (the ambiguity register, ``data/paper/ambiguities.yaml``).
 
 Each field is one choice the paper leaves open; the defaults are the readings
 this replication uses, chosen on the evidence written into the ambiguity
@@ -14,7 +14,7 @@ from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
 from .params import InputError
-from .road import PADE_ORDERS
+from .road import MAX_PADE_ORDER
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
 INTEGRAL_SIGNALS = ("suspension_deflection", "actuator_stroke")
@@ -46,7 +46,7 @@ class Readings:
             "weighted_acceleration": WEIGHTED_ACCELERATIONS,
             "integral_signal": INTEGRAL_SIGNALS,
             "preview_kernel": PREVIEW_KERNELS,
-            "pade_order": PADE_ORDERS,
+            "pade_order": tuple(range(1, MAX_PADE_ORDER + 1)),
         }
         for key, options in allowed.items():
             value = getattr(self, key)
@@ -55,6 +55,7 @@ class Readings:
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any] | None, source: str = "readings") -> "Readings":
+        """Readings from overrides ``{name: value}`` (missing names keep their defaults); unknown names are refused."""
         data = dict(data or {})
         known = {f.name for f in fields(cls)}
         for key in data:
@@ -63,7 +64,9 @@ class Readings:
         return cls(**data)
 
     def replace(self, **changes) -> "Readings":
+        """A copy with ``changes`` (checked)."""
         return Readings(**{**asdict(self), **changes})
 
     def as_dict(self) -> dict[str, Any]:
+        """The readings as a plain mapping (JSON-ready)."""
         return asdict(self)

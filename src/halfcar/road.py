@@ -10,11 +10,15 @@ filter ``xo' = -alpha v xo + xi`` (eq 39) has intensity ``2 alpha v sigma^2``
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .params import Bump, Road, check_speed
+from .linear import Lin, assemble
+from .params import Bump, InputError, Road, check_speed
 
-PADE_ORDERS = (1, 2)
+MAX_PADE_ORDER = 6
+ROAD_MODES = ("independent", "exact", "pade", *(f"pade{n}" for n in range(1, MAX_PADE_ORDER + 1)))
 
 
 def white_noise_psd(road: Road, speed: float) -> float:
@@ -34,38 +38,119 @@ def road_psd(road: Road, speed: float, omega: np.ndarray) -> np.ndarray:
     return white_noise_psd(road, speed) / ((road.alpha * speed) ** 2 + np.asarray(omega) ** 2)
 
 
-def pade_coefficients(tau: float) -> tuple[float, float]:
-    """``(a0, a1) = (12 / tau^2, 6 / tau)`` of the second-order Padé form (Athans and Falb)."""
-    return 12.0 / tau**2, 6.0 / tau
+def pade_denominator(order: int) -> np.ndarray:
+    """Coefficients ``c_0 .. c_n`` (ascending powers of ``z = s tau``) of the denominator of the
+    ``[n/n]`` Padé approximant ``Q(-z) / Q(z)`` of ``exp(-z)``:
+    ``c_k = (2n - k)! n! / ((2n)! k! (n - k)!)``; ``n = 2`` gives ``1 + z/2 + z^2/12``, i.e. eq 65's
+    ``a0 = 12 / tau^2``, ``a1 = 6 / tau``."""
+    n = check_pade_order(order)
+    return np.array([math.factorial(2 * n - k) * math.factorial(n) / (math.factorial(2 * n) * math.factorial(k) * math.factorial(n - k))
+                     for k in range(n + 1)])
 
 
-def pade_state_space(tau: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """``(A_eta, B_eta, C_eta, 1)`` of eq 63-65: ``xi_r = C_eta eta + xi_f``.
+def check_pade_order(order) -> int:
+    """``order`` as an int in ``1 .. MAX_PADE_ORDER``; an :class:`InputError` otherwise."""
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 1 <= int(order) <= MAX_PADE_ORDER:
+        raise InputError("pade_order", "pade_order", order, f"must be a whole number from 1 to {MAX_PADE_ORDER}")
+    return int(order)
 
-    Its transfer function is ``(s^2 - a1 s + a0) / (s^2 + a1 s + a0)``, the
-    second-order Padé approximant of ``exp(-tau s)``; eq 62 prints the
-    first-order-looking ratio, but eq 65 is this second-order realisation.
+
+def pade_sections(tau: float, order: int) -> list[tuple[float, ...]]:
+    """The Padé approximant as a cascade of all-pass sections, slowest first.
+
+    A real pole ``-b`` gives ``(b - s) / (b + s)`` as ``(b,)``; a complex pair
+    gives ``(s^2 - b1 s + b0) / (s^2 + b1 s + b0)`` as ``(b1, b0)`` (1/s, 1/s^2).
+    Sections keep every realisation well conditioned at orders where the
+    companion form of the whole polynomial is not.
     """
-    a0, a1 = pade_coefficients(tau)
-    A = np.array([[0.0, 1.0], [-a0, -a1]])
-    B = np.array([-2.0 * a1, 6.0 * a0])
-    C = np.array([1.0, 0.0])
-    return A, B, C, 1.0
+    roots = np.polynomial.polynomial.polyroots(pade_denominator(order)) / tau
+    sections = []
+    for r in sorted(roots, key=lambda z: (abs(z), z.imag)):
+        if abs(r.imag) <= 1e-12 * abs(r):
+            sections.append((-r.real,))
+        elif r.imag > 0:
+            sections.append((-2.0 * r.real, abs(r) ** 2))
+    return sections
+
+
+def pade_block(tau: float, order: int, front: Lin, prefix: str = "pade") -> tuple[dict[str, Lin], Lin, tuple[str, ...]]:
+    """Rates of the Padé delay states driven by ``front``, the delayed output, and the state names.
+
+    The one realisation of the wheelbase delay (eqs 62-65): each second-order
+    section is eq 65's form, ``eta1' = eta2 - 2 b1 v``, ``eta2' = -b0 eta1 - b1 eta2 + 2 b1^2 v``,
+    ``y = eta1 + v`` (with ``b1 = a1``, ``b0 = a0``, ``2 a1^2 = 6 a0``); a first-order
+    section is ``eta' = -b eta + 2 b v``, ``y = eta - v``. States are named
+    ``<prefix>1 .. <prefix>n``.
+    """
+    rates: dict[str, Lin] = {}
+    names: list[str] = []
+    v = front
+    for b in pade_sections(tau, order):
+        k = len(names) + 1
+        if len(b) == 1:
+            e = f"{prefix}{k}"
+            rates[e] = Lin.of(e, -b[0]) + v * (2.0 * b[0])
+            v = Lin.of(e) - v
+            names.append(e)
+        else:
+            b1, b0 = b
+            e1, e2 = f"{prefix}{k}", f"{prefix}{k + 1}"
+            rates[e1] = Lin.of(e2) + v * (-2.0 * b1)
+            rates[e2] = Lin.of(e1, -b0) + Lin.of(e2, -b1) + v * (2.0 * b1 * b1)
+            v = Lin.of(e1) + v
+            names += [e1, e2]
+    return rates, v, tuple(names)
+
+
+def pade_state_space(tau: float, order: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """``(A, B, C, D)`` of :func:`pade_block`: ``eta' = A eta + B xi_f``, ``xi_r = C eta + D xi_f``."""
+    rates, out, names = pade_block(tau, order, Lin.of("xi_f"))
+    model = assemble(rates, names, (), ("xi_f",))
+    C = out.vector(names)
+    return model.A, model.D[:, 0], C, out.get("xi_f", 0.0)
 
 
 def pade_response(tau: float, omega: np.ndarray, order: int = 2) -> np.ndarray:
-    """Frequency response of the Padé approximant of ``exp(-j omega tau)``."""
-    s = 1j * np.asarray(omega, dtype=float) * tau
-    if order == 2:
-        return (12.0 - 6.0 * s + s**2) / (12.0 + 6.0 * s + s**2)
-    if order == 1:
-        return (2.0 - s) / (2.0 + s)
-    raise ValueError(f"Padé order {order!r} is not one of {PADE_ORDERS}")
+    """Frequency response of the order-``order`` Padé approximant of ``exp(-j omega tau)`` (its sections' product)."""
+    s = 1j * np.asarray(omega, dtype=float)
+    out = np.ones_like(s)
+    for b in pade_sections(tau, order):
+        if len(b) == 1:
+            out *= (b[0] - s) / (b[0] + s)
+        else:
+            out *= (s * s - b[0] * s + b[1]) / (s * s + b[0] * s + b[1])
+    return out
 
 
 def exact_delay_response(tau: float, omega: np.ndarray) -> np.ndarray:
     """``exp(-j omega tau)``."""
     return np.exp(-1j * np.asarray(omega, dtype=float) * tau)
+
+
+def road_pade_order(mode: str, default: int = 2) -> int | None:
+    """The Padé order of a road mode (``pade`` is ``default``, ``pade3`` is 3), or ``None``."""
+    if mode == "pade":
+        return default
+    if mode.startswith("pade") and mode[4:].isdigit():
+        return check_pade_order(int(mode[4:]))
+    return None
+
+
+def channel_weights(mode: str, tau: float, omega: np.ndarray, pade_default: int = 2) -> np.ndarray | None:
+    """``G(jw)`` with ``xi_r = G xi_f`` on road ``mode``, or ``None`` for independent front and rear noises.
+
+    Modes: ``independent``; ``exact`` (the rear input is the front one delayed
+    by ``tau``); ``pade`` (Padé delay of order ``pade_default``, the paper's 2)
+    and ``pade1`` .. ``pade6`` (that order).
+    """
+    if mode == "independent":
+        return None
+    if mode == "exact":
+        return exact_delay_response(tau, omega)
+    order = road_pade_order(mode, pade_default)
+    if order is None:
+        raise ValueError(f"road mode {mode!r} is not one of {list(ROAD_MODES)}")
+    return pade_response(tau, omega, order)
 
 
 def bump_profile(bump: Bump, speed: float, t: np.ndarray, delay: float = 0.0) -> np.ndarray:

@@ -6,28 +6,30 @@ inputs that reproduce the bump exactly through the road shaping filters,
 start, the rear wheel exactly ``tau = L / v`` later; the controller's Padé
 states (wheelbase preview) are driven by the front input only.
 
-The look-ahead preview vector of eq 83,
-``r(t) = int_0^tp e^{A_c' s} P D_prev xi_prev(t + s) ds``, is evaluated by
-composite Simpson quadrature on precomputed kernels ``e^{A_c' s_k} P D_prev``
-(the adjoint ODE ``r' = -A_c' r + ...`` is anti-stable and is never integrated
-forward). The step is chosen from the fastest closed-loop eigenvalue and the
+The preview vector of eq 83, ``r(t) = sum_c int_0^T_c e^{A_c' s} P D_c xi_c(t + s) ds``
+over each previewed channel's window, is evaluated by composite Simpson
+quadrature on precomputed kernels ``e^{A_c' s_k} P D_c``, from the known road
+ahead (the adjoint ODE ``r' = -A_c' r + ...`` is anti-stable and is never
+integrated forward). The step is chosen from the fastest closed-loop eigenvalue and the
 bump period, then checked against the RK4 stability region.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import scipy.linalg as sla
 
-from .augment import truth_model
-from .params import Bump, Road, Vehicle, check_preview_time, check_speed
+from .case import Case
+from .criteria import CRITERIA, scale
+from .engine import ClosedLoop
+from .params import Bump, check_speed
+from .psd import system_loop
 from .road import bump_profile, bump_white_noise
-from .frequency import GRAVITY
 from .synthesis import Design
 
-SIM_OUTPUTS = ("FTD", "RTD", "FSD", "RSD", "HPA")
 # |lambda| * dt at the fastest closed-loop pole: well inside the RK4 stability
 # region (which reaches 2.78 on the real axis), small enough for 1e-6 accuracy.
 STEP_FACTOR = 0.25
@@ -57,30 +59,49 @@ def check_step(A: np.ndarray, dt: float, context: str = "simulation") -> float:
     return worst
 
 
+def rk4_matrices(A: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """One classical RK4 step of ``x' = A x + g(t)`` as ``x+ = Phi x + W0 g0 + Wm g_half + W1 g1``.
+
+    For a linear system the four stages are linear in ``x`` and the samples of
+    ``g`` at the step's start, middle and end; applying the stages to identity
+    matrices gives the step's matrices, so a run is one matrix-vector product
+    per step with exactly RK4's arithmetic.
+    """
+    n = A.shape[0]
+    eye, zero = np.eye(n), np.zeros((n, n))
+    h = 0.5 * dt
+
+    def step(x, g0, gm, g1):
+        k1 = A @ x + g0
+        k2 = A @ (x + h * k1) + gm
+        k3 = A @ (x + h * k2) + gm
+        k4 = A @ (x + dt * k3) + g1
+        return x + (dt / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
+
+    return step(eye, zero, zero, zero), step(zero, eye, zero, zero), step(zero, zero, eye, zero), step(zero, zero, zero, eye)
+
+
+def recurse(Phi: np.ndarray, F: np.ndarray, x0: np.ndarray | None = None) -> np.ndarray:
+    """``x[k+1] = Phi x[k] + F[k]`` from ``x[0] = x0`` (zero): states at the ``len(F) + 1`` steps."""
+    out = np.empty((F.shape[0] + 1, Phi.shape[0]))
+    out[0] = 0.0 if x0 is None else x0
+    PhiT = Phi.T
+    for k in range(F.shape[0]):
+        out[k + 1] = out[k] @ PhiT + F[k]
+    return out
+
+
 def rk4(A: np.ndarray, forcing: np.ndarray, dt: float, x0: np.ndarray | None = None) -> np.ndarray:
     """Classical RK4 for ``x' = A x + g(t)`` with ``g`` sampled every ``dt / 2``.
 
     ``forcing`` has shape ``(2 N + 1, n)``: samples at ``t_0, t_0 + dt/2, ...``.
     Returns the states at the ``N + 1`` full steps, shape ``(N + 1, n)``.
     """
-    n_half = forcing.shape[0]
-    if n_half % 2 != 1:
+    if forcing.shape[0] % 2 != 1:
         raise ValueError("forcing must have 2 N + 1 samples (full and half steps)")
-    steps = (n_half - 1) // 2
-    n = A.shape[0]
-    x = np.zeros(n) if x0 is None else np.asarray(x0, dtype=float).copy()
-    out = np.empty((steps + 1, n))
-    out[0] = x
-    h = 0.5 * dt
-    for k in range(steps):
-        g0, gm, g1 = forcing[2 * k], forcing[2 * k + 1], forcing[2 * k + 2]
-        k1 = A @ x + g0
-        k2 = A @ (x + h * k1) + gm
-        k3 = A @ (x + h * k2) + gm
-        k4 = A @ (x + dt * k3) + g1
-        x = x + (dt / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
-        out[k + 1] = x
-    return out
+    Phi, W0, Wm, W1 = rk4_matrices(A, dt)
+    F = forcing[:-1:2] @ W0.T + forcing[1::2] @ Wm.T + forcing[2::2] @ W1.T
+    return recurse(Phi, F, x0)
 
 
 def foh_discretise(A: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -103,138 +124,150 @@ def foh_discretise(A: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np
 def foh_simulate(A: np.ndarray, forcing: np.ndarray, dt: float) -> np.ndarray:
     """States at every sample of ``forcing`` (spacing ``dt``) by the exact FOH recursion."""
     Phi, G0, G1 = foh_discretise(A, dt)
-    out = np.zeros((forcing.shape[0], A.shape[0]))
-    for k in range(forcing.shape[0] - 1):
-        out[k + 1] = Phi @ out[k] + G0 @ forcing[k] + G1 @ forcing[k + 1]
-    return out
+    return recurse(Phi, forcing[:-1] @ G0.T + forcing[1:] @ G1.T)
 
 
-def choose_step(A: np.ndarray, bump_period: float, preview_time: float) -> tuple[float, int]:
-    """Step ``dt`` and preview quadrature intervals ``M`` (even, ``t_p = M dt / 2``).
-
-    ``dt`` is the smaller of ``STEP_FACTOR / max|lambda|`` and
-    ``bump_period / STEPS_PER_BUMP``, shrunk so the preview window is an even
-    number of half steps (Simpson's rule on the half-step grid).
-    """
+def choose_step(A: np.ndarray, bump_period: float) -> float:
+    """Step ``dt`` (s): the smaller of ``STEP_FACTOR / max|lambda|`` and ``bump_period / STEPS_PER_BUMP``."""
     fastest = float(np.abs(np.linalg.eigvals(A)).max())
-    dt = min(STEP_FACTOR / fastest, bump_period / STEPS_PER_BUMP)
-    if preview_time <= 0:
-        return dt, 0
-    intervals = int(np.ceil(2.0 * preview_time / dt))
-    intervals += intervals % 2
-    return 2.0 * preview_time / intervals, intervals
+    return min(STEP_FACTOR / fastest, bump_period / STEPS_PER_BUMP)
 
 
 def simpson_weights(intervals: int, h: float) -> np.ndarray:
+    """Composite Simpson weights on ``intervals + 1`` equally spaced nodes (``intervals`` even)."""
     w = np.ones(intervals + 1)
     w[1:-1:2], w[2:-1:2] = 4.0, 2.0
     return w * h / 3.0
 
 
+def preview_kernels(K: np.ndarray, H: np.ndarray, window: float, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes ``s`` over ``[0, window]`` (an even number of intervals, about ``spacing`` apart) and the
+    Simpson-weighted kernels ``w_k e^{K s_k} H`` of eq 83, shape (nodes, kernel states)."""
+    intervals = max(2, int(np.ceil(window / spacing)))
+    intervals += intervals % 2
+    h = window / intervals
+    step = sla.expm(K * h)
+    kernels = np.empty((intervals + 1, H.size))
+    kernels[0] = H
+    for k in range(intervals):
+        kernels[k + 1] = step @ kernels[k]
+    return np.arange(intervals + 1) * h, kernels * simpson_weights(intervals, h)[:, None]
+
+
+def preview_signal(loop: ClosedLoop, noise: Callable[[int, np.ndarray], np.ndarray], t: np.ndarray, spacing: float,
+                   support: Callable[[int, float], tuple[float, float]] | None = None) -> np.ndarray:
+    """``r(t)`` of eq 83 at the times ``t`` from the known future white noises ``noise(channel, times)``.
+
+    ``support(channel, window)`` may bound the times where the channel's
+    previewed noise is nonzero (a bump), so the quadrature runs only there.
+    """
+    r = np.zeros((t.size, loop.K.shape[0]))
+    for c in loop.previewed():
+        window = float(loop.windows[c])
+        s, kernels = preview_kernels(loop.K, loop.H[:, c], window, spacing)
+        rows = np.arange(t.size)
+        if support is not None:
+            lo, hi = support(c, window)
+            rows = np.nonzero((t >= lo - window) & (t <= hi))[0]
+        if rows.size:
+            r[rows] += noise(c, t[rows, None] + s[None, :]) @ kernels
+    return r
+
+
 @dataclass(frozen=True)
 class BumpResponse:
-    """Time histories on the full-step grid: time (s), road (m), outputs (SI; HPA in g)."""
+    """Time histories on the full-step grid: time (s), road (m), outputs (reporting units: m, HPA in g).
+
+    ``exit_time`` is when the bump has left the rear wheel (s).
+    """
 
     system: str
     time: np.ndarray
     road_front: np.ndarray
     road_rear: np.ndarray
     outputs: dict
-    inputs: np.ndarray
     dt: float
+    exit_time: float
 
 
-def bump_response(
-    vehicle: Vehicle,
-    road: Road,
-    bump: Bump,
-    speed: float,
-    duration: float,
-    design: Design | None = None,
-    preview_time: float | None = None,
-    dt: float | None = None,
-    method: str = "rk4",
-) -> BumpResponse:
-    """Simulate the passive car (``design=None``) or a design over the bump.
+def bump_response(case: Case, bump: Bump, speed: float, duration: float, design: Design | None = None,
+                  preview_time: float = 0.0, dt: float | None = None, method: str = "rk4",
+                  outputs: tuple[str, ...] = CRITERIA) -> BumpResponse:
+    """Simulate the passive car (``design=None``) or a design over the bump for ``duration`` (s).
 
-    ``preview_time`` (s) overrides the design's; ``dt`` overrides the chosen
-    step (it is still checked); ``method`` is ``"rk4"`` or ``"foh"`` (exact
-    discretisation, for cross-checks).
+    The front wheel meets the bump ``Lb1 / v`` after the start, the rear one
+    ``tau`` later; look-ahead systems preview ``preview_time`` (s). ``dt``
+    overrides the chosen step (it is still checked); ``method`` is ``"rk4"``
+    or ``"foh"`` (exact discretisation of a piecewise-linear forcing, for
+    cross-checks).
     """
     speed = check_speed(speed)
+    loop = system_loop(case, speed, design, preview_time, outputs)
     sid = design.system.id if design is not None else "passive"
-    truth = truth_model(vehicle, road, speed, design)
-    Cx, Cu, _ = truth.output_matrices(SIM_OUTPUTS)
-    A = truth.A if design is None else truth.A - truth.B @ design.K1
-    tp = 0.0
-    if design is not None and design.system.la:
-        tp = design.preview_time if preview_time is None else check_preview_time(preview_time)
-    tau = vehicle.delay(speed)
-    step, intervals = choose_step(A, bump.Lb / speed, tp)
-    if dt is not None:
-        step, intervals = dt, (int(round(2 * tp / dt)) if tp > 0 else 0)
-        if tp > 0 and (intervals % 2 or not np.isclose(intervals * dt / 2, tp)):
-            raise StepError(f"{sid}: dt = {dt:g} s must divide the preview window {tp:g} s into an even number of half steps")
-    check_step(A, step, f"{sid} at {speed:g} m/s, t_p = {tp:g} s")
+    tau = case.vehicle.delay(speed)
+    step = choose_step(loop.A, bump.Lb / speed) if dt is None else float(dt)
+    check_step(loop.A, step, f"{sid} at {speed:g} m/s, t_p = {preview_time:g} s")
     steps = int(np.ceil(duration / step))
     h = step / 2
-    t_half = np.arange(2 * steps + 1 + intervals) * h
-    xi = np.stack([bump_white_noise(bump, road, speed, t_half), bump_white_noise(bump, road, speed, t_half, tau)], axis=1)
-    forcing = xi[: 2 * steps + 1] @ truth.D.T
-    r = None
-    if tp > 0:
-        prev_cols = [truth.disturbances.index(d) for d in design.model.disturbances]
-        kernels = np.empty((intervals + 1, truth.n, len(prev_cols)))
-        kernels[0] = design.P @ design.model.D
-        Eh = sla.expm(design.Ac.T * h)
-        for k in range(intervals):
-            kernels[k + 1] = Eh @ kernels[k]
-        from scipy.signal import fftconvolve  # heavy import, only needed with preview
+    t_half = np.arange(2 * steps + 1) * h
+    delays = (0.0, tau)  # the front and rear channels meet the bump tau apart
 
-        weighted = kernels * simpson_weights(intervals, h)[:, None, None]
-        # r[j] = sum_k weighted[k] xi_prev[j + k]: a correlation along time, done by FFT
-        r = fftconvolve(xi[:, None, prev_cols], weighted[::-1], mode="valid", axes=0).sum(axis=2)[: 2 * steps + 1]
-        forcing = forcing - r @ (truth.B @ design.K2).T
+    def noise(channel, times):
+        return bump_white_noise(bump, case.road, speed, times, delays[channel])
+
+    def support(channel, window):
+        start = bump.Lb1 / speed + delays[channel]
+        return start, start + bump.Lb / speed
+
+    xi = np.stack([noise(0, t_half), noise(1, t_half)], axis=1)
+    forcing = xi @ loop.D.T
+    r = None
+    if loop.has_preview:
+        r = preview_signal(loop, noise, t_half, h, support)
+        forcing -= r @ loop.G.T
     if method == "rk4":
-        X = rk4(A, forcing, step)
-        r_full = r[::2] if r is not None else None
+        X = rk4(loop.A, forcing, step)
     elif method == "foh":
-        X = foh_simulate(A, forcing[::2], step)
-        r_full = r[::2] if r is not None else None
+        X = foh_simulate(loop.A, forcing[::2], step)
     else:
         raise ValueError(f"method {method!r} is not 'rk4' or 'foh'")
-    u = np.zeros((X.shape[0], len(truth.inputs)))
-    if design is not None:
-        u = -X @ design.K1.T
-        if r_full is not None:
-            u -= r_full @ design.K2.T
-    Y = X @ Cx.T + u @ Cu.T
+    Y = X @ loop.C.T
+    if r is not None:
+        Y -= r[::2] @ loop.Cr.T
     time = np.arange(X.shape[0]) * step
-    outputs = {name: Y[:, i] / (GRAVITY if name == "HPA" else 1.0) for i, name in enumerate(SIM_OUTPUTS)}
-    return BumpResponse(
-        sid, time, bump_profile(bump, speed, time), bump_profile(bump, speed, time, tau), outputs, u, step
-    )
+    out = {name: Y[:, i] * scale(name) for i, name in enumerate(outputs)}
+    exit_time = (bump.Lb1 + bump.Lb) / speed + tau
+    return BumpResponse(sid, time, bump_profile(bump, speed, time), bump_profile(bump, speed, time, tau), out, step, exit_time)
 
 
-def peak_table(responses: list[BumpResponse], settle_fraction: float = 0.05) -> list[dict]:
-    """Peak, time of peak, peak-to-peak and settling time of each output.
+def peak_table(responses: list[BumpResponse], settle_fraction: float = 0.05, censor_fraction: float = 0.1) -> list[dict]:
+    """Peak, time of peak, peak-to-peak, settling time and residual RMS of each output.
 
     The settling time is the last instant (s from the start of the run) at
-    which the signal exceeds ``settle_fraction`` of its own peak.
+    which the signal exceeds ``settle_fraction`` of its own peak; it is
+    ``censored`` when that instant falls in the last ``censor_fraction`` of
+    the run (the run, ``end_s`` long, ended before the signal settled). ``residual_rms`` is the
+    RMS of the signal after the bump has left the rear wheel.
     """
     rows = []
     for resp in responses:
+        end = float(resp.time[-1])
+        after = resp.time >= resp.exit_time
         for name, y in resp.outputs.items():
             peak_idx = int(np.argmax(np.abs(y)))
             peak = float(np.abs(y[peak_idx]))
             above = np.nonzero(np.abs(y) > settle_fraction * peak)[0]
+            settle = float(resp.time[above[-1]]) if above.size else 0.0
             rows.append({
                 "system": resp.system,
                 "signal": name,
                 "peak": peak,
                 "t_peak_s": float(resp.time[peak_idx]),
                 "peak_to_peak": float(y.max() - y.min()),
-                "settle_time_s": float(resp.time[above[-1]]) if above.size else 0.0,
+                "settle_time_s": settle,
+                "censored": bool(settle >= (1.0 - censor_fraction) * end),
+                "end_s": end,
+                "residual_rms": float(np.sqrt(np.mean(y[after] ** 2))) if after.any() else 0.0,
                 "final_abs": float(abs(y[-1])),
             })
     return rows

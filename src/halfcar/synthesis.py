@@ -8,16 +8,17 @@ equation with the cross term through scipy and checks the answer.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
 
-from .augment import augmented
-from .linear import StateSpace
-from .params import Road, Vehicle, Weights, check_preview_time
+from .augment import design_model
+from .case import Case
+from .linear import StateSpace, from_dict, to_dict
+from .params import Weights
 from .readings import Readings
-from .systems import System, get
+from .systems import System, from_dict as system_from_dict, get
 
 
 class SynthesisError(RuntimeError):
@@ -66,6 +67,8 @@ def _stabilisable(A: np.ndarray, B: np.ndarray, tol: float = 1e-9) -> bool:
 
 @dataclass(frozen=True)
 class LqrSolution:
+    """Riccati solution ``P``, gain ``K`` (``u = -K x``), closed loop ``Ac = A - B K`` and the checks of :func:`lqr`."""
+
     P: np.ndarray
     K: np.ndarray
     Ac: np.ndarray
@@ -125,13 +128,13 @@ def lqr(A, B, Q, R, N, *, context: str = "design", residual_tol: float = 1e-8) -
 class Design:
     """A synthesised controller: ``u = -K1 x - K2 r`` (eq 78-80).
 
-    ``model`` is the design model (eq 59 or 71); ``preview_time`` is zero for
-    systems without look-ahead preview.
+    ``model`` is the design model (eq 59 or 71). The gains do not depend on
+    the preview time: look-ahead enters only through ``r`` (eq 83), which the
+    evaluation builds for the preview time it is given.
     """
 
     system: System
     speed: float
-    preview_time: float
     model: StateSpace
     Q: np.ndarray
     R: np.ndarray
@@ -142,51 +145,37 @@ class Design:
     Ac: np.ndarray
     checks: dict
     readings: Readings
+    weights: Weights
 
     @property
     def closed_loop_eigenvalues(self) -> np.ndarray:
         return np.linalg.eigvals(self.Ac)
 
 
-def design(
-    system: System | str,
-    vehicle: Vehicle,
-    road: Road,
-    weights: dict[str, Weights] | Weights,
-    speed: float,
-    preview_time: float = 0.0,
-    readings: Readings = Readings(),
-) -> Design:
-    """Synthesise the controller of ``system`` at ``speed`` (m/s).
-
-    ``weights`` is either the family's :class:`Weights` or the mapping of
-    both families as loaded by :func:`halfcar.params.load_weights`.
-    ``preview_time`` (s) is kept only for systems with look-ahead preview.
-    """
-    sys = get(system) if isinstance(system, str) else system
+def design(system: System | str, case: Case, speed: float) -> Design:
+    """Synthesise the controller of ``system`` at ``speed`` (m/s) for ``case`` (its vehicle, road, weights, readings)."""
+    sys = get(system)
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
-    w = weights[sys.plant] if isinstance(weights, dict) else weights
-    preview_time = check_preview_time(preview_time) if sys.la else 0.0
-    model = augmented(sys.plant, vehicle, road, speed, cr=sys.cr, readings=readings)
+    readings = case.readings
+    w = case.weights[sys.plant]
+    model = design_model(sys, case.vehicle, case.road, speed, readings)
     Q, R, N = cost_matrices(model, w, readings)
     context = f"{sys.id} at {speed:g} m/s"
     sol = lqr(model.A, model.B, Q, R, N, context=context)
     K2 = np.linalg.solve(R, model.B.T)
-    return Design(sys, speed, preview_time, model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings)
+    return Design(sys, float(speed), model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings, w)
 
 
 def design_to_dict(d: Design) -> dict:
     """Everything a downstream job needs to use the design, JSON-ready."""
-    from .linear import to_dict
-
     eigs = d.closed_loop_eigenvalues
     order = np.lexsort((eigs.imag, eigs.real))
     return {
-        "system": d.system.id,
+        "system": d.system.as_dict(),
         "speed": d.speed,
-        "preview_time": d.preview_time,
         "readings": d.readings.as_dict(),
+        "weights": asdict(d.weights),
         "model": to_dict(d.model),
         "Q": d.Q, "R": d.R, "N": d.N, "P": d.P, "K1": d.K1, "K2": d.K2,
         "checks": d.checks,
@@ -196,11 +185,9 @@ def design_to_dict(d: Design) -> dict:
 
 def design_from_dict(data: dict) -> Design:
     """Rebuild a :class:`Design` from :func:`design_to_dict` output."""
-    from .linear import from_dict
-
     model = from_dict(data["model"])
     arr = {k: np.asarray(data[k], dtype=float) for k in ("Q", "R", "N", "P", "K1", "K2")}
     Ac = model.A - model.B @ arr["K1"]
-    return Design(get(data["system"]), float(data["speed"]), float(data["preview_time"]), model,
+    return Design(system_from_dict(data["system"]), float(data["speed"]), model,
                   arr["Q"], arr["R"], arr["N"], arr["P"], arr["K1"], arr["K2"], Ac, dict(data["checks"]),
-                  Readings(**data["readings"]))
+                  Readings(**data["readings"]), Weights(**data["weights"]))

@@ -5,13 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .case import Case
+from .criteria import CRITERIA, unit
 from .linear import StateSpace
 from .modal import modes
-from .params import Road, Vehicle
-from .readings import Readings
-from .frequency import CRITERIA, UNITS, lyapunov_rms, spectra
+from .moments import covariance_rms
+from .params import Vehicle
+from .psd import spectra
 
 TABLE5_ROAD = "exact"
+CROSS_CHECK_ROADS = ("exact", "pade", "independent")
 
 
 def table4(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
@@ -27,23 +30,24 @@ def mode_shapes(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
                          for md in modes(model, vehicle)])
 
 
-def table5(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, readings: Readings = Readings()) -> pd.DataFrame:
-    """Passive RMS over the band on the exact-delay road (DESIGN.md columns)."""
-    rms = spectra(vehicle, road, speed, omega, TABLE5_ROAD, readings=readings).rms
-    return pd.DataFrame([{"criterion": c, "unit": UNITS[c], "rms": rms[c]} for c in CRITERIA])
+def table5(case: Case, speed: float) -> pd.DataFrame:
+    """Passive RMS over the band on the exact-delay road (columns criterion, unit, rms)."""
+    rms = spectra(case, speed, TABLE5_ROAD).rms
+    return pd.DataFrame([{"criterion": c, "unit": unit(c), "rms": rms[c]} for c in CRITERIA])
 
 
-def passive_cross_check(vehicle: Vehicle, road: Road, speed: float, omega: np.ndarray, wide_omega: np.ndarray,
-                        readings: Readings = Readings()) -> pd.DataFrame:
-    """Band RMS, wide-band PSD integral and exact Lyapunov RMS on the finite-dimensional roads."""
+def passive_cross_check(case: Case, speed: float, wide_omega: np.ndarray) -> pd.DataFrame:
+    """Band RMS, wide-band PSD integral and the exact covariance RMS of the passive car on each road."""
     rows = []
-    for mode in ("pade", "independent"):
-        band = spectra(vehicle, road, speed, omega, mode, readings=readings).rms
-        wide = spectra(vehicle, road, speed, wide_omega, mode, readings=readings).rms
-        lyap = lyapunov_rms(vehicle, road, speed, mode, readings=readings)
+    wide = case.replace(omega=wide_omega)
+    band = spectra(case, speed, CROSS_CHECK_ROADS)
+    broad = spectra(wide, speed, CROSS_CHECK_ROADS, convergence_tol=None)
+    for road in CROSS_CHECK_ROADS:
+        exact = covariance_rms(case, speed, road)
         for c in CRITERIA:
-            rows.append({"road": mode, "criterion": c, "unit": UNITS[c], "band_rms": band[c], "wide_band_rms": wide[c],
-                         "lyapunov_rms": lyap[c], "wide_vs_lyapunov_rel": wide[c] / lyap[c] - 1.0})
+            rows.append({"road": road, "criterion": c, "unit": unit(c), "band_rms": band[road].rms[c],
+                         "wide_band_rms": broad[road].rms[c], "covariance_rms": exact[c],
+                         "wide_vs_covariance_rel": broad[road].rms[c] / exact[c] - 1.0})
     return pd.DataFrame(rows)
 
 

@@ -1,52 +1,64 @@
-# Shared names, paths and parameters of the rules.
+# Shared names, paths and parameters of the rules (no rules here): every path comes from the run's plan.
 import glob
-import math
+import sys
 import shutil
-from pathlib import Path
 
-DERIVED = "data/derived"
-LOGS = f"{DERIVED}/logs"
-DATA = {key: config[key] for key in ("vehicle", "road", "bump", "weights", "reference", "claims")}
+from halfcar.glue.dag import Plan
+from halfcar.glue.provenance import git_state
+from halfcar.glue.settings import DATA_FILE_KEYS
 
-CONTROLLED = ["sa_ic", "sa_ic_cr", "sa_ic_la", "sa_ic_cr_la", "fa_ic", "fa_ic_cr", "fa_ic_la", "fa_ic_cr_la"]
-SPEED_SWEEP_SYSTEMS = ["passive", "sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"]
-PREVIEW_SWEEP_SYSTEMS = ["sa_ic_cr_la", "fa_ic_cr_la"]
-BUMP_SYSTEMS = ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic", "fa_ic_cr_la"]
+PLAN = Plan(config)
+LAYOUT = PLAN.layout
+V = PLAN.v
+DATA = {key: config[key] for key in DATA_FILE_KEYS}
+LOGS = PLAN.derived("logs")
+PREFLIGHT = PLAN.derived("preflight.json")
 
-FIGURES = ["fig_passive_psd", "fig4_psd_passive_active", "fig5_rms_improvements", "fig6_rsd_vs_speed",
-           "fig7_psd_preview", "fig8_improvement_vs_preview_time", "fig9_bump_response"]
-ALL_FIGURES = expand("figures/{name}.{ext}", name=FIGURES, ext=["png", "pdf"])
-ALL_TABLES = [
-    "report/tables/table4_passive_modes.csv",
-    "report/tables/table5_passive_rms.csv",
-    "report/tables/rms_v20.csv",
-    "report/tables/bump_peaks.csv",
-    "report/tables/ambiguities.csv",
-    "report/tables/rho_r_search.csv",
-    "report/tables/claims.csv",
-]
+# Parameter groups (a change of any of them reruns the rules that take it).
+CASE = {key: config[key] for key in ("band_hz", "n_freq", "readings")}
+NOMINAL = {key: config[key] for key in ("speed", "preview_time")}
+SWEEPS = {key: config[key] for key in ("speeds", "preview_times")}
+BUMP = {key: config[key] for key in ("bump_speed", "bump_preview_time", "bump_duration")}
+SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS}
+
+# The code each wing runs, as rule inputs: editing the science reruns the computations,
+# editing the plotting reruns only the figures.
+LIB = "src/halfcar"
+SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json"))
+GLUE_CODE = sorted(glob.glob(f"{LIB}/glue/*.py"))
+EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
+COMPUTE_CODE = SCIENCE_CODE + GLUE_CODE
+PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/criteria.py", f"{LIB}/systems.py",
+             f"{LIB}/systems.yaml", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py", f"{LIB}/glue/dag.py", "workflow/figures.yaml"]
+REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
+
+# The tables of the report (and of `snakemake --report`), by key.
+REPORT_TABLES = {
+    "table4": PLAN.table("table4_passive_modes.csv"),
+    "table4_compare": PLAN.table("table4_compare.csv"),
+    "shapes": PLAN.table("table4_mode_shapes.csv"),
+    "table5": PLAN.table("table5_passive_rms.csv"),
+    "table5_compare": PLAN.table("table5_compare.csv"),
+    "cross_check": PLAN.table("passive_cross_check.csv"),
+    "rms": PLAN.table(f"rms_v{V}.csv"),
+    "design_checks": PLAN.table("design_checks.csv"),
+    "exact_preview": PLAN.table(f"exact_preview_v{V}.csv"),
+    "bump_peaks": PLAN.table("bump_peaks.csv"),
+    "bump_integrator": PLAN.table("bump_integrator_check.csv"),
+    "rho_search": PLAN.table("rho_r_search.csv"),
+    "calibration_check": PLAN.table("calibration_check.csv"),
+    "claims": PLAN.table("claims.csv"),
+    "ambiguities": PLAN.table("ambiguities.csv"),
+    "hpa_readings": PLAN.table("hpa_readings.csv"),
+    "pade_order": PLAN.table(f"pade_order_v{V}.csv"),
+    "actuator_cost": PLAN.table(f"actuator_cost_v{V}.csv"),
+    "monte_carlo": PLAN.table(f"monte_carlo_v{V}.csv"),
+    "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
+}
 HAVE_PDFLATEX = shutil.which("pdflatex") is not None and shutil.which("latexmk") is not None
-PDF_TARGETS = ["report/report.pdf"] if HAVE_PDFLATEX else []
+REPORT_OUTPUTS = [f"{LAYOUT.report}/report.md", f"{LAYOUT.report}/report.tex", f"{LAYOUT.report}/provenance.json"]
+REPORT_OUTPUTS += [f"{LAYOUT.report}/report.pdf"] if HAVE_PDFLATEX else []
 if not HAVE_PDFLATEX:
     print("halfcar: pdflatex/latexmk not found, building report.md and report.tex only. For the PDF: "
           "apt-get install texlive-latex-base texlive-latex-recommended latexmk lmodern", file=sys.stderr)
-
-
-def settings(*keys):
-    """The config values a rule depends on, as params (a change reruns the rule)."""
-    return {key: config[key] for key in keys}
-
-# The rho_R search evaluates hundreds of designs; a coarser grid keeps it quick
-# (its RMS agree with the full grid to about 1e-4 relative, far below the scores' scale),
-# with at least 160 points per decade of the band.
-SEARCH_N_FREQ = max(400, math.ceil(160 * math.log10(config["band_hz"][1] / config["band_hz"][0])))
-
-# Library code as rule inputs, so that editing the science reruns the
-# computations and editing only the plotting reruns only the figures.
-LIB = "src/halfcar"
-PLOT_CODE = [f"{LIB}/plotting.py", f"{LIB}/io.py"]
-REPORT_CODE = [f"{LIB}/report.py", f"{LIB}/io.py"]
-SCIENCE_CODE = sorted(
-    f for f in glob.glob(f"{LIB}/*.py") + glob.glob(f"{LIB}/schemas/*.json")
-    if Path(f).name not in ("plotting.py", "report.py", "bench.py", "__init__.py")
-)
+GIT = git_state(workflow.basedir)

@@ -1,39 +1,38 @@
-
-
-REPORT_INPUTS = {
-    "rms": "report/tables/rms_v20.csv",
-    "claims": "report/tables/claims.csv",
-    "table4_compare": "report/tables/table4_compare.csv",
-    "table5_compare": "report/tables/table5_compare.csv",
-    "hpa_readings": "report/tables/hpa_readings.csv",
-    "design_checks": "report/tables/design_checks.csv",
-    "bump_peaks": "report/tables/bump_peaks.csv",
-    "bump_integrator": "report/tables/bump_integrator_check.csv",
-    "cross_check": "report/tables/passive_cross_check.csv",
-    "ambiguities": "report/tables/ambiguities.csv",
-    "rho_search": "report/tables/rho_r_search.csv",
-}
-# Committed snapshot of `make bench` (timings vary between runs, so the report
-# quotes a fixed record rather than a fresh measurement).
-BENCH_SNAPSHOT = {f"bench_{k}": f"report/benchmarks/{k}.json" for k in ("engine", "pipeline", "sweeps")
-                  if Path(f"report/benchmarks/{k}.json").is_file()}
+rule provenance:
+    """What this run used: every data file with its SHA-256, the effective settings, the git commit and the versions."""
+    input:
+        **DATA,
+    output:
+        report(f"{LAYOUT.report}/provenance.json", caption="../report/provenance.rst", category="Provenance"),
+    params:
+        run=config["run"],
+        settings=SETTINGS,
+        git=GIT,
+    log:
+        f"{LOGS}/provenance.log",
+    script:
+        "../scripts/provenance.py"
 
 
 rule report:
     """The Markdown and LaTeX report, every number read from generated files."""
     input:
         code=REPORT_CODE,
-        **REPORT_INPUTS,
-        **BENCH_SNAPSHOT,
-        figures=ALL_FIGURES,
+        **REPORT_TABLES,
+        provenance=f"{LAYOUT.report}/provenance.json",
+        figures=PLAN.all_figures(),
         md_template="report/templates/report.md.j2",
         tex_template="report/templates/report.tex.j2",
+        captions=[f"workflow/report/{f.file}.rst" for f in PLAN.figures],
+        bench=ancient(glob.glob("report/benchmarks/*.json")),
+        study=ancient(glob.glob("report/studies/table1_pm10/claims_robustness.csv")),
     output:
-        md="report/report.md",
-        tex="report/report.tex",
+        md=f"{LAYOUT.report}/report.md",
+        tex=f"{LAYOUT.report}/report.tex",
     params:
-        tables=list(REPORT_INPUTS) + list(BENCH_SNAPSHOT),
-        **settings("speed", "preview_time", "band_hz", "n_freq", "bump_speed", "bump_preview_time"),
+        tables=list(REPORT_TABLES),
+        settings=SETTINGS,
+        layout=vars(LAYOUT),
     log:
         f"{LOGS}/report.log",
     script:
@@ -43,13 +42,15 @@ rule report:
 rule pdf:
     """Compile the LaTeX report (needs pdflatex and latexmk)."""
     input:
-        tex="report/report.tex",
-        figures=ALL_FIGURES,
+        tex=f"{LAYOUT.report}/report.tex",
+        figures=PLAN.all_figures(),
     output:
-        "report/report.pdf",
+        f"{LAYOUT.report}/report.pdf",
+    params:
+        folder=LAYOUT.report,
     log:
         f"{LOGS}/pdf.log",
     shell:
-        "cd report && SOURCE_DATE_EPOCH=${{SOURCE_DATE_EPOCH:-1700000000}} FORCE_SOURCE_DATE=1 "
-        "latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=build report.tex > ../{log} 2>&1 "
-        "&& mv build/report.pdf report.pdf"
+        "( cd {params.folder} && SOURCE_DATE_EPOCH=${{SOURCE_DATE_EPOCH:-1700000000}} FORCE_SOURCE_DATE=1 "
+        "latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=build report.tex ) > {log} 2>&1 "
+        "&& mv {params.folder}/build/report.pdf {output}"

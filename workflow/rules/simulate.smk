@@ -1,18 +1,20 @@
 rule simulate:
-    """RK4 response to the sine bump (section 4.2), checked against an exact discretisation."""
+    """RK4 response to the sine bump (section 4.2), checked against an exact discretisation on a finer grid."""
     input:
-        code=SCIENCE_CODE,
+        code=COMPUTE_CODE,
+        preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         bump=DATA["bump"],
         weights=DATA["weights"],
     output:
-        histories=f"{DERIVED}/sim/bump_histories.csv",
-        peaks="report/tables/bump_peaks.csv",
-        checks="report/tables/bump_integrator_check.csv",
+        histories=PLAN.data("bump_histories")[0],
+        peaks=REPORT_TABLES["bump_peaks"],
+        checks=REPORT_TABLES["bump_integrator"],
     params:
-        systems=BUMP_SYSTEMS,
-        **settings("bump_speed", "bump_preview_time", "bump_duration", "readings"),
+        **CASE,
+        **BUMP,
+        systems=PLAN.bump_systems,
     log:
         f"{LOGS}/simulate.log",
     script:

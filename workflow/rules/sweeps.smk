@@ -1,36 +1,71 @@
-rule speed_sweep:
-    """RMS against speed for one system (Fig 6); one design per speed, vectorised over frequency."""
-    input:
-        code=SCIENCE_CODE,
-        vehicle=DATA["vehicle"],
-        road=DATA["road"],
-        weights=DATA["weights"],
-    output:
-        f"{DERIVED}/sweeps/speed_{{system}}.csv",
-    wildcard_constraints:
-        system="|".join(SPEED_SWEEP_SYSTEMS),
-    params:
-        **settings("speeds", "band_hz", "n_freq", "readings"),
-    log:
-        f"{LOGS}/speed_sweep_{{system}}.log",
-    script:
-        "../scripts/speed_sweep.py"
+# Speed sweeps (Fig 6) and preview-time sweeps (Fig 8), vectorised over frequency inside each job.
+# fanout: per_system gives one job per system and sweep (a cluster); grouped one job per sweep.
+SWEEP_INPUTS = dict(code=COMPUTE_CODE, preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
 
+if config["fanout"] == "per_system":
 
-rule preview_sweep:
-    """RMS against look-ahead preview time for one system (Fig 8)."""
-    input:
-        code=SCIENCE_CODE,
-        vehicle=DATA["vehicle"],
-        road=DATA["road"],
-        weights=DATA["weights"],
-    output:
-        f"{DERIVED}/sweeps/preview_{{system}}.csv",
-    wildcard_constraints:
-        system="|".join(PREVIEW_SWEEP_SYSTEMS),
-    params:
-        **settings("speed", "preview_times", "band_hz", "n_freq", "readings"),
-    log:
-        f"{LOGS}/preview_sweep_{{system}}.log",
-    script:
-        "../scripts/preview_sweep.py"
+    rule speed_sweep:
+        """RMS of one system against speed, three modes; one design per speed."""
+        input:
+            **SWEEP_INPUTS,
+        output:
+            PLAN.speed_sweep("{system}"),
+        wildcard_constraints:
+            system="|".join(PLAN.speed_systems),
+        params:
+            **CASE,
+            **NOMINAL,
+            **SWEEPS,
+        log:
+            f"{LOGS}/speed_sweep_{{system}}.log",
+        script:
+            "../scripts/sweeps.py"
+
+    rule preview_sweep:
+        """RMS of one look-ahead system against preview time, three modes; the gains do not depend on t_p."""
+        input:
+            **SWEEP_INPUTS,
+        output:
+            PLAN.preview_sweep("{system}"),
+        wildcard_constraints:
+            system="|".join(PLAN.preview_systems),
+        params:
+            **CASE,
+            **NOMINAL,
+            **SWEEPS,
+        log:
+            f"{LOGS}/preview_sweep_{{system}}.log",
+        script:
+            "../scripts/sweeps.py"
+
+else:
+
+    rule speed_sweeps:
+        """RMS of every swept system against speed, three modes; one design per system and speed."""
+        input:
+            **SWEEP_INPUTS,
+        output:
+            [PLAN.speed_sweep(s) for s in PLAN.speed_systems],
+        params:
+            **CASE,
+            **NOMINAL,
+            **SWEEPS,
+        log:
+            f"{LOGS}/speed_sweeps.log",
+        script:
+            "../scripts/sweeps.py"
+
+    rule preview_sweeps:
+        """RMS of every look-ahead system against preview time, three modes."""
+        input:
+            **SWEEP_INPUTS,
+        output:
+            [PLAN.preview_sweep(s) for s in PLAN.preview_systems],
+        params:
+            **CASE,
+            **NOMINAL,
+            **SWEEPS,
+        log:
+            f"{LOGS}/preview_sweeps.log",
+        script:
+            "../scripts/sweeps.py"

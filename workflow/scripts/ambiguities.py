@@ -1,25 +1,26 @@
-"""The ambiguity register (report/tables/ambiguities.csv) with generated effects."""
+"""The ambiguity register (ambiguities.csv) with generated effects, the HPA readings and the sensitivity runs."""
 import pandas as pd
 import yaml
 
-from halfcar.ambiguity import hpa_readings
-from halfcar.io import markdown_table, write_csv, write_text
+from halfcar.evidence.register import Context, build_register
+from halfcar.evidence.sensitivity import hpa_readings
+from halfcar.glue.io import write_csv, write_text
+from halfcar.glue.job import case_of, job
 from halfcar.params import load_bump
-from halfcar.pipeline import grid, job, readings, vehicle_road, weights
-from halfcar.register import build_register
+from halfcar.presentation.tables import markdown_table
+from halfcar.systems import load_systems
 
 
 def main(sm, log):
-    vehicle, road = vehicle_road(sm.input)
-    p = sm.params
-    omega = grid(p)
-    paper_hpa = yaml.safe_load(open(sm.input.reference))["table5"]["rms"]["HPA"]["value"]
-    hpa = hpa_readings(vehicle, road, p.speed, omega, paper_hpa)
+    p, i = sm.params, sm.input
+    case = case_of(i, p)
+    paper_hpa = yaml.safe_load(open(i.reference))["table5"]["rms"]["HPA"]["value"]
+    hpa = hpa_readings(case, p.speed, paper_hpa)
     write_csv(sm.output.hpa, hpa)
-    entries = yaml.safe_load(open(sm.input.entries))
-    register, runs = build_register(entries, vehicle, road, weights(sm.input), load_bump(sm.input.bump), p.speed, p.preview_time,
-                                    p.bump_speed, p.bump_preview_time, omega, readings(p), pd.read_csv(sm.input.rho_search),
-                                    hpa, pd.read_csv(sm.input.shapes), paper_hpa, pd.read_csv(sm.input.rms))
+    tables = {key: pd.read_csv(i[key]) for key in ("rho_search", "calibration_check", "shapes", "rms", "bump_peaks", "actuator_cost")}
+    tables["hpa_readings"] = hpa
+    ctx = Context(case, load_bump(i.bump), load_systems(), p.speed, p.preview_time, p.bump_speed, p.bump_preview_time, tables)
+    register, runs = build_register(yaml.safe_load(open(i.entries)), ctx)
     write_csv(sm.output.register, register)
     write_csv(sm.output.sensitivity, runs)
     write_text(sm.output.md, markdown_table(register[["id", "reading_chosen", "effect"]]) + "\n")

@@ -1,16 +1,44 @@
-"""Render report/report.md and report/report.tex from the generated tables."""
-from halfcar.io import write_text
-from halfcar.pipeline import job
-from halfcar.report import load_context, render
+"""Render the report (Markdown and LaTeX) from the generated tables, figures and provenance."""
+import json
+import os
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from halfcar.evidence.claims import CALIBRATED, VALIDATED, verdict_counts
+from halfcar.glue.dag import Plan
+from halfcar.glue.io import write_text
+from halfcar.glue.job import job
+from halfcar.presentation.report import context, render
+
+
+def caption(path: Path) -> str:
+    return " ".join(line.strip() for line in path.read_text().splitlines() if line.strip())
 
 
 def main(sm, log):
-    paths = {k: sm.input[k] for k in sm.params.tables}
-    settings = {k: sm.params[k] for k in ("speed", "preview_time", "band_hz", "n_freq", "bump_speed", "bump_preview_time")}
-    context = load_context(paths, settings)
-    write_text(sm.output.md, render(sm.input.md_template, context, "md"))
-    write_text(sm.output.tex, render(sm.input.tex_template, context, "tex"))
-    log.info("claims %s", context["counts"])
+    plan = Plan(sm.config)
+    tables = {key: pd.read_csv(sm.input[key]) for key in sm.params.tables}
+    ledger = tables["claims"]
+    rules = yaml.safe_load(open(sm.config["wording_rules"]))
+    evidence = {
+        "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
+        "n_validated": int((ledger.basis == VALIDATED).sum()), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
+        "fragile": ledger[(ledger.basis == VALIDATED) & (ledger.margin.abs() < 0.1 * ledger.margin.abs().median())],
+        "rules": pd.DataFrame([{"rule": k, "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()]),
+        "partly": rules["partly"], "tie_pct": rules["tie_pct"],
+    }
+    folder = sm.params.layout["report"]
+    figures = [{"file": f.file, "section": f.section, "caption": caption(Path(f"workflow/report/{f.file}.rst")),
+                "path": os.path.relpath(plan.figure_paths(f)[0], folder)} for f in plan.figures]
+    extras = {"bench": {p.stem: json.loads(p.read_text()) for p in map(Path, sm.input.bench)},
+              "study": pd.read_csv(sm.input.study[0]) if sm.input.study else None}
+    labels = {sid: s.label for sid, s in plan.systems.items()}
+    ctx = context(tables, figures, sm.params.settings, labels, evidence, json.loads(Path(sm.input.provenance).read_text()), extras)
+    write_text(sm.output.md, render(sm.input.md_template, ctx, "md"))
+    write_text(sm.output.tex, render(sm.input.tex_template, ctx, "tex"))
+    log.info("validated %s, calibrated %s", evidence["validated"], evidence["calibrated"])
 
 
 job(snakemake, main)  # noqa: F821

@@ -1,0 +1,108 @@
+# Wording rules: how a class of the paper's words becomes a test.
+#
+# Every claim of data/paper/claims.yaml names one rule; no claim carries a
+# tolerance of its own. The rules were written from the words and from the
+# paper's own usage, before any value of this replication was compared with
+# them (the values of an earlier version of the ledger were known; no band was
+# moved to meet them). halfcar.evidence.wording applies them.
+#
+# One meaning of "partly" for every row: a claim that fails as stated is
+# "partly" reproduced when it passes the same test made half as demanding
+# (tolerances doubled, thresholds halved, ranges twice as wide, fractions of a
+# band halved) or when at least half of the cases its sentence covers pass as
+# stated; otherwise it is "not reproduced".
+#
+# margin: the signed distance from our value to the nearest boundary of the
+# reproduced band, in the claim's own unit: positive inside (reproduced),
+# negative outside. A small margin is a fragile verdict.
+
+partly: "fails as stated, but passes the same test made half as demanding (tolerances doubled, thresholds halved, ranges twice as wide, band fractions halved), or passes as stated in at least half of the cases the sentence covers"
+
+# Two values closer than this (relative difference of RMS, peaks or settling
+# times, %) are a tie: a difference the "negligible" rule calls negligible
+# cannot make one system better than another.
+tie_pct: 2.0
+
+# Frequency bands named by words, from the paper's Table 4 natural frequencies
+# (Hz = rad/s / 2 pi): heave 1.288, pitch 1.671, wheel hop 9.099 and 12.468.
+named_bands_hz:
+  low_frequencies: [0.1, 0.644]       # below half the body heave frequency: clearly under the body resonances
+  body_resonance: [1.031, 2.089]      # heave / 1.25 to pitch x 1.25
+  wheel_hop: [7.279, 15.585]          # the lower wheel hop / 1.25 to the upper x 1.25
+  below_wheel_hop: [0.1, 7.279]       # where the body's peaks are looked for
+
+rules:
+  printed_value:
+    words: "a number printed in a table (Tables 4 and 5)"
+    test: "|ours / paper - 1| <= tolerance"
+    tolerance_rel: 0.02
+    reason: "The tables come from the same equations the replication solves; a 2 % band covers the rounding of the printed digits and of the parameters of Table 1 (printed to 4 significant figures), and nothing more."
+  about:
+    words: "about X; an improvement (a degradation) of X %"
+    test: "|ours - X| <= max(tolerance_rel |X|, floor)"
+    tolerance_rel: 0.2
+    floor: 1.0
+    reason: "'About' is an approximate figure read from a plot or rounded; 20 % of the value is the usual reading of 'approximately'. For percentages close to zero a relative band vanishes, so a floor of one unit (one percentage point) applies."
+  up_to:
+    words: "up to X (over a stated range)"
+    test: "the largest value over the range is 'about' X"
+    tolerance_rel: 0.2
+    floor: 1.0
+    reason: "'Up to X' names the best value reached; it is judged as 'about' applied to the maximum."
+  in_range:
+    words: "is achieved at (happens) from a to b"
+    test: "a <= ours <= b"
+    reason: "A range of the paper's own; half as demanding is the range widened by half its width on each side."
+  more_than:
+    words: "more than X; a reduction of more than X %"
+    test: "ours > X"
+    reason: "The words set a one-sided bound; half as demanding is more than X / 2."
+  significant:
+    words: "significant(ly); remarkable; substantially; very effectively"
+    test: "improvement >= threshold (relative reduction of an RMS, or of a band RMS for a spectrum)"
+    threshold_pct: 5.0
+    reason: "The paper calls a 7 % ride gain 'significant' (conclusion 2), so its threshold is at most 7 %; 5 % is the smallest change that clearly exceeds the 2 % called negligible below."
+  negligible:
+    words: "negligible; no effect; no further improvement"
+    test: "|change| <= tolerance (relative change of an RMS or band RMS, %)"
+    tolerance_pct: 2.0
+    reason: "A change a reader of the paper's figures could not see: 2 % is below the resolution of the bar charts and curves of Figs 5-8."
+  comparable:
+    words: "comparable; follows (a spectrum following another); as effective as"
+    test: "|ours / reference - 1| <= tolerance (RMS, band RMS or amplitude spectrum)"
+    tolerance_pct: 20.0
+    reason: "'Comparable' is 'about the same as': the band of 'about'."
+  marginally_greater:
+    words: "only marginally greater (performance potential)"
+    test: "the better system's advantage, the largest relative RMS difference in its favour, is > tie and <= tolerance"
+    tolerance_pct: 20.0
+    reason: "'Marginally greater' is greater, but within 'comparable'."
+  better_than:
+    words: "better than; more improvement than; smaller; better damped; quicker"
+    test: "relative difference in the stated direction > tie_pct, for every case the sentence covers"
+    reason: "An ordering: a difference the rules call negligible is a tie, not an order."
+  better_than_all:
+    words: "better than all other systems; the best performance over all other systems"
+    test: "'better than' against every other system named, on every criterion named"
+    reason: "'All' means all: each other system and each criterion is a case."
+  limited_to:
+    words: "is limited to (low speeds), up to X"
+    test: "the highest speed at which the gain is still 'significant' is 'about' X"
+    tolerance_rel: 0.2
+    floor: 1.0
+    reason: "'Limited to ... up to X' says where the effect stops mattering; 'significant' defines mattering, 'about' the precision of X."
+  mainly:
+    words: "mainly in (a criterion)"
+    test: "the named criterion's gain is the largest of the criteria, ahead of the next by more than tie_pct"
+    reason: "'Mainly' singles one criterion out among the five of Table 5."
+  frequency_range:
+    words: "in the frequency range f1 to f2 Hz; above f Hz; at low frequencies; around body resonance; at the wheel-hop frequency"
+    test: "the relation holds on at least min_fraction of the band (log-spaced grid), and each stated edge inside the analysis band lies within a factor edge_factor of where the relation stops holding"
+    min_fraction: 0.9
+    edge_factor: 1.5
+    reason: "The paper reads bands off log-frequency plots: 90 % of the band allows a crossing or two of nearly equal curves, and a factor 1.5 (about half an octave) is what an edge read off a small log plot is good to. Edges are tested so that a band much wider or narrower than stated does not pass."
+  peak_count:
+    words: "two sharp peaks; a wide band peak"
+    test: "the spectrum has exactly the stated number of peaks of at least min_prominence_db over the lowest point between them and any higher peak (or the band's end)"
+    min_prominence_db: 3.0
+    reason: "The half-power (3 dB) convention decides what counts as a peak."

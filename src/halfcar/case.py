@@ -1,0 +1,60 @@
+"""A study case: everything an evaluation needs besides the system, the speed and the preview time."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+from .params import InputError, Road, Vehicle, Weights, load_road, load_vehicle, load_weights
+from .readings import Readings
+
+DEFAULT_BAND_HZ = (0.1, 30.0)
+DEFAULT_N_FREQ = 4000
+
+
+def frequency_grid(band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int = DEFAULT_N_FREQ) -> np.ndarray:
+    """Log-spaced angular frequencies (rad/s) covering ``band_hz`` (Hz) with ``n_freq`` points."""
+    f1, f2 = float(band_hz[0]), float(band_hz[1])
+    if not (0 < f1 < f2):
+        raise InputError("band_hz", "band_hz", [f1, f2], "must satisfy 0 < f1 < f2 (Hz)")
+    if int(n_freq) < 16:
+        raise InputError("n_freq", "n_freq", n_freq, "must be at least 16 points")
+    return 2.0 * np.pi * np.geomspace(f1, f2, int(n_freq))
+
+
+@dataclass(frozen=True, eq=False)
+class Case:
+    """The car (Table 1), road (Table 2), weights (Table 6, both families), readings and frequency grid.
+
+    ``omega`` is the evaluation grid in rad/s; RMS values integrate over it, so
+    its ends are the band of section 4.1 (0.1-30 Hz by default).
+    """
+
+    vehicle: Vehicle
+    road: Road
+    weights: Mapping[str, Weights]
+    readings: Readings = Readings()
+    omega: np.ndarray = field(default_factory=frequency_grid)
+
+    @classmethod
+    def from_files(cls, vehicle: str | Path, road: str | Path, weights: str | Path, readings: Readings = Readings(),
+                   band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int = DEFAULT_N_FREQ) -> "Case":
+        """A case from the data files (``data/paper/*.yaml`` keys) and a grid."""
+        return cls(load_vehicle(vehicle), load_road(road), load_weights(weights), readings, frequency_grid(band_hz, n_freq))
+
+    def replace(self, **changes) -> "Case":
+        """A copy with ``changes`` (``vehicle``, ``road``, ``weights``, ``readings`` or ``omega``)."""
+        return replace(self, **changes)
+
+    def with_weight(self, family: str, **changes) -> "Case":
+        """A copy whose ``family`` weights (``slow_active`` or ``fully_active``) take ``changes``."""
+        weights = dict(self.weights)
+        weights[family] = weights[family].replace(**changes)
+        return replace(self, weights=weights)
+
+    @property
+    def band_hz(self) -> tuple[float, float]:
+        return float(self.omega[0] / (2 * np.pi)), float(self.omega[-1] / (2 * np.pi))

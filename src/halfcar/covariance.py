@@ -1,0 +1,156 @@
+"""Exact stationary covariances in the time domain: the second route to every RMS.
+
+The state ``x`` and the preview vector ``r`` of a :class:`halfcar.engine.ClosedLoop`
+are linear functionals of the front white noise (and, on a road with
+independent tracks, of the rear one): ``z(t) = [x; r](t) = int k(s) xi(t - s) ds``,
+so ``E[z z'] = W int k(s) k(s)' ds`` with ``W = 2 alpha v sigma^2`` (eq 40).
+The kernel ``k`` is piecewise a matrix exponential:
+
+* an impulse of channel ``c`` (arriving ``shift`` after the front one: ``tau``
+  for the rear channel on the exact road) enters the preview vector ``T_c``
+  before it arrives, as ``rho(s) = e^{-A_k (s - shift)} H_c``, which drives the
+  state through ``-G rho``;
+* on arrival it kicks the state by ``D_c`` and leaves the preview;
+* afterwards the state decays with ``A``.
+
+Each piece between breakpoints is integrated exactly (Van Loan's block
+exponential on short steps, then doubling), the tail after the last
+breakpoint by a Lyapunov equation. No frequency grid enters, so the results
+check the frequency engine's PSD integrals (over a wide band) and give the
+actuators' second moments. A Padé road is finite-dimensional: its delay states
+join the state (front preview only).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+
+from .engine import ClosedLoop
+from .road import pade_state_space, road_pade_order
+
+STEP_NORM = 0.5  # |M| h of the Van Loan steps: far inside the range where e^{-M h} is well conditioned
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One channel of one noise source: state input ``d``, preview input ``h`` over window ``T`` (s), arrival ``shift`` (s)."""
+
+    d: np.ndarray
+    h: np.ndarray
+    T: float
+    shift: float
+
+
+def gramian(M: np.ndarray, v: np.ndarray, length: float) -> np.ndarray:
+    """``int_0^length e^{M s} v v' e^{M' s} ds`` (Van Loan on short steps, then doubling)."""
+    n = M.shape[0]
+    norm = max(np.linalg.norm(M, 1), 1e-300)
+    doublings = max(0, int(np.ceil(np.log2(max(length * norm / STEP_NORM, 1.0)))))
+    h = length / 2**doublings
+    big = np.zeros((2 * n, 2 * n))
+    big[:n, :n] = -M
+    big[:n, n:] = np.outer(v, v)
+    big[n:, n:] = M.T
+    E = sla.expm(big * h)
+    gram = E[n:, n:].T @ E[:n, n:]
+    phi = sla.expm(M * h)
+    for _ in range(doublings):
+        gram = gram + phi @ gram @ phi.T
+        phi = phi @ phi
+    return 0.5 * (gram + gram.T)
+
+
+def source_covariance(loop: ClosedLoop, A: np.ndarray, G: np.ndarray | None, K: np.ndarray | None,
+                      pieces: list[Piece]) -> np.ndarray:
+    """``int k k'`` of one white-noise source feeding ``pieces``, as the covariance of ``z = [x; r]``."""
+    n = A.shape[0]
+    nk = 0 if K is None else K.shape[0]
+    dim = n + nk
+    window = np.zeros((dim, dim))
+    window[:n, :n] = A
+    if nk:
+        window[:n, n:] = -G
+        window[n:, n:] = -K
+    after = np.zeros((dim, dim))
+    after[:n, :n] = A
+    starts = sorted({p.shift - p.T for p in pieces if p.T > 0} | {p.shift for p in pieces})
+    state = [np.zeros(dim) for _ in pieces]
+    phase = ["off"] * len(pieces)
+    total = np.zeros((dim, dim))
+    for i, sigma in enumerate(starts):
+        for j, p in enumerate(pieces):
+            if p.T > 0 and np.isclose(sigma, p.shift - p.T):
+                state[j][n:] = sla.expm(K * p.T) @ p.h
+                phase[j] = "window"
+            if np.isclose(sigma, p.shift):
+                state[j][:n] += p.d
+                state[j][n:] = 0.0
+                phase[j] = "after"
+        if i == len(starts) - 1:
+            break
+        length = starts[i + 1] - sigma
+        active = [j for j in range(len(pieces)) if phase[j] != "off"]
+        M = sla.block_diag(*[window if phase[j] == "window" else after for j in active])
+        v = np.concatenate([state[j] for j in active])
+        S = np.hstack([np.eye(dim)] * len(active))  # z is the sum over the pieces
+        total += S @ gramian(M, v, length) @ S.T
+        E = sla.expm(M * length)
+        v = E @ v
+        for k, j in enumerate(active):
+            state[j] = v[k * dim:(k + 1) * dim]
+    x_last = sum(s[:n] for s in state)
+    total[:n, :n] += sla.solve_continuous_lyapunov(A, -np.outer(x_last, x_last))
+    return 0.5 * (total + total.T)
+
+
+def stationary_covariance(loop: ClosedLoop, road: str, tau: float, intensity: float, pade_default: int = 2) -> np.ndarray:
+    """Covariance of ``z = [x; r]`` (SI units) of ``loop`` on ``road`` (``independent``, ``exact`` or ``pade<n>``).
+
+    ``tau`` is the wheelbase delay (s), ``intensity`` the white-noise intensity
+    ``W`` of eq 40 (m^2/s). On a Padé road the rear channel may not be
+    previewed (its input is not white); the Padé states are integrated out of
+    the result.
+    """
+    A, D = loop.A, loop.D
+    preview = loop.has_preview
+    K = loop.K if preview else None
+    G = loop.G if preview else None
+    nk = 0 if K is None else K.shape[0]
+    H = loop.H if preview else np.zeros((0, D.shape[1]))
+    T = loop.windows if preview else np.zeros(D.shape[1])
+    if road == "independent":
+        total = sum(source_covariance(loop, A, G, K, [Piece(D[:, c], H[:, c], T[c], 0.0)]) for c in range(D.shape[1]))
+    elif road == "exact":
+        total = source_covariance(loop, A, G, K, [Piece(D[:, 0], H[:, 0], T[0], 0.0), Piece(D[:, 1], H[:, 1], T[1], tau)])
+    else:
+        order = road_pade_order(road, pade_default)
+        if order is None:
+            raise ValueError(f"road {road!r} is not independent, exact or pade<n>")
+        if preview and T[1] > 0:
+            raise ValueError("on a Padé road the rear input is not white: its preview has no finite covariance route here")
+        Ap, Bp, Cp, Dp = pade_state_space(tau, order)
+        n, m = A.shape[0], Ap.shape[0]
+        A_big = np.block([[A, np.outer(D[:, 1], Cp)], [np.zeros((m, n)), Ap]])
+        d_big = np.concatenate([D[:, 0] + Dp * D[:, 1], Bp])
+        G_big = None if G is None else np.vstack([G, np.zeros((m, nk))])
+        h = H[:, 0] if preview else np.zeros(0)
+        big = source_covariance(loop, A_big, G_big, K, [Piece(d_big, h, T[0], 0.0)])
+        keep = np.r_[0:n, n + m:n + m + nk]
+        total = big[np.ix_(keep, keep)]
+    return intensity * total
+
+
+def output_rows(loop: ClosedLoop) -> np.ndarray:
+    """Rows of the outputs over ``z = [x; r]``: ``y = C x - C_r r``."""
+    if not loop.has_preview:
+        return loop.C
+    return np.hstack([loop.C, -loop.Cr])
+
+
+def output_covariance(loop: ClosedLoop, road: str, tau: float, intensity: float, pade_default: int = 2) -> np.ndarray:
+    """Covariance of the loop's outputs (SI units), full band."""
+    rows = output_rows(loop)
+    return rows @ stationary_covariance(loop, road, tau, intensity, pade_default) @ rows.T

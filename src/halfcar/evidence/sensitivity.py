@@ -1,0 +1,100 @@
+"""How far results move under another reading: sensitivity runs and the Table 5 HPA gap (ambiguities A2-A9)."""
+
+from __future__ import annotations
+
+from typing import Iterable, Mapping
+
+import numpy as np
+import pandas as pd
+
+from ..augment import HPA_FILTER
+from ..case import Case
+from ..criteria import CRITERIA, GRAVITY
+from ..evaluation import evaluate
+from ..psd import loop_response, psd_from_response, rms_from_psd, spectra, system_loop
+from ..road import channel_weights, white_noise_psd
+from ..systems import System
+
+HPA_ROADS = {"exact": "exact delay", "pade2": "second-order Padé", "pade1": "first-order Padé (eq 62 as printed)",
+             "independent": "independent front/rear"}
+SIDES = ("rear", "front", "eq56_literal")
+
+
+def sensitivity(case: Case, alternative: Case, systems: Iterable[System], speed: float, preview_time: float) -> pd.DataFrame:
+    """RMS of ``systems`` on the exact-delay road under ``case`` and under ``alternative`` (another reading or weights)."""
+    rows = []
+    for s in systems:
+        base = evaluate(s, case, speed, preview_time, ("exact",))["exact"].rms
+        alt = evaluate(s, alternative, speed, preview_time, ("exact",))["exact"].rms
+        rows.append({"system": s.id, **{f"{c}_chosen": base[c] for c in CRITERIA}, **{f"{c}_alt": alt[c] for c in CRITERIA},
+                     **{f"{c}_change_pct": 100.0 * (alt[c] / base[c] - 1.0) for c in CRITERIA}})
+    return pd.DataFrame(rows)
+
+
+def filter_response(omega: np.ndarray, f: Mapping[str, float] = HPA_FILTER) -> np.ndarray:
+    """The eq 58 shaping filter ``(h2 s + h1) / (s^2 - a22 s - a21)`` at ``s = j omega``."""
+    s = 1j * omega
+    return (f["h2"] * s + f["h1"]) / (s * s - f["a22"] * s - f["a21"])
+
+
+def passive_hpa(case: Case, speed: float, road: str = "exact", filt: Mapping[str, float] | None = HPA_FILTER,
+                tau: float | None = None, linear_grid: np.ndarray | None = None) -> float:
+    """Passive HPA RMS (g) from the driver acceleration through a shaping filter (``None``: unfiltered), on ``road``.
+
+    ``tau`` overrides the wheelbase delay of the road; ``linear_grid`` (rad/s)
+    integrates with the trapezoid rule on that grid instead of Simpson's on the case's.
+    """
+    omega = case.omega if linear_grid is None else linear_grid
+    loop = system_loop(case, speed, None, 0.0, ("a_d",))
+    Y = loop_response(loop, omega, "passive")
+    if filt is not None:
+        Y = Y * filter_response(omega, filt)[:, None, None]
+    G = channel_weights(road, case.vehicle.delay(speed) if tau is None else tau, omega, case.readings.pade_order)
+    S = psd_from_response(Y, white_noise_psd(case.road, speed), G)[:, 0]
+    ms = np.trapezoid(S, omega) if linear_grid is not None else rms_from_psd(omega, S[:, None])[0] ** 2
+    return float(np.sqrt(ms) / GRAVITY)
+
+
+def hpa_readings(case: Case, speed: float, paper_value: float) -> pd.DataFrame:
+    """Passive HPA (g) under every reading tried for the Table 5 gap, with the largest error of the other criteria."""
+    rows = []
+    base_others = spectra(case, speed, "exact").rms
+
+    def add(reading: str, value: str, hpa: float, others: dict | None = None):
+        other_err = max(abs(others[c] / base_others[c] - 1.0) for c in CRITERIA if c != "HPA") if others else 0.0
+        rows.append({"reading": reading, "value": value, "hpa_g": hpa, "err_pct": 100.0 * (hpa / paper_value - 1.0),
+                     "other_criteria_change_pct": 100.0 * other_err})
+
+    for side in SIDES:
+        c = case.replace(readings=case.readings.replace(driver_side=side))
+        for road, label in HPA_ROADS.items():
+            add("seat and road", f"{side} seat, {label}, eq 58 filter", passive_hpa(c, speed, road))
+            add("seat and road", f"{side} seat, {label}, unfiltered a_d", passive_hpa(c, speed, road, None))
+    inertia = case.replace(vehicle=case.vehicle.replace(I=631.0))
+    add("pitch inertia", "I = 631 kg m^2 (fits Table 4's pitch mode)", passive_hpa(inertia, speed),
+        spectra(inertia, speed, "exact").rms)
+    add("wheelbase in the delay", "L = 2.0 m in tau = L / v", passive_hpa(case, speed, tau=2.0 / speed))
+    for step in (0.1, 0.25, 0.5):
+        grid = 2.0 * np.pi * np.arange(case.band_hz[0], case.band_hz[1] + step / 2, step)
+        add("integration grid", f"linear grid, {step:g} Hz steps, trapezoid", passive_hpa(case, speed, linear_grid=grid))
+    swapped = dict(HPA_FILTER, h1=HPA_FILTER["h2"], h2=HPA_FILTER["h1"])
+    add("eq 58 filter", "h_q entries swapped (50, 500)", passive_hpa(case, speed, filt=swapped))
+    k = 2.0 * np.pi
+    hz = {"a21": k * k * HPA_FILTER["a21"], "a22": k * HPA_FILTER["a22"], "h1": k * k * HPA_FILTER["h1"], "h2": k * HPA_FILTER["h2"]}
+    add("eq 58 filter", "filter coefficients read in Hz (s = j 2 pi f -> j f)", passive_hpa(case, speed, filt=hz))
+    d = matching_seat_distance(case, speed, paper_value)
+    add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
+        passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
+    return pd.DataFrame(rows)
+
+
+def matching_seat_distance(case: Case, speed: float, paper_value: float, low: float = 0.0, high: float = 2.0) -> float:
+    """The seat distance behind the CG (m) at which the passive HPA equals ``paper_value`` (NaN if none in range)."""
+    from scipy.optimize import brentq
+
+    def err(d):
+        return passive_hpa(case.replace(vehicle=case.vehicle.replace(d=max(d, 1e-9))), speed) - paper_value
+
+    if err(low) * err(high) > 0:
+        return float("nan")
+    return float(brentq(err, low, high, xtol=1e-6))

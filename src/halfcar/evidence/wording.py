@@ -1,0 +1,221 @@
+"""The wording rules (``data/paper/wording_rules.yaml``): a class of the paper's words becomes a test.
+
+Each rule turns our value (or one value per case the sentence covers) into a
+verdict, a tolerance text and a margin: the signed distance from the value to
+the nearest boundary of the reproduced band, in the claim's unit (positive
+inside). "Partly" has one meaning for every rule: the claim fails as stated
+but passes the same test made half as demanding, or passes as stated in at
+least half of its cases.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from ..params import InputError, read_yaml_document
+
+REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
+VERDICTS = (REPRODUCED, PARTLY, NOT)
+COMMON_KEYS = {"words", "test", "reason"}
+RULE_PARAMETERS = {
+    "printed_value": {"tolerance_rel"},
+    "about": {"tolerance_rel", "floor"},
+    "up_to": {"tolerance_rel", "floor"},
+    "in_range": set(),
+    "more_than": set(),
+    "significant": {"threshold_pct"},
+    "negligible": {"tolerance_pct"},
+    "comparable": {"tolerance_pct"},
+    "marginally_greater": {"tolerance_pct"},
+    "better_than": set(),
+    "better_than_all": set(),
+    "limited_to": {"tolerance_rel", "floor"},
+    "mainly": set(),
+    "frequency_range": {"min_fraction", "edge_factor"},
+    "peak_count": {"min_prominence_db"},
+}
+TOP_KEYS = {"partly", "tie_pct", "named_bands_hz", "rules"}
+
+
+@dataclass(frozen=True)
+class Rules:
+    """The rules file, checked: parameters by rule, the tie tolerance (%) and the named bands (Hz)."""
+
+    params: Mapping[str, Mapping[str, Any]]
+    tie_pct: float
+    bands: Mapping[str, tuple[float, float]]
+    partly: str
+    source: str = ""
+
+    def __getitem__(self, rule: str) -> Mapping[str, Any]:
+        return self.params[rule]
+
+
+def load_rules(path: str | Path) -> Rules:
+    """Read and check the wording rules; unknown or missing keys are an :class:`InputError` naming the file and key."""
+    source = str(path)
+    data = read_yaml_document(path, "wording rules")
+    if not isinstance(data, Mapping):
+        raise InputError(source, "<file>", type(data).__name__, "must be a mapping with keys " + ", ".join(sorted(TOP_KEYS)))
+    for key in data:
+        if key not in TOP_KEYS:
+            raise InputError(source, str(key), data[key], f"unknown key; allowed keys are {sorted(TOP_KEYS)}")
+    for key in sorted(TOP_KEYS):
+        if key not in data:
+            raise InputError(source, key, "<missing>", "required key is missing")
+    rules = data["rules"]
+    if not isinstance(rules, Mapping):
+        raise InputError(source, "rules", rules, "must map rule names to their parameters")
+    for name in rules:
+        if name not in RULE_PARAMETERS:
+            raise InputError(source, f"rules.{name}", "<rule>", f"unknown rule; known rules are {sorted(RULE_PARAMETERS)}")
+    params = {}
+    for name, allowed in RULE_PARAMETERS.items():
+        if name not in rules:
+            raise InputError(source, f"rules.{name}", "<missing>", "every rule the ledger knows must be written down")
+        entry = rules[name]
+        if not isinstance(entry, Mapping):
+            raise InputError(source, f"rules.{name}", entry, "must be a mapping of the rule's words, test, reason and parameters")
+        for key, value in entry.items():
+            if key not in allowed | COMMON_KEYS:
+                raise InputError(source, f"rules.{name}.{key}", value, f"unknown key; allowed keys are {sorted(allowed | COMMON_KEYS)}")
+            if key in allowed and not (isinstance(value, (int, float)) and not isinstance(value, bool) and value > 0):
+                raise InputError(source, f"rules.{name}.{key}", value, "must be a number > 0")
+        for key in sorted(allowed | {"reason"}):
+            if key not in entry:
+                raise InputError(source, f"rules.{name}.{key}", "<missing>", "required key is missing (every rule states its reason)")
+        params[name] = {k: float(v) for k, v in entry.items() if k in allowed}
+    bands = {}
+    for name, edges in (data["named_bands_hz"] or {}).items():
+        if not (isinstance(edges, list) and len(edges) == 2 and all(isinstance(e, (int, float)) for e in edges) and 0 < edges[0] < edges[1]):
+            raise InputError(source, f"named_bands_hz.{name}", edges, "must be [low, high] in Hz with 0 < low < high")
+        bands[name] = (float(edges[0]), float(edges[1]))
+    tie = data["tie_pct"]
+    if not (isinstance(tie, (int, float)) and not isinstance(tie, bool) and tie >= 0):
+        raise InputError(source, "tie_pct", tie, "must be a number >= 0 (%)")
+    return Rules(params, float(tie), bands, str(data["partly"]), source)
+
+
+@dataclass(frozen=True)
+class Case:
+    """One case a sentence covers: a label, our value and its verdict and margin under the rule."""
+
+    label: str
+    value: float
+    verdict: str
+    margin: float
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """The verdict of a claim row."""
+
+    verdict: str
+    margin: float
+    tolerance: str
+    paper: str
+    value: str
+    cases: list[Case] = field(default_factory=list)
+
+    @property
+    def holding(self) -> str:
+        """``k/n`` cases reproduced (empty for a single value)."""
+        if len(self.cases) <= 1:
+            return ""
+        return f"{sum(c.verdict == REPRODUCED for c in self.cases)}/{len(self.cases)}"
+
+
+def band_verdict(value: float, low: float, high: float, low2: float, high2: float) -> tuple[str, float]:
+    """Verdict for a value against the reproduced band ``[low, high]`` and the half-as-demanding band, and the margin."""
+    if not math.isfinite(value):
+        return NOT, -math.inf
+    margin = min(value - low, high - value)
+    if low <= value <= high:
+        return REPRODUCED, margin
+    return (PARTLY if low2 <= value <= high2 else NOT), margin
+
+
+def combine(cases: Sequence[Case]) -> tuple[str, float]:
+    """A sentence's verdict over its cases: all reproduced; else partly if every case is at least partly or
+    at least half are reproduced; the margin is the worst case's."""
+    verdicts = [c.verdict for c in cases]
+    margin = min(c.margin for c in cases)
+    if all(v == REPRODUCED for v in verdicts):
+        return REPRODUCED, margin
+    if all(v != NOT for v in verdicts) or 2 * sum(v == REPRODUCED for v in verdicts) >= len(verdicts):
+        return PARTLY, margin
+    return NOT, margin
+
+
+def fmt(x: float, spec: str = ".4g") -> str:
+    if not math.isfinite(x):
+        return "inf" if x > 0 else "-inf"
+    return format(x, spec)
+
+
+def _interval_rule(rules: Rules, rule: str, paper: float) -> tuple[float, float, float, float, str]:
+    p = rules[rule]
+    if rule == "printed_value":
+        t = p["tolerance_rel"] * abs(paper)
+        text = f"+-{100 * p['tolerance_rel']:g} %"
+    else:
+        t = max(p["tolerance_rel"] * abs(paper), p["floor"])
+        text = f"+-max({100 * p['tolerance_rel']:g} %, {p['floor']:g})"
+    return paper - t, paper + t, paper - 2 * t, paper + 2 * t, text
+
+
+def judge_value(rules: Rules, rule: str, value: float, paper: float | Sequence[float] | None = None,
+                one_sided: str | None = None) -> tuple[str, float, str, str]:
+    """Verdict, margin, tolerance text and the paper's value text of one value under a numeric rule.
+
+    ``value`` is in the claim's unit: the quantity itself for ``printed_value``,
+    ``about``, ``up_to``, ``limited_to``, ``in_range`` and ``more_than``; an
+    improvement (%) for ``significant``; a change (%) for ``negligible`` (with
+    ``one_sided="worse"`` only increases count, ``"better"`` only
+    improvements) and ``comparable``.
+    """
+    p = rules.params.get(rule, {})
+    if rule in ("printed_value", "about", "up_to", "limited_to"):
+        low, high, low2, high2, text = _interval_rule(rules, rule, float(paper))
+        return (*band_verdict(value, low, high, low2, high2), text, f"{'up to ' if rule in ('up_to', 'limited_to') else ''}{paper:g}")
+    if rule == "in_range":
+        a, b = float(paper[0]), float(paper[1])
+        w = b - a
+        return (*band_verdict(value, a, b, a - w / 2, b + w / 2), f"{a:g}..{b:g}", f"{a:g}-{b:g}")
+    if rule == "more_than":
+        x = float(paper)
+        return (*band_verdict(value, x, math.inf, x / 2, math.inf), f"> {x:g}", f"> {x:g}")
+    if rule == "significant":
+        s = p["threshold_pct"]
+        return (*band_verdict(value, s, math.inf, s / 2, math.inf), f">= {s:g} %", "significant")
+    if rule in ("negligible", "comparable"):
+        t = p["tolerance_pct"]
+        if one_sided == "worse":  # only a change for the worse counts against the claim
+            return (*band_verdict(value, -math.inf, t, -math.inf, 2 * t), f"<= +{t:g} %", "negligible")
+        if one_sided == "better":  # only a further improvement counts against it
+            return (*band_verdict(value, -math.inf, t, -math.inf, 2 * t), f"gain <= {t:g} %", "no further gain")
+        return (*band_verdict(value, -t, t, -2 * t, 2 * t), f"+-{t:g} %", "negligible" if rule == "negligible" else "comparable")
+    if rule in ("better_than", "better_than_all", "mainly"):
+        tie = rules.tie_pct
+        return (*band_verdict(value, tie, math.inf, tie / 2, math.inf), f"> {tie:g} % (tie)", "holds")
+    if rule == "marginally_greater":
+        t, tie = p["tolerance_pct"], rules.tie_pct
+        return (*band_verdict(value, tie, t, tie / 2, 2 * t), f"{tie:g}..{t:g} %", "marginal")
+    raise ValueError(f"rule {rule!r} does not judge a single value")
+
+
+def judge_cases(rules: Rules, rule: str, cases: Sequence[tuple[str, float]], paper=None, one_sided: str | None = None,
+                value_spec: str = "+.1f") -> Judgement:
+    """A sentence covering several cases (pairs of systems, criteria): each judged, then combined."""
+    judged = []
+    tolerance, paper_text = "", ""
+    for label, value in cases:
+        verdict, margin, tolerance, paper_text = judge_value(rules, rule, value, paper, one_sided)
+        judged.append(Case(label, value, verdict, margin, f"{label} {fmt(value, value_spec)}"))
+    verdict, margin = combine(judged)
+    value = ", ".join(fmt(c.value, value_spec) for c in judged)
+    return Judgement(verdict, margin, tolerance, paper_text, value, judged)

@@ -1,0 +1,124 @@
+"""The pipeline's plan: which files a run builds, where, and for which systems.
+
+The Snakefile asks this module for every path and list, so the rules stay
+declarative: the systems table (which systems, which sweeps), the figure
+table (``workflow/figures.yaml``) and the run's layout (the paper run at the
+top-level paths, a named run under ``report/runs/<run>/``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..params import InputError, read_yaml_document
+from ..systems import System, load_systems
+from .settings import Layout, speed_tag
+
+FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
+DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
+             "monte_carlo", "actuator_cost")
+SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
+# The systems the claims read from the sweeps (halfcar.evidence.claims), whatever the figures show.
+CLAIM_SPEED_SYSTEMS = ("passive", "sa_ic", "sa_ic_cr")
+CLAIM_PREVIEW_SYSTEMS = ("sa_ic_cr_la",)
+
+
+@dataclass(frozen=True)
+class Figure:
+    id: str
+    file: str
+    function: str
+    inputs: tuple[str, ...]
+    section: str
+    params: Mapping[str, Any] = field(default_factory=dict)
+
+
+def load_figures(path: str | Path) -> list[Figure]:
+    """The figure table, checked (unknown keys, data keys or sections name the file, the row and the key)."""
+    source = str(path)
+    rows = read_yaml_document(path, "figure table")
+    if not isinstance(rows, list):
+        raise InputError(source, "<file>", type(rows).__name__, "must be a list of figure rows")
+    out, seen = [], set()
+    for i, r in enumerate(rows):
+        where = f"row {i + 1}" + (f" ({r.get('id')})" if isinstance(r, Mapping) and r.get("id") else "")
+        for key in r:
+            if key not in FIGURE_KEYS:
+                raise InputError(source, f"{where}.{key}", r[key], f"unknown key; allowed keys are {sorted(FIGURE_KEYS)}")
+        for key in sorted(FIGURE_KEYS):
+            if key not in r:
+                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
+        if r["id"] in seen:
+            raise InputError(source, f"{where}.id", r["id"], "must be unique")
+        seen.add(r["id"])
+        for key in r["inputs"]:
+            if key not in DATA_KEYS:
+                raise InputError(source, f"{where}.inputs", key, f"must be one of {list(DATA_KEYS)}")
+        if r["section"] not in SECTIONS:
+            raise InputError(source, f"{where}.section", r["section"], f"must be one of {list(SECTIONS)}")
+        out.append(Figure(r["id"], r["file"], r["function"], tuple(r["inputs"]), r["section"], dict(r["params"] or {})))
+    return out
+
+
+class Plan:
+    """Paths and lists of one run."""
+
+    def __init__(self, config: Mapping[str, Any], figures_path: str = "workflow/figures.yaml"):
+        self.config = config
+        self.layout = Layout.of(config["run"])
+        self.v = speed_tag(config["speed"])
+        self.systems: dict[str, System] = load_systems()
+        self.figures = load_figures(figures_path)
+        tagged = {f.id: [s.id for s in self.systems.values() if f.id in s.figures] for f in self.figures}
+        self.figure_systems = {f.id: (list(self.systems) if f.params.get("systems") == "all" else tagged[f.id]) for f in self.figures}
+        speed, preview = list(CLAIM_SPEED_SYSTEMS), list(CLAIM_PREVIEW_SYSTEMS)
+        for f in self.figures:
+            if "speed_sweeps" in f.inputs:
+                speed += self.figure_systems[f.id]
+            if "preview_sweeps" in f.inputs:
+                preview += [s for s in self.figure_systems[f.id] if self.systems[s].look_ahead]
+        self.speed_systems = [s for s in self.systems if s in speed]
+        self.preview_systems = [s for s in self.systems if s in preview]
+        self.bump_systems = [s.id for s in self.systems.values() if {"fig9", "fig9_table"} & set(s.figures)]
+
+    # ------------------------------------------------------------------ paths
+    def table(self, name: str) -> str:
+        return f"{self.layout.tables}/{name}"
+
+    def derived(self, name: str) -> str:
+        return f"{self.layout.derived}/{name}"
+
+    def speed_sweep(self, system: str) -> str:
+        return self.derived(f"sweeps/speed_{system}.csv")
+
+    def preview_sweep(self, system: str) -> str:
+        return self.derived(f"sweeps/preview_{system}.csv")
+
+    def figure_paths(self, f: Figure) -> tuple[str, str]:
+        return f"{self.layout.figures}/{f.file}.png", f"{self.layout.figures}/{f.file}.pdf"
+
+    def data(self, key: str, figure: Figure | None = None) -> list[str]:
+        """The files behind a data key (for sweeps: those of the figure's systems)."""
+        members = self.figure_systems[figure.id] if figure is not None else list(self.systems)
+        if key == "speed_sweeps":
+            return [self.speed_sweep(s) for s in members if s in self.speed_systems]
+        if key == "preview_sweeps":
+            return [self.preview_sweep(s) for s in members if s in self.preview_systems]
+        return [{"passive_psd": self.derived("spectra/passive_psd.csv"),
+                 "psd_nominal": self.derived(f"spectra/psd_v{self.v}.csv"),
+                 "rms": self.table(f"rms_v{self.v}.csv"),
+                 "bump_histories": self.derived("sim/bump_histories.csv"),
+                 "pade_order": self.table(f"pade_order_v{self.v}.csv"),
+                 "monte_carlo": self.table(f"monte_carlo_v{self.v}.csv"),
+                 "actuator_cost": self.table(f"actuator_cost_v{self.v}.csv")}[key]]
+
+    def figure_by_file(self, file: str) -> Figure:
+        for f in self.figures:
+            if f.file == file:
+                return f
+        raise KeyError(file)
+
+    def all_figures(self) -> list[str]:
+        return [p for f in self.figures for p in self.figure_paths(f)]

@@ -1,0 +1,89 @@
+"""Deterministic, atomic output files.
+
+Every product is written to a temporary file beside its target and renamed
+into place, so an interrupted job never leaves a half-written table or figure;
+tables use a fixed float format and figures carry no timestamps, so the same
+inputs give the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterator
+
+import numpy as np
+
+FLOAT_FORMAT = "%.10g"
+
+
+@contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """Yield a temporary path in the target's folder; rename it to ``path`` on success."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        yield tmp_path
+        os.chmod(tmp_path, 0o644)
+        os.replace(tmp_path, path)
+    finally:
+        if tmp_path.exists():
+            tmp_path.unlink()
+
+
+def write_text(path: str | Path, text: str) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+
+
+def write_csv(path: str | Path, df) -> None:
+    """Write a DataFrame as CSV with a fixed float format; refuses NaN or infinity."""
+    numeric = df.select_dtypes(include=[np.number])
+    if numeric.size and not np.all(np.isfinite(numeric.to_numpy(dtype=float))):
+        bad = numeric.columns[~np.all(np.isfinite(numeric.to_numpy(dtype=float)), axis=0)].tolist()
+        raise ValueError(f"{path}: refusing to write non-finite values in columns {bad}")
+    with atomic_path(path) as tmp:
+        df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+
+
+def jsonable(obj: Any) -> Any:
+    """Plain JSON types for nested dicts, lists, arrays and numbers (refuses non-finite numbers)."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, (np.floating, float)):
+        value = float(obj)
+        if not np.isfinite(value):
+            raise ValueError(f"non-finite value {value} in JSON output")
+        return value
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, (np.bool_,)):
+        return bool(obj)
+    if isinstance(obj, complex):
+        return {"re": obj.real, "im": obj.imag}
+    return obj
+
+
+def write_json(path: str | Path, data: Any) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(jsonable(data), indent=1, sort_keys=True) + "\n")
+
+
+def save_figure(fig, paths: list[str | Path]) -> None:
+    """Save a matplotlib figure to each path (PNG/PDF) without timestamps or tool versions."""
+    for path in paths:
+        path = Path(path)
+        fmt = path.suffix.lstrip(".")
+        metadata = {"png": {"Software": None}, "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}}.get(fmt, {})
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=metadata, dpi=150)

@@ -1,0 +1,350 @@
+"""The figures: one registered function each, drawing generated tables.
+
+Every function takes ``data`` (the figure's input tables by key, pandas
+DataFrames), ``systems`` (the :class:`halfcar.systems.System` rows the figure
+shows, in table order) and ``params`` (the figure table's parameters), and
+returns a matplotlib Figure. Only this module imports matplotlib. The layout is
+fixed (no layout engine runs), lines are thinned, and one style serves all.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Mapping, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from ..criteria import BY_NAME, CRITERIA  # noqa: E402
+from ..systems import System  # noqa: E402
+
+STYLE = {
+    "font.family": "DejaVu Sans",
+    "font.size": 8.0,
+    "axes.titlesize": 8.5,
+    "axes.labelsize": 8.0,
+    "legend.fontsize": 7.0,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "grid.linewidth": 0.5,
+    "lines.linewidth": 1.1,
+    "pdf.fonttype": 42,
+    "savefig.bbox": "standard",
+    "path.simplify": True,
+}
+MODE_TITLES = {"paper": "paper mode (own design road)", "pade": "one Padé road", "exact": "exact-delay road"}
+MODE_STYLES = {"paper": "-", "pade": "--", "exact": ":"}
+MAX_LINE_POINTS = 600  # per PSD line: still far finer than any resonance width on the log axis
+WIDTH = 7.2  # inches, the report's text width
+
+FIGURES: dict[str, Callable[..., plt.Figure]] = {}
+
+
+def figure(name: str):
+    """Register a figure function under ``name`` (the figure table's ``function``)."""
+    def register(fn):
+        FIGURES[name] = fn
+        return fn
+    return register
+
+
+def grid(nrows: int, ncols: int, height: float, top: float = 0.45, bottom: float = 0.85, wspace: float = 0.35,
+         hspace: float = 0.55, left: float = 0.08, right: float = 0.98):
+    """A figure with a fixed grid of axes: ``top`` and ``bottom`` margins in inches (title; x labels and the
+    legend below), ``left`` and ``right`` as fractions of the width. No layout engine has to run."""
+    plt.rcParams.update(STYLE)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(WIDTH, height), squeeze=False)
+    fig.subplots_adjust(left=left, right=right, top=1.0 - top / height, bottom=bottom / height, wspace=wspace, hspace=hspace)
+    return fig, axes
+
+
+def thin(f: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every k-th point so a line has at most MAX_LINE_POINTS points (both ends kept)."""
+    step = max(1, int(np.ceil(f.size / MAX_LINE_POINTS)))
+    keep = np.zeros(f.size, dtype=bool)
+    keep[::step] = True
+    keep[-1] = True
+    return f[keep], y[keep]
+
+
+def legend_below(fig, handles, labels, ncol: int) -> None:
+    fig.legend(handles, labels, loc="lower center", ncol=ncol, frameon=False, bbox_to_anchor=(0.5, 0.0))
+
+
+def draw(ax, s: System, x, y, **kw):
+    return ax.plot(x, y, color=s.colour, ls=s.linestyle, label=s.label, lw=1.5 if not s.controlled else 1.1, **kw)[0]
+
+
+@figure("psd_panels")
+def psd_panels(data, systems: Sequence[System], params: Mapping):
+    """Rows: evaluation modes; columns: criteria; one line per system (Figs 4 and 7)."""
+    psd = data["psd_nominal"]
+    crits, modes = params["criteria"], params.get("modes", ["paper", "pade", "exact"])
+    fig, axes = grid(len(modes), len(crits), 2.0 * len(modes) + 1.0, hspace=0.75)
+    groups = {key: sub for key, sub in psd.groupby(["system", "mode"], sort=False)}
+    handles = []
+    for i, mode in enumerate(modes):
+        for j, c in enumerate(crits):
+            ax = axes[i, j]
+            for s in systems:
+                sub = groups[(s.id, mode)]
+                h = draw(ax, s, *thin(sub.f_hz.to_numpy(), sub[c].to_numpy()))
+                if i == 0 and j == 0:
+                    handles.append(h)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlim(psd.f_hz.min(), psd.f_hz.max())
+            ax.set_title(f"({chr(97 + j)}) {BY_NAME[c].short}, {mode}")
+            ax.set_xlabel("frequency, Hz")
+            ax.set_ylabel(f"PSD, {BY_NAME[c].psd_unit}")
+    legend_below(fig, handles, [s.label for s in systems], len(systems))
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("passive_psd")
+def passive_psd(data, systems, params):
+    """The five passive PSDs, exact-delay road against independent inputs."""
+    psd = data["passive_psd"]
+    fig, axes = grid(2, 3, 4.8, top=0.4, bottom=0.5, hspace=0.6)
+    styles = {"exact": ("-", "black", "exact wheelbase delay"), "independent": ("--", "0.55", "independent front/rear inputs")}
+    for k, c in enumerate(CRITERIA):
+        ax = axes.flat[k]
+        for mode, (ls, colour, lab) in styles.items():
+            sub = psd[psd["mode"] == mode]
+            ax.plot(*thin(sub.f_hz.to_numpy(), sub[c].to_numpy()), ls, color=colour, label=lab)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(BY_NAME[c].short)
+        ax.set_xlabel("frequency, Hz")
+        ax.set_ylabel(f"PSD, {BY_NAME[c].psd_unit}")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    axes.flat[-1].axis("off")
+    axes.flat[-1].legend(handles, labels, loc="center", frameon=False)
+    fig.suptitle(f"Passive half car, output PSDs at {params['speed']:g} m/s", fontsize=9)
+    return fig
+
+
+@figure("improvement_bars")
+def improvement_bars(data, systems, params):
+    """Fig 5: percentage improvement of each RMS over passive, one panel per mode."""
+    rms = data["rms"].set_index(["system", "mode"])
+    modes = params.get("modes", ["paper", "pade", "exact"])
+    fig, axes = grid(1, len(modes), 3.0)
+    width = 0.8 / len(systems)
+    x = np.arange(len(CRITERIA))
+    for ax, mode in zip(axes[0], modes):
+        for k, s in enumerate(systems):
+            row = rms.loc[(s.id, mode)]
+            ax.bar(x - 0.4 + width * (k + 0.5), [row[f"{c}_impr_pct"] for c in CRITERIA], width, color=s.colour,
+                   label=s.label, hatch="//" if s.look_ahead else None, edgecolor="white", linewidth=0.3)
+        ax.axhline(0, color="black", lw=0.6)
+        ax.set_xticks(x, CRITERIA)
+        ax.set_ylabel("improvement over passive, %")
+        ax.set_title(MODE_TITLES[mode])
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    legend_below(fig, handles, labels, min(len(systems), 6))
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+def _speed_curves(sweeps: pd.DataFrame, criterion: str) -> dict:
+    out = {}
+    for (sid, mode), sub in sweeps.groupby(["system", "mode"], sort=False):
+        sub = sub.sort_values("speed")
+        out[(sid, mode)] = (sub.speed.to_numpy(), sub[criterion].to_numpy())
+    return out
+
+
+@figure("improvement_vs_speed")
+def improvement_vs_speed(data, systems, params):
+    """Improvement of one criterion over passive against speed, one panel per mode (Fig 6 and its exact-delay twin)."""
+    c = params["criterion"]
+    curves = _speed_curves(data["speed_sweeps"], c)
+    modes = params.get("modes", ["paper", "pade", "exact"])
+    fig, axes = grid(1, len(modes), 3.0)
+    shown = [s for s in systems if s.controlled]
+    for ax, mode in zip(axes[0], modes):
+        speeds, passive = curves[("passive", mode)]
+        for s in shown:
+            v, y = curves[(s.id, mode)]
+            draw(ax, s, v, 100.0 * (1.0 - y / passive), marker="o", ms=2.2)
+        for lo, hi in params.get("shade", []):
+            ax.axvspan(lo, hi, color="0.9", lw=0)
+        for v in params.get("marks", []):
+            ax.axvline(v, color="0.5", lw=0.7, ls=":")
+        ax.set_xlabel("vehicle speed, m/s")
+        ax.set_ylabel(f"{c} improvement over passive, %")
+        ax.set_title(MODE_TITLES[mode])
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    legend_below(fig, handles, labels, len(shown))
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("improvement_vs_preview")
+def improvement_vs_preview(data, systems, params):
+    """Improvement over the same family's design without preview against preview time (Fig 8 and its exact-delay twin).
+
+    One system: panels by criterion group, colours by criterion, line styles by mode (Fig 8). Several:
+    rows by mode, columns by criterion, one line per system.
+    """
+    modes = params.get("modes", ["paper", "pade", "exact"])
+    base = data["rms"].set_index(["system", "mode"])
+    sweep = {key: sub.sort_values("preview_s") for key, sub in data["preview_sweeps"].groupby(["system", "mode"], sort=False)}
+    reference = {s.family: s.id for s in params["_table"].values() if s.controlled and s.wheelbase == "none" and not s.look_ahead}
+
+    def curve(s, mode, c):
+        sub = sweep[(s.id, mode)]
+        return sub.preview_s.to_numpy(), 100.0 * (1.0 - sub[c].to_numpy() / base.loc[(reference[s.family], mode), c])
+
+    if len(systems) == 1:
+        groups = params.get("groups", [["FTD", "RTD"], ["FSD", "RSD"], ["HPA"]])
+        colours = {"FTD": "#1f77b4", "RTD": "#d62728", "FSD": "#1f77b4", "RSD": "#d62728", "HPA": "#2ca02c"}
+        fig, axes = grid(1, len(groups), 3.3, bottom=1.05)
+        for k, (ax, crits) in enumerate(zip(axes[0], groups)):
+            for mode in modes:
+                for c in crits:
+                    ax.plot(*curve(systems[0], mode, c), MODE_STYLES[mode], color=colours[c], label=f"{c}, {mode}")
+            ax.axhline(0, color="black", lw=0.6)
+            ax.set_title(f"({chr(97 + k)}) {', '.join(crits)}")
+            ax.set_xlabel("preview time, s")
+            ax.set_ylabel(f"improvement over {params['_table'][reference[systems[0].family]].label}, %")
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        legend_below(fig, handles, labels, 3)
+    else:
+        fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, wspace=0.45, hspace=0.6)
+        for i, mode in enumerate(modes):
+            for j, c in enumerate(CRITERIA):
+                ax = axes[i, j]
+                for s in systems:
+                    draw(ax, s, *curve(s, mode, c))
+                ax.axhline(0, color="black", lw=0.6)
+                ax.set_title(f"{c}, {mode}")
+                ax.set_xlabel("preview time, s")
+                if j == 0:
+                    ax.set_ylabel("improvement over IC, %")
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        legend_below(fig, handles, labels, len(systems))
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("bump_histories")
+def bump_histories(data, systems, params):
+    """Fig 9: six panels of time histories over the sine bump."""
+    h = data["bump_histories"]
+    h = h[h.t_s <= params.get("t_max", 3.0)]
+    panels = [("road", "road input, m"), ("HPA", "HPA, g"), ("FTD", "front tyre deflection, m"),
+              ("RTD", "rear tyre deflection, m"), ("FSD", "front suspension deflection, m"), ("RSD", "rear suspension deflection, m")]
+    fig, axes = grid(3, 2, 7.0, bottom=0.8, hspace=0.65, wspace=0.3, left=0.1)
+    groups = {sid: sub for sid, sub in h.groupby("system", sort=False)}
+    for k, (ax, (col, ylabel)) in enumerate(zip(axes.flat, panels)):
+        if col == "road":
+            sub = groups[systems[0].id]
+            ax.plot(sub.t_s, sub.road_front, color="black", label="front wheel")
+            ax.plot(sub.t_s, sub.road_rear, color="0.5", ls="--", label="rear wheel")
+            ax.legend(frameon=False, loc="upper right")
+        else:
+            for s in systems:
+                sub = groups[s.id]
+                draw(ax, s, sub.t_s.to_numpy(), sub[col].to_numpy())
+        ax.set_title(f"({chr(97 + k)}) {ylabel.split(',')[0]}")
+        ax.set_xlabel("time, s")
+        ax.set_ylabel(ylabel)
+    handles, labels = axes[0, 1].get_legend_handles_labels()
+    legend_below(fig, handles, labels, len(systems))
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("pade_order")
+def pade_order(data, systems, params):
+    """RMS on the exact road of the Padé designs against their order, with the exact-delay design as the limit."""
+    t = data["pade_order"]
+    fig, axes = grid(1, len(CRITERIA), 2.8, wspace=0.6, left=0.07)
+    families = [f for f in ("slow_active", "fully_active") if f in set(t.plant)]
+    for ax, c in zip(axes[0], CRITERIA):
+        for fam, colour in zip(families, ("#2ca02c", "#8c564b")):
+            sub = t[(t.plant == fam) & (t.kind == "pade")].sort_values("pade_order")
+            exact = t[(t.plant == fam) & (t.kind == "exact")][c].iloc[0]
+            ax.plot(sub.pade_order, sub[c], "o-", color=colour, ms=3, label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Cr, Padé order n")
+            ax.axhline(exact, color=colour, ls=":", lw=1.0, label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Crx (exact delay)")
+        ax.set_title(BY_NAME[c].short)
+        ax.set_xlabel("Padé order")
+        ax.set_ylabel(f"RMS, {BY_NAME[c].unit}")
+        ax.set_xticks(sorted(set(t.pade_order.dropna().astype(int))))
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    legend_below(fig, handles, labels, 4)
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("monte_carlo")
+def monte_carlo(data, systems, params):
+    """Time-domain Monte Carlo RMS with its confidence interval, relative to the frequency-domain RMS."""
+    t = data["monte_carlo"]
+    fig, axes = grid(1, len(CRITERIA), 3.4, bottom=0.55, wspace=0.15, left=0.14)
+    order = [s.id for s in systems]
+    y = np.arange(len(order))
+    for ax, c in zip(axes[0], CRITERIA):
+        sub = t[t.criterion == c].set_index("system").loc[order]
+        rel = 100.0 * (sub.rms_time / sub.rms_frequency - 1.0)
+        lo = 100.0 * (sub.ci_low / sub.rms_frequency - 1.0)
+        hi = 100.0 * (sub.ci_high / sub.rms_frequency - 1.0)
+        ax.errorbar(rel, y, xerr=[rel - lo, hi - rel], fmt="o", ms=2.5, color="black", elinewidth=0.8, capsize=1.5)
+        ax.axvline(0, color="#d62728", lw=0.8)
+        ax.set_title(c)
+        ax.set_xlabel("time / frequency - 1, %")
+        ax.set_yticks(y, [s.label for s in systems] if c == CRITERIA[0] else [])
+        ax.invert_yaxis()
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("actuator_cost")
+def actuator_cost(data, systems, params):
+    """RMS force, RMS stroke and mean |power| of each actuator, by system."""
+    t = data["actuator_cost"]
+    panels = [("force_rms_N", "RMS force, N"), ("stroke_rms_m", "RMS stroke, m"), ("stroke_rate_rms_m_s", "RMS stroke rate, m/s"),
+              ("power_abs_mean_W", "mean |power|, W")]
+    fig, axes = grid(1, len(panels), 3.4, wspace=0.25, left=0.14)
+    order = [s.id for s in systems if s.controlled]
+    y = np.arange(len(order))
+    for ax, (col, title) in zip(axes[0], panels):
+        for k, (where, shade) in enumerate((("front", 0.35), ("rear", 0.7))):
+            sub = t[t.actuator == where].set_index("system").loc[order]
+            ax.barh(y + (k - 0.5) * 0.38, sub[col], 0.38, color=[params["_table"][sid].colour for sid in order], alpha=shade + 0.3,
+                    label=f"{where} actuator")
+        ax.set_title(title)
+        ax.set_yticks(y, [params["_table"][sid].label for sid in order] if col == panels[0][0] else [])
+        ax.invert_yaxis()
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    legend_below(fig, handles, labels, 2)
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig
+
+
+@figure("study_fractions")
+def study_fractions(data, systems, params):
+    """Fraction of cars for which each validated claim holds (a study), and the spread of headline improvements."""
+    rob = data["claims_robustness"]
+    dist = data["distributions"]
+    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), bottom=0.5, wspace=0.6, left=0.22)
+    ax = axes[0, 0]
+    y = np.arange(len(rob))
+    ax.barh(y, 100.0 * rob.fraction, color="#1f77b4")
+    ax.set_yticks(y, rob.id, fontsize=5)
+    ax.invert_yaxis()
+    ax.set_xlim(0, 100)
+    ax.set_xlabel("cars for which it holds, %")
+    ax = axes[0, 1]
+    cols = [c for c in dist.columns if c.endswith("_impr_pct")]
+    ax.boxplot([dist[c].to_numpy() for c in cols], vert=False, whis=(2.5, 97.5), showfliers=False)
+    ax.set_yticks(np.arange(1, len(cols) + 1), [c.replace("_impr_pct", "").replace("__", " ") for c in cols], fontsize=6)
+    ax.set_xlabel("improvement over passive, % (2.5-97.5 % whiskers)")
+    fig.suptitle(params["title"].format(**params), fontsize=9)
+    return fig

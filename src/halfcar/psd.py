@@ -1,0 +1,148 @@
+"""Output PSDs and RMS on a road (paper section 3.3, eqs 85-89).
+
+The two channels of a :class:`halfcar.engine.ClosedLoop` response, the front
+and rear white noises, are combined by the road: independent (each with the
+one-sided PSD ``S_Q = 2 alpha v sigma^2 / pi`` of eq 89), or the rear one a
+delayed copy of the front, ``xi_r = G(jw) xi_f``, with ``G`` the exact delay or
+a Padé approximant (:func:`halfcar.road.channel_weights`). RMS values integrate
+the one-sided PSD over the grid in rad/s (Simpson's rule), reported in the
+units of :mod:`halfcar.criteria` (HPA in g).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import simpson
+
+from .augment import truth_model
+from .case import Case
+from .criteria import CRITERIA, scale
+from .engine import ClosedLoop, SpectrumError, closed_loop
+from .params import check_preview_time, check_speed
+from .road import channel_weights, white_noise_psd
+from .synthesis import Design
+from .systems import System
+
+
+def psd_from_response(Y: np.ndarray, S_Q: float, G: np.ndarray | None) -> np.ndarray:
+    """One-sided PSDs ``S[f, output]`` (unit^2 per rad/s) from the channel responses ``Y[f, output, channel]``.
+
+    ``G`` is the rear/front channel weight of the road, ``None`` for independent channels.
+    """
+    if G is None:
+        return S_Q * np.sum(np.abs(Y) ** 2, axis=2)
+    return S_Q * np.abs(Y[:, :, 0] + G[:, None] * Y[:, :, 1]) ** 2
+
+
+def cross_spectra(Y: np.ndarray, S_Q: float, G: np.ndarray | None) -> np.ndarray:
+    """One-sided cross-spectral matrices ``S[f, a, b]`` of the outputs (complex; the diagonal is the PSD)."""
+    if G is None:
+        return S_Q * np.einsum("fac,fbc->fab", Y, Y.conj())
+    Z = Y[:, :, 0] + G[:, None] * Y[:, :, 1]
+    return S_Q * Z[:, :, None] * Z[:, None, :].conj()
+
+
+def mean_square(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """``integral S dw`` over the grid (Simpson's rule in ``w``), along the first axis."""
+    return simpson(S, x=omega, axis=0)
+
+
+def rms_from_psd(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """``sqrt(integral S dw)`` over the grid, per output."""
+    return np.sqrt(mean_square(omega, S))
+
+
+def convergence_error(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Estimated relative error of each mean square on the grid (Richardson: Simpson on every other point
+    differs from the full grid by about ``15 E`` for a fourth-order rule)."""
+    full = mean_square(omega, S)
+    half = simpson(S[::2], x=omega[::2], axis=0)
+    return np.abs(half - full) / 15.0 / np.maximum(np.abs(full), 1e-300)
+
+
+@dataclass(frozen=True)
+class Spectra:
+    """PSDs (reporting units^2 per rad/s) and RMS (reporting units) of named outputs on one road."""
+
+    omega: np.ndarray
+    outputs: tuple[str, ...]
+    psd: np.ndarray  # (F, O)
+    rms: dict
+    road: str
+
+    def frequency_hz(self) -> np.ndarray:
+        return self.omega / (2.0 * np.pi)
+
+
+def system_loop(case: Case, speed: float, design: Design | None = None, preview_time: float = 0.0,
+                outputs: tuple[str, ...] = CRITERIA, system: System | None = None) -> ClosedLoop:
+    """The closed loop of ``design`` (``None``: the passive car) at ``speed`` with look-ahead ``preview_time`` (s)."""
+    speed = check_speed(speed)
+    preview_time = check_preview_time(preview_time)
+    if design is None:
+        return closed_loop(truth_model(system, case.vehicle, case.road, speed, case.readings), outputs)
+    truth = truth_model(design.system, case.vehicle, case.road, speed, design.readings)
+    windows = design.system.preview_windows(preview_time, case.vehicle.delay(speed))
+    return closed_loop(truth, outputs, design, windows)
+
+
+def road_spectra(loop: ClosedLoop, Y: np.ndarray, case: Case, speed: float, road: str, where: str,
+                 convergence_tol: float | None = 1e-3) -> Spectra:
+    """PSDs and RMS of a computed response ``Y`` on ``road``, with the finiteness and convergence guards."""
+    omega = case.omega
+    G = channel_weights(road, case.vehicle.delay(speed), omega, case.readings.pade_order)
+    factors = np.array([scale(o) for o in loop.outputs])
+    S = psd_from_response(Y, white_noise_psd(case.road, speed), G) * factors**2
+    rms = rms_from_psd(omega, S)
+    if not (np.all(np.isfinite(rms)) and np.all(np.isfinite(S))):
+        raise SpectrumError(f"{where}, {road} road: non-finite PSD or RMS")
+    if convergence_tol is not None and omega.size >= 16:
+        error = convergence_error(omega, S)
+        if np.any(error > convergence_tol):
+            i = int(np.argmax(error))
+            f_lo, f_hi = omega[0] / (2.0 * np.pi), omega[-1] / (2.0 * np.pi)
+            raise SpectrumError(
+                f"{where}, {road} road: the PSD of {loop.outputs[i]} has not converged on the grid of {omega.size} points over "
+                f"{f_lo:.4g}-{f_hi:.4g} Hz (estimated relative error of the mean square {error[i]:.2g} > {convergence_tol:g}); "
+                "use more frequency points (n_freq)")
+    return Spectra(omega, loop.outputs, S, dict(zip(loop.outputs, rms.tolist())), road)
+
+
+def loop_response(loop: ClosedLoop, omega: np.ndarray, where: str, method: str = "auto") -> np.ndarray:
+    """``loop.response`` with the stability guard, errors naming ``where``."""
+    worst = float(loop.eigensystem("A")[0].real.max())
+    if not worst < 0:
+        raise SpectrumError(f"{where}: the closed loop is not stable (largest real part of its eigenvalues {worst:.3g} 1/s)")
+    try:
+        return loop.response(omega, method)
+    except SpectrumError as exc:
+        raise SpectrumError(f"{where}: {exc}") from None
+
+
+def describe(design: Design | None, speed: float, preview_time: float) -> str:
+    return f"{design.system.id if design is not None else 'passive'} at {speed:g} m/s, t_p = {preview_time:g} s"
+
+
+def spectra(case: Case, speed: float, roads: str | tuple[str, ...], design: Design | None = None,
+            preview_time: float = 0.0, outputs: tuple[str, ...] = CRITERIA, method: str = "auto",
+            convergence_tol: float | None = 1e-3) -> Spectra | dict[str, Spectra]:
+    """Output PSDs and RMS of the passive car (``design=None``) or a design, on one road or several.
+
+    ``roads``: a road mode of :data:`halfcar.road.ROAD_MODES` (returns one
+    :class:`Spectra`) or a tuple of them (returns ``{road: Spectra}``; the
+    response is computed once). ``preview_time`` (s) is the look-ahead window
+    of a look-ahead system, ignored otherwise.
+
+    Guards (each raises :class:`SpectrumError` naming the system, speed,
+    preview time and road): the closed loop must be stable; the PSDs and RMS
+    must be finite; and each mean square must have converged on the grid
+    (:func:`convergence_error` at most ``convergence_tol``; ``None`` skips it).
+    """
+    loop = system_loop(case, speed, design, preview_time, outputs)
+    where = describe(design, speed, preview_time if loop.has_preview else 0.0)
+    Y = loop_response(loop, case.omega, where, method)
+    many = not isinstance(roads, str)
+    out = {road: road_spectra(loop, Y, case, speed, road, where, convergence_tol) for road in ((roads,) if not many else roads)}
+    return out if many else out[roads]

@@ -1,0 +1,59 @@
+"""Every table the claims ledger reads, for one car, in one process.
+
+The pipeline computes these tables in separate jobs (so they fan out on a
+cluster); a study of many cars computes them here, car by car, with the same
+functions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import pandas as pd
+
+from .case import Case
+from .evaluation import designs_for, nominal_results, preview_sweep, speed_sweep
+from .models import passive
+from .params import Bump
+from .simulate import bump_response, peak_table
+from .systems import System
+from .tables import table4, table5
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """The run settings of section 4 (m/s, s)."""
+
+    speed: float = 20.0
+    preview_time: float = 0.2
+    speeds: tuple[float, ...] = (5.0, 7.0, 7.5, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 17.0, 18.0, 20.0, 24.0, 30.0)
+    preview_times: tuple[float, ...] = (0.0, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8)
+    bump_speed: float = 10.0
+    bump_preview_time: float = 0.3
+    bump_duration: float = 10.0
+
+
+def bump_table(case: Case, bump: Bump, settings: RunSettings, systems: Sequence[System]) -> tuple[pd.DataFrame, list]:
+    """Peak table (and the responses) of ``systems`` over the bump."""
+    designs = designs_for(systems, case, settings.bump_speed)
+    responses = [bump_response(case, bump, settings.bump_speed, settings.bump_duration, designs.get(s.id),
+                               settings.bump_preview_time) for s in systems]
+    return pd.DataFrame(peak_table(responses)), responses
+
+
+def ledger_tables(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System],
+                  nominal: Sequence[str], speed_systems: Sequence[str], preview_systems: Sequence[str],
+                  bump_systems: Sequence[str]) -> dict:
+    """Table 4, Table 5, the RMS and PSD tables at the nominal speed, the sweeps and the bump peaks."""
+    rms, psd = nominal_results([systems[s] for s in nominal], case, settings.speed, settings.preview_time)
+    return {
+        "table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle),
+        "table5": table5(case, settings.speed),
+        "rms": rms,
+        "psd": psd,
+        "speed": {s: speed_sweep(systems[s], case, settings.speeds, settings.preview_time) for s in speed_systems},
+        "preview": pd.concat([preview_sweep(systems[s], case, settings.speed, settings.preview_times) for s in preview_systems],
+                             ignore_index=True),
+        "bump": bump_table(case, bump, settings, [systems[s] for s in bump_systems])[0],
+    }

@@ -1,0 +1,91 @@
+"""Frequency-domain physics: PSD integrals against the exact covariance, roads, preview identities."""
+
+import numpy as np
+import pytest
+import scipy.linalg as sla
+
+from halfcar.case import frequency_grid
+from halfcar.criteria import CRITERIA, scale
+from halfcar.evaluation import evaluate, preview_sweep, road_mode
+from halfcar.moments import covariance_rms
+from halfcar.psd import spectra
+from halfcar.road import white_noise_intensity
+from halfcar.synthesis import design
+
+WIDE = frequency_grid((1e-4, 1e5), 30000)
+
+
+@pytest.mark.parametrize("sid,tp", [("passive", 0.0), ("sa_ic", 0.0), ("sa_ic_cr", 0.0), ("fa_ic", 0.0), ("sa_ic_la", 0.2),
+                                    ("sa_ic_cr_la", 0.2), ("fa_ic_cr_la", 0.2), ("sa_ic_crx", 0.0), ("fa_ic_crx_la", 0.2)])
+@pytest.mark.parametrize("road_", ["independent", "exact", "pade2"])
+def test_wide_band_integral_equals_the_exact_covariance(case, systems, sid, tp, road_):
+    """The PSD integral over 1e-4..1e5 Hz meets the time-domain covariance (preview and exact delay included)."""
+    s = systems[sid]
+    if road_ == "pade2" and "xi_r" in s.preview_windows(tp, case.vehicle.delay(20.0)):
+        pytest.skip("on a Padé road a previewed rear input is not white")
+    d = design(s, case, 20.0) if s.controlled else None
+    wide = case.replace(omega=WIDE)
+    band = spectra(wide, 20.0, road_, d, tp, convergence_tol=None).rms
+    exact = covariance_rms(case, 20.0, road_, d, tp)
+    for c in CRITERIA:
+        assert band[c] == pytest.approx(exact[c], rel=3e-5), c
+
+
+def test_pade_road_on_a_cr_design_is_its_own_design_model(case):
+    """Feeding xi_r = Padé(xi_f) to the truth model gives back the design model of eq 71-72."""
+    d = design("sa_ic_cr", case, 20.0)
+    C, Cu, _ = d.model.output_matrices(CRITERIA)
+    X = sla.solve_continuous_lyapunov(d.Ac, -white_noise_intensity(case.road, 20.0) * d.model.D @ d.model.D.T)
+    direct = np.sqrt(np.einsum("oi,ij,oj->o", C - Cu @ d.K1, X, C - Cu @ d.K1)) * np.array([scale(c) for c in CRITERIA])
+    via_truth = covariance_rms(case, 20.0, "pade", d)
+    assert np.allclose(direct, [via_truth[c] for c in CRITERIA], rtol=1e-9)
+
+
+def test_exact_and_pade_roads_agree_where_the_pade_is_good(case):
+    low = case.omega / (2 * np.pi) < 1.0  # omega tau < 0.8 at 20 m/s
+    a = spectra(case, 20.0, "exact").psd[low]
+    b = spectra(case, 20.0, "pade").psd[low]
+    assert np.allclose(a, b, rtol=2e-3)
+
+
+@pytest.mark.parametrize("sid", ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la"])
+def test_zero_preview_time_equals_no_preview(case, systems, sid):
+    """t_p = 0 through the preview machinery equals the same design without look-ahead, bit for bit."""
+    d = design(sid, case, 20.0)
+    base = sid.replace("_la", "")
+    with_zero = evaluate(sid, case, 20.0, 0.0, the_design=d)
+    no_la = evaluate(base, case, 20.0)
+    for mode in with_zero:
+        assert np.array_equal(with_zero[mode].psd, no_la[mode].psd), mode
+    tiny = evaluate(sid, case, 20.0, 1e-9, the_design=d)
+    for mode in tiny:
+        assert np.allclose(tiny[mode].psd, no_la[mode].psd, rtol=1e-6), mode
+
+
+def test_preview_improvement_saturates(case):
+    """The preview kernel decays with A_c's slowest mode, so long preview adds nothing."""
+    d = design("sa_ic_cr_la", case, 20.0)
+    slowest = -np.linalg.eigvals(d.Ac).real
+    slowest = slowest[slowest > 3.01].min()  # skip the road-filter pole -alpha v (it never enters the kernel)
+    table = preview_sweep("sa_ic_cr_la", case, 20.0, [3.0 / slowest, 6.0 / slowest, 12.0 / slowest])
+    for mode, sub in table.groupby("mode"):
+        for c in CRITERIA:
+            values = sub[c].to_numpy()
+            assert abs(values[2] - values[1]) <= 0.1 * abs(values[1] - values[0]) + 1e-9 * values[0]
+
+
+def test_evaluation_modes_pick_the_roads(systems):
+    assert road_mode(systems["passive"], "paper") == "pade2"
+    assert road_mode(systems["sa_ic"], "paper") == "independent"
+    assert road_mode(systems["sa_ic_cr"], "paper") == "pade2"
+    assert road_mode(systems["sa_ic_crx"], "paper") == "exact"
+    assert road_mode(systems["sa_ic_cr"].replace(pade_order=5), "paper") == "pade5"
+    assert {road_mode(s, "pade") for s in systems.values()} == {"pade2"}
+    assert {road_mode(s, "exact") for s in systems.values()} == {"exact"}
+
+
+def test_bad_band_is_refused():
+    from halfcar.params import InputError
+
+    with pytest.raises(InputError, match="band_hz"):
+        frequency_grid((30.0, 0.1), 100)

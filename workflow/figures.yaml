@@ -1,0 +1,85 @@
+# Figures as data: one row per figure. A new figure is a row here, its
+# plotting function (halfcar/presentation/figures.py, registered by name) and
+# its caption (workflow/report/<file>.rst); it then appears in snakemake
+# --report and in both report formats, in its section.
+#
+#   id        the tag systems list in src/halfcar/systems.yaml to appear in it
+#   file      figures/<file>.png and .pdf
+#   function  a name registered in halfcar.presentation.figures.FIGURES
+#   inputs    data keys (halfcar.glue.dag.DATA_KEYS); sweeps are read for the figure's own systems
+#   params    passed to the function; "{speed}" etc. in a title take the run settings;
+#             systems: all shows every system instead of the tagged ones
+#   section   where the report shows it
+
+- id: fig_passive_psd
+  file: fig_passive_psd
+  function: passive_psd
+  inputs: [passive_psd]
+  section: table5
+  params: {}
+- id: fig4
+  file: fig4_psd_passive_active
+  function: psd_panels
+  inputs: [psd_nominal]
+  section: fig45
+  params: {criteria: [FTD, FSD, HPA], title: "Fig 4: passive, slow-active and fully active PSDs at {speed:g} m/s (rows: evaluation modes)"}
+- id: fig5
+  file: fig5_rms_improvements
+  function: improvement_bars
+  inputs: [rms]
+  section: fig45
+  params: {title: "Fig 5: RMS improvement of active systems over passive, {band}, at {speed:g} m/s"}
+- id: fig6
+  file: fig6_rsd_vs_speed
+  function: improvement_vs_speed
+  inputs: [speed_sweeps]
+  section: fig6
+  params: {criterion: RSD, shade: [[7, 10]], marks: [17], title: "Fig 6: rear suspension deflection against speed, wheelbase preview (shaded 7-10 m/s, dotted 17 m/s)"}
+- id: fig7
+  file: fig7_psd_preview
+  function: psd_panels
+  inputs: [psd_nominal]
+  section: fig78
+  params: {criteria: [RTD, RSD, HPA], title: "Fig 7: slow-active with preview at {speed:g} m/s, t_p = {preview_time:g} s (rows: evaluation modes)"}
+- id: fig8
+  file: fig8_improvement_vs_preview_time
+  function: improvement_vs_preview
+  inputs: [preview_sweeps, rms]
+  section: fig78
+  params: {title: "Fig 8: SA+IC+Cr+LA against preview time at {speed:g} m/s (solid: paper, dashed: Padé road, dotted: exact delay)"}
+- id: fig9
+  file: fig9_bump_response
+  function: bump_histories
+  inputs: [bump_histories]
+  section: fig9
+  params: {t_max: 3.0, title: "Fig 9: sine bump at {bump_speed:g} m/s, preview time {bump_preview_time:g} s (first 3 s of the run)"}
+- id: exact_speed
+  file: fig_exact_preview_speed
+  function: improvement_vs_speed
+  inputs: [speed_sweeps]
+  section: beyond
+  params: {criterion: RSD, modes: [pade, exact], title: "Beyond the paper: RSD against speed, Padé (Cr, solid) and exact-delay (Crx, dotted) wheelbase preview"}
+- id: exact_time
+  file: fig_exact_preview_time
+  function: improvement_vs_preview
+  inputs: [preview_sweeps, rms]
+  section: beyond
+  params: {modes: [pade, exact], title: "Beyond the paper: combined preview against preview time, Padé (solid) and exact-delay (dotted) wheelbase preview"}
+- id: pade_order
+  file: fig_pade_order
+  function: pade_order
+  inputs: [pade_order]
+  section: beyond
+  params: {title: "Beyond the paper: Padé designs of order 1-6 on the exact road, and the exact-delay design (dotted), {speed:g} m/s"}
+- id: monte_carlo
+  file: fig_monte_carlo
+  function: monte_carlo
+  inputs: [monte_carlo]
+  section: beyond
+  params: {systems: all, title: "Beyond the paper: time-domain Monte Carlo RMS against the frequency-domain RMS (exact road, {speed:g} m/s), {confidence} intervals"}
+- id: actuators
+  file: fig_actuator_cost
+  function: actuator_cost
+  inputs: [actuator_cost]
+  section: beyond
+  params: {systems: all, title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}

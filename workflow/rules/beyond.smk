@@ -1,0 +1,42 @@
+rule beyond:
+    """Beyond the paper: the Padé-order study and what the actuators cost (covariance, with the cross-spectrum check)."""
+    input:
+        code=COMPUTE_CODE,
+        preflight=PREFLIGHT,
+        vehicle=DATA["vehicle"],
+        road=DATA["road"],
+        weights=DATA["weights"],
+    output:
+        pade_order=REPORT_TABLES["pade_order"],
+        actuator_cost=REPORT_TABLES["actuator_cost"],
+    params:
+        **CASE,
+        **NOMINAL,
+        pade_orders=config["pade_orders"],
+    log:
+        f"{LOGS}/beyond.log",
+    script:
+        "../scripts/beyond.py"
+
+
+rule monte_carlo:
+    """Time-domain Monte Carlo of every system on a random exact-delay road: RMS with confidence intervals,
+    and the actuators' power from the simulated signals."""
+    input:
+        code=COMPUTE_CODE,
+        preflight=PREFLIGHT,
+        vehicle=DATA["vehicle"],
+        road=DATA["road"],
+        weights=DATA["weights"],
+        rms=REPORT_TABLES["rms"],
+    output:
+        table=REPORT_TABLES["monte_carlo"],
+        actuators=REPORT_TABLES["actuator_mc"],
+    params:
+        **CASE,
+        **NOMINAL,
+        monte_carlo=config["monte_carlo"],
+    log:
+        f"{LOGS}/monte_carlo.log",
+    script:
+        "../scripts/monte_carlo.py"

@@ -1,0 +1,78 @@
+EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
+
+
+rule calibration:
+    """Fit the slow-active rho_R to the calibration claims, and the held-out check (ambiguity A1)."""
+    input:
+        code=COMPUTE_CODE + EVIDENCE_CODE,
+        preflight=PREFLIGHT,
+        vehicle=DATA["vehicle"],
+        road=DATA["road"],
+        weights=DATA["weights"],
+        **EVIDENCE_FILES,
+    output:
+        search=REPORT_TABLES["rho_search"],
+        check=REPORT_TABLES["calibration_check"],
+        rows=PLAN.table("calibration_rows.csv"),
+    params:
+        **CASE,
+        speeds=config["speeds"],
+        candidates=config["rho_r_candidates"],
+        search_n_freq=config["search_n_freq"],
+    log:
+        f"{LOGS}/calibration.log",
+    script:
+        "../scripts/calibration.py"
+
+
+rule ambiguities:
+    """The ambiguity register with generated effects, the HPA readings and the sensitivity runs."""
+    input:
+        code=COMPUTE_CODE + EVIDENCE_CODE,
+        preflight=PREFLIGHT,
+        vehicle=DATA["vehicle"],
+        road=DATA["road"],
+        weights=DATA["weights"],
+        bump=DATA["bump"],
+        reference=DATA["reference"],
+        entries=DATA["ambiguities"],
+        rho_search=REPORT_TABLES["rho_search"],
+        calibration_check=REPORT_TABLES["calibration_check"],
+        shapes=REPORT_TABLES["shapes"],
+        rms=REPORT_TABLES["rms"],
+        bump_peaks=REPORT_TABLES["bump_peaks"],
+        actuator_cost=REPORT_TABLES["actuator_cost"],
+    output:
+        register=REPORT_TABLES["ambiguities"],
+        md=PLAN.table("ambiguities.md"),
+        hpa=REPORT_TABLES["hpa_readings"],
+        sensitivity=PLAN.table("sensitivity.csv"),
+    params:
+        **CASE,
+        **NOMINAL,
+        **BUMP,
+    log:
+        f"{LOGS}/ambiguities.log",
+    script:
+        "../scripts/ambiguities.py"
+
+
+rule claims:
+    """The claims ledger: our value and a computed verdict for every checkable statement of the paper."""
+    input:
+        code=GLUE_CODE + EVIDENCE_CODE + SCIENCE_CODE,
+        **EVIDENCE_FILES,
+        table4=REPORT_TABLES["table4"],
+        table5=REPORT_TABLES["table5"],
+        rms=REPORT_TABLES["rms"],
+        psd=PLAN.data("psd_nominal")[0],
+        speed=[PLAN.speed_sweep(s) for s in PLAN.speed_systems],
+        preview=[PLAN.preview_sweep(s) for s in PLAN.preview_systems],
+        bump=REPORT_TABLES["bump_peaks"],
+    output:
+        csv=REPORT_TABLES["claims"],
+        md=PLAN.table("claims.md"),
+    log:
+        f"{LOGS}/claims.log",
+    script:
+        "../scripts/claims.py"

@@ -1,0 +1,28 @@
+rule passive:
+    """The numerical preflight every design job waits for, Table 4 (modes by shape), Table 5 (passive RMS),
+    the passive PSDs and the covariance cross-check: all cheap, all first."""
+    input:
+        code=COMPUTE_CODE,
+        vehicle=DATA["vehicle"],
+        road=DATA["road"],
+        weights=DATA["weights"],
+        reference=DATA["reference"],
+    output:
+        preflight=PREFLIGHT,
+        table4=REPORT_TABLES["table4"],
+        table4_md=PLAN.table("table4_passive_modes.md"),
+        shapes=REPORT_TABLES["shapes"],
+        table4_compare=REPORT_TABLES["table4_compare"],
+        table5=REPORT_TABLES["table5"],
+        table5_md=PLAN.table("table5_passive_rms.md"),
+        table5_compare=REPORT_TABLES["table5_compare"],
+        psd=PLAN.data("passive_psd")[0],
+        cross_check=REPORT_TABLES["cross_check"],
+    params:
+        **CASE,
+        **NOMINAL,
+        preflight={key: config[key] for key in ("speed", "bump_speed", "speeds", "rho_r_candidates", "readings")},
+    log:
+        f"{LOGS}/passive.log",
+    script:
+        "../scripts/passive.py"

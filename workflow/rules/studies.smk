@@ -1,0 +1,1 @@
+# Studies (data/studies/<name>.yaml) come later in this file.
