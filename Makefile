@@ -1,48 +1,89 @@
 # Two entry points (README): `make` rebuilds every figure, table and the report;
 # `make test` runs the test suite. Both create .venv from the lock file first.
+# `make help` lists every target.
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# The Python the lock file was made for (requirements.lock's header); other versions lack its wheels.
+NEEDED_PYTHON := 3.11
 CORES ?= 2
+SLURM_VENV := .venv-slurm
 export SOURCE_DATE_EPOCH ?= 1700000000
 export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
-# The matrices are small (<= 24 states) and Snakemake runs jobs side by side:
+# The matrices are small (<= 30 states) and Snakemake runs jobs side by side:
 # threaded BLAS only adds contention (a 24x24 expm runs 5x slower with it).
 export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all test bench repro lock clean
+.PHONY: all help test test-slurm bench bench-snapshot repro study lock clean distclean check-python FORCE
 
-all: $(STAMP)
-	$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
+all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
+	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
+	@echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
 
-$(STAMP): requirements.lock pyproject.toml
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
-	touch $(STAMP)
+help: ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-15s %s\n", $$1, $$2}'
 
-test: $(STAMP)
+check-python:
+	@$(PYTHON) -c 'import sys; v = "%d.%d" % sys.version_info[:2]; sys.exit(0 if v == "$(NEEDED_PYTHON)" else 1)' 2>/dev/null || { \
+	  echo "halfcar: requirements.lock pins wheels for Python $(NEEDED_PYTHON); '$(PYTHON)' is $$($(PYTHON) --version 2>&1)." >&2; \
+	  echo "         Install Python $(NEEDED_PYTHON) and run: make PYTHON=python$(NEEDED_PYTHON)" >&2; exit 1; }
+
+# The stamp records the interpreter that built .venv: a .venv of another Python, or one
+# left half-built (no stamp), is removed and built again.
+PYVER := $(shell $(PYTHON) -c 'import sys; print(sys.version.split()[0])' 2>/dev/null)
+$(STAMP): requirements.lock pyproject.toml $(if $(filter $(PYVER),$(shell cat $(STAMP) 2>/dev/null)),,FORCE) | check-python
+	@want="$$($(PYTHON) -c 'import sys; print(sys.version.split()[0])')"; \
+	 if [ -d $(VENV) ] && { [ ! -f $(STAMP) ] || [ "$$(cat $(STAMP) 2>/dev/null)" != "$$want" ] || \
+	      [ "$$($(BIN)/python -c 'import sys; print(sys.version.split()[0])' 2>/dev/null)" != "$$want" ]; }; then \
+	   echo "halfcar: rebuilding $(VENV) (made by another Python, or half-built)"; rm -rf $(VENV); fi
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	@echo "halfcar: installing requirements.lock into $(VENV) (about a minute the first time)"
+	@$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	@$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@$(PYTHON) -c 'import sys; print(sys.version.split()[0])' > $(STAMP)
+
+test: $(STAMP) ## run the test suite
 	$(BIN)/python -m pytest -q
 
-# Timings go to data/derived/benchmarks/ and, as the snapshot the report quotes,
-# to report/benchmarks/ (commit it to update the report's numbers).
-bench: $(STAMP)
-	$(BIN)/python -m halfcar.bench
-	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
-
-repro: $(STAMP)
+repro: $(STAMP) ## two clean builds: byte-identical outputs, and the tables against the golden values
 	$(BIN)/python tests/repro.py
 
-lock:
+bench: $(STAMP) ## benchmarks (engine, sweeps, pipeline, study throughput), written under data/derived/benchmarks/
+	$(BIN)/python tests/bench.py
+
+bench-snapshot: ## copy the last `make bench` into report/benchmarks/ (tracked: commit it to update the report's numbers)
+	@test -n "$$(ls data/derived/benchmarks/*.json 2>/dev/null)" || { echo "halfcar: run make bench first" >&2; exit 1; }
+	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
+
+study: $(STAMP) ## the 1,000-car robustness study (about ten minutes on 2 cores)
+	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default study_table1_pm10
+
+# The SLURM path: a single-node cluster from Debian packages (needs root and apt), the
+# executor plugin in its own venv (kept out of .venv: it slows every local start).
+$(SLURM_VENV)/.installed: requirements.lock workflow/profiles/slurm/requirements.txt | check-python
+	@test -x $(SLURM_VENV)/bin/python || $(PYTHON) -m venv $(SLURM_VENV)
+	@$(SLURM_VENV)/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.lock -r workflow/profiles/slurm/requirements.txt
+	@$(SLURM_VENV)/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@touch $@
+
+test-slurm: $(STAMP) $(SLURM_VENV)/.installed ## run the smoke study and one figure through SLURM; byte-identical to a local run
+	$(BIN)/python tests/slurm_check.py --slurm-python $(SLURM_VENV)/bin/python
+
+lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yaml from pyproject.toml
 	rm -rf /tmp/halfcar-lock && $(PYTHON) -m venv /tmp/halfcar-lock
 	/tmp/halfcar-lock/bin/pip install --quiet -e '.[test]'
-	{ echo "# Exact versions of every package the build and the tests use (Python 3.11)."; \
+	{ echo "# Exact versions of every package the build and the tests use (Python $(NEEDED_PYTHON))."; \
 	  echo "# Regenerate with: make lock"; echo "setuptools==80.9.0"; echo "wheel==0.45.1"; \
 	  /tmp/halfcar-lock/bin/pip freeze --exclude-editable | grep -v '^-e'; } > requirements.lock
+	$(PYTHON) -m halfcar.glue.condaenv requirements.lock > workflow/envs/halfcar.yaml
 
-clean:
-	rm -rf data/derived .snakemake figures/*.png figures/*.pdf report/tables report/report.* report/snakemake-report.html
+clean: ## remove every generated output (keeps .venv)
+	rm -rf data/derived .snakemake figures/*.png figures/*.pdf report/tables report/report.* report/provenance.json \
+	  report/snakemake-report.html report/build report/runs report/studies
+
+distclean: clean ## also remove the environments
+	rm -rf $(VENV) $(SLURM_VENV)

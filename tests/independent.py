@@ -22,8 +22,9 @@ def rigid(p, springs=True):
 
     springs=True: the passive car (spring and damper, x3 = x_a, x4 = x_b).
     springs=False: the ideal fully active car (section 2.4), springs and
-    dampers removed. Returns (A 8x8, Bf 8x2 for forces u1, u2 in N pushing
-    body and wheel apart, Dw 8x2 for road displacements xo1, xo2 in m).
+    dampers removed. Returns (A 8x8, Bf 8x2 for forces u1, u2 in N taking the
+    place of F_a, F_b of eqs 2-5 (tensions: positive pulls body and wheel
+    together), Dw 8x2 for road displacements xo1, xo2 in m).
     """
     a, b, m, I, m1, m2 = p["a"], p["b"], p["m"], p["I"], p["m1"], p["m2"]
     k1, k2, c1, c2 = (p["k1"], p["k2"], p["c1"], p["c2"]) if springs else (0.0, 0.0, 0.0, 0.0)
@@ -38,7 +39,7 @@ def rigid(p, springs=True):
     A[7] = [-b * k2 / m2, -b * c2 / m2, k2 / m2, c2 / m2, 0, 0, -(k2 + kt2) / m2, -c2 / m2]
     Dw = np.zeros((8, 2))
     Dw[5, 0], Dw[7, 1] = kt1 / m1, kt2 / m2
-    Bf = np.zeros((8, 2))  # forces u1 (front), u2 (rear) pushing body and wheel apart
+    Bf = np.zeros((8, 2))  # forces u1 (front), u2 (rear) in place of F_a, F_b (eq 2-5)
     Bf[1] = [-a / I, b / I]
     Bf[3] = [-1 / m, -1 / m]
     Bf[5, 0], Bf[7, 1] = 1 / m1, 1 / m2
@@ -304,18 +305,16 @@ def pade2_truth_model(A, B, D, rows, tau):
 # ---------------------------------------------------------------------------
 # Look-ahead preview, eq 83, per frequency (Van Loan)
 # ---------------------------------------------------------------------------
-def preview_vector(Ac, P, H, T, omega):
+def preview_vector(Ac, H, T, omega):
     """r(jw) per unit noise, eq 83: integral_0^T exp(Ac' s) exp(j w s) ds H.
 
     Ac: closed-loop matrix A - B K1 of the design model; H: previewed input
-    column(s) ALREADY multiplied by the Riccati solution (H = P D_c), so P is
-    accepted for the call signature only and not used; T: preview window (s);
+    column(s) multiplied by the Riccati solution (H = P D_c); T: preview window (s);
     omega: rad/s (scalar or array). Each frequency is a separate
     scipy.linalg.expm of the Van Loan block [[M, I], [0, 0]] T with
     M = Ac' + j w I, whose top-right block is integral_0^T exp(M s) ds.
     Returns shape (F, n, k) for k columns of H (F = number of frequencies).
     """
-    del P  # H already includes P (H = P D_c)
     H = np.asarray(H, dtype=complex)
     if H.ndim == 1:
         H = H[:, None]
@@ -348,7 +347,7 @@ def closed_loop_psd(A, B, D, K1, outputs, Cu=None, preview=None, road="exact", t
     itself, or the fully active a_d). preview: list of (H, T, channel) terms,
     H = P D_c (column(s) over the design states), T the window (s), channel
     the noise index(es) (0 = xi_f, 1 = xi_r) each column of H previews; the
-    feed-forward is r = sum preview_vector(Ac_design, P, H, T, w) xi_channel.
+    feed-forward is r = sum preview_vector(Ac_design, H, T, w) xi_channel.
     Ac_design defaults to A - B K1 (right when the truth model is the design
     model); K2 = R^-1 B' must be given with preview.
     road: "exact" (xi_r = exp(-j w tau) xi_f), "pade" (second-order Padé of
@@ -375,7 +374,7 @@ def closed_loop_psd(A, B, D, K1, outputs, Cu=None, preview=None, road="exact", t
             H = np.asarray(H, dtype=float)
             H = H[:, None] if H.ndim == 1 else H
             ch = np.atleast_1d(channel)
-            r = preview_vector(Acd, None, H, T, w)  # (F, n, k)
+            r = preview_vector(Acd, H, T, w)  # (F, n, k)
             for j, c in enumerate(ch):
                 R_prev[:, :, c] += r[:, :, j]
     I = np.eye(n)

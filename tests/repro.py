@@ -21,7 +21,7 @@ import yaml
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from conftest import copy_project, snakemake  # noqa: E402
+from project import copy_project, snakemake  # noqa: E402
 
 GOLDEN = HERE / "test_golden"
 TOLERANCES = yaml.safe_load((HERE / "golden_tolerances.yaml").read_text())
@@ -32,7 +32,8 @@ GOLDEN_TABLES = {
     "report/tables/rms_v20.csv": ("rms_v20", ["system", "mode"]),
     "report/tables/bump_peaks.csv": ("bump_peaks", ["system", "signal"]),
 }
-OUTPUT_GLOBS = ("report/tables/*", "figures/*.png", "figures/*.pdf", "report/report.md", "report/report.tex", "report/report.pdf")
+OUTPUT_GLOBS = ("report/tables/*", "figures/*.png", "figures/*.pdf", "report/report.md", "report/report.tex", "report/report.pdf",
+                "report/provenance.json")
 
 
 def digest(root: Path) -> dict[str, str]:
@@ -75,7 +76,7 @@ def main() -> int:
         for k in (1, 2):
             root = copy_project(work / f"build{k}")
             start = time.perf_counter()
-            snakemake(root, "-c2", "--quiet", timeout=3600)
+            snakemake(root, "-c2", "--quiet", "all", timeout=3600)
             times.append(time.perf_counter() - start)
             digests.append(digest(root))
             print(f"build {k}: {len(digests[-1])} outputs in {times[-1]:.1f} s")

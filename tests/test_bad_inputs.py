@@ -2,7 +2,7 @@
 
 Every input case is one row of a table: what is broken, and the key and value
 the message must name. Library-level cases go through
-:func:`halfcar.config.check_run_settings` (the pipeline's start-up check) or
+:func:`halfcar.glue.settings.check_run_settings` (the pipeline's start-up check) or
 the public API; a handful of pipeline cases run Snakemake on a scratch copy
 with the bad file or setting and check that no table, figure or intermediate
 appears. The numerical guards (Riccati failure, unstable closed loop,
@@ -22,21 +22,23 @@ import numpy as np
 import pytest
 import yaml
 
-from halfcar import io
-from halfcar.config import check_run_settings
+from halfcar.case import Case as StudyCase, frequency_grid
+from halfcar.engine import ClosedLoop, SpectrumError
 from halfcar.evaluation import road_mode
+from halfcar.glue import io
+from halfcar.glue.settings import DATA_FILE_KEYS, check_run_settings, preflight
 from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
+from halfcar.psd import spectra
 from halfcar.readings import Readings
 from halfcar.simulate import StepError, bump_response, check_step
-from halfcar.frequency import ClosedLoop, SpectrumError, frequency_grid, spectra
 from halfcar.synthesis import SynthesisError, design, lqr
-from halfcar.systems import SYSTEMS
+from halfcar.systems import load_systems, parse_table
 
 from conftest import DATA, ROOT, copy_project, snakemake
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config.yaml").read_text())
-FILE_KEYS = ("vehicle", "road", "bump", "weights", "reference", "claims")
+FILE_KEYS = DATA_FILE_KEYS
 MISSING = "<missing>"
 
 
@@ -87,20 +89,34 @@ DATA_CASES = [
     Case("negative road variance", "sigma2", -9.0e-6, {"road": replaced("road", "sigma2: 9.0e-6", "sigma2: -9.0e-6")}, allowed="m^2"),
     Case("zero bump height", "h", 0.0, {"bump": replaced("bump", "h: 0.05", "h: 0.0")}, allowed="> 0"),
     Case("negative bump distance", "Lb1", -1.0, {"bump": replaced("bump", "Lb1: 3.0", "Lb1: -1.0")}, allowed=">= 0"),
-    Case("rho4 zero", "slow_active.rho4", 0.0, {"weights": replaced("weights", "rho4: 1.0e+3", "rho4: 0.0")}, allowed="integral states"),
+    Case("rho4 zero", "slow_active.rho4", 0.0, {"weights": replaced("weights", "rho4: 1.0e+3", "rho4: 0.0")}, allowed="> 0"),
     Case("rhoR zero", "fully_active.rhoR", 0.0, {"weights": replaced("weights", "rhoR: 1.3e-4", "rhoR: 0.0")}, allowed="> 0"),
     Case("negative weight", "fully_active.rho2", -7.0e4, {"weights": replaced("weights", "rho2: 7.0e+4", "rho2: -7.0e+4")}, allowed=">= 0"),
     Case("unknown weight", "slow_active.rho5", 1.0, {"weights": replaced("weights", "  rho4: 1.0e+3", "  rho4: 1.0e+3\n  rho5: 1.0")}, allowed="unknown key"),
     Case("family missing", "slow_active", MISSING, {"weights": _text("weights").split("slow_active:")[0]}, allowed="required"),
-    Case("weights with no Riccati solution", "slow_active",
-         {"rho1": 0.0075, "rho2": 4150.0, "rho3": 75.0, "rho4": 1000.0, "rhoR": 1e-30},
-         {"weights": replaced("weights", "rhoR: 1.0       # m^-2", "rhoR: 1.0e-30   # m^-2")}, allowed="no usable LQR design"),
     Case("negative reference value", "table5.rms.HPA.value", -0.02362,
          {"reference": replaced("reference", "HPA: {value: 0.02362, unit: g}", "HPA: {value: -0.02362, unit: g}")}, allowed="> 0"),
-    Case("unknown claim kind", "claims[0].kind", "table_valeu",
+    Case("unknown claim kind", "T4-heave-wn.kind", "table_valeu",
          {"claims": replaced("claims", "kind: table_value", "kind: table_valeu")}, allowed="table_value"),
-    Case("repeated claim id", "claims[1].id", "T4-heave-wn",
+    Case("repeated claim id", "T4-heave-wn.id", "T4-heave-wn",
          {"claims": replaced("claims", "id: T4-heave-zeta", "id: T4-heave-wn")}, allowed="unique"),
+    Case("claim naming no rule", "T4-heave-wn.rule", MISSING,
+         {"claims": replaced("claims", "kind: table_value, rule: printed_value,", "kind: table_value,")}, allowed="wording rule"),
+    Case("claim naming an unknown rule", "T4-heave-wn.rule", "roughly",
+         {"claims": replaced("claims", "rule: printed_value", "rule: roughly")}, allowed="printed_value"),
+    Case("claim with a tolerance of its own", "T4-heave-wn.tolerance", 0.05,
+         {"claims": replaced("claims", "paper_value: 8.093,", "paper_value: 8.093, tolerance: 0.05,")}, allowed="unknown key"),
+    Case("claim naming an unknown system", "F4a-SA-attenuates.systems", "sa_ix",
+         {"claims": replaced("claims", "systems: [sa_ic], reference: passive, criterion: FTD, band_hz: [0.6, 2.0]",
+                             "systems: [sa_ix], reference: passive, criterion: FTD, band_hz: [0.6, 2.0]")}, allowed="systems table"),
+    Case("wording rules with an unknown key", "rules.about.tolerance", 0.3,
+         {"wording_rules": replaced("wording_rules", "    tolerance_rel: 0.2\n    floor: 1.0\n    reason: \"'About'",
+                                    "    tolerance: 0.3\n    tolerance_rel: 0.2\n    floor: 1.0\n    reason: \"'About'")}, allowed="unknown key"),
+    Case("wording rules without a reason", "rules.more_than.reason", MISSING,
+         {"wording_rules": replaced("wording_rules", "    reason: \"The words set a one-sided bound; half as demanding is more than X / 2.\"\n", "")},
+         allowed="reason"),
+    Case("ambiguity of an unknown effect kind", "[0] (A1).effect.kind", "calibrate",
+         {"ambiguities": replaced("ambiguities", "kind: calibration,", "kind: calibrate,")}, allowed="calibration"),
 ]
 
 CONFIG_CASES = [
@@ -122,10 +138,22 @@ CONFIG_CASES = [
     Case("non-numeric n_freq", "n_freq", "many", config={"n_freq": "many"}, allowed="whole number"),
     Case("bump run too short", "bump_duration", 0.1, config={"bump_duration": 0.1}, allowed="rear wheel"),
     Case("zero rho_R candidate", "rho_r_candidates[0]", 0.0, config={"rho_r_candidates": [0.0, 1.0]}, allowed="> 0"),
-    Case("rho_R candidate with no design", "rho_r_candidates[0]", 1e-30, config={"rho_r_candidates": [1e-30, 1.0]}, allowed="no usable"),
+    Case("Padé order below 1", "pade_orders[0]", 0, config={"pade_orders": [0, 2]}, allowed=">= 1"),
+    Case("Padé order above the maximum", "pade_orders[1]", 9, config={"pade_orders": [2, 9]}, allowed="<= 6"),
+    Case("non-positive simulation length", "monte_carlo.batch_s", 0.0,
+         config={"monte_carlo": {**CONFIG["monte_carlo"], "batch_s": 0.0}}, allowed="> 0"),
+    Case("confidence level of 1", "monte_carlo.confidence", 1.0,
+         config={"monte_carlo": {**CONFIG["monte_carlo"], "confidence": 1.0}}, allowed="< 1"),
+    Case("confidence level of 0", "monte_carlo.confidence", 0.0,
+         config={"monte_carlo": {**CONFIG["monte_carlo"], "confidence": 0.0}}, allowed="> 0"),
+    Case("negative time step", "monte_carlo.dt", -0.001, config={"monte_carlo": {**CONFIG["monte_carlo"], "dt": -0.001}}, allowed="> 0"),
+    Case("no 7.5 m/s in the sweep", "speeds", [5.0, 10.0, 20.0], config={"speeds": [5.0, 10.0, 20.0]}, allowed="7.5"),
+    Case("a claimed preview time missing", "preview_times", [0.0, 0.2, 0.4], config={"preview_times": [0.0, 0.2, 0.4]}, allowed="0.3"),
+    Case("run name with a slash", "run", "my/car", config={"run": "my/car"}, allowed="letters, digits"),
+    Case("run name with a space", "run", "my car", config={"run": "my car"}, allowed="letters, digits"),
     Case("unknown reading", "readings.foo", 1, config={"readings": {"foo": 1}}, allowed="unknown reading"),
     Case("bad reading value", "readings.driver_side", "left", config={"readings": {"driver_side": "left"}}, allowed="'rear'"),
-    Case("bad Padé order", "readings.pade_order", 3, config={"readings": {"pade_order": 3}}, allowed="[1, 2]"),
+    Case("bad Padé order", "readings.pade_order", 7, config={"readings": {"pade_order": 7}}, allowed="[1, 2, 3, 4, 5, 6]"),
     Case("readings not a mapping", "readings", [1], config={"readings": [1]}, allowed="mapping"),
     Case("misspelt config key", "sped", 20.0, config={"sped": 20.0}, allowed="unknown key"),
     Case("missing config key", "n_freq", MISSING, drop=("n_freq",), allowed="required"),
@@ -188,40 +216,48 @@ def test_the_good_settings_pass(tmp_path):
     assert check_run_settings(config, SCHEMA, str(tmp_path / "config.yaml")) == Readings()
 
 
+def test_a_changed_setting_needs_a_run_name():
+    config = copy.deepcopy(CONFIG)
+    config["speed"] = 15.0
+    with pytest.raises(InputError) as info:
+        check_run_settings(config, SCHEMA, str(ROOT / "workflow" / "config.yaml"))
+    assert info.value.key == "run" and "speed = 15.0" in str(info.value) and "--config run=" in str(info.value)
+    config["run"] = "slower"
+    assert check_run_settings(config, SCHEMA, str(ROOT / "workflow" / "config.yaml")) == Readings()
+
+
 def test_numbers_given_as_text_on_the_command_line_are_numbers():
     """Snakemake reads list entries of --config as text; the start-up check turns them into numbers."""
     config = copy.deepcopy(CONFIG)
     config["speeds"] = [str(v) for v in CONFIG["speeds"]]
     config["readings"] = {"pade_order": "1"}
+    config["run"] = "first_order"
     readings = check_run_settings(config, SCHEMA, str(ROOT / "workflow" / "config.yaml"))
     assert config["speeds"] == CONFIG["speeds"] and readings.pade_order == 1
 
 
-def _nominal():
+def _case():
     from halfcar.params import load_road, load_vehicle, load_weights
 
-    return load_vehicle(DATA / "vehicle.yaml"), load_road(DATA / "road.yaml"), load_weights(DATA / "weights.yaml")
+    return StudyCase(load_vehicle(DATA / "vehicle.yaml"), load_road(DATA / "road.yaml"), load_weights(DATA / "weights.yaml"))
 
 
 def _car(**changes):
     return lambda: Vehicle(**{**yaml.safe_load(_text("vehicle")), **changes})
 
 
-def _design(system="sa_ic", speed=20.0, preview_time=0.0):
-    car, road, weights = _nominal()
-    return lambda: design(system, car, road, weights, speed, preview_time)
+def _design(system="sa_ic", speed=20.0):
+    return lambda: design(system, _case(), speed)
 
 
-def _spectra(speed):
-    car, road, _ = _nominal()
-    return lambda: spectra(car, road, speed, frequency_grid((0.1, 30.0), 400), "exact")
+def _spectra(speed, preview_time=0.0):
+    return lambda: spectra(_case().replace(omega=frequency_grid((0.1, 30.0), 400)), speed, "exact", None, preview_time)
 
 
 def _bump(speed):
-    car, road, _ = _nominal()
     from halfcar.params import load_bump
 
-    return lambda: bump_response(car, road, load_bump(DATA / "bump.yaml"), speed, 3.0)
+    return lambda: bump_response(_case(), load_bump(DATA / "bump.yaml"), speed, 3.0)
 
 
 API_CASES = [
@@ -232,7 +268,7 @@ API_CASES = [
     ("Weights with rhoR < 0", lambda: Weights(1.0, 1.0, 1.0, 1.0, -1.0), "Weights(...)", "rhoR", -1.0),
     ("Road with text", lambda: Road("x", 1e-5), "Road(...)", "alpha", "x"),
     ("design at zero speed", _design(speed=0.0), "speed", "speed", 0.0),
-    ("design with a negative preview time", _design(system="sa_ic_la", preview_time=-0.1), "preview_time", "preview_time", -0.1),
+    ("spectra with a negative preview time", _spectra(20.0, -0.1), "preview_time", "preview_time", -0.1),
     ("spectra at a negative speed", _spectra(-5.0), "speed", "speed", -5.0),
     ("speed given as a boolean", lambda: check_speed(True), "speed", "speed", True),
     ("bump at zero speed", _bump(0.0), "speed", "speed", 0.0),
@@ -257,7 +293,7 @@ def test_numpy_numbers_are_numbers():
 
 # --- pipeline cases: Snakemake stops before any job, nothing is written ---------------------------
 
-OUTPUT_DIRS = ("data/derived", "report/tables", "figures")
+OUTPUT_DIRS = ("data/derived", "report/tables", "report/runs", "figures")
 
 
 def outputs(project: Path) -> list[str]:
@@ -275,24 +311,81 @@ def scratch(tmp_path_factory) -> Path:
     return project
 
 
+OVERRIDDEN = "workflow/config.yaml as overridden on the command line (--config/--configfile)"
 PIPELINE_CASES = [
-    ("vehicle=bad_vehicle.yaml", "bad_vehicle.yaml: m = -505.1: must be > 0"),
-    ("weights=bad_weights.yaml", "bad_weights.yaml: slow_active.rho4 = 0.0: must be > 0"),
-    ("speeds=[0.0, 20.0]", "workflow/config.yaml as overridden on the command line (--config/--configfile): speeds[0] = 0.0: must be > 0"),
-    ("band_hz=[30.0, 0.1]", "band_hz = [30.0, 0.1]: must satisfy 0 < f1 < f2"),
-    ("readings={driver_side: left}", "readings.driver_side = 'left': must be one of"),
+    (["vehicle=bad_vehicle.yaml", "run=mine"], "bad_vehicle.yaml: m = -505.1: must be > 0"),
+    (["vehicle=bad_vehicle.yaml"], "bad_vehicle.yaml: m = -505.1: must be > 0"),  # a bad value comes first, named or not
+    (["weights=bad_weights.yaml", "run=mine"], "bad_weights.yaml: slow_active.rho4 = 0.0: must be > 0"),
+    (["speeds=[0.0, 20.0]", "run=mine"], f"{OVERRIDDEN}: speeds[0] = 0.0: must be > 0"),
+    (["band_hz=[30.0, 0.1]", "run=mine"], "band_hz = [30.0, 0.1]: must satisfy 0 < f1 < f2"),
+    (["readings={driver_side: left}", "run=mine"], "readings.driver_side = 'left': must be one of"),
+    (["run=my/car"], "run = 'my/car': must be letters, digits, - and _ only"),
+    (["run=my car"], "run = 'my car': must be letters, digits, - and _ only"),
+    (["speed=15.0"], f"{OVERRIDDEN}: run = 'paper': this run changes speed = 15.0 from the paper's settings"),
 ]
 
 
 @pytest.mark.workflow
-@pytest.mark.parametrize("setting,message", PIPELINE_CASES, ids=[c[0] for c in PIPELINE_CASES])
-def test_pipeline_stops_before_any_job(scratch, setting, message):
-    proc = snakemake(scratch, "-c1", "--config", setting, check=False)
+@pytest.mark.parametrize("settings,message", PIPELINE_CASES, ids=[" ".join(c[0]) for c in PIPELINE_CASES])
+def test_pipeline_stops_before_any_job(scratch, settings, message):
+    proc = snakemake(scratch, "-c1", "--config", *settings, check=False)
     assert proc.returncode != 0
     text = proc.stdout + proc.stderr
     assert text.count(message) == 1, text[-3000:]
     assert "InputError" in text
     assert outputs(scratch) == []
+
+
+@pytest.mark.workflow
+def test_weights_with_no_riccati_solution_stop_at_the_preflight(scratch):
+    """The numerical preflight is a job every design job waits for: it fails naming the weights file, and nothing else runs."""
+    (scratch / "stiff.yaml").write_text(replaced("weights", "rhoR: 0.3       # m^-2", "rhoR: 1.0e-30   # m^-2"))
+    proc = snakemake(scratch, "-c2", "--config", "weights=stiff.yaml", "run=stiff", check=False)
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    assert "stiff.yaml: slow_active = " in text and "these weights give no usable LQR design" in text
+    assert outputs(scratch) == [], outputs(scratch)
+
+
+def test_preflight_names_the_file_key_and_value():
+    config = {**copy.deepcopy(CONFIG), **{k: str(ROOT / CONFIG[k]) for k in FILE_KEYS}}
+    config["rho_r_candidates"] = [1e-30, 1.0]
+    with pytest.raises(InputError) as info:
+        preflight(config)
+    assert info.value.key == "rho_r_candidates[0]" and info.value.value == 1e-30
+
+
+# --- the systems table --------------------------------------------------------------------------------
+
+SYSTEM_ROWS = yaml.safe_load((ROOT / "src/halfcar/systems.yaml").read_text())
+
+
+@pytest.mark.parametrize("change,key,value", [
+    ({"plant": "semi_active"}, "row 2 (sa_ic).plant", "semi_active"),
+    ({"wheelbase": "sinc"}, "row 2 (sa_ic).wheelbase", "sinc"),
+    ({"id": "passive"}, "row 2 (passive).id", "passive"),
+    ({"look_ahead": "yes"}, "row 2 (sa_ic).look_ahead", "yes"),
+    ({"colour": "blue"}, "row 2 (sa_ic).colour", "blue"),
+    ({"pade_order": 3}, "row 2 (sa_ic).pade_order", 3),
+    ({"preview": True}, "row 2 (sa_ic).preview", True),
+])
+def test_a_bad_systems_row_names_the_file_the_row_and_the_key(change, key, value):
+    rows = copy.deepcopy(SYSTEM_ROWS)
+    rows[1].update(change)
+    with pytest.raises(InputError) as info:
+        parse_table(rows, "systems.yaml")
+    assert info.value.source == "systems.yaml" and info.value.key == key and info.value.value == value
+
+
+@pytest.mark.workflow
+def test_a_bad_systems_row_stops_the_pipeline(tmp_path):
+    project = copy_project(tmp_path / "systems")
+    table = project / "src/halfcar/systems.yaml"
+    table.write_text(table.read_text().replace("plant: fully_active, wheelbase: exact, look_ahead: true",
+                                               "plant: fully_active, wheelbase: delayed, look_ahead: true", 1))
+    proc = snakemake(project, "-c1", "-n", check=False)
+    assert proc.returncode != 0
+    assert "systems.yaml: row 13 (fa_ic_crx_la).wheelbase = 'delayed': must be one of ['none', 'pade', 'exact']" in proc.stdout + proc.stderr
 
 
 # --- numerical guards ------------------------------------------------------------------------------
@@ -306,33 +399,31 @@ def test_riccati_failure_names_the_design():
         lqr(A, B, Q, np.eye(1), np.zeros((2, 1)), context="sa_ic at 7 m/s")
 
 
-def test_unstable_closed_loop_is_refused_by_spectra(vehicle, road, weights, omega):
-    d = design("sa_ic_la", vehicle, road, weights, 20.0, 0.2)
+def test_unstable_closed_loop_is_refused_by_spectra(case):
+    d = design("sa_ic_la", case, 20.0)
     flipped = dataclasses.replace(d, K1=-d.K1)
-    with pytest.raises(SpectrumError, match=r"^sa_ic_la at 20 m/s, t_p = 0.2 s, independent road: the closed loop is not stable"):
-        spectra(vehicle, road, 20.0, omega, "independent", flipped)
+    with pytest.raises(SpectrumError, match=r"^sa_ic_la at 20 m/s, t_p = 0.2 s: the closed loop is not stable"):
+        spectra(case, 20.0, "independent", flipped, 0.2)
 
 
-@pytest.mark.parametrize("sid,tp", [("passive", None), ("sa_ic_cr_la", 0.2), ("fa_ic", None)])
-def test_unconverged_psd_is_refused(vehicle, road, weights, sid, tp):
-    d = None if sid == "passive" else design(sid, vehicle, road, weights, 20.0, tp or 0.0)
-    coarse = frequency_grid((0.1, 30.0), 30)
-    shown = f"{tp:g}" if tp else "0"
-    with pytest.raises(SpectrumError, match=rf"^{sid} at 20 m/s, t_p = {shown} s, exact road: the PSD of \w+ has not converged"):
-        spectra(vehicle, road, 20.0, coarse, "exact", d)
+@pytest.mark.parametrize("sid,tp", [("passive", 0.0), ("sa_ic_cr_la", 0.2), ("fa_ic", 0.0), ("fa_ic_crx_la", 0.2)])
+def test_unconverged_psd_is_refused(case, sid, tp):
+    d = None if sid == "passive" else design(sid, case, 20.0)
+    coarse = case.replace(omega=frequency_grid((0.1, 30.0), 30))
+    with pytest.raises(SpectrumError, match=rf"^{sid} at 20 m/s, t_p = {tp:g} s, exact road: the PSD of \w+ has not converged"):
+        spectra(coarse, 20.0, "exact", d, tp)
 
 
-def test_pipeline_grids_pass_the_convergence_check(vehicle, road, weights, omega):
-    """The default grid (4000 points) for every system, and the rho_R search grid (400) for the systems it uses."""
-    search = frequency_grid((0.1, 30.0), 400)
-    for sid, system in SYSTEMS.items():
-        d = design(sid, vehicle, road, weights, 20.0, 0.2) if system.controlled else None
-        for evaluation in ("paper", "exact"):
-            spectra(vehicle, road, 20.0, omega, road_mode(system, evaluation), d)
-            if not system.la:
-                for speed in (6.0, 24.0):
-                    ds = design(sid, vehicle, road, weights, speed) if system.controlled else None
-                    spectra(vehicle, road, speed, search, road_mode(system, evaluation), ds)
+def test_pipeline_grids_pass_the_convergence_check(case, systems):
+    """The default grid (4000 points) for every system, and the calibration's grid for the systems it uses."""
+    search = case.replace(omega=frequency_grid((0.1, 30.0), CONFIG["search_n_freq"]))
+    for sid, system in systems.items():
+        d = design(sid, case, 20.0) if system.controlled else None
+        spectra(case, 20.0, tuple({road_mode(system, m) for m in ("paper", "pade", "exact")}), d, 0.2)
+        if sid in ("passive", "sa_ic", "sa_ic_cr"):
+            for speed in (5.0, 30.0):
+                ds = design(sid, case, speed) if system.controlled else None
+                spectra(search, speed, ("independent", "pade2", "exact"), ds)
 
 
 def test_ill_conditioned_eigenbasis_falls_back_to_solves():
@@ -346,25 +437,23 @@ def test_ill_conditioned_eigenbasis_falls_back_to_solves():
     assert np.array_equal(Y, loop.response(omega, method="solve"))
 
 
-def test_solve_route_agrees_with_the_eigen_route(vehicle, road, weights, omega, monkeypatch):
-    import importlib
+def test_solve_route_agrees_with_the_eigen_route(case, monkeypatch):
+    import halfcar.engine as engine
 
-    sp = importlib.import_module("halfcar.frequency")  # the module (the package exports a function of that name)
-
-    d = design("fa_ic_cr_la", vehicle, road, weights, 20.0, 0.2)
-    eig = spectra(vehicle, road, 20.0, omega, "exact", d, method="eig")
-    monkeypatch.setattr(sp, "EIGENBASIS_COND_LIMIT", 0.0)  # every basis counts as ill-conditioned
-    auto = spectra(vehicle, road, 20.0, omega, "exact", d)
-    solve = spectra(vehicle, road, 20.0, omega, "exact", d, method="solve")
+    d = design("fa_ic_crx_la", case, 20.0)
+    eig = spectra(case, 20.0, "exact", d, 0.2, method="eig")
+    monkeypatch.setattr(engine, "EIGENBASIS_COND_LIMIT", 0.0)  # every basis counts as ill-conditioned
+    auto = spectra(case, 20.0, "exact", d, 0.2)
+    solve = spectra(case, 20.0, "exact", d, 0.2, method="solve")
     assert np.array_equal(auto.psd, solve.psd)
     assert np.allclose(auto.psd, eig.psd, rtol=1e-7, atol=1e-12 * eig.psd.max())
 
 
-def test_rk4_step_too_large_names_design_speed_and_preview(vehicle, road, weights, bump):
-    d = design("sa_ic_cr_la", vehicle, road, weights, 10.0, 0.3)
+def test_rk4_step_too_large_names_design_speed_and_preview(case, bump):
+    d = design("sa_ic_cr_la", case, 10.0)
     with pytest.raises(StepError, match=r"^sa_ic_cr_la at 10 m/s, t_p = 0.3 s: RK4 step 0.1 s is unstable"):
-        bump_response(vehicle, road, bump, 10.0, 3.0, d, dt=0.1)
-    chosen = bump_response(vehicle, road, bump, 10.0, 3.0, d)  # the step it picks itself passes the check
+        bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=0.1)
+    chosen = bump_response(case, bump, 10.0, 3.0, d, 0.3)  # the step it picks itself passes the check
     assert check_step(d.Ac, chosen.dt) < 1.0
 
 

@@ -23,20 +23,17 @@ from pathlib import Path
 import pytest
 
 from conftest import copy_project, snakemake
+from project import ENV as PROJECT_ENV
 
-ENV = {**os.environ, "SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg"}
+ENV = {**os.environ, **PROJECT_ENV}
 COMPARED = ("report/tables/*.csv", "figures/*.png")
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
-UNAFFECTED_BY_BUMP = {
-    "models", "design", "passive_spectra", "evaluate", "speed_sweep", "preview_sweep", "rho_r_search",
-    "fig_passive_psd", "fig4_psd_passive_active", "fig5_rms_improvements", "fig6_rsd_vs_speed", "fig7_psd_preview",
-    "fig8_improvement_vs_preview_time",
-}
-# Jobs that read the bump (simulate: the time response; ambiguities: its sensitivity runs include the bump peaks).
-READ_THE_BUMP = {"simulate", "ambiguities"}
-DOWNSTREAM = {"fig9_bump_response", "claims", "report", "pdf", "all"}
+UNAFFECTED_BY_BUMP = {"passive", "nominal", "speed_sweeps", "preview_sweeps", "calibration", "beyond", "monte_carlo"}
+# Jobs that read the bump (simulate: the time response; ambiguities: the bump-start entry; provenance: its hash).
+READ_THE_BUMP = {"simulate", "ambiguities", "provenance"}
+DOWNSTREAM = {"figure", "claims", "report", "pdf", "all"}
 
 
 def generated_files(project: Path) -> list[Path]:
@@ -53,7 +50,8 @@ def scheduled_rules(dry_run_output: str) -> set[str]:
 def interrupt_after_first_outputs(project: Path, timeout: float = 300.0) -> int:
     """Start ``snakemake -c2``; SIGTERM its process group once a first job has finished; return its exit code."""
     log = (project / "interrupted_run.log").open("w")
-    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2"], cwd=project, env=ENV, stdout=log,
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2", "--workflow-profile", "workflow/profiles/default"],
+                            cwd=project, env=ENV, stdout=log,
                             stderr=subprocess.STDOUT, start_new_session=True)
     try:
         deadline = time.monotonic() + timeout
@@ -112,3 +110,5 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     assert {"simulate", "fig9_bump_response"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
+    figures = set(re.findall(r"output: (figures/\S+)\.png", dry.stdout + dry.stderr))
+    assert figures == {"figures/fig9_bump_response"}, figures

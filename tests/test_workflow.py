@@ -1,6 +1,7 @@
 """The pipeline end to end, in scratch copies of the project."""
 
 import hashlib
+import json
 import re
 from dataclasses import asdict
 from pathlib import Path
@@ -12,49 +13,72 @@ import yaml
 
 import independent as ind
 from conftest import copy_project, snakemake
+from halfcar.glue.dag import Plan
+from halfcar.glue.provenance import sha256
 
 pytestmark = pytest.mark.workflow
-
-EXPECTED = [
-    "report/tables/table4_passive_modes.csv", "report/tables/table5_passive_rms.csv", "report/tables/rms_v20.csv",
-    "report/tables/claims.csv", "report/tables/ambiguities.csv", "report/tables/bump_peaks.csv", "report/report.md",
-    "report/report.tex",
-] + [f"figures/{n}.{e}" for n in ("fig_passive_psd", "fig4_psd_passive_active", "fig5_rms_improvements", "fig6_rsd_vs_speed",
-                                   "fig7_psd_preview", "fig8_improvement_vs_preview_time", "fig9_bump_response") for e in ("png", "pdf")]
+CONFIG = yaml.safe_load(Path("workflow/config.yaml").read_text()) if Path("workflow/config.yaml").exists() else None
 
 
 def outputs(root: Path) -> dict:
     files = sorted(root.glob("report/tables/*")) + sorted(root.glob("figures/*.p*")) + \
-        [root / "report/report.md", root / "report/report.tex"] + sorted(root.glob("report/report.pdf"))
+        [root / "report/report.md", root / "report/report.tex", root / "report/provenance.json"] + sorted(root.glob("report/report.pdf"))
     return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
 
 
-def test_full_build_produces_every_output(built_project, vehicle, road, omega):
-    for rel in EXPECTED:
+def test_full_build_produces_every_output(built_project):
+    plan = Plan({**yaml.safe_load((built_project / "workflow/config.yaml").read_text())}, str(built_project / "workflow/figures.yaml"))
+    for rel in plan.all_figures() + ["report/report.md", "report/report.tex", "report/provenance.json"]:
         assert (built_project / rel).stat().st_size > 0, rel
-    t4 = pd.read_csv(built_project / "report/tables/table4_passive_modes.csv")
-    assert list(t4.columns) == ["mode", "wn_rad_s", "zeta", "real", "imag"]
-    t5 = pd.read_csv(built_project / "report/tables/table5_passive_rms.csv")
+    t = built_project / "report/tables"
+    assert list(pd.read_csv(t / "table4_passive_modes.csv").columns) == ["mode", "wn_rad_s", "zeta", "real", "imag"]
+    t5 = pd.read_csv(t / "table5_passive_rms.csv")
     assert list(t5.columns) == ["criterion", "unit", "rms"] and list(t5.criterion) == ["FTD", "RTD", "FSD", "RSD", "HPA"]
-    rms = pd.read_csv(built_project / "report/tables/rms_v20.csv")
-    assert set(rms["mode"]) == {"paper", "exact"} and len(rms) == 18
-    claims = pd.read_csv(built_project / "report/tables/claims.csv")
-    assert len(claims) >= 15 and set(claims.verdict) <= {"reproduced", "partly", "not reproduced"}
-    report = (built_project / "report/report.md").read_text()
-    for number in (f"{t5.rms[4]:.5f}", f"{len(claims)} checks"):
-        assert number in report
+    rms = pd.read_csv(t / "rms_v20.csv")
+    assert set(rms["mode"]) == {"paper", "pade", "exact"} and len(rms) == 3 * len(plan.systems)
+    assert list(rms.columns[:3]) == ["system", "mode", "preview_s"]
+    ep = pd.read_csv(t / "exact_preview_v20.csv")
+    assert set(ep["mode"]) == {"exact", "pade"} and set(ep.preview_s) == {0.0, 0.2}
+    assert {"sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"} <= set(ep.system)
+    mc = pd.read_csv(t / "monte_carlo_v20.csv")
+    assert list(mc.columns[:6]) == ["system", "criterion", "rms_frequency", "rms_time", "ci_low", "ci_high"]
+    ac = pd.read_csv(t / "actuator_cost_v20.csv")
+    assert set(ac.system) == {s for s, v in plan.systems.items() if v.controlled}
+    assert {"force_rms_N", "stroke_rms_m", "stroke_rate_rms_m_s", "power_mean_W", "power_rms_W"} <= set(ac.columns)
+    po = pd.read_csv(t / "pade_order_v20.csv")
+    assert set(po.pade_order) == set(range(0, 7))
+
+
+def test_monte_carlo_intervals_hold_the_frequency_values(built_project):
+    mc = pd.read_csv(built_project / "report/tables/monte_carlo_v20.csv")
+    width = (mc.ci_high - mc.ci_low) / mc.rms_time
+    assert ((mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)).all(), mc
+    assert width.max() <= 0.025
+
+
+def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):
+    """exact_preview_v20.csv, fully active family, against tests/independent.py's exact-preview law: within 1 %."""
+    root = built_project
+    car = yaml.safe_load((root / "data/paper/vehicle.yaml").read_text())
+    road = yaml.safe_load((root / "data/paper/road.yaml").read_text())
+    w = yaml.safe_load((root / "data/paper/weights.yaml").read_text())["fully_active"]
+    ep = pd.read_csv(root / "report/tables/exact_preview_v20.csv").set_index(["system", "mode", "preview_s"])
+    for sid, tp in (("fa_ic_crx", 0.0), ("fa_ic_crx_la", 0.0), ("fa_ic_crx_la", 0.2)):
+        theirs = ind.exact_preview_rms(car, w, road["alpha"], road["sigma2"], 20.0, tp)
+        for c, value in theirs.items():
+            assert ep.loc[(sid, "exact", tp), c] == pytest.approx(value, rel=0.01), (sid, tp, c)
 
 
 def test_second_clean_build_is_byte_identical(built_project, tmp_path):
     other = copy_project(tmp_path / "again")
-    snakemake(other, "-c2", "--quiet")
+    snakemake(other, "-c2", "--quiet", "all")
     a, b = outputs(built_project), outputs(other)
     assert a.keys() == b.keys()
     differing = [k for k in a if a[k] != b[k]]
     assert not differing, differing
 
 
-def test_no_op_rerun_does_nothing(built_project):
+def test_no_op_rerun_does_nothing_and_solves_nothing(built_project):
     proc = snakemake(built_project, "-c2", "-n")
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
@@ -63,33 +87,54 @@ def test_one_figure_needs_only_its_inputs(tmp_path):
     root = copy_project(tmp_path / "fig6")
     proc = snakemake(root, "figures/fig6_rsd_vs_speed.png", "-c2", "-n")
     jobs = set(re.findall(r"^(?:local)?rule (\w+):", proc.stdout + proc.stderr, re.M))
-    assert jobs == {"speed_sweep", "fig6_rsd_vs_speed"}, jobs
+    assert jobs == {"passive", "speed_sweeps", "figure"}, jobs
 
 
-def test_another_vehicle_agrees_with_an_independent_implementation(tmp_path, vehicle, road):
-    """--config vehicle=... swaps the car; modes and RMS match tests/independent.py to 0.1 %."""
-    root = copy_project(tmp_path / "other")
+def test_a_new_system_row_appears_in_the_rms_table_and_fig5(tmp_path):
+    """A new variant is one row of the systems table."""
+    root = copy_project(tmp_path / "newrow")
+    table = root / "src/halfcar/systems.yaml"
+    table.write_text(table.read_text() + '- {id: sa_ic_cr_copy, label: SA+IC+Cr (copy), plant: slow_active, wheelbase: pade, '
+                     'look_ahead: false, colour: "#bcbd22", linestyle: "-", figures: [fig5]}\n')
+    snakemake(root, "report/tables/rms_v20.csv", "figures/fig5_rms_improvements.png", "-c2")
+    rms = pd.read_csv(root / "report/tables/rms_v20.csv").set_index(["system", "mode"])
+    for mode in ("paper", "pade", "exact"):
+        assert np.allclose(rms.loc[("sa_ic_cr_copy", mode)].to_numpy(float), rms.loc[("sa_ic_cr", mode)].to_numpy(float))
+    log = (root / "data/derived/logs/figure_fig5_rms_improvements.log").read_text()
+    assert "wrote" in log
+
+
+def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_project, tmp_path, vehicle, road):
+    root = tmp_path / "named"
+    import shutil
+
+    shutil.copytree(built_project, root, symlinks=True)
+    before = outputs(root)
     car = vehicle.replace(m=700.0, I=820.0, m1=35.0, m2=48.0, a=1.2, b=1.35, k1=24000.0, c1=520.0, d=0.25)
-    path = root / "my_car.yaml"
-    path.write_text(yaml.safe_dump(asdict(car)))
-    snakemake(root, "-c2", "--quiet", "--config", f"vehicle={path.name}", "--",
-              "report/tables/table4_passive_modes.csv", "report/tables/table5_passive_rms.csv")
-    t4 = pd.read_csv(root / "report/tables/table4_passive_modes.csv")
-    ours = sorted(zip(t4.wn_rad_s, t4.zeta))
-    for (wn, z), (wn_i, z_i) in zip(ours, ind.passive_modes(asdict(car))):
+    (root / "my_car.yaml").write_text(yaml.safe_dump(asdict(car)))
+    proc = snakemake(root, "-c2", "--config", "vehicle=my_car.yaml", "run=my_car", "--", "report/runs/my_car/tables/table4_passive_modes.csv",
+                     "report/runs/my_car/tables/table5_passive_rms.csv", "report/runs/my_car/provenance.json")
+    assert "rule passive" in proc.stdout + proc.stderr
+    assert outputs(root) == before  # the paper run's figures, tables and report: byte for byte
+    run = root / "report/runs/my_car"
+    t4 = pd.read_csv(run / "tables/table4_passive_modes.csv")
+    for (wn, z), (wn_i, z_i) in zip(sorted(zip(t4.wn_rad_s, t4.zeta)), ind.passive_modes(asdict(car))):
         assert wn == pytest.approx(wn_i, rel=1e-3) and z == pytest.approx(z_i, rel=1e-3)
     A, _, D, rows = ind.augmented(asdict(car), road.alpha, 20.0)
     theirs = ind.rms_exact_delay(A, D, rows, road.alpha, road.sigma2, 20.0, car.wheelbase, np.geomspace(0.1, 30, 8000))
-    t5 = pd.read_csv(root / "report/tables/table5_passive_rms.csv").set_index("criterion")
+    t5 = pd.read_csv(run / "tables/table5_passive_rms.csv").set_index("criterion")
     for c, value in theirs.items():
         assert t5.loc[c, "rms"] == pytest.approx(value, rel=1e-3), c
-    # and the swap really happened: the heave mode moved away from the paper's car
-    paper_t4 = pd.read_csv(Path(__file__).parent / "test_golden/table4_passive_modes.csv").set_index("mode")
-    heave = t4.set_index("mode").loc["body_heave", "wn_rad_s"]
-    assert abs(heave / paper_t4.loc["body_heave", "wn_rad_s"] - 1) > 0.01
+    prov = json.loads((run / "provenance.json").read_text())
+    assert prov["run"] == "my_car" and prov["data_files"]["vehicle"] == {"path": "my_car.yaml", "sha256": sha256(root / "my_car.yaml")}
+    # and the paper run is still up to date: nothing of it reruns
+    dry = snakemake(root, "-c2", "-n")
+    assert "Nothing to be done" in dry.stdout + dry.stderr
 
 
-def test_snakemake_html_report(built_project):
+def test_snakemake_html_report_carries_figures_tables_and_provenance(built_project):
     snakemake(built_project, "--report", "report/snakemake-report.html")
     html = (built_project / "report/snakemake-report.html").read_text(errors="ignore")
-    assert "fig6_rsd_vs_speed" in html
+    for item in ("fig6_rsd_vs_speed", "claims.csv", "rms_v20.csv", "table4_passive_modes.csv", "table5_passive_rms.csv",
+                 "provenance.json"):
+        assert item in html, item

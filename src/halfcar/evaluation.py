@@ -25,7 +25,7 @@ from .case import Case
 from .criteria import CRITERIA
 from .params import check_preview_time, check_speed
 from .psd import Spectra, spectra
-from .synthesis import Design, design
+from .synthesis import Design, design, designs_over_speeds
 from .systems import System, get
 
 EVALUATION_MODES = ("paper", "pade", "exact")
@@ -110,24 +110,28 @@ def nominal_results(systems: Iterable[System | str], case: Case, speed: float, p
 
 
 def speed_sweep(system: System | str, case: Case, speeds: Iterable[float], preview_time: float = 0.0,
-                modes: tuple[str, ...] = EVALUATION_MODES) -> pd.DataFrame:
-    """RMS of one system at each speed (m/s) in each mode; one design per speed."""
+                modes: tuple[str, ...] = EVALUATION_MODES, designs: dict[float, Design] | None = None) -> pd.DataFrame:
+    """RMS of one system at each speed (m/s) in each mode; the designs share one Riccati solution
+    (:func:`halfcar.synthesis.designs_over_speeds`) unless ``designs`` gives them by speed."""
     sys = get(system)
+    speeds = [check_speed(v, "speeds") for v in speeds]
+    if sys.controlled and designs is None:
+        designs = designs_over_speeds(sys, case, speeds)
     rows = []
     for speed in speeds:
-        speed = check_speed(speed, "speeds")
-        for mode, s in evaluate(sys, case, speed, preview_time, modes).items():
+        d = designs[speed] if sys.controlled else None
+        for mode, s in evaluate(sys, case, speed, preview_time, modes, d).items():
             rows.append({"system": sys.id, "speed": speed, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
 
 def preview_sweep(system: System | str, case: Case, speed: float, preview_times: Iterable[float],
-                  modes: tuple[str, ...] = EVALUATION_MODES) -> pd.DataFrame:
-    """RMS of a look-ahead system against preview time (s): one design, the window changes."""
+                  modes: tuple[str, ...] = EVALUATION_MODES, base: Design | None = None) -> pd.DataFrame:
+    """RMS of a look-ahead system against preview time (s): one design (``base``, or synthesised), the window changes."""
     sys = get(system)
     if not sys.look_ahead:
         raise ValueError(f"{sys.id} has no look-ahead preview to sweep")
-    base = design(sys, case, speed)
+    base = base or design(sys, case, speed)
     rows = []
     for tp in preview_times:
         tp = check_preview_time(tp, "preview_times")

@@ -191,3 +191,59 @@ def design_from_dict(data: dict) -> Design:
     return Design(system_from_dict(data["system"]), float(data["speed"]), model,
                   arr["Q"], arr["R"], arr["N"], arr["P"], arr["K1"], arr["K2"], Ac, dict(data["checks"]),
                   Readings(**data["readings"]), Weights(**data["weights"]))
+
+
+EXOGENOUS_PREFIXES = ("xo", "pade")  # road filters and Padé delay states: driven by the noise, never by u
+
+
+def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float, Design]:
+    """Designs of ``system`` at each speed (m/s), one Riccati solution shared by all.
+
+    The design model is block triangular: the plant (with its HPA filter and
+    integral states) does not depend on the speed, and the exogenous states
+    (road filters, Padé delay) are driven by the noise alone. So the plant block
+    ``P_pp`` of the Riccati solution, and the feedback gain on the plant, are
+    the same at every speed; at each speed only the coupling ``P_pe`` (a
+    Sylvester equation) and ``P_ee`` (a Lyapunov equation) are solved:
+
+        A_cp' P_pe + P_pe A_ee + P_pp A_pe + Q_pe - K_p' N_e' = 0,   A_cp = A_pp - B_p K_p,
+        A_ee' P_ee + P_ee A_ee + A_pe' P_pe + P_pe' A_pe + Q_ee - K_e' R K_e = 0,
+
+    with ``K = R^-1 (B'P + N')``. Each design carries the usual checks (the
+    Riccati residual of the whole ``P`` included).
+    """
+    sys = get(system)
+    speeds = [float(v) for v in speeds]
+    if not sys.controlled:
+        raise ValueError("the passive system has no controller to design")
+    readings, w = case.readings, case.weights[sys.plant]
+    out: dict[float, Design] = {}
+    plant_block = None
+    for speed in speeds:
+        model = design_model(sys, case.vehicle, case.road, speed, readings)
+        Q, R, N = cost_matrices(model, w, readings)
+        e = np.array([s.startswith(EXOGENOUS_PREFIXES) for s in model.states])
+        p = ~e
+        A, B = model.A, model.B
+        if np.any(B[e]) or np.any(A[np.ix_(e, p)]):
+            raise SynthesisError(f"{sys.id}: the exogenous states are not exogenous; design at each speed instead")
+        context = f"{sys.id} at {speed:g} m/s"
+        if plant_block is None:
+            plant_block = lqr(A[np.ix_(p, p)], B[p], Q[np.ix_(p, p)], R, N[p], context=context)
+        Ppp, Kp = plant_block.P, plant_block.K
+        Acp = A[np.ix_(p, p)] - B[p] @ Kp
+        Ape, Aee = A[np.ix_(p, e)], A[np.ix_(e, e)]
+        Ppe = sla.solve_sylvester(Acp.T, Aee, -(Ppp @ Ape + Q[np.ix_(p, e)] - Kp.T @ N[e].T))
+        Ke = np.linalg.solve(R, B[p].T @ Ppe + N[e].T)
+        rhs = Ape.T @ Ppe + Ppe.T @ Ape + Q[np.ix_(e, e)] - Ke.T @ R @ Ke
+        Pee = sla.solve_continuous_lyapunov(Aee.T, -0.5 * (rhs + rhs.T))
+        P = np.zeros_like(A)
+        P[np.ix_(p, p)], P[np.ix_(p, e)], P[np.ix_(e, p)], P[np.ix_(e, e)] = Ppp, Ppe, Ppe.T, 0.5 * (Pee + Pee.T)
+        K = np.linalg.solve(R, B.T @ P + N.T)
+        Ac = A - B @ K
+        checks = dict(plant_block.checks, riccati_residual=riccati_residual(A, B, Q, R, N, P),
+                      max_real_closed_loop=float(np.linalg.eigvals(Ac).real.max()), P_min_eig=float(np.linalg.eigvalsh(P)[0]))
+        if checks["max_real_closed_loop"] >= 0 or checks["riccati_residual"] > 1e-8:
+            raise SynthesisError(f"{context}: the speed-reused design fails its checks ({checks})")
+        out[speed] = Design(sys, speed, model, Q, R, N, P, K, np.linalg.solve(R, B.T), Ac, checks, readings, w)
+    return out

@@ -8,13 +8,15 @@ rule beyond:
         weights=DATA["weights"],
     output:
         pade_order=REPORT_TABLES["pade_order"],
-        actuator_cost=REPORT_TABLES["actuator_cost"],
+        actuator_cost=report(REPORT_TABLES["actuator_cost"], caption="../report/actuator_cost.rst", category="Beyond the paper"),
     params:
         **CASE,
         **NOMINAL,
         pade_orders=config["pade_orders"],
     log:
         f"{LOGS}/beyond.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/beyond.py"
 
@@ -30,7 +32,7 @@ rule monte_carlo:
         weights=DATA["weights"],
         rms=REPORT_TABLES["rms"],
     output:
-        table=REPORT_TABLES["monte_carlo"],
+        table=report(REPORT_TABLES["monte_carlo"], caption="../report/monte_carlo.rst", category="Beyond the paper"),
         actuators=REPORT_TABLES["actuator_mc"],
     params:
         **CASE,
@@ -38,5 +40,7 @@ rule monte_carlo:
         monte_carlo=config["monte_carlo"],
     log:
         f"{LOGS}/monte_carlo.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/monte_carlo.py"

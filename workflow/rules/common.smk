@@ -62,3 +62,5 @@ if not HAVE_PDFLATEX:
     print("halfcar: pdflatex/latexmk not found, building report.md and report.tex only. For the PDF: "
           "apt-get install texlive-latex-base texlive-latex-recommended latexmk lmodern", file=sys.stderr)
 GIT = git_state(workflow.basedir)
+# The pipeline's software for --software-deployment-method conda (pinned like requirements.lock).
+CONDA_ENV = "../envs/halfcar.yaml"

@@ -21,6 +21,8 @@ rule calibration:
         search_n_freq=config["search_n_freq"],
     log:
         f"{LOGS}/calibration.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/calibration.py"
 
@@ -43,7 +45,7 @@ rule ambiguities:
         bump_peaks=REPORT_TABLES["bump_peaks"],
         actuator_cost=REPORT_TABLES["actuator_cost"],
     output:
-        register=REPORT_TABLES["ambiguities"],
+        register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
         md=PLAN.table("ambiguities.md"),
         hpa=REPORT_TABLES["hpa_readings"],
         sensitivity=PLAN.table("sensitivity.csv"),
@@ -53,6 +55,8 @@ rule ambiguities:
         **BUMP,
     log:
         f"{LOGS}/ambiguities.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/ambiguities.py"
 
@@ -70,9 +74,11 @@ rule claims:
         preview=[PLAN.preview_sweep(s) for s in PLAN.preview_systems],
         bump=REPORT_TABLES["bump_peaks"],
     output:
-        csv=REPORT_TABLES["claims"],
+        csv=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
         md=PLAN.table("claims.md"),
     log:
         f"{LOGS}/claims.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/claims.py"

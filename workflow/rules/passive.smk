@@ -9,11 +9,11 @@ rule passive:
         reference=DATA["reference"],
     output:
         preflight=PREFLIGHT,
-        table4=REPORT_TABLES["table4"],
+        table4=report(REPORT_TABLES["table4"], caption="../report/table4.rst", category="Tables"),
         table4_md=PLAN.table("table4_passive_modes.md"),
         shapes=REPORT_TABLES["shapes"],
         table4_compare=REPORT_TABLES["table4_compare"],
-        table5=REPORT_TABLES["table5"],
+        table5=report(REPORT_TABLES["table5"], caption="../report/table5.rst", category="Tables"),
         table5_md=PLAN.table("table5_passive_rms.md"),
         table5_compare=REPORT_TABLES["table5_compare"],
         psd=PLAN.data("passive_psd")[0],
@@ -24,5 +24,7 @@ rule passive:
         preflight={key: config[key] for key in ("speed", "bump_speed", "speeds", "rho_r_candidates", "readings")},
     log:
         f"{LOGS}/passive.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/passive.py"

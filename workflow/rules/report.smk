@@ -10,6 +10,8 @@ rule provenance:
         git=GIT,
     log:
         f"{LOGS}/provenance.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/provenance.py"
 
@@ -35,6 +37,8 @@ rule report:
         layout=vars(LAYOUT),
     log:
         f"{LOGS}/report.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/report.py"
 
@@ -50,6 +54,8 @@ rule pdf:
         folder=LAYOUT.report,
     log:
         f"{LOGS}/pdf.log",
+    conda:
+        CONDA_ENV
     shell:
         "( cd {params.folder} && SOURCE_DATE_EPOCH=${{SOURCE_DATE_EPOCH:-1700000000}} FORCE_SOURCE_DATE=1 "
         "latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=build report.tex ) > {log} 2>&1 "

@@ -17,5 +17,7 @@ rule simulate:
         systems=PLAN.bump_systems,
     log:
         f"{LOGS}/simulate.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/simulate.py"

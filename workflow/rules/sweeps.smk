@@ -18,6 +18,8 @@ if config["fanout"] == "per_system":
             **SWEEPS,
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
+        conda:
+            CONDA_ENV
         script:
             "../scripts/sweeps.py"
 
@@ -35,6 +37,8 @@ if config["fanout"] == "per_system":
             **SWEEPS,
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
+        conda:
+            CONDA_ENV
         script:
             "../scripts/sweeps.py"
 
@@ -52,6 +56,8 @@ else:
             **SWEEPS,
         log:
             f"{LOGS}/speed_sweeps.log",
+        conda:
+            CONDA_ENV
         script:
             "../scripts/sweeps.py"
 
@@ -67,5 +73,7 @@ else:
             **SWEEPS,
         log:
             f"{LOGS}/preview_sweeps.log",
+        conda:
+            CONDA_ENV
         script:
             "../scripts/sweeps.py"

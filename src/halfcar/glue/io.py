@@ -42,10 +42,14 @@ def write_text(path: str | Path, text: str) -> None:
         tmp.write_text(text)
 
 
-def write_csv(path: str | Path, df) -> None:
-    """Write a DataFrame as CSV with a fixed float format; refuses NaN or infinity."""
+def write_csv(path: str | Path, df, allow_missing: bool = False) -> None:
+    """Write a DataFrame as CSV with a fixed float format; refuses NaN or infinity (with ``allow_missing``, NaN is
+    an empty cell: a value that does not exist, such as the results of a car whose evaluation failed)."""
     numeric = df.select_dtypes(include=[np.number])
-    if numeric.size and not np.all(np.isfinite(numeric.to_numpy(dtype=float))):
+    values = numeric.to_numpy(dtype=float)
+    if allow_missing:
+        values = values[~np.isnan(values)]
+    if numeric.size and not np.all(np.isfinite(values)):
         bad = numeric.columns[~np.all(np.isfinite(numeric.to_numpy(dtype=float)), axis=0)].tolist()
         raise ValueError(f"{path}: refusing to write non-finite values in columns {bad}")
     with atomic_path(path) as tmp:

@@ -5,3 +5,6 @@ cores: 2
 scheduler: greedy
 rerun-incomplete: true
 latency-wait: 5
+# Short output: progress by job count, and a failing job's log.
+quiet: [rules, host, reason]
+show-failed-logs: true

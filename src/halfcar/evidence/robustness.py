@@ -1,0 +1,77 @@
+"""How robust the paper's conclusions are to the car: the ledger's verdicts over a population of cars.
+
+Each car of a study is evaluated with the same functions as the pipeline
+(:func:`halfcar.replicate.ledger_tables`) and judged by the same checker code
+as the ledger (:func:`halfcar.evidence.claims.check_claims`); a car whose
+design fails (unstable or unsolvable) is recorded with its reason and does not
+stop the others.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import pandas as pd
+
+from ..case import Case
+from ..criteria import CRITERIA
+from ..engine import SpectrumError
+from ..params import Bump, InputError
+from ..replicate import RunSettings, ledger_tables
+from ..simulate import StepError
+from ..synthesis import SynthesisError
+from ..systems import System
+from .calibration import FIT, best, search
+from .claims import VALIDATED, Tables, check_claims
+from .wording import REPRODUCED, Rules
+
+FAILURES = (SynthesisError, SpectrumError, StepError, InputError, ValueError, ArithmeticError)
+HEADLINE_MODE = "exact"
+
+
+def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System], document: Mapping[str, Any],
+                 rules: Rules, speed_systems: Sequence[str], preview_systems: Sequence[str], bump_systems: Sequence[str],
+                 rho_r: str = "fixed", candidates: Sequence[float] = ()) -> tuple[pd.DataFrame, dict]:
+    """The ledger rows of one car (id, verdict, margin, basis) and its headline numbers (improvements over passive)."""
+    extra = {}
+    if rho_r == "recalibrate":
+        table, _ = search(case, candidates, settings.speeds, document, rules, systems)
+        extra["rhoR"] = best(table, FIT)
+        case = case.with_weight("slow_active", rhoR=extra["rhoR"])
+    t = ledger_tables(case, bump, settings, systems, list(systems), speed_systems, preview_systems, bump_systems)
+    tables = Tables.from_frames(systems, t["table4"], t["table5"], t["rms"], t["psd"], t["speed"], t["preview"], t["bump"])
+    ledger = check_claims(document, tables, rules)
+    rms = t["rms"][t["rms"]["mode"] == HEADLINE_MODE]
+    headline = {f"{r.system}__{c}_impr_pct": float(getattr(r, f"{c}_impr_pct"))
+                for r in rms.itertuples(index=False) if "fig5" in systems[r.system].figures for c in CRITERIA}
+    return ledger[["id", "verdict", "margin", "basis"]], {**extra, **headline}
+
+
+def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline)."""
+    verdicts, rows = [], []
+    for name, case in cars:
+        try:
+            ledger, headline = evaluate_car(case, *args, **kwargs)
+        except FAILURES as exc:
+            rows.append({"car": name, "status": "failed", "reason": f"{type(exc).__name__}: {exc}".replace("\n", " ")})
+            continue
+        verdicts.append(ledger.assign(car=name))
+        rows.append({"car": name, "status": "ok", "reason": "", **headline})
+    long = pd.concat(verdicts, ignore_index=True) if verdicts else pd.DataFrame(columns=["car", "id", "verdict", "margin", "basis"])
+    return long[["car", "id", "verdict", "margin", "basis"]], pd.DataFrame(rows)
+
+
+def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED) -> pd.DataFrame:
+    """For each ledger row of ``basis``: ``id, n, holds, fraction`` (fraction of cars for which it is reproduced),
+    in ledger order, with the median margin."""
+    sub = verdicts[verdicts.basis == basis]
+    order = list(dict.fromkeys(sub.id))
+    grouped = sub.groupby("id", sort=False)
+    out = pd.DataFrame({"id": order})
+    out["n"] = [int(grouped.get_group(i).shape[0]) for i in order]
+    out["holds"] = [int((grouped.get_group(i).verdict == REPRODUCED).sum()) for i in order]
+    out["fraction"] = out.holds / out.n
+    out["median_margin"] = [float(grouped.get_group(i).margin.median()) for i in order]
+    return out
+
