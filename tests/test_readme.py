@@ -1,4 +1,4 @@
-"""The README's two commands come first and its Python example runs as written."""
+"""The README's two commands come first, its Python example runs as written, and every file it names exists."""
 
 import re
 from pathlib import Path
@@ -21,3 +21,18 @@ def test_python_example_runs(monkeypatch, capsys):
         exec(compile(code, "README.md", "exec"), {})
     out = capsys.readouterr().out
     assert "body_heave" in out and "rad/s" in out and " g" in out
+
+
+def test_paths_the_readme_names_exist():
+    for path in re.findall(r"`((?:data|src|workflow|tests|report)/[\w./-]+?\.(?:yaml|py|csv|txt))`", README):
+        if "<" in path or "my_" in path or path.startswith("report/"):
+            continue
+        assert (ROOT / path).exists(), path
+
+
+def test_every_reference_to_the_design_notes_points_at_a_file_in_the_repository():
+    for path in [p for p in ROOT.rglob("*") if p.is_file() and p.suffix in (".py", ".yaml", ".md", ".j2", ".smk", ".rst")
+                 and ".venv" not in p.parts and ".git" not in p.parts and "data/derived" not in str(p)]:
+        if path.name == "test_readme.py":
+            continue
+        assert "DESIGN.md" not in path.read_text(errors="ignore"), path

@@ -62,7 +62,7 @@ def test_bump_rk4_matches_a_fine_exact_discretisation(case, bump, sid):
     is within 3e-6."""
     d = design(sid, case, 10.0) if sid else None
     r = bump_response(case, bump, 10.0, 3.0, d, 0.3)
-    fine = bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=r.dt / 8, method="foh")
+    fine = bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=r.dt / 8, method="foh", preview_spacing=r.dt / 2)
     for name, y in r.outputs.items():
         ref = fine.outputs[name][::8][: y.size]
         assert np.abs(y - ref).max() <= 1e-4 * np.abs(ref).max(), name

@@ -25,10 +25,10 @@ from .case import Case
 from .criteria import CRITERIA
 from .params import check_preview_time, check_speed
 from .psd import Spectra, spectra
+from .road import EVALUATION_MODES
 from .synthesis import Design, design, designs_over_speeds
 from .systems import System, get
 
-EVALUATION_MODES = ("paper", "pade", "exact")
 
 
 def road_mode(system: System, evaluation: str, pade_order: int = 2) -> str:

@@ -66,7 +66,7 @@ def driver_acceleration(rates: dict[str, Lin], v: Vehicle, side: str = "rear") -
     ``side="rear"``: the seat is ``d`` behind the CG, ``a_d = x'' - d theta''``
     (pitch positive nose up, eq 10). ``"front"``: ``x'' + d theta''``.
     ``"eq56_literal"``: eq 56 as printed, ``theta'' + d x''``, which mixes
-    rad/s^2 with m/s^2 (DESIGN.md known issue 2; kept only to measure it).
+    rad/s^2 with m/s^2 (ambiguity A2; kept only to measure it).
     """
     heave, pitch = rates["x_dot"], rates["theta_dot"]
     if side == "rear":

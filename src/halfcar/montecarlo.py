@@ -196,6 +196,7 @@ def run_loop(loop: ClosedLoop, tau: float, W: float, factors: tuple[float, ...],
     """The Monte Carlo of a closed loop whose rear channel is its front one delayed by ``tau`` (s), white-noise
     intensity ``W`` (m^2/s); ``factors`` scale each output's RMS to its reporting unit."""
     outputs = loop.outputs
+    index = {o: i for i, o in enumerate(outputs)}
     shift = max(1, int(round(tau / settings.dt)))
     dt = tau / shift  # the rear noise is the front one exactly `shift` steps earlier
     shifts = (0, shift)
@@ -237,7 +238,8 @@ def run_loop(loop: ClosedLoop, tau: float, W: float, factors: tuple[float, ...],
     O = fft.rfft(out_fir[:, ::-1], nfft, axis=1)
     zi = np.zeros((modes.size, 1), dtype=complex)
     factors = np.asarray(factors)
-    index = {o: i for i, o in enumerate(outputs)}
+    # band RMS for the outputs that decide when to stop (the criteria); the others only enter products
+    banded = [index[o] for o in (stop_on or outputs)]
     ms, prods, prods2 = [], [], []
     start, batches, n = 0, 0, n_batch  # the car starts at rest on a flat road: no noise before sample 0
     while True:
@@ -256,21 +258,21 @@ def run_loop(loop: ClosedLoop, tau: float, W: float, factors: tuple[float, ...],
         if warm:
             warm -= 1
             continue
-        ms.append(_band_mean_square(Y, 1.0 / dt, nperseg, band_hz) * factors**2)
+        ms.append(_band_mean_square(Y[banded], 1.0 / dt, nperseg, band_hz) * factors[banded]**2)
         prods.append([np.mean(Y[index[p]] * Y[index[q]]) for p, q in products])
         prods2.append([np.mean((Y[index[p]] * Y[index[q]]) ** 2) for p, q in products])
         batches += 1
         if batches >= settings.min_batches:
             arr = np.array(ms)
             worst = 0.0
-            for i in (index[o] for o in (stop_on or outputs)):
+            for i in range(len(banded)):
                 mean, low, high = _interval(arr[:, i], settings.confidence)
                 worst = max(worst, (np.sqrt(high) - np.sqrt(max(low, 0.0))) / (2 * np.sqrt(mean)))
             if worst <= settings.target_halfwidth or batches >= settings.max_batches:
                 break
     arr = np.array(ms)
     rms, ci = {}, {}
-    for i, o in enumerate(outputs):
+    for i, o in enumerate(outputs[k] for k in banded):
         mean, low, high = _interval(arr[:, i], settings.confidence)
         rms[o] = float(np.sqrt(mean))
         ci[o] = (float(np.sqrt(max(low, 0.0))), float(np.sqrt(high)))

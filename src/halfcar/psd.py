@@ -14,7 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import simpson
 
 from .augment import truth_model
 from .case import Case
@@ -44,9 +43,38 @@ def cross_spectra(Y: np.ndarray, S_Q: float, G: np.ndarray | None) -> np.ndarray
     return S_Q * Z[:, :, None] * Z[:, None, :].conj()
 
 
+def simpson_weights(x: np.ndarray) -> np.ndarray:
+    """Weights ``w`` with ``w @ y`` = composite Simpson's rule on the (non-uniform) nodes ``x``.
+
+    The rule of ``scipy.integrate.simpson`` (pairs of intervals; with an odd
+    number of intervals, Cartwright's correction for the last one), written
+    out as weights: importing ``scipy.integrate`` costs every job a third of a
+    second, and a grid's weights serve all its integrals (a test checks the two
+    agree to rounding).
+    """
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    if n < 3:
+        raise ValueError("Simpson's rule needs at least 3 nodes")
+    w = np.zeros(n)
+    last = n - 1 if n % 2 == 1 else n - 2  # nodes covered by whole pairs of intervals
+    h = np.diff(x)
+    h0, h1 = h[0:last - 1:2], h[1:last:2]
+    hsum = h0 + h1
+    w[0:last - 1:2] += hsum / 6.0 * (2.0 - h1 / h0)
+    w[1:last:2] += hsum / 6.0 * hsum * hsum / (h0 * h1)
+    w[2:last + 1:2] += hsum / 6.0 * (2.0 - h0 / h1)
+    if n % 2 == 0:
+        a, b = h[-2], h[-1]
+        w[-1] += (2 * b * b + 3 * a * b) / (6 * (a + b))
+        w[-2] += (b * b + 3 * a * b) / (6 * a)
+        w[-3] -= b**3 / (6 * a * (a + b))
+    return w
+
+
 def mean_square(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
     """``integral S dw`` over the grid (Simpson's rule in ``w``), along the first axis."""
-    return simpson(S, x=omega, axis=0)
+    return simpson_weights(omega) @ S
 
 
 def rms_from_psd(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
@@ -58,7 +86,7 @@ def convergence_error(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
     """Estimated relative error of each mean square on the grid (Richardson: Simpson on every other point
     differs from the full grid by about ``15 E`` for a fourth-order rule)."""
     full = mean_square(omega, S)
-    half = simpson(S[::2], x=omega[::2], axis=0)
+    half = mean_square(omega[::2], S[::2])
     return np.abs(half - full) / 15.0 / np.maximum(np.abs(full), 1e-300)
 
 

@@ -1,7 +1,7 @@
 """Road inputs: the random road of eqs 38-47, the wheelbase delay of eqs 62-65,
 and the sine bump of eqs 48-51.
 
-Conventions (DESIGN.md): the road PSD is one-sided in rad/s,
+Conventions (README, "Conventions"): the road PSD is one-sided in rad/s,
 ``phi(w) = 2 alpha v sigma^2 / (pi (alpha^2 v^2 + w^2))``, whose integral over
 ``w`` in ``[0, inf)`` is ``sigma^2``; the white noise ``xi`` of the shaping
 filter ``xo' = -alpha v xo + xi`` (eq 39) has intensity ``2 alpha v sigma^2``
@@ -18,6 +18,8 @@ from .linear import Lin, assemble
 from .params import Bump, InputError, Road, check_speed
 
 MAX_PADE_ORDER = 6
+# Evaluation modes (halfcar.evaluation.road_mode maps a system to its road in each).
+EVALUATION_MODES = ("paper", "pade", "exact")
 ROAD_MODES = ("independent", "exact", "pade", *(f"pade{n}" for n in range(1, MAX_PADE_ORDER + 1)))
 
 

@@ -26,7 +26,7 @@ from .case import Case
 from .criteria import CRITERIA, scale
 from .engine import ClosedLoop
 from .params import Bump, check_speed
-from .psd import system_loop
+from .psd import simpson_weights, system_loop
 from .road import bump_profile, bump_white_noise
 from .synthesis import Design
 
@@ -133,13 +133,6 @@ def choose_step(A: np.ndarray, bump_period: float) -> float:
     return min(STEP_FACTOR / fastest, bump_period / STEPS_PER_BUMP)
 
 
-def simpson_weights(intervals: int, h: float) -> np.ndarray:
-    """Composite Simpson weights on ``intervals + 1`` equally spaced nodes (``intervals`` even)."""
-    w = np.ones(intervals + 1)
-    w[1:-1:2], w[2:-1:2] = 4.0, 2.0
-    return w * h / 3.0
-
-
 def preview_kernels(K: np.ndarray, H: np.ndarray, window: float, spacing: float) -> tuple[np.ndarray, np.ndarray]:
     """Nodes ``s`` over ``[0, window]`` (an even number of intervals, about ``spacing`` apart) and the
     Simpson-weighted kernels ``w_k e^{K s_k} H`` of eq 83, shape (nodes, kernel states)."""
@@ -151,7 +144,8 @@ def preview_kernels(K: np.ndarray, H: np.ndarray, window: float, spacing: float)
     kernels[0] = H
     for k in range(intervals):
         kernels[k + 1] = step @ kernels[k]
-    return np.arange(intervals + 1) * h, kernels * simpson_weights(intervals, h)[:, None]
+    nodes = np.arange(intervals + 1) * h
+    return nodes, kernels * simpson_weights(nodes)[:, None]
 
 
 def preview_signal(loop: ClosedLoop, noise: Callable[[int, np.ndarray], np.ndarray], t: np.ndarray, spacing: float,
@@ -192,14 +186,16 @@ class BumpResponse:
 
 def bump_response(case: Case, bump: Bump, speed: float, duration: float, design: Design | None = None,
                   preview_time: float = 0.0, dt: float | None = None, method: str = "rk4",
-                  outputs: tuple[str, ...] = CRITERIA) -> BumpResponse:
+                  outputs: tuple[str, ...] = CRITERIA, preview_spacing: float | None = None) -> BumpResponse:
     """Simulate the passive car (``design=None``) or a design over the bump for ``duration`` (s).
 
     The front wheel meets the bump ``Lb1 / v`` after the start, the rear one
     ``tau`` later; look-ahead systems preview ``preview_time`` (s). ``dt``
     overrides the chosen step (it is still checked); ``method`` is ``"rk4"``
     or ``"foh"`` (exact discretisation of a piecewise-linear forcing, for
-    cross-checks).
+    cross-checks). The preview quadrature's nodes are about ``preview_spacing``
+    apart (default: half a step); a cross-check on a finer grid keeps the
+    coarse run's spacing, so it compares the integrators alone.
     """
     speed = check_speed(speed)
     loop = system_loop(case, speed, design, preview_time, outputs)
@@ -209,7 +205,10 @@ def bump_response(case: Case, bump: Bump, speed: float, duration: float, design:
     check_step(loop.A, step, f"{sid} at {speed:g} m/s, t_p = {preview_time:g} s")
     steps = int(np.ceil(duration / step))
     h = step / 2
-    t_half = np.arange(2 * steps + 1) * h
+    if method not in ("rk4", "foh"):
+        raise ValueError(f"method {method!r} is not 'rk4' or 'foh'")
+    # RK4 samples the forcing at half steps; the exact discretisation at the steps only
+    t = np.arange(2 * steps + 1) * h if method == "rk4" else np.arange(steps + 1) * step
     delays = (0.0, tau)  # the front and rear channels meet the bump tau apart
 
     def noise(channel, times):
@@ -219,21 +218,17 @@ def bump_response(case: Case, bump: Bump, speed: float, duration: float, design:
         start = bump.Lb1 / speed + delays[channel]
         return start, start + bump.Lb / speed
 
-    xi = np.stack([noise(0, t_half), noise(1, t_half)], axis=1)
-    forcing = xi @ loop.D.T
+    forcing = np.stack([noise(0, t), noise(1, t)], axis=1) @ loop.D.T
     r = None
     if loop.has_preview:
-        r = preview_signal(loop, noise, t_half, h, support)
+        r = preview_signal(loop, noise, t, preview_spacing or h, support)
         forcing -= r @ loop.G.T
-    if method == "rk4":
-        X = rk4(loop.A, forcing, step)
-    elif method == "foh":
-        X = foh_simulate(loop.A, forcing[::2], step)
-    else:
-        raise ValueError(f"method {method!r} is not 'rk4' or 'foh'")
+    X = rk4(loop.A, forcing, step) if method == "rk4" else foh_simulate(loop.A, forcing, step)
+    if r is not None and method == "rk4":
+        r = r[::2]
     Y = X @ loop.C.T
     if r is not None:
-        Y -= r[::2] @ loop.Cr.T
+        Y -= r @ loop.Cr.T
     time = np.arange(X.shape[0]) * step
     out = {name: Y[:, i] * scale(name) for i, name in enumerate(outputs)}
     exit_time = (bump.Lb1 + bump.Lb) / speed + tau

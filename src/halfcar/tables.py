@@ -18,7 +18,7 @@ CROSS_CHECK_ROADS = ("exact", "pade", "independent")
 
 
 def table4(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
-    """Passive modes (DESIGN.md columns), named by mode shape."""
+    """Passive modes (columns mode, wn_rad_s, zeta, real, imag), named by mode shape."""
     rows = [{"mode": md.name, "wn_rad_s": md.wn_rad_s, "zeta": md.zeta, "real": md.eigenvalue.real, "imag": md.eigenvalue.imag}
             for md in modes(model, vehicle)]
     return pd.DataFrame(rows)

@@ -1,26 +1,3 @@
-rule beyond:
-    """Beyond the paper: the Padé-order study and what the actuators cost (covariance, with the cross-spectrum check)."""
-    input:
-        code=COMPUTE_CODE,
-        preflight=PREFLIGHT,
-        vehicle=DATA["vehicle"],
-        road=DATA["road"],
-        weights=DATA["weights"],
-    output:
-        pade_order=REPORT_TABLES["pade_order"],
-        actuator_cost=report(REPORT_TABLES["actuator_cost"], caption="../report/actuator_cost.rst", category="Beyond the paper"),
-    params:
-        **CASE,
-        **NOMINAL,
-        pade_orders=config["pade_orders"],
-    log:
-        f"{LOGS}/beyond.log",
-    conda:
-        CONDA_ENV
-    script:
-        "../scripts/beyond.py"
-
-
 rule monte_carlo:
     """Time-domain Monte Carlo of every system on a random exact-delay road: RMS with confidence intervals,
     and the actuators' power from the simulated signals."""

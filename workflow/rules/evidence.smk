@@ -27,8 +27,9 @@ rule calibration:
         "../scripts/calibration.py"
 
 
-rule ambiguities:
-    """The ambiguity register with generated effects, the HPA readings and the sensitivity runs."""
+rule evidence:
+    """The claims ledger (our value and a computed verdict for every checkable statement of the paper) and the
+    ambiguity register (generated effects, the HPA readings, the sensitivity runs)."""
     input:
         code=COMPUTE_CODE + EVIDENCE_CODE,
         preflight=PREFLIGHT,
@@ -38,33 +39,6 @@ rule ambiguities:
         bump=DATA["bump"],
         reference=DATA["reference"],
         entries=DATA["ambiguities"],
-        rho_search=REPORT_TABLES["rho_search"],
-        calibration_check=REPORT_TABLES["calibration_check"],
-        shapes=REPORT_TABLES["shapes"],
-        rms=REPORT_TABLES["rms"],
-        bump_peaks=REPORT_TABLES["bump_peaks"],
-        actuator_cost=REPORT_TABLES["actuator_cost"],
-    output:
-        register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
-        md=PLAN.table("ambiguities.md"),
-        hpa=REPORT_TABLES["hpa_readings"],
-        sensitivity=PLAN.table("sensitivity.csv"),
-    params:
-        **CASE,
-        **NOMINAL,
-        **BUMP,
-    log:
-        f"{LOGS}/ambiguities.log",
-    conda:
-        CONDA_ENV
-    script:
-        "../scripts/ambiguities.py"
-
-
-rule claims:
-    """The claims ledger: our value and a computed verdict for every checkable statement of the paper."""
-    input:
-        code=GLUE_CODE + EVIDENCE_CODE + SCIENCE_CODE,
         **EVIDENCE_FILES,
         table4=REPORT_TABLES["table4"],
         table5=REPORT_TABLES["table5"],
@@ -72,13 +46,25 @@ rule claims:
         psd=PLAN.data("psd_nominal")[0],
         speed=[PLAN.speed_sweep(s) for s in PLAN.speed_systems],
         preview=[PLAN.preview_sweep(s) for s in PLAN.preview_systems],
-        bump=REPORT_TABLES["bump_peaks"],
+        bump_peaks=REPORT_TABLES["bump_peaks"],
+        rho_search=REPORT_TABLES["rho_search"],
+        calibration_check=REPORT_TABLES["calibration_check"],
+        shapes=REPORT_TABLES["shapes"],
+        actuator_cost=REPORT_TABLES["actuator_cost"],
     output:
-        csv=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
-        md=PLAN.table("claims.md"),
+        claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
+        claims_md=PLAN.table("claims.md"),
+        register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
+        register_md=PLAN.table("ambiguities.md"),
+        hpa=REPORT_TABLES["hpa_readings"],
+        sensitivity=PLAN.table("sensitivity.csv"),
+    params:
+        **CASE,
+        **NOMINAL,
+        **BUMP,
     log:
-        f"{LOGS}/claims.log",
+        f"{LOGS}/evidence.log",
     conda:
         CONDA_ENV
     script:
-        "../scripts/claims.py"
+        "../scripts/evidence.py"

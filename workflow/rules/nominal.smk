@@ -1,6 +1,7 @@
 rule nominal:
     """Every system at the nominal speed, in the three evaluation modes: designs (eqs 73-82) with their checks,
-    RMS and PSDs, and the exact-delay preview table."""
+    RMS and PSDs, the exact-delay preview table and, beyond the paper, the Padé-order study and what the
+    actuators cost (covariance, with the cross-spectrum route)."""
     input:
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
@@ -14,9 +15,12 @@ rule nominal:
         eigs=PLAN.table("closed_loop_eigenvalues.csv"),
         checks=REPORT_TABLES["design_checks"],
         exact_preview=report(REPORT_TABLES["exact_preview"], caption="../report/exact_preview.rst", category="Beyond the paper"),
+        pade_order=REPORT_TABLES["pade_order"],
+        actuator_cost=report(REPORT_TABLES["actuator_cost"], caption="../report/actuator_cost.rst", category="Beyond the paper"),
     params:
         **CASE,
         **NOMINAL,
+        pade_orders=config["pade_orders"],
     log:
         f"{LOGS}/nominal.log",
     conda:

@@ -1,27 +1,10 @@
-rule provenance:
-    """What this run used: every data file with its SHA-256, the effective settings, the git commit and the versions."""
-    input:
-        **DATA,
-    output:
-        report(f"{LAYOUT.report}/provenance.json", caption="../report/provenance.rst", category="Provenance"),
-    params:
-        run=config["run"],
-        settings=SETTINGS,
-        git=GIT,
-    log:
-        f"{LOGS}/provenance.log",
-    conda:
-        CONDA_ENV
-    script:
-        "../scripts/provenance.py"
-
-
 rule report:
-    """The Markdown and LaTeX report, every number read from generated files."""
+    """The Markdown and LaTeX report, every number read from generated files, and the run's provenance: every
+    data file with its SHA-256, the effective settings, the git commit and the versions."""
     input:
         code=REPORT_CODE,
         **REPORT_TABLES,
-        provenance=f"{LAYOUT.report}/provenance.json",
+        data=list(DATA.values()),
         figures=PLAN.all_figures(),
         md_template="report/templates/report.md.j2",
         tex_template="report/templates/report.tex.j2",
@@ -31,8 +14,12 @@ rule report:
     output:
         md=f"{LAYOUT.report}/report.md",
         tex=f"{LAYOUT.report}/report.tex",
+        provenance=report(f"{LAYOUT.report}/provenance.json", caption="../report/provenance.rst", category="Provenance"),
     params:
         tables=list(REPORT_TABLES),
+        data=DATA,
+        run=config["run"],
+        git=GIT,
         settings=SETTINGS,
         layout=vars(LAYOUT),
     log:
@@ -51,7 +38,7 @@ rule pdf:
     output:
         f"{LAYOUT.report}/report.pdf",
     params:
-        folder=LAYOUT.report,
+        folder=lambda wc, input: os.path.dirname(input.tex),
     log:
         f"{LOGS}/pdf.log",
     conda:

@@ -1,14 +1,19 @@
-"""Designs, RMS and PSDs of every system at the nominal speed (three modes), and the exact-delay preview table."""
+"""Designs, RMS and PSDs of every system at the nominal speed (three modes), the exact-delay preview table,
+and beyond the paper the Padé-order study and what the actuators cost."""
 import pandas as pd
 
+from halfcar.case import frequency_grid
 from halfcar.criteria import CRITERIA
 from halfcar.evaluation import designs_for, evaluate, nominal_results, rms_row
 from halfcar.glue.io import write_csv, write_text
 from halfcar.glue.job import case_of, job
+from halfcar.moments import actuator_cost, spectral_actuator_cost
 from halfcar.presentation.tables import markdown_table
 from halfcar.systems import load_systems
+from halfcar.wheelbase import pade_order_table
 
 EXACT_PREVIEW_MODES = ("exact", "pade")
+WIDE = frequency_grid((1e-4, 1e4), 30000)  # the cross-spectra route integrates the full band on this grid
 
 
 def exact_preview_table(systems, designs, case, speed, preview_time, rms):
@@ -44,6 +49,14 @@ def main(sm, log):
     write_csv(sm.output.eigs, pd.DataFrame(eig_rows))
     write_csv(sm.output.checks, pd.DataFrame(check_rows))
     write_csv(sm.output.exact_preview, exact_preview_table(systems, designs, case, p.speed, p.preview_time, table))
+    write_csv(sm.output.pade_order, pade_order_table(case, p.speed, systems, p.pade_orders))
+    wide = case.replace(omega=WIDE)
+    rows = []
+    for sid, d in designs.items():
+        tp = p.preview_time if systems[sid].look_ahead else 0.0
+        for cov, spec in zip(actuator_cost(case, p.speed, d, tp), spectral_actuator_cost(wide, p.speed, d, tp)):
+            rows.append({"system": sid, **cov, **{f"{k}_spectral": spec[k] for k in ("power_mean_W", "power_rms_W", "force_rms_N")}})
+    write_csv(sm.output.actuator_cost, pd.DataFrame(rows))
 
 
 job(snakemake, main)  # noqa: F821

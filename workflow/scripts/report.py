@@ -8,8 +8,9 @@ import yaml
 
 from halfcar.evidence.claims import CALIBRATED, VALIDATED, verdict_counts
 from halfcar.glue.dag import Plan
-from halfcar.glue.io import write_text
+from halfcar.glue.io import write_json, write_text
 from halfcar.glue.job import job
+from halfcar.glue.provenance import provenance
 from halfcar.presentation.report import context, render
 
 
@@ -35,7 +36,9 @@ def main(sm, log):
     extras = {"bench": {p.stem: json.loads(p.read_text()) for p in map(Path, sm.input.bench)},
               "study": pd.read_csv(sm.input.study[0]) if sm.input.study else None}
     labels = {sid: s.label for sid, s in plan.systems.items()}
-    ctx = context(tables, figures, sm.params.settings, labels, evidence, json.loads(Path(sm.input.provenance).read_text()), extras)
+    record = provenance(sm.params.run, sm.params.data, sm.params.settings, sm.params.git)
+    write_json(sm.output.provenance, record)
+    ctx = context(tables, figures, sm.params.settings, labels, evidence, record, extras)
     write_text(sm.output.md, render(sm.input.md_template, ctx, "md"))
     write_text(sm.output.tex, render(sm.input.tex_template, ctx, "tex"))
     log.info("validated %s, calibrated %s", evidence["validated"], evidence["calibrated"])

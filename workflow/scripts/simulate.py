@@ -24,7 +24,8 @@ def main(sm, log):
         d = designs.get(s.id)
         resp = bump_response(case, bump, p.bump_speed, p.bump_duration, d, p.bump_preview_time)
         short = bump_response(case, bump, p.bump_speed, CHECK_SECONDS, d, p.bump_preview_time)
-        exact = bump_response(case, bump, p.bump_speed, CHECK_SECONDS, d, p.bump_preview_time, dt=short.dt / REFINE, method="foh")
+        exact = bump_response(case, bump, p.bump_speed, CHECK_SECONDS, d, p.bump_preview_time, dt=short.dt / REFINE, method="foh",
+                              preview_spacing=short.dt / 2)
         for name in CRITERIA:
             ref = exact.outputs[name][::REFINE][: short.time.size]
             checks.append({"system": s.id, "signal": name, "dt_s": short.dt, "reference_dt_s": short.dt / REFINE,

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ..criteria import CRITERIA
-from ..evaluation import EVALUATION_MODES
+from ..road import EVALUATION_MODES
 from ..systems import System
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 
