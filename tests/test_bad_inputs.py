@@ -338,13 +338,16 @@ def test_pipeline_stops_before_any_job(scratch, settings, message):
 
 @pytest.mark.workflow
 def test_weights_with_no_riccati_solution_stop_at_the_preflight(scratch):
-    """The numerical preflight is a job every design job waits for: it fails naming the weights file, and nothing else runs."""
+    """The numerical preflight (the first job, which every design job waits for) fails naming the weights file;
+    nothing runs after it and only its log, which carries the message, is left."""
     (scratch / "stiff.yaml").write_text(replaced("weights", "rhoR: 0.3       # m^-2", "rhoR: 1.0e-30   # m^-2"))
     proc = snakemake(scratch, "-c2", "--config", "weights=stiff.yaml", "run=stiff", check=False)
     assert proc.returncode != 0
     text = proc.stdout + proc.stderr
     assert "stiff.yaml: slow_active = " in text and "these weights give no usable LQR design" in text
-    assert outputs(scratch) == [], outputs(scratch)
+    log = "data/derived/runs/stiff/logs/passive.log"
+    assert outputs(scratch) == [log], outputs(scratch)
+    assert "these weights give no usable LQR design" in (scratch / log).read_text()
 
 
 def test_preflight_names_the_file_key_and_value():

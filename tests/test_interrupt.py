@@ -30,10 +30,10 @@ COMPARED = ("report/tables/*.csv", "figures/*.png")
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
-UNAFFECTED_BY_BUMP = {"passive", "nominal", "speed_sweeps", "preview_sweeps", "calibration", "beyond", "monte_carlo"}
-# Jobs that read the bump (simulate: the time response; ambiguities: the bump-start entry; provenance: its hash).
-READ_THE_BUMP = {"simulate", "ambiguities", "provenance"}
-DOWNSTREAM = {"figure", "claims", "report", "pdf", "all"}
+UNAFFECTED_BY_BUMP = {"passive", "nominal", "speed_sweeps", "preview_sweeps", "calibration", "monte_carlo"}
+# Jobs that read the bump (simulate: the time response; evidence: the bump-start register entry; report: its hash).
+READ_THE_BUMP = {"simulate", "evidence", "report"}
+DOWNSTREAM = {"figure", "pdf", "all"}
 
 
 def generated_files(project: Path) -> list[Path]:
@@ -107,7 +107,7 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     bump.write_text(bump.read_text().replace("h: 0.05 ", "h: 0.06 ", 1))
     dry = snakemake(project, "-c1", "-n")
     jobs = scheduled_rules(dry.stdout + dry.stderr)
-    assert {"simulate", "fig9_bump_response"} <= jobs, jobs
+    assert {"simulate", "figure"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
     figures = set(re.findall(r"output: (figures/\S+)\.png", dry.stdout + dry.stderr))

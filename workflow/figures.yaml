@@ -16,7 +16,7 @@
   function: passive_psd
   inputs: [passive_psd]
   section: table5
-  params: {}
+  params: {title: "Passive half car: output PSDs at {speed:g} m/s, exact wheelbase delay against independent front and rear inputs"}
 - id: fig4
   file: fig4_psd_passive_active
   function: psd_panels
@@ -70,7 +70,7 @@
   function: pade_order
   inputs: [pade_order]
   section: beyond
-  params: {title: "Beyond the paper: Padé designs of order 1-6 on the exact road, and the exact-delay design (dotted), {speed:g} m/s"}
+  params: {title: "Beyond the paper: RMS on the exact-delay road of the Padé designs of order 1-6, relative to the exact-delay design (dotted), {speed:g} m/s"}
 - id: monte_carlo
   file: fig_monte_carlo
   function: monte_carlo

@@ -9,17 +9,16 @@ fixed (no layout engine runs), lines are thinned, and one style serves all.
 
 from __future__ import annotations
 
+import textwrap
 from typing import Callable, Mapping, Sequence
 
 import matplotlib
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure  # not pyplot: no GUI backend to choose, no global figure registry
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from ..criteria import BY_NAME, CRITERIA  # noqa: E402
-from ..systems import System  # noqa: E402
+from ..criteria import BY_NAME, CRITERIA
+from ..systems import System
 
 STYLE = {
     "font.family": "DejaVu Sans",
@@ -39,8 +38,10 @@ MODE_TITLES = {"paper": "paper mode (own design road)", "pade": "one Padé road"
 MODE_STYLES = {"paper": "-", "pade": "--", "exact": ":"}
 MAX_LINE_POINTS = 600  # per PSD line: still far finer than any resonance width on the log axis
 WIDTH = 7.2  # inches, the report's text width
+TITLE_CHARACTERS = 100  # a 9 pt title line across WIDTH (DejaVu Sans, about 5 pt a character)
+TITLE_LINE = 0.16  # inches per title line
 
-FIGURES: dict[str, Callable[..., plt.Figure]] = {}
+FIGURES: dict[str, Callable[..., Figure]] = {}
 
 
 def figure(name: str):
@@ -51,12 +52,21 @@ def figure(name: str):
     return register
 
 
-def grid(nrows: int, ncols: int, height: float, top: float = 0.45, bottom: float = 0.85, wspace: float = 0.35,
-         hspace: float = 0.55, left: float = 0.08, right: float = 0.98):
-    """A figure with a fixed grid of axes: ``top`` and ``bottom`` margins in inches (title; x labels and the
-    legend below), ``left`` and ``right`` as fractions of the width. No layout engine has to run."""
-    plt.rcParams.update(STYLE)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(WIDTH, height), squeeze=False)
+def grid(nrows: int, ncols: int, height: float, title: str, top: float = 0.27, bottom: float = 0.85,
+         wspace: float = 0.35, hspace: float = 0.55, left: float = 0.08, right: float = 0.98):
+    """A figure with a fixed grid of axes under a title wrapped to the width.
+
+    ``height`` is the figure's height in inches for a one-line title (each further line adds TITLE_LINE);
+    ``top`` (room for the panel titles) and ``bottom`` (x labels and the legend) are margins in inches,
+    ``left`` and ``right`` fractions of the width. No layout engine has to run.
+    """
+    matplotlib.rcParams.update(STYLE)
+    lines = textwrap.wrap(title, TITLE_CHARACTERS)
+    height += TITLE_LINE * (len(lines) - 1)
+    fig = Figure(figsize=(WIDTH, height))
+    fig.suptitle("\n".join(lines), fontsize=9, y=1.0 - 0.06 / height, va="top")
+    axes = fig.subplots(nrows, ncols, squeeze=False)
+    top += TITLE_LINE * len(lines)
     fig.subplots_adjust(left=left, right=right, top=1.0 - top / height, bottom=bottom / height, wspace=wspace, hspace=hspace)
     return fig, axes
 
@@ -83,7 +93,7 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
     """Rows: evaluation modes; columns: criteria; one line per system (Figs 4 and 7)."""
     psd = data["psd_nominal"]
     crits, modes = params["criteria"], params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(len(modes), len(crits), 2.0 * len(modes) + 1.0, hspace=0.75)
+    fig, axes = grid(len(modes), len(crits), 2.0 * len(modes) + 1.0, params["title"].format(**params), hspace=0.75, left=0.09)
     groups = {key: sub for key, sub in psd.groupby(["system", "mode"], sort=False)}
     handles = []
     for i, mode in enumerate(modes):
@@ -101,7 +111,6 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
             ax.set_xlabel("frequency, Hz")
             ax.set_ylabel(f"PSD, {BY_NAME[c].psd_unit}")
     legend_below(fig, handles, [s.label for s in systems], len(systems))
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
@@ -109,7 +118,7 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
 def passive_psd(data, systems, params):
     """The five passive PSDs, exact-delay road against independent inputs."""
     psd = data["passive_psd"]
-    fig, axes = grid(2, 3, 4.8, top=0.4, bottom=0.5, hspace=0.6)
+    fig, axes = grid(2, 3, 4.8, params["title"].format(**params), bottom=0.5, hspace=0.6, left=0.09)
     styles = {"exact": ("-", "black", "exact wheelbase delay"), "independent": ("--", "0.55", "independent front/rear inputs")}
     for k, c in enumerate(CRITERIA):
         ax = axes.flat[k]
@@ -124,7 +133,6 @@ def passive_psd(data, systems, params):
     handles, labels = axes.flat[0].get_legend_handles_labels()
     axes.flat[-1].axis("off")
     axes.flat[-1].legend(handles, labels, loc="center", frameon=False)
-    fig.suptitle(f"Passive half car, output PSDs at {params['speed']:g} m/s", fontsize=9)
     return fig
 
 
@@ -133,7 +141,7 @@ def improvement_bars(data, systems, params):
     """Fig 5: percentage improvement of each RMS over passive, one panel per mode."""
     rms = data["rms"].set_index(["system", "mode"])
     modes = params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(1, len(modes), 3.0)
+    fig, axes = grid(1, len(modes), 3.0, params["title"].format(**params))
     width = 0.8 / len(systems)
     x = np.arange(len(CRITERIA))
     for ax, mode in zip(axes[0], modes):
@@ -147,7 +155,6 @@ def improvement_bars(data, systems, params):
         ax.set_title(MODE_TITLES[mode])
     handles, labels = axes[0, 0].get_legend_handles_labels()
     legend_below(fig, handles, labels, min(len(systems), 6))
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
@@ -165,7 +172,7 @@ def improvement_vs_speed(data, systems, params):
     c = params["criterion"]
     curves = _speed_curves(data["speed_sweeps"], c)
     modes = params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(1, len(modes), 3.0)
+    fig, axes = grid(1, len(modes), 3.0, params["title"].format(**params))
     shown = [s for s in systems if s.controlled]
     for ax, mode in zip(axes[0], modes):
         speeds, passive = curves[("passive", mode)]
@@ -181,7 +188,6 @@ def improvement_vs_speed(data, systems, params):
         ax.set_title(MODE_TITLES[mode])
     handles, labels = axes[0, 0].get_legend_handles_labels()
     legend_below(fig, handles, labels, len(shown))
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
@@ -204,7 +210,7 @@ def improvement_vs_preview(data, systems, params):
     if len(systems) == 1:
         groups = params.get("groups", [["FTD", "RTD"], ["FSD", "RSD"], ["HPA"]])
         colours = {"FTD": "#1f77b4", "RTD": "#d62728", "FSD": "#1f77b4", "RSD": "#d62728", "HPA": "#2ca02c"}
-        fig, axes = grid(1, len(groups), 3.3, bottom=1.05)
+        fig, axes = grid(1, len(groups), 3.3, params["title"].format(**params), bottom=1.05)
         for k, (ax, crits) in enumerate(zip(axes[0], groups)):
             for mode in modes:
                 for c in crits:
@@ -216,7 +222,7 @@ def improvement_vs_preview(data, systems, params):
         handles, labels = axes[0, 0].get_legend_handles_labels()
         legend_below(fig, handles, labels, 3)
     else:
-        fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, wspace=0.45, hspace=0.6)
+        fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, params["title"].format(**params), wspace=0.45, hspace=0.6)
         for i, mode in enumerate(modes):
             for j, c in enumerate(CRITERIA):
                 ax = axes[i, j]
@@ -229,7 +235,6 @@ def improvement_vs_preview(data, systems, params):
                     ax.set_ylabel("improvement over IC, %")
         handles, labels = axes[0, 0].get_legend_handles_labels()
         legend_below(fig, handles, labels, len(systems))
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
@@ -240,7 +245,7 @@ def bump_histories(data, systems, params):
     h = h[h.t_s <= params.get("t_max", 3.0)]
     panels = [("road", "road input, m"), ("HPA", "HPA, g"), ("FTD", "front tyre deflection, m"),
               ("RTD", "rear tyre deflection, m"), ("FSD", "front suspension deflection, m"), ("RSD", "rear suspension deflection, m")]
-    fig, axes = grid(3, 2, 7.0, bottom=0.8, hspace=0.65, wspace=0.3, left=0.1)
+    fig, axes = grid(3, 2, 7.0, params["title"].format(**params), bottom=0.8, hspace=0.65, wspace=0.35, left=0.12)
     groups = {sid: sub for sid, sub in h.groupby("system", sort=False)}
     for k, (ax, (col, ylabel)) in enumerate(zip(axes.flat, panels)):
         if col == "road":
@@ -257,29 +262,29 @@ def bump_histories(data, systems, params):
         ax.set_ylabel(ylabel)
     handles, labels = axes[0, 1].get_legend_handles_labels()
     legend_below(fig, handles, labels, len(systems))
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
 @figure("pade_order")
 def pade_order(data, systems, params):
-    """RMS on the exact road of the Padé designs against their order, with the exact-delay design as the limit."""
+    """RMS on the exact road of the Padé designs against their order, relative to the exact-delay design of the same plant."""
     t = data["pade_order"]
-    fig, axes = grid(1, len(CRITERIA), 2.8, wspace=0.6, left=0.07)
+    fig, axes = grid(1, len(CRITERIA), 2.8, params["title"].format(**params), wspace=0.45, left=0.08)
     families = [f for f in ("slow_active", "fully_active") if f in set(t.plant)]
     for ax, c in zip(axes[0], CRITERIA):
         for fam, colour in zip(families, ("#2ca02c", "#8c564b")):
             sub = t[(t.plant == fam) & (t.kind == "pade")].sort_values("pade_order")
             exact = t[(t.plant == fam) & (t.kind == "exact")][c].iloc[0]
-            ax.plot(sub.pade_order, sub[c], "o-", color=colour, ms=3, label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Cr, Padé order n")
-            ax.axhline(exact, color=colour, ls=":", lw=1.0, label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Crx (exact delay)")
+            ax.plot(sub.pade_order, 100.0 * (sub[c] / exact - 1.0), "o-", color=colour, ms=3,
+                    label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Cr, Padé order n")
+        ax.axhline(0.0, color="black", ls=":", lw=1.0, label="exact-delay design (Crx)")
         ax.set_title(BY_NAME[c].short)
         ax.set_xlabel("Padé order")
-        ax.set_ylabel(f"RMS, {BY_NAME[c].unit}")
+        if c == CRITERIA[0]:
+            ax.set_ylabel("RMS against the exact-delay design, %")
         ax.set_xticks(sorted(set(t.pade_order.dropna().astype(int))))
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    legend_below(fig, handles, labels, 4)
-    fig.suptitle(params["title"].format(**params), fontsize=9)
+    legend_below(fig, handles, labels, 3)
     return fig
 
 
@@ -287,7 +292,7 @@ def pade_order(data, systems, params):
 def monte_carlo(data, systems, params):
     """Time-domain Monte Carlo RMS with its confidence interval, relative to the frequency-domain RMS."""
     t = data["monte_carlo"]
-    fig, axes = grid(1, len(CRITERIA), 3.4, bottom=0.55, wspace=0.15, left=0.14)
+    fig, axes = grid(1, len(CRITERIA), 3.4, params["title"].format(**params), bottom=0.55, wspace=0.15, left=0.14)
     order = [s.id for s in systems]
     y = np.arange(len(order))
     for ax, c in zip(axes[0], CRITERIA):
@@ -298,10 +303,9 @@ def monte_carlo(data, systems, params):
         ax.errorbar(rel, y, xerr=[rel - lo, hi - rel], fmt="o", ms=2.5, color="black", elinewidth=0.8, capsize=1.5)
         ax.axvline(0, color="#d62728", lw=0.8)
         ax.set_title(c)
-        ax.set_xlabel("time / frequency - 1, %")
         ax.set_yticks(y, [s.label for s in systems] if c == CRITERIA[0] else [])
         ax.invert_yaxis()
-    fig.suptitle(params["title"].format(**params), fontsize=9)
+    fig.supxlabel("time-domain RMS / frequency-domain RMS - 1, %", y=0.1 / fig.get_figheight(), va="bottom")
     return fig
 
 
@@ -311,7 +315,7 @@ def actuator_cost(data, systems, params):
     t = data["actuator_cost"]
     panels = [("force_rms_N", "RMS force, N"), ("stroke_rms_m", "RMS stroke, m"), ("stroke_rate_rms_m_s", "RMS stroke rate, m/s"),
               ("power_abs_mean_W", "mean |power|, W")]
-    fig, axes = grid(1, len(panels), 3.4, wspace=0.25, left=0.14)
+    fig, axes = grid(1, len(panels), 3.4, params["title"].format(**params), wspace=0.25, left=0.14)
     order = [s.id for s in systems if s.controlled]
     y = np.arange(len(order))
     for ax, (col, title) in zip(axes[0], panels):
@@ -324,7 +328,6 @@ def actuator_cost(data, systems, params):
         ax.invert_yaxis()
     handles, labels = axes[0, 0].get_legend_handles_labels()
     legend_below(fig, handles, labels, 2)
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
 
 
@@ -333,7 +336,7 @@ def study_fractions(data, systems, params):
     """Fraction of cars for which each validated claim holds (a study), and the spread of headline improvements."""
     rob = data["claims_robustness"]
     dist = data["distributions"]
-    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), bottom=0.5, wspace=0.6, left=0.22)
+    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params["title"].format(**params), bottom=0.5, wspace=0.6, left=0.22)
     ax = axes[0, 0]
     y = np.arange(len(rob))
     ax.barh(y, 100.0 * rob.fraction, color="#1f77b4")
@@ -346,5 +349,4 @@ def study_fractions(data, systems, params):
     ax.boxplot([dist[c].to_numpy() for c in cols], vert=False, whis=(2.5, 97.5), showfliers=False)
     ax.set_yticks(np.arange(1, len(cols) + 1), [c.replace("_impr_pct", "").replace("__", " ") for c in cols], fontsize=6)
     ax.set_xlabel("improvement over passive, % (2.5-97.5 % whiskers)")
-    fig.suptitle(params["title"].format(**params), fontsize=9)
     return fig
