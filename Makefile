@@ -81,9 +81,10 @@ lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yam
 	  /tmp/halfcar-lock/bin/pip freeze --exclude-editable | grep -v '^-e'; } > requirements.lock
 	$(PYTHON) -m halfcar.glue.condaenv requirements.lock > workflow/envs/halfcar.yaml
 
-clean: ## remove every generated output (keeps .venv)
+clean: ## remove every generated output (keeps .venv, and the tracked snapshots in report/benchmarks and report/studies/table1_pm10)
 	rm -rf data/derived .snakemake figures/*.png figures/*.pdf report/tables report/report.* report/provenance.json \
-	  report/snakemake-report.html report/build report/runs report/studies
+	  report/snakemake-report.html report/build report/runs
+	find report/studies -mindepth 1 -maxdepth 1 ! -name table1_pm10 -exec rm -rf {} + 2>/dev/null || true
 
 distclean: clean ## also remove the environments
 	rm -rf $(VENV) $(SLURM_VENV)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -55,3 +56,10 @@ def snakemake(cwd: Path, *args: str, timeout: float = 900, check: bool = True, e
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}")
     return proc
+
+
+def dry_run(cwd: Path, *args: str, **kwargs) -> tuple[set[str], str]:
+    """The rules a dry run schedules, and its text. The profiles keep rule details quiet; a dry run shows them."""
+    proc = snakemake(cwd, "-n", "--quiet=host", *args, **kwargs)
+    text = proc.stdout + proc.stderr
+    return set(re.findall(r"^\s*(?:local)?rule (\w+):", text, flags=re.M)), text

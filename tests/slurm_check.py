@@ -19,14 +19,13 @@ Exit code 0 when everything holds; the failures are listed otherwise.
 from __future__ import annotations
 
 import argparse
-import re
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from project import ROOT, copy_project, snakemake
+from project import ROOT, copy_project, dry_run, snakemake
 
 CLUSTER = ROOT / ".ci" / "slurm-cluster"
 TARGETS = ("study_smoke", "figures/fig6_rsd_vs_speed.png")
@@ -68,10 +67,6 @@ def submitted_jobs(project: Path) -> set[str]:
     return {p.name.removeprefix("rule_") for p in logs.glob("rule_*") if any(p.rglob("*.log"))}
 
 
-def local_rules(dry_run: str) -> set[str]:
-    return set(re.findall(r"^\s*(?:local)?rule (\w+):", dry_run, flags=re.M))
-
-
 def plugin_importable(python: str) -> bool:
     probe = "import importlib.util, sys; sys.exit(0 if importlib.util.find_spec('snakemake_executor_plugin_slurm') else 1)"
     return subprocess.run([python, "-c", probe]).returncode == 0
@@ -110,8 +105,7 @@ def main() -> int:
         print(f"slurm_check: local run {local_s:.0f} s")
 
         started = time.monotonic()
-        dry = snakemake(on_slurm, "--workflow-profile", "workflow/profiles/slurm", "-n", *TARGETS, python=args.slurm_python)
-        expected = local_rules(dry.stdout + dry.stderr) - {"all"}
+        expected, _ = dry_run(on_slurm, "--workflow-profile", "workflow/profiles/slurm", *TARGETS, python=args.slurm_python)
         run = snakemake(on_slurm, "--workflow-profile", "workflow/profiles/slurm", *TARGETS, python=args.slurm_python,
                         timeout=600)
         slurm_s = time.monotonic() - started

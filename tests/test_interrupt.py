@@ -24,6 +24,7 @@ import pytest
 
 from conftest import copy_project, snakemake
 from project import ENV as PROJECT_ENV
+from project import dry_run
 
 ENV = {**os.environ, **PROJECT_ENV}
 COMPARED = ("report/tables/*.csv", "figures/*.png")
@@ -41,10 +42,6 @@ def generated_files(project: Path) -> list[Path]:
     for folder in GENERATED:
         files += [p for p in (project / folder).rglob("*") if p.is_file() and p.name != ".gitkeep" and "logs" not in p.parts]
     return files
-
-
-def scheduled_rules(dry_run_output: str) -> set[str]:
-    return set(re.findall(r"^\s*(?:local)?rule (\w+):", dry_run_output, flags=re.M))
 
 
 def interrupt_after_first_outputs(project: Path, timeout: float = 300.0) -> int:
@@ -105,10 +102,9 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     # A changed bump reruns exactly the jobs that read it and their dependants.
     bump = project / "data" / "paper" / "bump.yaml"
     bump.write_text(bump.read_text().replace("h: 0.05 ", "h: 0.06 ", 1))
-    dry = snakemake(project, "-c1", "-n")
-    jobs = scheduled_rules(dry.stdout + dry.stderr)
+    jobs, dry = dry_run(project, "-c1")
     assert {"simulate", "figure"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
-    figures = set(re.findall(r"output: (figures/\S+)\.png", dry.stdout + dry.stderr))
+    figures = set(re.findall(r"output: (figures/\S+)\.png", dry))
     assert figures == {"figures/fig9_bump_response"}, figures

@@ -8,21 +8,32 @@ from halfcar.case import frequency_grid
 from halfcar.criteria import CRITERIA, scale
 from halfcar.evaluation import evaluate, preview_sweep, road_mode
 from halfcar.moments import covariance_rms
+from halfcar.params import load_vehicle
 from halfcar.psd import spectra
 from halfcar.road import white_noise_intensity
 from halfcar.synthesis import design
+from halfcar.systems import load_systems
+from project import ROOT
 
 WIDE = frequency_grid((1e-4, 1e5), 30000)
 
 
-@pytest.mark.parametrize("sid,tp", [("passive", 0.0), ("sa_ic", 0.0), ("sa_ic_cr", 0.0), ("fa_ic", 0.0), ("sa_ic_la", 0.2),
-                                    ("sa_ic_cr_la", 0.2), ("fa_ic_cr_la", 0.2), ("sa_ic_crx", 0.0), ("fa_ic_crx_la", 0.2)])
-@pytest.mark.parametrize("road_", ["independent", "exact", "pade2"])
+SYSTEM_PREVIEW = [("passive", 0.0), ("sa_ic", 0.0), ("sa_ic_cr", 0.0), ("fa_ic", 0.0), ("sa_ic_la", 0.2), ("sa_ic_cr_la", 0.2),
+                  ("fa_ic_cr_la", 0.2), ("sa_ic_crx", 0.0), ("fa_ic_crx_la", 0.2)]
+DELAY_20 = load_vehicle(ROOT / "data/paper/vehicle.yaml").delay(20.0)
+
+
+def previews_the_rear_input(sid: str, tp: float) -> bool:
+    """On a Padé road the rear input is a filtered front input, not white: the preview laws assume it is white."""
+    return "xi_r" in load_systems()[sid].preview_windows(tp, DELAY_20)
+
+
+@pytest.mark.parametrize("sid,tp,road_", [(sid, tp, road_) for road_ in ("independent", "exact", "pade2")
+                                          for sid, tp in SYSTEM_PREVIEW
+                                          if not (road_ == "pade2" and previews_the_rear_input(sid, tp))])
 def test_wide_band_integral_equals_the_exact_covariance(case, systems, sid, tp, road_):
     """The PSD integral over 1e-4..1e5 Hz meets the time-domain covariance (preview and exact delay included)."""
     s = systems[sid]
-    if road_ == "pade2" and "xi_r" in s.preview_windows(tp, case.vehicle.delay(20.0)):
-        pytest.skip("on a Padé road a previewed rear input is not white")
     d = design(s, case, 20.0) if s.controlled else None
     wide = case.replace(omega=WIDE)
     band = spectra(wide, 20.0, road_, d, tp, convergence_tol=None).rms

@@ -2,7 +2,10 @@
 
 import hashlib
 import json
-import re
+import os
+import shutil
+import subprocess
+import sys
 from dataclasses import asdict
 from pathlib import Path
 
@@ -12,7 +15,8 @@ import pytest
 import yaml
 
 import independent as ind
-from conftest import copy_project, snakemake
+from conftest import ROOT, copy_project, snakemake
+from project import dry_run
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import sha256
 
@@ -78,15 +82,43 @@ def test_second_clean_build_is_byte_identical(built_project, tmp_path):
     assert not differing, differing
 
 
-def test_no_op_rerun_does_nothing_and_solves_nothing(built_project):
-    proc = snakemake(built_project, "-c2", "-n")
+# Imported at every Python start in the child processes: records each Riccati solve in $HALFCAR_RICCATI_LOG.
+RICCATI_SPY = """
+import os, scipy.linalg
+_solve = scipy.linalg.solve_continuous_are
+def _recorded(*args, **kwargs):
+    with open(os.environ["HALFCAR_RICCATI_LOG"], "a") as log:
+        log.write("solve_continuous_are\\n")
+    return _solve(*args, **kwargs)
+scipy.linalg.solve_continuous_are = _recorded
+"""
+
+
+def test_no_op_rerun_does_nothing_and_solves_nothing(built_project, tmp_path):
+    """On an up-to-date tree neither the parse nor anything else solves a Riccati equation (the preflight is a job)."""
+    spy = tmp_path / "spy"
+    spy.mkdir()
+    (spy / "sitecustomize.py").write_text(RICCATI_SPY)
+    log = tmp_path / "riccati.log"
+    env = {"PYTHONPATH": str(spy), "HALFCAR_RICCATI_LOG": str(log)}
+    # The spy sees a solve when there is one: the package's design routine goes through it.
+    probe = ("import sys; sys.path.insert(0, 'tests'); from conftest import DATA; from halfcar.case import Case; "
+             "from halfcar.params import load_road, load_vehicle, load_weights; from halfcar.synthesis import design; "
+             "design('sa_ic', Case(load_vehicle(DATA / 'vehicle.yaml'), load_road(DATA / 'road.yaml'), "
+             "load_weights(DATA / 'weights.yaml')), 20.0)")
+    subprocess.run([sys.executable, "-c", probe], cwd=ROOT, check=True,
+                   env={**os.environ, **env, "PYTHONPATH": f"{spy}{os.pathsep}{ROOT / 'src'}"})
+    assert log.read_text().count("solve_continuous_are") >= 1, "the spy missed a solve"
+    log.unlink()
+
+    proc = snakemake(built_project, "-c2", env=env)
     assert "Nothing to be done" in proc.stdout + proc.stderr
+    assert not log.exists(), f"a no-op run solved {log.read_text().count(chr(10))} Riccati equations"
 
 
 def test_one_figure_needs_only_its_inputs(tmp_path):
     root = copy_project(tmp_path / "fig6")
-    proc = snakemake(root, "figures/fig6_rsd_vs_speed.png", "-c2", "-n")
-    jobs = set(re.findall(r"^(?:local)?rule (\w+):", proc.stdout + proc.stderr, re.M))
+    jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
     assert jobs == {"passive", "speed_sweeps", "figure"}, jobs
 
 
@@ -106,15 +138,13 @@ def test_a_new_system_row_appears_in_the_rms_table_and_fig5(tmp_path):
 
 def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_project, tmp_path, vehicle, road):
     root = tmp_path / "named"
-    import shutil
-
     shutil.copytree(built_project, root, symlinks=True)
     before = outputs(root)
     car = vehicle.replace(m=700.0, I=820.0, m1=35.0, m2=48.0, a=1.2, b=1.35, k1=24000.0, c1=520.0, d=0.25)
     (root / "my_car.yaml").write_text(yaml.safe_dump(asdict(car)))
     proc = snakemake(root, "-c2", "--config", "vehicle=my_car.yaml", "run=my_car", "--", "report/runs/my_car/tables/table4_passive_modes.csv",
                      "report/runs/my_car/tables/table5_passive_rms.csv", "report/runs/my_car/provenance.json")
-    assert "rule passive" in proc.stdout + proc.stderr
+    assert "1 of" in proc.stdout + proc.stderr and (root / "data/derived/runs/my_car/logs/passive.log").exists()
     assert outputs(root) == before  # the paper run's figures, tables and report: byte for byte
     run = root / "report/runs/my_car"
     t4 = pd.read_csv(run / "tables/table4_passive_modes.csv")
