@@ -6,7 +6,7 @@ with the project's own environment, once with the shipped SLURM profile
 (workflow/profiles/slurm, unchanged) from the environment that has the executor
 plugin. Then it checks that
 
-* every job of the SLURM run went through sbatch (the plugin's per-job logs),
+* every job of the SLURM run went through sbatch (the plugin reports each SLURM job id),
 * the outputs of both runs are the same files with the same bytes,
 * the project's own environment does not have the plugin (so local runs never
   wait for its `scontrol show config` probe), and a local dry run with the
@@ -19,6 +19,7 @@ Exit code 0 when everything holds; the failures are listed otherwise.
 from __future__ import annotations
 
 import argparse
+import re
 import subprocess
 import sys
 import tempfile
@@ -51,20 +52,24 @@ def outputs(project: Path) -> dict[str, bytes]:
 
 
 def compare(local: dict[str, bytes], slurm: dict[str, bytes]) -> list[str]:
+    """Every file of the SLURM run equals the local one. The local run may hold more intermediates: its
+    grouped sweep job computes every system, where the SLURM profile's per-system jobs compute only those needed."""
     problems = []
-    if set(local) != set(slurm):
-        problems.append(f"different files: only local {sorted(set(local) - set(slurm))}, "
-                        f"only SLURM {sorted(set(slurm) - set(local))}")
+    if not set(slurm) <= set(local):
+        problems.append(f"files only in the SLURM run: {sorted(set(slurm) - set(local))}")
+    for target in ("report/studies/smoke/claims_robustness.csv", "figures/fig6_rsd_vs_speed.png"):
+        if target not in slurm:
+            problems.append(f"the SLURM run did not make {target}")
     for rel in sorted(set(local) & set(slurm)):
         if local[rel] != slurm[rel]:
             problems.append(f"{rel} differs between the local and the SLURM run")
     return problems
 
 
-def submitted_jobs(project: Path) -> set[str]:
-    """Rules whose jobs the plugin submitted (it keeps one log per SLURM job under .snakemake/slurm_logs/rule_<name>/)."""
-    logs = project / ".snakemake" / "slurm_logs"
-    return {p.name.removeprefix("rule_") for p in logs.glob("rule_*") if any(p.rglob("*.log"))}
+def submitted_jobs(run_output: str) -> set[str]:
+    """Rules whose jobs the plugin submitted: it reports each with its SLURM job id and its log,
+    .snakemake/slurm_logs/rule_<name>/... (the logs of jobs that succeed are deleted afterwards)."""
+    return set(re.findall(r"submitted with SLURM jobid \d+ \(log: \S*/slurm_logs/rule_(\w+)/", run_output))
 
 
 def plugin_importable(python: str) -> bool:
@@ -78,6 +83,8 @@ def main() -> int:
     parser.add_argument("--local-python", default=sys.executable, help="the project's own environment")
     parser.add_argument("--keep", action="store_true", help="keep the scratch projects and the cluster")
     args = parser.parse_args()
+    # Absolute, not resolved: a venv's python is a symlink, and the venv is what matters.
+    args.slurm_python, args.local_python = (str(Path(p).absolute()) for p in (args.slurm_python, args.local_python))
 
     problems: list[str] = []
     if plugin_importable(args.local_python):
@@ -111,15 +118,13 @@ def main() -> int:
         slurm_s = time.monotonic() - started
         print(f"slurm_check: SLURM run {slurm_s:.0f} s")
 
-        submitted = submitted_jobs(on_slurm)
+        submitted = submitted_jobs(run.stdout + run.stderr)
         if not submitted or submitted != expected:
             problems.append(f"rules submitted to SLURM {sorted(submitted)}, expected {sorted(expected)}:\n"
                             f"{run.stdout[-1500:]}{run.stderr[-1500:]}")
-        compared = outputs(local)
-        if not any(rel.startswith("report/studies/smoke/claims_robustness") for rel in compared):
-            problems.append("the local run made no robustness table")
-        problems += compare(compared, outputs(on_slurm))
-        print(f"slurm_check: compared {len(compared)} files; {len(submitted)} rules ran as SLURM jobs")
+        ours, theirs = outputs(local), outputs(on_slurm)
+        problems += compare(ours, theirs)
+        print(f"slurm_check: compared {len(set(ours) & set(theirs))} files; {len(submitted)} rules ran as SLURM jobs")
     finally:
         if not args.keep:
             subprocess.run(["rm", "-rf", str(scratch)])

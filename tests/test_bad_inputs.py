@@ -226,6 +226,14 @@ def test_a_changed_setting_needs_a_run_name():
     assert check_run_settings(config, SCHEMA, str(ROOT / "workflow" / "config.yaml")) == Readings()
 
 
+def test_the_job_layout_is_not_a_change_of_settings():
+    """fanout=per_system (the SLURM profile's) lays the same work out in more jobs: the paper run may use it."""
+    config = copy.deepcopy(CONFIG)
+    config["fanout"] = "per_system"
+    assert CONFIG["fanout"] != "per_system" and config["run"] == "paper"
+    assert check_run_settings(config, SCHEMA, str(ROOT / "workflow" / "config.yaml")) == Readings()
+
+
 def test_numbers_given_as_text_on_the_command_line_are_numbers():
     """Snakemake reads list entries of --config as text; the start-up check turns them into numbers."""
     config = copy.deepcopy(CONFIG)

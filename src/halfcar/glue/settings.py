@@ -82,11 +82,15 @@ def check_run_settings(config: Mapping[str, Any], schema_path: str | Path, sourc
         raise _relabel(exc, config, source, in_file) from None
 
 
+# Settings that decide how the work is laid out into jobs, not what any output holds.
+LAYOUT_ONLY = frozenset({"run", "fanout"})
+
+
 def differences(config: Mapping[str, Any], in_file: Mapping[str, Any] | None) -> list[str]:
-    """The settings (other than ``run``) in which ``config`` differs from the config file: ``key = value``."""
+    """The settings (other than LAYOUT_ONLY) in which ``config`` differs from the config file: ``key = value``."""
     if in_file is None:
         return []
-    return [f"{k} = {config[k]!r}" for k in config if k != "run" and _overridden(k, config, in_file)]
+    return [f"{k} = {config[k]!r}" for k in config if k not in LAYOUT_ONLY and _overridden(k, config, in_file)]
 
 
 def check_run_name(config: Mapping[str, Any], in_file: Mapping[str, Any] | None, source: str) -> None:
