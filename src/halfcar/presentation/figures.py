@@ -16,6 +16,7 @@ import matplotlib
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure  # not pyplot: no GUI backend to choose, no global figure registry
+from matplotlib.ticker import NullLocator
 
 from ..criteria import BY_NAME, CRITERIA
 from ..systems import System
@@ -30,9 +31,11 @@ STYLE = {
     "grid.alpha": 0.3,
     "grid.linewidth": 0.5,
     "lines.linewidth": 1.1,
-    "pdf.fonttype": 42,
+    "pdf.fonttype": 3,
     "savefig.bbox": "standard",
     "path.simplify": True,
+    # Titles at a fixed height: otherwise every draw measures the tick labels to place them.
+    "axes.titley": 1.0,
 }
 MODE_TITLES = {"paper": "paper mode (own design road)", "pade": "one Padé road", "exact": "exact-delay road"}
 MODE_STYLES = {"paper": "-", "pade": "--", "exact": ":"}
@@ -71,6 +74,14 @@ def grid(nrows: int, ncols: int, height: float, title: str, top: float = 0.27, b
     return fig, axes
 
 
+def log_log(ax) -> None:
+    """Log axes with decade ticks only: minor ticks on log axes are most of a PSD figure's drawing time."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.yaxis.set_minor_locator(NullLocator())
+
+
 def thin(f: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Every k-th point so a line has at most MAX_LINE_POINTS points (both ends kept)."""
     step = max(1, int(np.ceil(f.size / MAX_LINE_POINTS)))
@@ -104,8 +115,7 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
                 h = draw(ax, s, *thin(sub.f_hz.to_numpy(), sub[c].to_numpy()))
                 if i == 0 and j == 0:
                     handles.append(h)
-            ax.set_xscale("log")
-            ax.set_yscale("log")
+            log_log(ax)
             ax.set_xlim(psd.f_hz.min(), psd.f_hz.max())
             ax.set_title(f"({chr(97 + j)}) {BY_NAME[c].short}, {mode}")
             ax.set_xlabel("frequency, Hz")
@@ -125,8 +135,7 @@ def passive_psd(data, systems, params):
         for mode, (ls, colour, lab) in styles.items():
             sub = psd[psd["mode"] == mode]
             ax.plot(*thin(sub.f_hz.to_numpy(), sub[c].to_numpy()), ls, color=colour, label=lab)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
+        log_log(ax)
         ax.set_title(BY_NAME[c].short)
         ax.set_xlabel("frequency, Hz")
         ax.set_ylabel(f"PSD, {BY_NAME[c].psd_unit}")
