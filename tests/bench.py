@@ -270,7 +270,7 @@ def _evaluate_chunk(args):
     root = Path(root)
     from halfcar.evidence.robustness import evaluate_cars
     from halfcar.evidence.wording import load_rules
-    from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS
+    from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
     from halfcar.glue.studies import load_study
     from halfcar.params import load_bump
     from halfcar.population import vehicle_of
@@ -283,7 +283,7 @@ def _evaluate_chunk(args):
     systems = load_systems(root / "src/halfcar/systems.yaml")
     settings = RunSettings(cfg["speed"], cfg["preview_time"], tuple(cfg["speeds"]), tuple(cfg["preview_times"]), cfg["bump_speed"],
                            cfg["bump_preview_time"], cfg["bump_duration"])
-    bump_systems = [s.id for s in systems.values() if {"fig9", "fig9_table"} & set(s.figures)]
+    bump_systems = Plan(cfg, str(root / "workflow/figures.yaml")).bump_systems
     evaluate_cars(cars, load_bump(root / cfg["bump"]), settings, systems, yaml.safe_load((root / cfg["claims"]).read_text()),
                   load_rules(root / cfg["wording_rules"]), CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, bump_systems)
 

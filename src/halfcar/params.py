@@ -17,7 +17,7 @@ from dataclasses import asdict, dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Iterable, Mapping
 
 import yaml
 
@@ -268,6 +268,35 @@ class Vehicle:
     def replace(self, **changes) -> "Vehicle":
         """A copy with ``changes`` (checked like a new vehicle)."""
         return Vehicle(**{**asdict(self), **changes})
+
+
+def check_keys(entry: Mapping[str, Any], source: str, where: str, allowed: Iterable[str], required: Iterable[str] = ()) -> None:
+    """Unknown or missing keys of one mapping: an :class:`InputError` naming ``source`` and ``where.key``."""
+    allowed = set(allowed)
+    prefix = f"{where}." if where else ""
+    for key in entry:
+        if key not in allowed:
+            raise InputError(source, f"{prefix}{key}", entry[key], f"unknown key; allowed keys are {sorted(allowed)}")
+    for key in sorted(required):
+        if key not in entry:
+            raise InputError(source, f"{prefix}{key}", "<missing>", "required key is missing")
+
+
+def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", label: str = "row {n}"):
+    """The rows of a table file (a list of mappings with ``keys``, all required, and unique ids), checked, as
+    ``(where, row)`` pairs; ``where`` names the row (``label`` with ``n`` from 1, and its id) for later messages."""
+    if not isinstance(rows, list):
+        raise InputError(source, "<file>", type(rows).__name__, f"must be a list of {what}")
+    seen = set()
+    for i, row in enumerate(rows):
+        where = label.format(n=i + 1, i=i) + (f" ({row.get('id')})" if isinstance(row, Mapping) and row.get("id") else "")
+        if not isinstance(row, Mapping):
+            raise InputError(source, where, row, "must be a mapping")
+        check_keys(row, source, where, keys, keys)
+        if row["id"] in seen:
+            raise InputError(source, f"{where}.id", row["id"], "must be unique")
+        seen.add(row["id"])
+        yield where, row
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ import yaml
 from halfcar.case import Case, frequency_grid
 from halfcar.evidence.robustness import evaluate_cars
 from halfcar.evidence.wording import load_rules
-from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS
+from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import job
 from halfcar.glue.studies import chunk, load_study
@@ -24,7 +24,7 @@ def main(sm, log):
     settings = RunSettings(p.speed, p.preview_time, tuple(p.speeds), tuple(p.preview_times), p.bump_speed, p.bump_preview_time,
                            p.bump_duration)
     systems = load_systems()
-    bump_systems = [s.id for s in systems.values() if {"fig9", "fig9_table"} & set(s.figures)]
+    bump_systems = Plan(sm.config).bump_systems
     cars, invalid = [], []
     for name, values in chunk(study, int(sm.wildcards.chunk)):
         try:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..case import Case
 from ..criteria import CRITERIA
-from ..params import Bump, InputError
+from ..params import Bump, InputError, table_rows
 from ..systems import System
 
 REGISTER_COLUMNS = ["id", "paper_text", "reading_chosen", "alternatives", "effect"]
@@ -186,22 +186,7 @@ def _settling(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 
 def check_entries(entries: Any, source: str) -> None:
     """The register file: a list of entries with the known keys and an effect of a registered kind."""
-    if not isinstance(entries, list):
-        raise InputError(source, "<file>", type(entries).__name__, "must be a list of entries")
-    seen = set()
-    for i, e in enumerate(entries):
-        where = f"[{i}]" + (f" ({e.get('id')})" if isinstance(e, Mapping) and e.get("id") else "")
-        if not isinstance(e, Mapping):
-            raise InputError(source, where, e, "must be a mapping")
-        for key in e:
-            if key not in ENTRY_KEYS:
-                raise InputError(source, f"{where}.{key}", e[key], f"unknown key; allowed keys are {sorted(ENTRY_KEYS)}")
-        for key in sorted(ENTRY_KEYS):
-            if key not in e:
-                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
-        if e["id"] in seen:
-            raise InputError(source, f"{where}.id", e["id"], "must be unique")
-        seen.add(e["id"])
+    for where, e in table_rows(entries, source, ENTRY_KEYS, "entries", label="[{i}]"):
         kind = e["effect"].get("kind") if isinstance(e["effect"], Mapping) else None
         if kind not in EFFECTS:
             raise InputError(source, f"{where}.effect.kind", kind, f"must be one of {sorted(EFFECTS)}")

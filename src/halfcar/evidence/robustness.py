@@ -44,7 +44,7 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
     rms = t["rms"][t["rms"]["mode"] == HEADLINE_MODE]
     headline = {f"{r.system}__{c}_impr_pct": float(getattr(r, f"{c}_impr_pct"))
                 for r in rms.itertuples(index=False) if "fig5" in systems[r.system].figures for c in CRITERIA}
-    return ledger[["id", "verdict", "margin", "basis"]], {**extra, **headline}
+    return ledger[["id", "rule", "verdict", "margin", "basis"]], {**extra, **headline}
 
 
 def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -58,17 +58,21 @@ def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, **kwargs) -> tuple[pd
             continue
         verdicts.append(ledger.assign(car=name))
         rows.append({"car": name, "status": "ok", "reason": "", **headline})
-    long = pd.concat(verdicts, ignore_index=True) if verdicts else pd.DataFrame(columns=["car", "id", "verdict", "margin", "basis"])
-    return long[["car", "id", "verdict", "margin", "basis"]], pd.DataFrame(rows)
+    columns = ["car", "id", "rule", "verdict", "margin", "basis"]
+    long = pd.concat(verdicts, ignore_index=True) if verdicts else pd.DataFrame(columns=columns)
+    return long[columns], pd.DataFrame(rows)
 
 
 def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED) -> pd.DataFrame:
     """For each ledger row of ``basis``: ``id, n, holds, fraction`` (fraction of cars for which it is reproduced),
-    in ledger order, with the median margin."""
+    in ledger order, with the wording rule that judged it (``printed_value`` rows compare a car's own number
+    with the paper's, so they measure how far the car is from the paper's, not whether a conclusion holds)
+    and the median margin."""
     sub = verdicts[verdicts.basis == basis]
     order = list(dict.fromkeys(sub.id))
     grouped = sub.groupby("id", sort=False)
     out = pd.DataFrame({"id": order})
+    out["rule"] = [grouped.get_group(i).rule.iloc[0] for i in order]
     out["n"] = [int(grouped.get_group(i).shape[0]) for i in order]
     out["holds"] = [int((grouped.get_group(i).verdict == REPRODUCED).sum()) for i in order]
     out["fraction"] = out.holds / out.n

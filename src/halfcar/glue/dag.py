@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..params import InputError, read_yaml_document
+from ..params import InputError, read_yaml_document, table_rows
 from ..systems import System, load_systems
 from .settings import Layout, speed_tag
 
@@ -39,20 +39,8 @@ def load_figures(path: str | Path) -> list[Figure]:
     """The figure table, checked (unknown keys, data keys or sections name the file, the row and the key)."""
     source = str(path)
     rows = read_yaml_document(path, "figure table")
-    if not isinstance(rows, list):
-        raise InputError(source, "<file>", type(rows).__name__, "must be a list of figure rows")
-    out, seen = [], set()
-    for i, r in enumerate(rows):
-        where = f"row {i + 1}" + (f" ({r.get('id')})" if isinstance(r, Mapping) and r.get("id") else "")
-        for key in r:
-            if key not in FIGURE_KEYS:
-                raise InputError(source, f"{where}.{key}", r[key], f"unknown key; allowed keys are {sorted(FIGURE_KEYS)}")
-        for key in sorted(FIGURE_KEYS):
-            if key not in r:
-                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
-        if r["id"] in seen:
-            raise InputError(source, f"{where}.id", r["id"], "must be unique")
-        seen.add(r["id"])
+    out = []
+    for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows"):
         for key in r["inputs"]:
             if key not in DATA_KEYS:
                 raise InputError(source, f"{where}.inputs", key, f"must be one of {list(DATA_KEYS)}")

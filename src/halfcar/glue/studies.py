@@ -18,7 +18,7 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..params import InputError, is_number, load_vehicle, read_yaml_document
+from ..params import InputError, check_keys, is_number, load_vehicle, read_yaml_document
 from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
@@ -42,18 +42,11 @@ def load_study(path: str | Path, vehicle_path: str | Path) -> dict:
     source = str(path)
     data = read_yaml_document(path, "study")
     _need(isinstance(data, Mapping), source, "<file>", type(data).__name__, "must be a mapping of study settings")
-    for key in data:
-        _need(key in STUDY_KEYS, source, str(key), data[key], f"unknown key; allowed keys are {sorted(STUDY_KEYS)}")
-    for key in sorted(STUDY_KEYS - {"description"}):
-        _need(key in data, source, key, "<missing>", "required key is missing")
+    check_keys(data, source, "", STUDY_KEYS, STUDY_KEYS - {"description"})
     pop = data["population"]
     _need(isinstance(pop, Mapping) and pop.get("kind") in KINDS, source, "population.kind",
           pop.get("kind") if isinstance(pop, Mapping) else pop, f"must be one of {list(KINDS)}")
-    allowed = POPULATION_KEYS[pop["kind"]]
-    for key in pop:
-        _need(key in allowed, source, f"population.{key}", pop[key], f"unknown key for kind {pop['kind']}; allowed keys are {sorted(allowed)}")
-    for key in sorted(allowed):
-        _need(key in pop, source, f"population.{key}", "<missing>", "required key is missing")
+    check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]])
     if pop["kind"] == "monte_carlo":
         n = pop["n"]
         _need(isinstance(n, int) and not isinstance(n, bool) and n >= 1, source, "population.n", n, "must be a whole number >= 1 (cars)")
