@@ -41,6 +41,23 @@ def largest_mode_shift(rms: pd.DataFrame, label) -> dict:
     return best
 
 
+ROBUST_FRACTION = 0.95  # a conclusion that holds for at least this share of the cars is called robust
+FRAGILE_FRACTION = 0.5  # and one that holds for fewer than this share, fragile
+
+
+def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame) -> dict | None:
+    """The study's robustness table beside the paper car's verdicts: which of the paper car's reproduced
+    conclusions (claims judged by a rule other than ``printed_value``) hold for most cars, and which do not."""
+    if study is None:
+        return None
+    table = study.merge(ledger[["id", "verdict"]].rename(columns={"verdict": "paper_car"}), on="id", how="left")
+    conclusions = table[(table.rule != "printed_value") & (table.paper_car == "reproduced")]
+    return {"table": table, "cars": int(table.n.max()), "conclusions": len(conclusions),
+            "robust": int((conclusions.fraction >= ROBUST_FRACTION).sum()), "robust_fraction": ROBUST_FRACTION,
+            "fragile": conclusions[conclusions.fraction < FRAGILE_FRACTION], "fragile_fraction": FRAGILE_FRACTION,
+            "values_median": float(table[table.rule == "printed_value"].fraction.median())}
+
+
 def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: Mapping[str, Any], labels: Mapping[str, str],
             evidence: Mapping[str, Any], provenance: Mapping[str, Any], extras: Mapping[str, Any]) -> dict:
     """Everything the templates show.
@@ -83,6 +100,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
                "duration_max": float(mc.duration_s.max()), "dt": float(mc.dt_s.iloc[0])},
         "prov": provenance,
         "extras": extras,
+        "study": study_summary(extras.get("study"), ledger),
     }
 
 

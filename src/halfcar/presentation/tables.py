@@ -20,8 +20,10 @@ def tex_escape(text) -> str:
 
 
 def format_cell(value, spec: str = ".4g") -> str:
-    """Numbers (not bools) with ``spec``, anything else as text; non-finite numbers as ``-``."""
-    if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_)):
+    """Whole numbers in full, other numbers (not bools) with ``spec``, anything else as text; non-finite numbers as ``-``."""
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        return str(int(value))  # counts: 1000 cars, not 1e+03
+    if isinstance(value, (float, np.floating)):
         return format(float(value), spec) if np.isfinite(float(value)) else "-"
     return str(value)
 
