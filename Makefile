@@ -59,7 +59,7 @@ bench-snapshot: ## copy the last `make bench` into report/benchmarks/ (tracked: 
 	@test -n "$$(ls data/derived/benchmarks/*.json 2>/dev/null)" || { echo "halfcar: run make bench first" >&2; exit 1; }
 	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
 
-study: $(STAMP) ## the 1,000-car robustness study (about ten minutes on 2 cores)
+study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default study_table1_pm10
 
 # The SLURM path: a single-node cluster from Debian packages (needs root and apt), the

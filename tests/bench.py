@@ -16,10 +16,10 @@ beside its measurement.
     Snakemake in a scratch copy: a full rebuild without the PDF, a no-op, and one
     figure after a plotting-only change.
 ``study``
-    Car evaluations per second of the smoke study under Snakemake on 2 cores, at
-    several chunk sizes, as a ratio to the same evaluations in one process (the
-    in-process limit, two processes side by side for 2 cores), and the projected
-    time of the 1,000-car study.
+    Car evaluations per second of the first 100 cars of the 1,000-car study under
+    Snakemake on 2 cores, at several chunk sizes, as a ratio to the same
+    evaluations in one process (the in-process limit, two processes side by side
+    for 2 cores), and the projected time of the 1,000-car study.
 
 Timings are medians; routes of a part take turns so that a drift of the machine
 load hits all alike. BLAS runs on one thread (``--blas-threads inherit`` keeps
@@ -223,37 +223,50 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
     }
 
 
-def bench_study(root: Path, chunk_sizes=(2, 5, 10, 20), cores: int = 2) -> dict:
-    """Car evaluations per second for the smoke study under Snakemake, against the same evaluations in-process."""
+BENCH_STUDY = "table1_pm10"  # the study whose throughput is measured, on its first BENCH_CARS cars (same seed)
+BENCH_CARS = 100
+
+
+def bench_study(root: Path, chunk_sizes=(5, 10, 25, 50), cores: int = 2, cars: int = BENCH_CARS) -> dict:
+    """Car evaluations per second for a study under Snakemake, against the same evaluations in-process.
+
+    The population is the first ``cars`` cars of BENCH_STUDY (the same seed draws them first), written as
+    the study ``bench`` of a scratch copy; its default chunk size is BENCH_STUDY's.
+    """
     from multiprocessing import get_context
 
-    study = yaml.safe_load((root / "data/studies/smoke.yaml").read_text())
-    n = int(study["population"]["n"])
-    # In-process limit: the same cars, split over `cores` processes, no Snakemake, no job start-ups.
-    t0 = time.perf_counter()
-    with get_context("spawn").Pool(cores, initializer=_bench_worker_init) as pool:
-        pool.map(_evaluate_chunk, [(str(root), k, cores) for k in range(cores)])
-    in_process = time.perf_counter() - t0
+    study = yaml.safe_load((root / f"data/studies/{BENCH_STUDY}.yaml").read_text())
+    study["population"]["n"] = cars
+    default_size = study["chunk_size"]
     scratch = Path(tempfile.mkdtemp(prefix="halfcar-bench-study-"))
     rows = []
     try:
-        for size in chunk_sizes:
+        spec = scratch / "bench.yaml"
+        spec.write_text(yaml.safe_dump(study, sort_keys=False))
+        # In-process limit: the same cars, split over `cores` processes, no Snakemake, no job start-ups.
+        t0 = time.perf_counter()
+        with get_context("spawn").Pool(cores, initializer=_bench_worker_init) as pool:
+            pool.map(_evaluate_chunk, [(str(root), str(spec), k, cores) for k in range(cores)])
+        in_process = time.perf_counter() - t0
+        for size in sorted(set(chunk_sizes) | {default_size}):
             project = copy_project(scratch / f"chunk{size}", root)
-            path = project / "data/studies/smoke.yaml"
-            path.write_text(path.read_text().replace(f"chunk_size: {study['chunk_size']}", f"chunk_size: {size}"))
+            (project / "data/studies/bench.yaml").write_text(yaml.safe_dump({**study, "chunk_size": size}, sort_keys=False))
             snakemake(project, f"-c{cores}", "passive")  # the preflight and the tables the study does not need: not timed
-            t, proc = snakemake(project, f"-c{cores}", "study_smoke")
-            rows.append({"chunk_size": size, "jobs": steps(proc), "seconds": t, "cars_per_s": n / t,
+            t, proc = snakemake(project, f"-c{cores}", "study_bench")
+            rows.append({"chunk_size": size, "jobs": steps(proc), "seconds": t, "cars_per_s": cars / t,
                          "ratio_to_in_process": in_process / t, "overhead": 1.0 - in_process / t})
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    default = next(r for r in rows if r["chunk_size"] == study["chunk_size"]) if study["chunk_size"] in chunk_sizes else rows[-1]
-    projected = 1000 / (n / in_process) / (1.0 - default["overhead"])
+    default = next(r for r in rows if r["chunk_size"] == default_size)
+    projected = 1000 / default["cars_per_s"]
     return {
-        "summary": f"smoke study ({n} cars): {n / in_process:.1f} cars/s in-process on {cores} processes; under Snakemake at chunk size "
-                   f"{default['chunk_size']} {default['cars_per_s']:.1f} cars/s ({100 * default['overhead']:.0f} % overhead); "
-                   f"1,000 cars projected {projected / 60:.1f} min",
-        "cars": n, "in_process_s": in_process, "in_process_cars_per_s": n / in_process, "by_chunk_size": rows,
+        "summary": f"{cars} cars of {BENCH_STUDY}: {cars / in_process:.2f} cars/s in-process on {cores} processes; under Snakemake "
+                   f"at its chunk size {default_size} {default['cars_per_s']:.2f} cars/s (ratio {default['ratio_to_in_process']:.2f}, "
+                   f"{100 * default['overhead']:.0f} % overhead); by chunk size "
+                   + ", ".join(f"{r['chunk_size']}: {r['ratio_to_in_process']:.2f}" for r in rows)
+                   + f"; 1,000 cars projected {projected / 60:.1f} min",
+        "cars": cars, "study": BENCH_STUDY, "in_process_s": in_process, "in_process_cars_per_s": cars / in_process,
+        "default_chunk_size": default_size, "by_chunk_size": rows,
         "goals": {"snakemake_overhead": goal("snakemake_overhead", default["overhead"]),
                   "study_1000_cars_s": goal("study_1000_cars_s", projected)},
     }
@@ -265,8 +278,8 @@ def _bench_worker_init():
 
 
 def _evaluate_chunk(args):
-    """Evaluate every ``cores``-th car of the smoke study in this process (the in-process limit)."""
-    root, k, cores = args
+    """Evaluate every ``cores``-th car of the study file ``spec`` in this process (the in-process limit)."""
+    root, spec, k, cores = args
     root = Path(root)
     from halfcar.evidence.robustness import evaluate_cars
     from halfcar.evidence.wording import load_rules
@@ -277,7 +290,7 @@ def _evaluate_chunk(args):
     from halfcar.replicate import RunSettings
 
     cfg = yaml.safe_load((root / "workflow/config.yaml").read_text())
-    study = load_study(root / "data/studies/smoke.yaml", root / cfg["vehicle"])
+    study = load_study(spec, root / cfg["vehicle"])
     base = paper_case(root, study["n_freq"])
     cars = [(name, base.replace(vehicle=vehicle_of(values))) for name, values in study["cars"][k::cores]]
     systems = load_systems(root / "src/halfcar/systems.yaml")

@@ -149,6 +149,6 @@ def test_study_smoke_from_the_pipeline(built_project, tmp_path):
     assert ((table.holds >= 0) & (table.holds <= table.n)).all() and np.allclose(table.fraction, table.holds / table.n)
     cars = pd.read_csv(out / "cars.csv")
     assert len(cars) == SMOKE["population"]["n"] and (cars.status == "ok").all()
-    for name in ("distributions.csv", "fractions.png", "fractions.pdf", "report.md", "provenance.json"):
+    for name in ("distributions.csv", "convergence.csv", "fractions.png", "fractions.pdf", "report.md", "provenance.json"):
         assert (out / name).stat().st_size > 0, name
     assert "smoke.yaml" in (out / "report.md").read_text()

@@ -21,7 +21,7 @@ from typing import Iterable
 
 import pandas as pd
 
-from .case import Case
+from .case import Case, frequency_grid
 from .criteria import CRITERIA
 from .params import check_preview_time, check_speed
 from .psd import Spectra, spectra
@@ -148,3 +148,20 @@ def rms_lookup(table: pd.DataFrame) -> dict:
 def designs_for(systems: Iterable[System | str], case: Case, speed: float) -> dict[str, Design]:
     """Designs of the controlled ``systems`` at ``speed``, by id."""
     return {s.id: design(s, case, speed) for s in map(get, systems) if s.controlled}
+
+
+def grid_convergence(systems: Iterable[System | str], case: Case, speed: float, preview_time: float, n_coarse: int,
+                     n_fine: int, band_hz: tuple[float, float]) -> pd.DataFrame:
+    """How far the RMS on an ``n_coarse``-point frequency grid is from the ``n_fine``-point one, per system, mode and
+    criterion: ``system, mode, criterion, rms_fine, rms_coarse, rel_diff`` (the designs do not depend on the grid)."""
+    systems = [get(s) for s in systems]
+    designs = {s.id: design(s, case, speed) for s in systems if s.controlled}
+    fine, coarse = (nominal_results(systems, case.replace(omega=frequency_grid(band_hz, n)), speed, preview_time, designs)[0]
+                    for n in (n_fine, n_coarse))
+    rows = []
+    for (f, c) in zip(fine.itertuples(index=False), coarse.itertuples(index=False)):
+        for crit in CRITERIA:
+            a, b = getattr(f, crit), getattr(c, crit)
+            rows.append({"system": f.system, "mode": f.mode, "criterion": crit, "rms_fine": a, "rms_coarse": b,
+                         "rel_diff": b / a - 1.0})
+    return pd.DataFrame(rows)

@@ -42,7 +42,7 @@ for _name, _study in STUDIES.items():
         name:
             f"study_{_name}"
         input:
-            code=REPORT_CODE + EVIDENCE_CODE,
+            code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
             study=f"data/studies/{_name}.yaml",
             verdicts=[PLAN.derived(f"studies/{_name}/chunk_{i}_verdicts.csv") for i in range(_study["chunks"])],
             cars=[PLAN.derived(f"studies/{_name}/chunk_{i}_cars.csv") for i in range(_study["chunks"])],
@@ -51,14 +51,18 @@ for _name, _study in STUDIES.items():
             robustness=report(f"{STUDY_OUT}/{_name}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
             cars=f"{STUDY_OUT}/{_name}/cars.csv",
             distributions=f"{STUDY_OUT}/{_name}/distributions.csv",
+            convergence=f"{STUDY_OUT}/{_name}/convergence.csv",
             png=f"{STUDY_OUT}/{_name}/fractions.png",
             pdf=f"{STUDY_OUT}/{_name}/fractions.pdf",
             md=f"{STUDY_OUT}/{_name}/report.md",
             provenance=f"{STUDY_OUT}/{_name}/provenance.json",
         params:
+            **CASE,
+            **NOMINAL,
             name=_name,
             git=GIT,
             settings=SETTINGS,
+            shown=PLAN.figure_systems["fig5"],
         log:
             f"{LOGS}/study_{_name}.log",
         conda:

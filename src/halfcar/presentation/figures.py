@@ -345,7 +345,7 @@ def study_fractions(data, systems, params):
     """Fraction of cars for which each validated claim holds (a study), and the spread of headline improvements."""
     rob = data["claims_robustness"]
     dist = data["distributions"]
-    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params["title"].format(**params), bottom=0.5, wspace=0.6, left=0.22)
+    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params["title"].format(**params), bottom=0.6, wspace=0.6, left=0.22)
     ax = axes[0, 0]
     y = np.arange(len(rob))
     ax.barh(y, 100.0 * rob.fraction, color="#1f77b4")
@@ -356,6 +356,13 @@ def study_fractions(data, systems, params):
     ax = axes[0, 1]
     cols = [c for c in dist.columns if c.endswith("_impr_pct")]
     ax.boxplot([dist[c].to_numpy() for c in cols], vert=False, whis=(2.5, 97.5), showfliers=False)
-    ax.set_yticks(np.arange(1, len(cols) + 1), [c.replace("_impr_pct", "").replace("__", " ") for c in cols], fontsize=6)
-    ax.set_xlabel("improvement over passive, % (2.5-97.5 % whiskers)")
+    table = params.get("_table", {})
+
+    def name(col):
+        sid, crit = col.removesuffix("_impr_pct").split("__")
+        return f"{table[sid].label if sid in table else sid} {crit}"
+
+    ax.set_yticks(np.arange(1, len(cols) + 1), [name(c) for c in cols], fontsize=6)
+    ax.invert_yaxis()
+    ax.set_xlabel("improvement over passive, %\n(whiskers: 2.5 and 97.5 % of the cars)")
     return fig
