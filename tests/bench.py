@@ -16,7 +16,7 @@ beside its measurement.
     Snakemake in a scratch copy: a full rebuild without the PDF, a no-op, and one
     figure after a plotting-only change.
 ``study``
-    Car evaluations per second of the first 100 cars of the 1,000-car study under
+    Car evaluations per second of the first 200 cars of the 1,000-car study under
     Snakemake on 2 cores, at several chunk sizes, as a ratio to the same
     evaluations in one process (the in-process limit, two processes side by side
     for 2 cores), and the projected time of the 1,000-car study.
@@ -224,10 +224,10 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
 
 
 BENCH_STUDY = "table1_pm10"  # the study whose throughput is measured, on its first BENCH_CARS cars (same seed)
-BENCH_CARS = 100
+BENCH_CARS = 200  # at the study's 50 cars a job: 4 jobs, two per core
 
 
-def bench_study(root: Path, chunk_sizes=(5, 10, 25, 50), cores: int = 2, cars: int = BENCH_CARS) -> dict:
+def bench_study(root: Path, chunk_sizes=(10, 25, 50), cores: int = 2, cars: int = BENCH_CARS) -> dict:
     """Car evaluations per second for a study under Snakemake, against the same evaluations in-process.
 
     The population is the first ``cars`` cars of BENCH_STUDY (the same seed draws them first), written as

@@ -12,7 +12,7 @@ population:
   spread: 0.10
   parameters: all
 rho_r: fixed
-# 25 cars a job: 40 jobs, so both cores stay busy to the end and job start-ups cost
-# under 10 % (make bench measures the ratio at several chunk sizes).
-chunk_size: 25
+# 50 cars a job: 20 jobs. Measured on 2 cores: 3 min 40 s, against 4 min 35 s with
+# 25 cars a job (twice the job start-ups); make bench measures the ratio at several sizes.
+chunk_size: 50
 n_freq: 800
