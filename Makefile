@@ -59,8 +59,9 @@ bench-snapshot: ## copy the last `make bench` into report/benchmarks/ (tracked: 
 	@test -n "$$(ls data/derived/benchmarks/*.json 2>/dev/null)" || { echo "halfcar: run make bench first" >&2; exit 1; }
 	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
 
-study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores)
+study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores), snapshot into report/snapshots/ (tracked)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default study_table1_pm10
+	rm -rf report/snapshots/study_table1_pm10 && mkdir -p report/snapshots && cp -r report/studies/table1_pm10 report/snapshots/study_table1_pm10
 
 # The SLURM path: a single-node cluster from Debian packages (needs root and apt), the
 # executor plugin in its own venv (kept out of .venv: it slows every local start).
@@ -81,10 +82,9 @@ lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yam
 	  /tmp/halfcar-lock/bin/pip freeze --exclude-editable | grep -v '^-e'; } > requirements.lock
 	$(PYTHON) -m halfcar.glue.condaenv requirements.lock > workflow/envs/halfcar.yaml
 
-clean: ## remove every generated output (keeps .venv, and the tracked snapshots in report/benchmarks and report/studies/table1_pm10)
+clean: ## remove every generated output (keeps .venv, and the tracked snapshots in report/benchmarks and report/snapshots)
 	rm -rf data/derived .snakemake figures/*.png figures/*.pdf report/tables report/report.* report/provenance.json \
-	  report/snakemake-report.html report/build report/runs
-	find report/studies -mindepth 1 -maxdepth 1 ! -name table1_pm10 -exec rm -rf {} + 2>/dev/null || true
+	  report/snakemake-report.html report/build report/runs report/studies
 
 distclean: clean ## also remove the environments
 	rm -rf $(VENV) $(SLURM_VENV)

@@ -168,3 +168,33 @@ def test_snakemake_html_report_carries_figures_tables_and_provenance(built_proje
     for item in ("fig6_rsd_vs_speed", "claims.csv", "rms_v20.csv", "table4_passive_modes.csv", "table5_passive_rms.csv",
                  "provenance.json"):
         assert item in html, item
+
+
+def test_a_non_editable_install_does_not_hide_an_edit_of_the_plotting_code(tmp_path):
+    """With a non-editable copy of the package installed (pip install, not -e), the jobs still run the checkout:
+    an edit of the plotting code changes the figure."""
+    root = copy_project(tmp_path / "project")
+    shutil.copy2(ROOT / "README.md", root / "README.md")  # pyproject.toml names it
+    site = tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-deps",
+                    "--no-build-isolation", "--target", str(site), str(root)], check=True, capture_output=True)
+    assert (site / "halfcar/presentation/figures.py").is_file() and not (site / "halfcar").is_symlink()
+    env = {"PYTHONPATH": str(site)}
+    figure = root / "figures/fig_passive_psd.png"
+    snakemake(root, "-c2", str(figure.relative_to(root)), env=env)
+    before = figure.read_bytes()
+    plotting = root / "src/halfcar/presentation/figures.py"
+    plotting.write_text(plotting.read_text().replace('"font.size": 8.0,', '"font.size": 9.0,'))
+    snakemake(root, "-c2", str(figure.relative_to(root)), env=env)
+    assert figure.read_bytes() != before, "the job ran the installed copy, not the edited checkout"
+
+
+def test_a_job_running_another_copy_of_the_package_refuses(tmp_path):
+    from halfcar.glue.job import WrongCheckout, check_checkout
+
+    (tmp_path / "src" / "halfcar").mkdir(parents=True)
+    with pytest.raises(WrongCheckout) as info:
+        check_checkout(tmp_path)  # a project whose src/halfcar is not the package this process imported
+    message = str(info.value)
+    assert str(tmp_path / "src" / "halfcar") in message and "pip uninstall halfcar" in message
+    assert check_checkout(ROOT) == (ROOT / "src" / "halfcar").resolve()

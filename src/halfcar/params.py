@@ -168,8 +168,9 @@ def validate(data: Any, kind: str | Mapping, source: str) -> None:
     raise InputError(source, _key(err.path) or "<file>", err.instance, _describe(err))
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe YAML loader that refuses a key written twice in one mapping (PyYAML keeps the last silently)."""
+class _UniqueKeyLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """A safe YAML loader that refuses a key written twice in one mapping (PyYAML keeps the last silently).
+    On libyaml's parser where PyYAML has it: the data files are read at every pipeline start."""
 
 
 def _construct_mapping(loader, node, deep=False):

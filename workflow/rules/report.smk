@@ -10,7 +10,7 @@ rule report:
         tex_template="report/templates/report.tex.j2",
         captions=[f"workflow/report/{f.file}.rst" for f in PLAN.figures],
         bench=ancient(glob.glob("report/benchmarks/*.json")),
-        study=ancient(glob.glob("report/studies/table1_pm10/claims_robustness.csv")),
+        study=ancient(glob.glob("report/snapshots/study_table1_pm10/claims_robustness.csv")),
     output:
         md=f"{LAYOUT.report}/report.md",
         tex=f"{LAYOUT.report}/report.tex",
