@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -127,7 +128,7 @@ def main() -> int:
         print(f"slurm_check: compared {len(set(ours) & set(theirs))} files; {len(submitted)} rules ran as SLURM jobs")
     finally:
         if not args.keep:
-            subprocess.run(["rm", "-rf", str(scratch)])
+            shutil.rmtree(scratch, ignore_errors=True)
         if not was_up and not args.keep:
             down = cluster("down")
             if down.returncode != 0:
