@@ -55,16 +55,17 @@ def figure(name: str):
     return register
 
 
-def grid(nrows: int, ncols: int, height: float, title: str, top: float = 0.27, bottom: float = 0.85,
+def grid(nrows: int, ncols: int, height: float, params: Mapping, top: float = 0.27, bottom: float = 0.85,
          wspace: float = 0.35, hspace: float = 0.55, left: float = 0.08, right: float = 0.98):
-    """A figure with a fixed grid of axes under a title wrapped to the width.
+    """A figure with a fixed grid of axes under the figure's title (``params["title"]`` with the run settings
+    of ``params`` filled in), wrapped to the width.
 
     ``height`` is the figure's height in inches for a one-line title (each further line adds TITLE_LINE);
     ``top`` (room for the panel titles) and ``bottom`` (x labels and the legend) are margins in inches,
     ``left`` and ``right`` fractions of the width. No layout engine has to run.
     """
     matplotlib.rcParams.update(STYLE)
-    lines = textwrap.wrap(title, TITLE_CHARACTERS)
+    lines = textwrap.wrap(params["title"].format(**params), TITLE_CHARACTERS)
     height += TITLE_LINE * (len(lines) - 1)
     fig = Figure(figsize=(WIDTH, height))
     fig.suptitle("\n".join(lines), fontsize=9, y=1.0 - 0.06 / height, va="top")
@@ -91,7 +92,9 @@ def thin(f: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return f[keep], y[keep]
 
 
-def legend_below(fig, handles, labels, ncol: int) -> None:
+def legend_below(fig, ax, ncol: int) -> None:
+    """The legend of ``ax``'s labelled artists, centred under the panels."""
+    handles, labels = ax.get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=ncol, frameon=False, bbox_to_anchor=(0.5, 0.0))
 
 
@@ -104,23 +107,20 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
     """Rows: evaluation modes; columns: criteria; one line per system (Figs 4 and 7)."""
     psd = data["psd_nominal"]
     crits, modes = params["criteria"], params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(len(modes), len(crits), 2.0 * len(modes) + 1.0, params["title"].format(**params), hspace=0.75, left=0.09)
+    fig, axes = grid(len(modes), len(crits), 2.0 * len(modes) + 1.0, params, hspace=0.75, left=0.09)
     groups = {key: sub for key, sub in psd.groupby(["system", "mode"], sort=False)}
-    handles = []
     for i, mode in enumerate(modes):
         for j, c in enumerate(crits):
             ax = axes[i, j]
             for s in systems:
                 sub = groups[(s.id, mode)]
-                h = draw(ax, s, *thin(sub.f_hz.to_numpy(), sub[c].to_numpy()))
-                if i == 0 and j == 0:
-                    handles.append(h)
+                draw(ax, s, *thin(sub.f_hz.to_numpy(), sub[c].to_numpy()))
             log_log(ax)
             ax.set_xlim(psd.f_hz.min(), psd.f_hz.max())
             ax.set_title(f"({chr(97 + j)}) {BY_NAME[c].short}, {mode}")
             ax.set_xlabel("frequency, Hz")
             ax.set_ylabel(f"PSD, {BY_NAME[c].psd_unit}")
-    legend_below(fig, handles, [s.label for s in systems], len(systems))
+    legend_below(fig, axes[0, 0], len(systems))
     return fig
 
 
@@ -128,7 +128,7 @@ def psd_panels(data, systems: Sequence[System], params: Mapping):
 def passive_psd(data, systems, params):
     """The five passive PSDs, exact-delay road against independent inputs."""
     psd = data["passive_psd"]
-    fig, axes = grid(2, 3, 4.8, params["title"].format(**params), bottom=0.5, hspace=0.6, left=0.09)
+    fig, axes = grid(2, 3, 4.8, params, bottom=0.5, hspace=0.6, left=0.09)
     styles = {"exact": ("-", "black", "exact wheelbase delay"), "independent": ("--", "0.55", "independent front/rear inputs")}
     for k, c in enumerate(CRITERIA):
         ax = axes.flat[k]
@@ -150,7 +150,7 @@ def improvement_bars(data, systems, params):
     """Fig 5: percentage improvement of each RMS over passive, one panel per mode."""
     rms = data["rms"].set_index(["system", "mode"])
     modes = params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(1, len(modes), 3.0, params["title"].format(**params))
+    fig, axes = grid(1, len(modes), 3.0, params)
     width = 0.8 / len(systems)
     x = np.arange(len(CRITERIA))
     for ax, mode in zip(axes[0], modes):
@@ -162,8 +162,7 @@ def improvement_bars(data, systems, params):
         ax.set_xticks(x, CRITERIA)
         ax.set_ylabel("improvement over passive, %")
         ax.set_title(MODE_TITLES[mode])
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    legend_below(fig, handles, labels, min(len(systems), 6))
+    legend_below(fig, axes[0, 0], min(len(systems), 6))
     return fig
 
 
@@ -181,7 +180,7 @@ def improvement_vs_speed(data, systems, params):
     c = params["criterion"]
     curves = _speed_curves(data["speed_sweeps"], c)
     modes = params.get("modes", ["paper", "pade", "exact"])
-    fig, axes = grid(1, len(modes), 3.0, params["title"].format(**params))
+    fig, axes = grid(1, len(modes), 3.0, params)
     shown = [s for s in systems if s.controlled]
     for ax, mode in zip(axes[0], modes):
         speeds, passive = curves[("passive", mode)]
@@ -195,8 +194,7 @@ def improvement_vs_speed(data, systems, params):
         ax.set_xlabel("vehicle speed, m/s")
         ax.set_ylabel(f"{c} improvement over passive, %")
         ax.set_title(MODE_TITLES[mode])
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    legend_below(fig, handles, labels, len(shown))
+    legend_below(fig, axes[0, 0], len(shown))
     return fig
 
 
@@ -219,7 +217,7 @@ def improvement_vs_preview(data, systems, params):
     if len(systems) == 1:
         groups = params.get("groups", [["FTD", "RTD"], ["FSD", "RSD"], ["HPA"]])
         colours = {"FTD": "#1f77b4", "RTD": "#d62728", "FSD": "#1f77b4", "RSD": "#d62728", "HPA": "#2ca02c"}
-        fig, axes = grid(1, len(groups), 3.3, params["title"].format(**params), bottom=1.05)
+        fig, axes = grid(1, len(groups), 3.3, params, bottom=1.05)
         for k, (ax, crits) in enumerate(zip(axes[0], groups)):
             for mode in modes:
                 for c in crits:
@@ -228,10 +226,9 @@ def improvement_vs_preview(data, systems, params):
             ax.set_title(f"({chr(97 + k)}) {', '.join(crits)}")
             ax.set_xlabel("preview time, s")
             ax.set_ylabel(f"improvement over {params['_table'][reference[systems[0].family]].label}, %")
-        handles, labels = axes[0, 0].get_legend_handles_labels()
-        legend_below(fig, handles, labels, 3)
+        legend_below(fig, axes[0, 0], 3)
     else:
-        fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, params["title"].format(**params), wspace=0.45, hspace=0.6)
+        fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, params, wspace=0.45, hspace=0.6)
         for i, mode in enumerate(modes):
             for j, c in enumerate(CRITERIA):
                 ax = axes[i, j]
@@ -242,8 +239,7 @@ def improvement_vs_preview(data, systems, params):
                 ax.set_xlabel("preview time, s")
                 if j == 0:
                     ax.set_ylabel("improvement over IC, %")
-        handles, labels = axes[0, 0].get_legend_handles_labels()
-        legend_below(fig, handles, labels, len(systems))
+        legend_below(fig, axes[0, 0], len(systems))
     return fig
 
 
@@ -254,7 +250,7 @@ def bump_histories(data, systems, params):
     h = h[h.t_s <= params.get("t_max", 3.0)]
     panels = [("road", "road input, m"), ("HPA", "HPA, g"), ("FTD", "front tyre deflection, m"),
               ("RTD", "rear tyre deflection, m"), ("FSD", "front suspension deflection, m"), ("RSD", "rear suspension deflection, m")]
-    fig, axes = grid(3, 2, 7.0, params["title"].format(**params), bottom=0.8, hspace=0.65, wspace=0.35, left=0.12)
+    fig, axes = grid(3, 2, 7.0, params, bottom=0.8, hspace=0.65, wspace=0.35, left=0.12)
     groups = {sid: sub for sid, sub in h.groupby("system", sort=False)}
     for k, (ax, (col, ylabel)) in enumerate(zip(axes.flat, panels)):
         if col == "road":
@@ -269,8 +265,7 @@ def bump_histories(data, systems, params):
         ax.set_title(f"({chr(97 + k)}) {ylabel.split(',')[0]}")
         ax.set_xlabel("time, s")
         ax.set_ylabel(ylabel)
-    handles, labels = axes[0, 1].get_legend_handles_labels()
-    legend_below(fig, handles, labels, len(systems))
+    legend_below(fig, axes[0, 1], len(systems))
     return fig
 
 
@@ -278,22 +273,21 @@ def bump_histories(data, systems, params):
 def pade_order(data, systems, params):
     """RMS on the exact road of the Padé designs against their order, relative to the exact-delay design of the same plant."""
     t = data["pade_order"]
-    fig, axes = grid(1, len(CRITERIA), 2.8, params["title"].format(**params), wspace=0.45, left=0.08)
-    families = [f for f in ("slow_active", "fully_active") if f in set(t.plant)]
+    fig, axes = grid(1, len(CRITERIA), 2.8, params, wspace=0.45, left=0.08)
+    table = params["_table"]
     for ax, c in zip(axes[0], CRITERIA):
-        for fam, colour in zip(families, ("#2ca02c", "#8c564b")):
-            sub = t[(t.plant == fam) & (t.kind == "pade")].sort_values("pade_order")
-            exact = t[(t.plant == fam) & (t.kind == "exact")][c].iloc[0]
-            ax.plot(sub.pade_order, 100.0 * (sub[c] / exact - 1.0), "o-", color=colour, ms=3,
-                    label=f"{'SA' if fam == 'slow_active' else 'FA'}+IC+Cr, Padé order n")
+        for sid, sub in t[t.kind == "pade"].groupby("system", sort=False):
+            sub = sub.sort_values("pade_order")
+            exact = t[(t.plant == sub.plant.iloc[0]) & (t.kind == "exact")][c].iloc[0]
+            ax.plot(sub.pade_order, 100.0 * (sub[c] / exact - 1.0), "o-", color=table[sid].colour, ms=3,
+                    label=f"{table[sid].label}, Padé order n")
         ax.axhline(0.0, color="black", ls=":", lw=1.0, label="exact-delay design (Crx)")
         ax.set_title(BY_NAME[c].short)
         ax.set_xlabel("Padé order")
         if c == CRITERIA[0]:
             ax.set_ylabel("RMS against the exact-delay design, %")
         ax.set_xticks(sorted(set(t.pade_order.dropna().astype(int))))
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    legend_below(fig, handles, labels, 3)
+    legend_below(fig, axes[0, 0], 3)
     return fig
 
 
@@ -301,7 +295,7 @@ def pade_order(data, systems, params):
 def monte_carlo(data, systems, params):
     """Time-domain Monte Carlo RMS with its confidence interval, relative to the frequency-domain RMS."""
     t = data["monte_carlo"]
-    fig, axes = grid(1, len(CRITERIA), 3.4, params["title"].format(**params), bottom=0.55, wspace=0.15, left=0.14)
+    fig, axes = grid(1, len(CRITERIA), 3.4, params, bottom=0.55, wspace=0.15, left=0.14)
     order = [s.id for s in systems]
     y = np.arange(len(order))
     for ax, c in zip(axes[0], CRITERIA):
@@ -324,7 +318,7 @@ def actuator_cost(data, systems, params):
     t = data["actuator_cost"]
     panels = [("force_rms_N", "RMS force, N"), ("stroke_rms_m", "RMS stroke, m"), ("stroke_rate_rms_m_s", "RMS stroke rate, m/s"),
               ("power_abs_mean_W", "mean |power|, W")]
-    fig, axes = grid(1, len(panels), 3.4, params["title"].format(**params), wspace=0.25, left=0.14)
+    fig, axes = grid(1, len(panels), 3.4, params, wspace=0.25, left=0.14)
     order = [s.id for s in systems if s.controlled]
     y = np.arange(len(order))
     for ax, (col, title) in zip(axes[0], panels):
@@ -335,8 +329,7 @@ def actuator_cost(data, systems, params):
         ax.set_title(title)
         ax.set_yticks(y, [params["_table"][sid].label for sid in order] if col == panels[0][0] else [])
         ax.invert_yaxis()
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    legend_below(fig, handles, labels, 2)
+    legend_below(fig, axes[0, 0], 2)
     return fig
 
 
@@ -345,7 +338,7 @@ def study_fractions(data, systems, params):
     """Fraction of cars for which each validated claim holds (a study), and the spread of headline improvements."""
     rob = data["claims_robustness"]
     dist = data["distributions"]
-    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params["title"].format(**params), bottom=0.6, wspace=0.6, left=0.22)
+    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params, bottom=0.6, wspace=0.6, left=0.22)
     ax = axes[0, 0]
     y = np.arange(len(rob))
     ax.barh(y, 100.0 * rob.fraction, color="#1f77b4")
