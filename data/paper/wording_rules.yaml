@@ -1,10 +1,28 @@
 # Wording rules: how a class of the paper's words becomes a test.
 #
 # Every claim of data/paper/claims.yaml names one rule; no claim carries a
-# tolerance of its own. The rules were written from the words and from the
-# paper's own usage, before any value of this replication was compared with
-# them (the values of an earlier version of the ledger were known; no band was
-# moved to meet them). halfcar.evidence.wording applies them.
+# tolerance of its own. halfcar.evidence.wording applies them.
+#
+# How they were set: from the words and from the paper's own usage, in one pass,
+# before this ledger's code compared anything with them, but by someone who knew
+# the values of the earlier ledger (per-claim tolerances, rho_R = 1). Against those
+# earlier bands, some rules are looser and some stricter:
+#   looser  up_to       "up to 49 %": +-3 points before, now +-9.8 (20 %)
+#           limited_to  "up to 17 m/s": +-2 m/s before, now +-3.4 (20 %)
+#           negligible  "no effect on handling": 1 % before, now 2 %; "no further
+#                       improvement" (Fig 8): 1 point of improvement before, now 2 %
+#   stricter about      "about 7 %": +-3 points before, now +-1.4; "about 3.5 %": +-2, now +-1;
+#                       "about 11 %": +-3, now +-2.2
+#           comparable  "follows", "as effective as": within a factor 2 or 1.5 before, now 20 %
+#           negligible  "negligible compromise at the wheel hop": at most twice the passive
+#                       spectrum before, now a band RMS at most 2 % higher
+#           in_range    "from 7 to 10 m/s": 1 m/s of slack on each side before, none now
+# With today's values, only two rows pass because a band was loosened, and both are
+# calibrated (rho_R is fitted to them, so they are not counted): F6-peak-49 (52.1 against
+# 49 +- 3 before) and F6-limit-17 in the pade and exact modes (14.8-14.9 against 17 +- 2).
+# No validated verdict depends on a loosened band: C1-handling-0 (0.7 % at most) and
+# F8-optimum (0.5 % at most) pass the earlier bands too. C2-ride-7@paper (9.2 %) passed
+# the earlier +-3 and is "partly" now.
 #
 # One meaning of "partly" for every row: a claim that fails as stated is
 # "partly" reproduced when it passes the same test made half as demanding
