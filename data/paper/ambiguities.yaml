@@ -46,7 +46,7 @@
 - id: A9
   paper_text: "Table 5: passive HPA RMS 0.02362 g; the text does not say which road, filter, seat or integration produced it."
   reading: "Exact-delay road, eq 58 filter, seat behind the CG (A2), Simpson's rule on a 4000-point log grid. The remaining gap is reported, not tuned away."
-  alternatives: "Every combination of seat side, filtered or raw a_d and road; the pitch inertia 631 kg m^2 that fits Table 4's pitch mode better; a 2.0 m wheelbase in the delay; coarse linear integration grids; the h_q entries swapped; the filter read in Hz; the seat distance that would match (report/tables/hpa_readings.csv)."
+  alternatives: "Every combination of seat side, filtered or raw a_d and road; the pitch inertia that gives Table 4's pitch frequency; a 2.0 m wheelbase in the delay; coarse linear integration grids; the h_q entries swapped; the filter read in Hz; the seat distance that would match (report/tables/hpa_readings.csv)."
   effect: {kind: hpa_gap, paper_value: 0.02362}
 - id: A10
   paper_text: "Section 3.3 evaluates each design through its own design model: designs without wheelbase preview assume independent front and rear inputs, designs with it the Padé-correlated road."
@@ -62,7 +62,7 @@
   paper_text: "Section 4.2: 'better damped responses', 'quickly damping out oscillations' (Fig 9), with no measure given."
   reading: "The settling time of a signal is the last instant at which it exceeds 5 % of its own peak, in a 10 s run that lets every system settle; a settling time in the last 10 % of the run is marked censored (the run was too short to see it) and cannot support 'quicker'. Differences within the negligible 2 % are ties. The residual RMS after the bump has left the rear wheel is shown beside it."
   alternatives: "Other thresholds (2 %, 10 %), the residual RMS, or the 3 s window of Fig 9."
-  effect: {kind: settling, duration_s: 10.0}
+  effect: {kind: settling}
 - id: A13
   paper_text: "The introduction motivates the slow-active system by its 'reduced power consumption'; the paper computes no force, stroke or power."
   reading: "Beyond the paper: each actuator's force is the force with which it pushes its two ends apart, its stroke its extension, its power force times extension rate (W, delivered to the car). Fully active: the force generator between body and wheel (its force u is a tension, like F_a of eq 6, so the push is -u; the stroke is the suspension deflection). Slow-active: the actuator between the body tip and the spring top (eq 18), carrying the spring force k (x_wheel - x_top), stroke x_a - x3."

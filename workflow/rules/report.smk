@@ -1,3 +1,7 @@
+# The tracked snapshot of the 1,000-car study (make study), quoted by the report when present.
+STUDY_SNAPSHOT = "report/snapshots/study_table1_pm10"
+
+
 rule report:
     """The Markdown and LaTeX report, every number read from generated files, and the run's provenance: every
     data file with its SHA-256, the effective settings, the git commit and the versions."""
@@ -10,7 +14,9 @@ rule report:
         tex_template="report/templates/report.tex.j2",
         captions=[f"workflow/report/{f.file}.rst" for f in PLAN.figures],
         bench=ancient(glob.glob("report/benchmarks/*.json")),
-        study=ancient(glob.glob("report/snapshots/study_table1_pm10/claims_robustness.csv")),
+        study=ancient(glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv")),
+        study_provenance=ancient(glob.glob(f"{STUDY_SNAPSHOT}/provenance.json")),
+        wording_rules=DATA["wording_rules"],
     output:
         md=f"{LAYOUT.report}/report.md",
         tex=f"{LAYOUT.report}/report.tex",

@@ -4,13 +4,13 @@ import os
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
-from halfcar.evidence.claims import CALIBRATED, VALIDATED, verdict_counts
+from halfcar.evidence.claims import ledger_summary
 from halfcar.glue.dag import Plan
 from halfcar.glue.io import write_json, write_text
 from halfcar.glue.job import job
 from halfcar.glue.provenance import provenance
+from halfcar.params import read_yaml_document
 from halfcar.presentation.report import context, render
 
 
@@ -22,19 +22,14 @@ def main(sm, log):
     plan = Plan(sm.config)
     tables = {key: pd.read_csv(sm.input[key]) for key in sm.params.tables}
     ledger = tables["claims"]
-    rules = yaml.safe_load(open(sm.config["wording_rules"]))
-    evidence = {
-        "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
-        "n_validated": int((ledger.basis == VALIDATED).sum()), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
-        "fragile": ledger[(ledger.basis == VALIDATED) & (ledger.margin.abs() < 0.1 * ledger.margin.abs().median())],
-        "rules": pd.DataFrame([{"rule": k, "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()]),
-        "partly": rules["partly"], "tie_pct": rules["tie_pct"],
-    }
+    evidence = ledger_summary(ledger, read_yaml_document(sm.input.wording_rules, "wording rules"))
     folder = sm.params.layout["report"]
     figures = [{"file": f.file, "section": f.section, "caption": caption(Path(f"workflow/report/{f.file}.rst")),
                 "path": os.path.relpath(plan.figure_paths(f)[0], folder)} for f in plan.figures]
     extras = {"bench": {p.stem: json.loads(p.read_text()) for p in map(Path, sm.input.bench)},
-              "study": pd.read_csv(sm.input.study[0]) if sm.input.study else None}
+              "study": pd.read_csv(sm.input.study[0]) if sm.input.study else None,
+              "study_settings": json.loads(Path(sm.input.study_provenance[0]).read_text())["settings"]["study"]
+              if sm.input.study_provenance else None}
     labels = {sid: s.label for sid, s in plan.systems.items()}
     record = provenance(sm.params.run, sm.params.data, sm.params.settings, sm.params.git)
     write_json(sm.output.provenance, record)

@@ -12,7 +12,7 @@ rest ``validated``; only validated rows count as evidence.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
@@ -20,16 +20,13 @@ import pandas as pd
 
 from ..criteria import CRITERIA
 from ..road import EVALUATION_MODES
-from ..systems import System
+from ..systems import System, with_tag
+from .claims_file import BAND_7_10, PREVIEW_BASELINE, PREVIEW_SYSTEM, SPEED_7P5
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 
 CLAIM_COLUMNS = ["id", "claim", "paper_value", "reproduced_value", "unit", "tolerance", "verdict", "basis", "margin", "note",
                  "rule", "cases"]
 CALIBRATED, VALIDATED = "calibrated", "validated"
-SA_WHEELBASE = ("passive", "sa_ic", "sa_ic_cr")  # the systems of the Fig 6 / conclusion 1 statements
-PREVIEW_SYSTEM, PREVIEW_BASELINE = "sa_ic_cr_la", "sa_ic"  # Fig 8: combined preview against no preview
-SPEED_7P5 = 7.5
-BAND_7_10 = (7.0, 10.0)
 
 
 @dataclass
@@ -45,7 +42,6 @@ class Tables:
     bump: dict  # (system, signal) -> row
     systems: Mapping[str, System]
     band_hz: tuple[float, float] = (0.1, 30.0)
-    speeds_available: tuple = field(default=())
 
     @classmethod
     def from_frames(cls, systems, table4=None, table5=None, rms=None, psd=None, speed: Mapping[str, pd.DataFrame] | None = None,
@@ -94,7 +90,7 @@ def resolve(spec: str | Sequence[str], systems: Mapping[str, System]) -> list[st
         if not parts[0].startswith("tag:"):
             return [spec]
         tag, plant = parts[0][4:], parts[1] if len(parts) > 1 else None
-        return [s.id for s in systems.values() if tag in s.figures and s.controlled and (plant is None or s.plant == plant)]
+        return [s.id for s in with_tag(tag, systems) if s.controlled and (plant is None or s.plant == plant)]
     return list(spec)
 
 
@@ -475,6 +471,15 @@ def verdict_counts(ledger: pd.DataFrame, basis: str | None = VALIDATED) -> dict:
     return {v: int((rows.verdict == v).sum()) for v in VERDICTS}
 
 
-def claim_ids(document: Mapping[str, Any]) -> list[str]:
-    return [c["id"] for c in document["claims"]]
+def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any]) -> dict:
+    """What the report says of the ledger: verdict counts by basis and the wording rules
+    (``rules``: the parsed wording-rules file) with the printed-value tolerance in %."""
+    validated = ledger[ledger.basis == VALIDATED]
+    return {
+        "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
+        "n_validated": len(validated), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
+        "rules": pd.DataFrame([{"rule": k, "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()]),
+        "partly": rules["partly"], "tie_pct": rules["tie_pct"],
+        "printed_tolerance_pct": 100.0 * rules["rules"]["printed_value"]["tolerance_rel"],
+    }
 

@@ -180,7 +180,7 @@ def _settling(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     peaks = ctx.tables["bump_peaks"]
     censored = peaks[peaks.censored.astype(bool)]
     worst = peaks.loc[peaks.settle_time_s.idxmax()]
-    return (f"{len(censored)} of {len(peaks)} settling times are censored in the {p['duration_s']:g} s run; the latest is "
+    return (f"{len(censored)} of {len(peaks)} settling times are censored in the {peaks.end_s.max():g} s run; the latest is "
             f"{ctx.label(worst.system)} {worst.signal} at {worst.settle_time_s:.2f} s.")
 
 

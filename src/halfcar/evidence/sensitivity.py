@@ -55,8 +55,9 @@ def passive_hpa(case: Case, speed: float, road: str = "exact", filt: Mapping[str
     return float(np.sqrt(ms) / GRAVITY)
 
 
-def hpa_readings(case: Case, speed: float, paper_value: float) -> pd.DataFrame:
-    """Passive HPA (g) under every reading tried for the Table 5 gap, with the largest error of the other criteria."""
+def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: float) -> pd.DataFrame:
+    """Passive HPA (g) under every reading tried for the Table 5 gap (``paper_value``, g), with the largest error
+    of the other criteria; ``paper_pitch_wn`` (rad/s, Table 4) sets the pitch inertia tried."""
     rows = []
     base_others = spectra(case, speed, "exact").rms
 
@@ -70,9 +71,10 @@ def hpa_readings(case: Case, speed: float, paper_value: float) -> pd.DataFrame:
         for road, label in HPA_ROADS.items():
             add("seat and road", f"{side} seat, {label}, eq 58 filter", passive_hpa(c, speed, road))
             add("seat and road", f"{side} seat, {label}, unfiltered a_d", passive_hpa(c, speed, road, None))
-    inertia = case.replace(vehicle=case.vehicle.replace(I=631.0))
-    add("pitch inertia", "I = 631 kg m^2 (fits Table 4's pitch mode)", passive_hpa(inertia, speed),
-        spectra(inertia, speed, "exact").rms)
+    I = matching_pitch_inertia(case, paper_pitch_wn)
+    inertia = case.replace(vehicle=case.vehicle.replace(I=I))
+    add("pitch inertia", f"I = {I:.0f} kg m^2 (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
+        f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia, speed, "exact").rms)
     add("wheelbase in the delay", "L = 2.0 m in tau = L / v", passive_hpa(case, speed, tau=2.0 / speed))
     for step in (0.1, 0.25, 0.5):
         grid = 2.0 * np.pi * np.arange(case.band_hz[0], case.band_hz[1] + step / 2, step)
@@ -86,6 +88,20 @@ def hpa_readings(case: Case, speed: float, paper_value: float) -> pd.DataFrame:
     add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
         passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
     return pd.DataFrame(rows)
+
+
+def matching_pitch_inertia(case: Case, paper_wn: float) -> float:
+    """The pitch inertia (kg m^2) at which the passive body-pitch mode has natural frequency ``paper_wn`` (rad/s)."""
+    from scipy.optimize import brentq
+
+    from ..modal import modes
+    from ..models import passive
+
+    def err(I):
+        car = case.vehicle.replace(I=I)
+        return next(m.wn_rad_s for m in modes(passive(car), car) if m.name == "body_pitch") - paper_wn
+
+    return float(brentq(err, 0.5 * case.vehicle.I, 2.0 * case.vehicle.I, xtol=1e-3))
 
 
 def matching_seat_distance(case: Case, speed: float, paper_value: float, low: float = 0.0, high: float = 2.0) -> float:

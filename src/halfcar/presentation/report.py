@@ -45,14 +45,15 @@ ROBUST_FRACTION = 0.95  # a conclusion that holds for at least this share of the
 FRAGILE_FRACTION = 0.5  # and one that holds for fewer than this share, fragile
 
 
-def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame) -> dict | None:
+def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame, settings: Mapping[str, Any] | None) -> dict | None:
     """The study's robustness table beside the paper car's verdicts: which of the paper car's reproduced
-    conclusions (claims judged by a rule other than ``printed_value``) hold for most cars, and which do not."""
+    conclusions (claims judged by a rule other than ``printed_value``) hold for most cars, and which do not.
+    ``settings``: the study file's settings as its provenance records them (its description)."""
     if study is None:
         return None
     table = study.merge(ledger[["id", "verdict"]].rename(columns={"verdict": "paper_car"}), on="id", how="left")
     conclusions = table[(table.rule != "printed_value") & (table.paper_car == "reproduced")]
-    return {"table": table, "cars": int(table.n.max()), "conclusions": len(conclusions),
+    return {"table": table, "cars": int(table.n.max()), "description": (settings or {}).get("description", ""), "conclusions": len(conclusions),
             "robust": int((conclusions.fraction >= ROBUST_FRACTION).sum()), "robust_fraction": ROBUST_FRACTION,
             "fragile": conclusions[conclusions.fraction < FRAGILE_FRACTION], "fragile_fraction": FRAGILE_FRACTION,
             "values_median": float(table[table.rule == "printed_value"].fraction.median())}
@@ -84,7 +85,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
         "figures": lambda section: [f for f in figures if f["section"] == section],
         "ledger_for": lambda *prefixes: ledger[ledger.id.str.startswith(tuple(prefixes))],
         "ev": evidence,
-        "modal_ok": int((t4[["wn_err_pct", "zeta_err_pct"]].abs() <= 2.0).all(axis=1).sum()),
+        "modal_ok": int((t4[["wn_err_pct", "zeta_err_pct"]].abs() <= evidence["printed_tolerance_pct"]).all(axis=1).sum()),
+        "modes": len(t4),
         "t5_max_err_non_hpa": float(t5[t5.criterion != "HPA"].err_pct.abs().max()),
         "t5_hpa": t5[t5.criterion == "HPA"].iloc[0],
         "rms_by_mode": {m: rms[rms["mode"] == m] for m in ("paper", "pade", "exact")},
@@ -93,6 +95,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
         "max_real": float(t["design_checks"].max_real_closed_loop.max()),
         "integrator_max": float(t["bump_integrator"].max_abs_diff_rel.max()),
         "integrator_dt": float(t["bump_integrator"].dt_s.iloc[0]),
+        "integrator_refine": float(t["bump_integrator"].dt_s.iloc[0] / t["bump_integrator"].reference_dt_s.iloc[0]),
         "cross_max": float(t["cross_check"].wide_vs_covariance_rel.abs().max()),
         "mc": {"inside": int(mc_inside.sum()), "n": len(mc), "width_max": float(mc_width.max()), "width_median": float(mc_width.median()),
                "outside": mc[~mc_inside].assign(label=lambda d: d.system.map(label)),
@@ -100,7 +103,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
                "duration_max": float(mc.duration_s.max()), "dt": float(mc.dt_s.iloc[0])},
         "prov": provenance,
         "extras": extras,
-        "study": study_summary(extras.get("study"), ledger),
+        "study": study_summary(extras.get("study"), ledger, extras.get("study_settings")),
     }
 
 
