@@ -31,7 +31,7 @@ report: "workflow/report/workflow.rst"
 from halfcar.glue.settings import check_run_settings
 
 # Validates the config, every data file it names and the run name before any job runs (no model is solved here).
-READINGS = check_run_settings(config, "workflow/schemas/config.schema.json")
+check_run_settings(config, "workflow/schemas/config.schema.json")
 
 
 include: "workflow/rules/common.smk"

@@ -29,8 +29,6 @@ the environment's).
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import os
 import platform
 import re
@@ -294,8 +292,7 @@ def _evaluate_chunk(args):
     base = paper_case(root, study["n_freq"])
     cars = [(name, base.replace(vehicle=vehicle_of(values))) for name, values in study["cars"][k::cores]]
     systems = load_systems(root / "src/halfcar/systems.yaml")
-    settings = RunSettings(cfg["speed"], cfg["preview_time"], tuple(cfg["speeds"]), tuple(cfg["preview_times"]), cfg["bump_speed"],
-                           cfg["bump_preview_time"], cfg["bump_duration"])
+    settings = RunSettings.from_config(cfg)
     bump_systems = Plan(cfg, str(root / "workflow/figures.yaml")).bump_systems
     evaluate_cars(cars, load_bump(root / cfg["bump"]), settings, systems, yaml.safe_load((root / cfg["claims"]).read_text()),
                   load_rules(root / cfg["wording_rules"]), CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, bump_systems)

@@ -33,8 +33,6 @@ CLUSTER = ROOT / ".ci" / "slurm-cluster"
 TARGETS = ("study_smoke", "figures/fig6_rsd_vs_speed.png")
 # What the targets produce and both runs must agree on, byte for byte.
 COMPARED = ("report/studies/smoke/*", "figures/fig6_rsd_vs_speed.*", "data/derived/**/*.csv")
-# Provenance records the run's settings, and the SLURM profile sets fanout=per_system.
-NOT_COMPARED = ("report/studies/smoke/provenance.json",)
 LOCAL_DRY_RUN_LIMIT_S = 5.0  # the plugin's probe alone waits about 9 s with no controller
 
 
@@ -47,7 +45,7 @@ def outputs(project: Path) -> dict[str, bytes]:
     for pattern in COMPARED:
         for path in project.glob(pattern):
             rel = str(path.relative_to(project))
-            if path.is_file() and "logs" not in path.parts and rel not in NOT_COMPARED:
+            if path.is_file() and "logs" not in path.parts:
                 files[rel] = path.read_bytes()
     return files
 

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from conftest import DATA, ROOT, copy_project, snakemake
-from halfcar.case import Case, frequency_grid
+from halfcar.case import frequency_grid
 from halfcar.evidence.robustness import evaluate_cars, robustness
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
@@ -102,8 +102,7 @@ def test_a_bad_study_stops_the_pipeline_before_any_job(tmp_path):
 
 def _evaluate(cases):
     plan = Plan(CONFIG, str(ROOT / "workflow/figures.yaml"))
-    settings = RunSettings(CONFIG["speed"], CONFIG["preview_time"], tuple(CONFIG["speeds"]), tuple(CONFIG["preview_times"]),
-                           CONFIG["bump_speed"], CONFIG["bump_preview_time"], CONFIG["bump_duration"])
+    settings = RunSettings.from_config(CONFIG)
     return evaluate_cars(cases, load_bump(DATA / "bump.yaml"), settings, plan.systems,
                          yaml.safe_load((DATA / "claims.yaml").read_text()), load_rules(DATA / "wording_rules.yaml"),
                          CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, plan.bump_systems)

@@ -20,6 +20,7 @@ says ``_hz``; accelerations reported in g.
 """
 
 import importlib
+from importlib import metadata as _metadata
 
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
@@ -56,6 +57,9 @@ def __dir__():
     return sorted(set(globals()) | set(_WHERE))
 
 
-__version__ = "0.1.0"
+try:  # the installed distribution's version (pyproject.toml), the one source of it
+    __version__ = _metadata.version("halfcar")
+except _metadata.PackageNotFoundError:  # a checkout used without installing it
+    __version__ = "unknown"
 
 __all__ = sorted(_WHERE)

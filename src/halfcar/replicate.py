@@ -24,15 +24,22 @@ from .tables import table4, table5
 
 @dataclass(frozen=True)
 class RunSettings:
-    """The run settings of section 4 (m/s, s)."""
+    """The run settings of section 4 (m/s, s); the values are the run's config (workflow/config.yaml)."""
 
-    speed: float = 20.0
-    preview_time: float = 0.2
-    speeds: tuple[float, ...] = (5.0, 7.0, 7.5, 8.0, 9.0, 10.0, 12.0, 14.0, 16.0, 17.0, 18.0, 20.0, 24.0, 30.0)
-    preview_times: tuple[float, ...] = (0.0, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8)
-    bump_speed: float = 10.0
-    bump_preview_time: float = 0.3
-    bump_duration: float = 10.0
+    speed: float
+    preview_time: float
+    speeds: tuple[float, ...]
+    preview_times: tuple[float, ...]
+    bump_speed: float
+    bump_preview_time: float
+    bump_duration: float
+
+    @classmethod
+    def from_config(cls, config) -> "RunSettings":
+        """From a mapping with the config's keys (the config itself, or a rule's params)."""
+        return cls(float(config["speed"]), float(config["preview_time"]), tuple(map(float, config["speeds"])),
+                   tuple(map(float, config["preview_times"])), float(config["bump_speed"]),
+                   float(config["bump_preview_time"]), float(config["bump_duration"]))
 
 
 class Designs:

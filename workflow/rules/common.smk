@@ -5,7 +5,7 @@ import shutil
 
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import git_state
-from halfcar.glue.settings import DATA_FILE_KEYS
+from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY
 
 PLAN = Plan(config)
 LAYOUT = PLAN.layout
@@ -14,12 +14,13 @@ DATA = {key: config[key] for key in DATA_FILE_KEYS}
 LOGS = PLAN.derived("logs")
 PREFLIGHT = PLAN.derived("preflight.json")
 
-# Parameter groups (a change of any of them reruns the rules that take it).
-CASE = {key: config[key] for key in ("band_hz", "n_freq", "readings")}
-NOMINAL = {key: config[key] for key in ("speed", "preview_time")}
-SWEEPS = {key: config[key] for key in ("speeds", "preview_times")}
-BUMP = {key: config[key] for key in ("bump_speed", "bump_preview_time", "bump_duration")}
-SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS}
+# The config values a rule reads, as its params: a change of one reruns exactly the rules that read it.
+settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
+CASE = settings("band_hz", "n_freq", "readings")
+NOMINAL = settings("speed", "preview_time")
+BUMP = settings("bump_speed", "bump_preview_time", "bump_duration")
+# The run's settings as provenance records them; the job layout (LAYOUT_ONLY: run name, fan-out) is not one.
+SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not in LAYOUT_ONLY}
 
 # The code each wing runs, as rule inputs: editing the science reruns the computations,
 # editing the plotting reruns only the figures.
@@ -27,7 +28,8 @@ LIB = "src/halfcar"
 SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json"))
 GLUE_CODE = sorted(glob.glob(f"{LIB}/glue/*.py"))
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
-COMPUTE_CODE = SCIENCE_CODE + GLUE_CODE
+# What every computing job runs of the glue: the job wrapper and the atomic writes.
+COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
 PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/criteria.py", f"{LIB}/systems.py",
              f"{LIB}/systems.yaml", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py", f"{LIB}/glue/dag.py", "workflow/figures.yaml"]
 REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE

@@ -15,10 +15,8 @@ rule calibration:
         check=REPORT_TABLES["calibration_check"],
         rows=PLAN.table("calibration_rows.csv"),
     params:
-        **CASE,
-        speeds=config["speeds"],
+        **settings("band_hz", "readings", "speeds", "search_n_freq"),
         candidates=config["rho_r_candidates"],
-        search_n_freq=config["search_n_freq"],
     log:
         f"{LOGS}/calibration.log",
     conda:
@@ -61,7 +59,7 @@ rule evidence:
     params:
         **CASE,
         **NOMINAL,
-        **BUMP,
+        **settings("bump_speed", "bump_preview_time"),
     log:
         f"{LOGS}/evidence.log",
     conda:

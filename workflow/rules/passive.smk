@@ -2,7 +2,7 @@ rule passive:
     """The numerical preflight every design job waits for, Table 4 (modes by shape), Table 5 (passive RMS),
     the passive PSDs and the covariance cross-check: all cheap, all first."""
     input:
-        code=COMPUTE_CODE,
+        code=COMPUTE_CODE + [f"{LIB}/glue/settings.py"] + EVIDENCE_CODE,  # the preflight checks the claims file too
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
@@ -20,7 +20,7 @@ rule passive:
         cross_check=REPORT_TABLES["cross_check"],
     params:
         **CASE,
-        **NOMINAL,
+        **settings("speed"),
         preflight={key: config[key] for key in ("speed", "bump_speed", "speeds", "rho_r_candidates", "readings")},
     log:
         f"{LOGS}/passive.log",

@@ -2,14 +2,14 @@
 # chunk_size cars, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
 from halfcar.glue.studies import load_study, study_names
 
-STUDIES = {name: load_study(f"data/studies/{name}.yaml", config["vehicle"]) for name in study_names()}
+STUDIES = {name: load_study(f"data/studies/{name}.yaml", config["vehicle"], config["band_hz"]) for name in study_names()}
 STUDY_OUT = "report/studies"
 
 
 rule study_chunk:
     """One chunk of a study's cars: every car's ledger verdicts and headline improvements."""
     input:
-        code=COMPUTE_CODE + EVIDENCE_CODE,
+        code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
         vehicle=DATA["vehicle"],
         road=DATA["road"],
@@ -25,7 +25,7 @@ rule study_chunk:
     params:
         **CASE,
         **NOMINAL,
-        **SWEEPS,
+        **settings("speeds", "preview_times"),
         **BUMP,
         candidates=config["rho_r_candidates"],
     log:

@@ -14,8 +14,7 @@ if config["fanout"] == "per_system":
             system="|".join(PLAN.speed_systems),
         params:
             **CASE,
-            **NOMINAL,
-            **SWEEPS,
+            **settings("speeds", "preview_time"),
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
         conda:
@@ -33,8 +32,7 @@ if config["fanout"] == "per_system":
             system="|".join(PLAN.preview_systems),
         params:
             **CASE,
-            **NOMINAL,
-            **SWEEPS,
+            **settings("speed", "preview_times"),
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
         conda:
@@ -52,8 +50,7 @@ else:
             [PLAN.speed_sweep(s) for s in PLAN.speed_systems],
         params:
             **CASE,
-            **NOMINAL,
-            **SWEEPS,
+            **settings("speeds", "preview_time"),
         log:
             f"{LOGS}/speed_sweeps.log",
         conda:
@@ -69,8 +66,7 @@ else:
             [PLAN.preview_sweep(s) for s in PLAN.preview_systems],
         params:
             **CASE,
-            **NOMINAL,
-            **SWEEPS,
+            **settings("speed", "preview_times"),
         log:
             f"{LOGS}/preview_sweeps.log",
         conda:

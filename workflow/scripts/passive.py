@@ -1,6 +1,5 @@
 """The numerical preflight, Table 4, Table 5, the passive PSDs and the covariance cross-check."""
 import pandas as pd
-import yaml
 
 from halfcar.case import frequency_grid
 from halfcar.evaluation import psd_frame
@@ -8,6 +7,7 @@ from halfcar.glue.io import write_csv, write_json, write_text
 from halfcar.glue.job import case_of, job
 from halfcar.glue.settings import preflight
 from halfcar.models import passive
+from halfcar.params import read_yaml_document
 from halfcar.presentation.tables import markdown_table
 from halfcar.psd import spectra
 from halfcar.tables import compare_table4, compare_table5, mode_shapes, passive_cross_check, table4, table5
@@ -20,7 +20,7 @@ def main(sm, log):
     checked = preflight({**p.preflight, "vehicle": sm.input.vehicle, "road": sm.input.road, "weights": sm.input.weights})
     write_json(sm.output.preflight, checked)
     case = case_of(sm.input, p)
-    reference = yaml.safe_load(open(sm.input.reference))
+    reference = read_yaml_document(sm.input.reference, "reference")
     model = passive(case.vehicle, case.readings.driver_side)
     t4 = table4(model, case.vehicle)
     write_csv(sm.output.table4, t4)

@@ -1,6 +1,5 @@
 """One chunk of a study: each car's ledger verdicts and headline improvements (a failed car is a row with its reason)."""
 import pandas as pd
-import yaml
 
 from halfcar.case import Case, frequency_grid
 from halfcar.evidence.robustness import evaluate_cars
@@ -9,7 +8,7 @@ from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import job
 from halfcar.glue.studies import chunk, load_study
-from halfcar.params import InputError, load_bump, load_road, load_weights
+from halfcar.params import InputError, load_bump, load_road, load_weights, read_yaml_document
 from halfcar.population import vehicle_of
 from halfcar.readings import Readings
 from halfcar.replicate import RunSettings
@@ -18,11 +17,10 @@ from halfcar.systems import load_systems
 
 def main(sm, log):
     p, i = sm.params, sm.input
-    study = load_study(i.study, i.vehicle)
+    study = load_study(i.study, i.vehicle, p.band_hz)
     road, weights, readings = load_road(i.road), load_weights(i.weights), Readings.from_mapping(p.readings, "config")
     omega = frequency_grid(p.band_hz, study["n_freq"])
-    settings = RunSettings(p.speed, p.preview_time, tuple(p.speeds), tuple(p.preview_times), p.bump_speed, p.bump_preview_time,
-                           p.bump_duration)
+    settings = RunSettings.from_config(p)
     systems = load_systems()
     bump_systems = Plan(sm.config).bump_systems
     cars, invalid = [], []
@@ -31,7 +29,7 @@ def main(sm, log):
             cars.append((name, Case(vehicle_of(values), road, weights, readings, omega)))
         except InputError as exc:
             invalid.append({"car": name, "status": "failed", "reason": f"InputError: {exc}", **values})
-    verdicts, rows = evaluate_cars(cars, load_bump(i.bump), settings, systems, yaml.safe_load(open(i.claims)),
+    verdicts, rows = evaluate_cars(cars, load_bump(i.bump), settings, systems, read_yaml_document(i.claims, "claims"),
                                    load_rules(i.wording_rules), CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, bump_systems,
                                    rho_r=study["rho_r"], candidates=p.candidates)
     values = pd.DataFrame([{"car": name, **vals} for name, vals in chunk(study, int(sm.wildcards.chunk))])

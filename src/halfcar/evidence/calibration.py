@@ -22,7 +22,8 @@ import pandas as pd
 from ..case import Case
 from ..evaluation import EVALUATION_MODES, speed_sweep
 from ..systems import System
-from .claims import SA_WHEELBASE, Tables, calibration_subset, check_claims
+from .claims import Tables, calibration_subset, check_claims
+from .claims_file import SA_WHEELBASE
 from .wording import Rules
 
 FIT, HELD_OUT = "fit", "held_out"

@@ -13,6 +13,12 @@ from ..params import InputError
 from ..systems import System
 from .wording import RULE_PARAMETERS, Rules
 
+# What the claims read from the sweeps, whatever the figures show (the pipeline computes these too).
+SA_WHEELBASE = ("passive", "sa_ic", "sa_ic_cr")  # the systems of the Fig 6 / conclusion 1 statements
+PREVIEW_SYSTEM, PREVIEW_BASELINE = "sa_ic_cr_la", "sa_ic"  # Fig 8: combined preview against no preview
+SPEED_7P5 = 7.5  # conclusion 1
+BAND_7_10 = (7.0, 10.0)  # Fig 6: "from 7 to 10 m/s"
+
 COMMON = {"id", "where", "claim", "kind", "rule"}
 BAND = {"band_hz", "band"}
 KINDS: dict[str, tuple[set[str], set[str]]] = {  # kind -> (required keys, optional keys)

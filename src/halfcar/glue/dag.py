@@ -12,17 +12,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
+from ..evidence.claims_file import PREVIEW_SYSTEM, SA_WHEELBASE
 from ..params import InputError, read_yaml_document, table_rows
-from ..systems import System, load_systems
+from ..systems import System, load_systems, with_tag
 from .settings import Layout, speed_tag
 
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
 DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
              "monte_carlo", "actuator_cost")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
-# The systems the claims read from the sweeps (halfcar.evidence.claims), whatever the figures show.
-CLAIM_SPEED_SYSTEMS = ("passive", "sa_ic", "sa_ic_cr")
-CLAIM_PREVIEW_SYSTEMS = ("sa_ic_cr_la",)
+# The systems the claims read from the sweeps, whatever the figures show.
+CLAIM_SPEED_SYSTEMS = SA_WHEELBASE
+CLAIM_PREVIEW_SYSTEMS = (PREVIEW_SYSTEM,)
 
 
 @dataclass(frozen=True)
@@ -54,13 +55,12 @@ class Plan:
     """Paths and lists of one run."""
 
     def __init__(self, config: Mapping[str, Any], figures_path: str = "workflow/figures.yaml"):
-        self.config = config
         self.layout = Layout.of(config["run"])
         self.v = speed_tag(config["speed"])
         self.systems: dict[str, System] = load_systems()
         self.figures = load_figures(figures_path)
-        tagged = {f.id: [s.id for s in self.systems.values() if f.id in s.figures] for f in self.figures}
-        self.figure_systems = {f.id: (list(self.systems) if f.params.get("systems") == "all" else tagged[f.id]) for f in self.figures}
+        self.figure_systems = {f.id: list(self.systems) if f.params.get("systems") == "all"
+                               else [s.id for s in with_tag(f.id, self.systems)] for f in self.figures}
         speed, preview = list(CLAIM_SPEED_SYSTEMS), list(CLAIM_PREVIEW_SYSTEMS)
         for f in self.figures:
             if "speed_sweeps" in f.inputs:

@@ -65,9 +65,3 @@ def case_of(inputs, params, n_freq_key: str = "n_freq"):
 
     return Case.from_files(inputs.vehicle, inputs.road, inputs.weights, Readings.from_mapping(params.readings, "config"),
                            params.band_hz, params[n_freq_key])
-
-
-def read_csv(path):
-    import pandas as pd
-
-    return pd.read_csv(path)

@@ -21,7 +21,7 @@ from typing import Any, Mapping, MutableMapping
 
 import yaml
 
-from ..evidence.claims_file import check_document, required_sweep_points
+from ..evidence.claims_file import SPEED_7P5, check_document, required_sweep_points
 from ..evidence.wording import load_rules
 from ..params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
 from ..readings import Readings
@@ -31,7 +31,7 @@ MIN_POINTS_PER_DECADE = 100
 DATA_FILE_KEYS = ("vehicle", "road", "bump", "weights", "reference", "claims", "wording_rules", "ambiguities")
 RUN_NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 PAPER_RUN = "paper"
-CLAIM_SPEEDS = (7.5,)  # conclusion 1 (the ledger reads the sweep there)
+CLAIM_SPEEDS = (SPEED_7P5,)  # the ledger reads the speed sweep there
 # Systems synthesised by the preflight, per family: the look-ahead preview does not
 # change the Riccati problem and the wheelbase preview only adds stable exogenous
 # states, so the IC design stands for its family.
@@ -59,6 +59,12 @@ class Layout:
 def speed_tag(speed: float) -> str:
     """``20`` for 20.0 m/s, ``7.5`` for 7.5: the ``v`` part of ``rms_v20.csv``."""
     return f"{float(speed):g}"
+
+
+def min_n_freq(band_hz) -> int:
+    """The fewest log-spaced frequency points that resolve ``band_hz`` (Hz): MIN_POINTS_PER_DECADE a decade."""
+    f1, f2 = band_hz
+    return math.ceil(MIN_POINTS_PER_DECADE * math.log10(f2 / f1)) + 1
 
 
 def check_run_settings(config: Mapping[str, Any], schema_path: str | Path, source: str = "workflow/config.yaml") -> Readings:
@@ -169,7 +175,7 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
     f1, f2 = config["band_hz"]
     if not f1 < f2:
         raise InputError(source, "band_hz", list(config["band_hz"]), "must satisfy 0 < f1 < f2 (Hz): the lower edge first")
-    needed = math.ceil(MIN_POINTS_PER_DECADE * math.log10(f2 / f1)) + 1
+    needed = min_n_freq(config["band_hz"])
     for key in ("n_freq", "search_n_freq"):
         if config[key] < needed:
             raise InputError(source, key, config[key], f"must be >= {needed} to resolve the band {f1:g}-{f2:g} Hz ({MIN_POINTS_PER_DECADE} points per decade)")

@@ -18,14 +18,15 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
+from ..case import DEFAULT_BAND_HZ
 from ..params import InputError, check_keys, is_number, load_vehicle, read_yaml_document
 from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars
+from .settings import min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
 POPULATION_KEYS = {"monte_carlo": {"kind", "n", "seed", "distribution", "spread", "parameters"},
                    "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}}
 RHO_R = ("fixed", "recalibrate")
-MIN_N_FREQ = 250
 
 
 def study_names(folder: str | Path = "data/studies") -> list[str]:
@@ -37,8 +38,9 @@ def _need(ok: bool, source: str, key: str, value: Any, allowed: str) -> None:
         raise InputError(source, key, value, allowed)
 
 
-def load_study(path: str | Path, vehicle_path: str | Path) -> dict:
-    """The study file, checked, with its cars generated (``study["cars"]``: ``(name, Vehicle)``) and its chunks."""
+def load_study(path: str | Path, vehicle_path: str | Path, band_hz=DEFAULT_BAND_HZ) -> dict:
+    """The study file, checked, with its cars generated (``study["cars"]``: ``(name, Vehicle)``) and its chunks;
+    ``band_hz`` (the run's RMS band) sets the fewest frequency points ``n_freq`` may give."""
     source = str(path)
     data = read_yaml_document(path, "study")
     _need(isinstance(data, Mapping), source, "<file>", type(data).__name__, "must be a mapping of study settings")
@@ -75,7 +77,9 @@ def load_study(path: str | Path, vehicle_path: str | Path) -> dict:
     _need(data["rho_r"] in RHO_R, source, "rho_r", data["rho_r"], f"must be one of {list(RHO_R)}")
     size = data["chunk_size"]
     _need(isinstance(size, int) and not isinstance(size, bool) and size >= 1, source, "chunk_size", size, "must be a whole number >= 1 (cars per job)")
-    _need(isinstance(data["n_freq"], int) and data["n_freq"] >= MIN_N_FREQ, source, "n_freq", data["n_freq"], f"must be a whole number >= {MIN_N_FREQ}")
+    fewest = min_n_freq(band_hz)
+    _need(isinstance(data["n_freq"], int) and data["n_freq"] >= fewest, source, "n_freq", data["n_freq"],
+          f"must be a whole number >= {fewest} (to resolve the band {band_hz[0]:g}-{band_hz[1]:g} Hz)")
     population = cars(load_vehicle(vehicle_path), pop, source)
     _need(len(population) >= 1, source, "population", pop, "has no cars")
     return {**data, "cars": population, "chunks": math.ceil(len(population) / size)}
