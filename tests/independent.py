@@ -98,12 +98,6 @@ def augmented(p, alpha, v, plant="passive"):
     return A, B, D, rows
 
 
-def lqr_gain(A, B, rows, w):
-    """Feedback gain K1 (u = -K1 x) for weights of eq 74: rho1 on HPA, rho2 tyres, rho3 suspensions,
-    rho4 integrals, rhoR on u; N = 0 (see cost_matrices). Any model of this file; see lqr_design for P."""
-    return lqr_design(A, B, rows, w)[0]
-
-
 def rms_exact_delay(A, D, rows, alpha, sigma2, v, L, f_hz):
     """RMS over the frequency grid f_hz with rear input = front delayed by L / v (trapezoid in w).
 
@@ -402,6 +396,13 @@ def closed_loop_psd(A, B, D, K1, outputs, Cu=None, preview=None, road="exact", t
             raise ValueError(f"unknown road {road!r}")
         S = SQ * np.abs(Y[:, :, 0] + Gd[:, None] * Y[:, :, 1]) ** 2  # eq 86 with xi_r = G xi_f
     return {k: S[:, i] / (G**2 if k == "HPA" else 1.0) for i, k in enumerate(names)}
+
+
+def riccati_residual(A, B, Q, R, N, P):
+    """Largest entry of A'P + PA - (PB + N) R^-1 (B'P + N') + Q, relative to the largest entry of Q and of A'P."""
+    G = P @ B + N
+    res = A.T @ P + P @ A - G @ np.linalg.inv(R) @ G.T + Q
+    return np.abs(res).max() / max(np.abs(Q).max(), np.abs(A.T @ P).max())
 
 
 def rms(f_hz, S):

@@ -32,7 +32,7 @@ from halfcar.psd import spectra
 from halfcar.readings import Readings
 from halfcar.simulate import StepError, bump_response, check_step
 from halfcar.synthesis import SynthesisError, design, lqr
-from halfcar.systems import load_systems, parse_table
+from halfcar.systems import parse_table
 
 from conftest import DATA, ROOT, copy_project, snakemake
 
@@ -153,7 +153,7 @@ CONFIG_CASES = [
     Case("run name with a space", "run", "my car", config={"run": "my car"}, allowed="letters, digits"),
     Case("unknown reading", "readings.foo", 1, config={"readings": {"foo": 1}}, allowed="unknown reading"),
     Case("bad reading value", "readings.driver_side", "left", config={"readings": {"driver_side": "left"}}, allowed="'rear'"),
-    Case("bad Padé order", "readings.pade_order", 7, config={"readings": {"pade_order": 7}}, allowed="[1, 2, 3, 4, 5, 6]"),
+    Case("bad Padé order", "readings.pade_order", 7, config={"readings": {"pade_order": 7}}, allowed="from 1 to 6"),
     Case("readings not a mapping", "readings", [1], config={"readings": [1]}, allowed="mapping"),
     Case("misspelt config key", "sped", 20.0, config={"sped": 20.0}, allowed="unknown key"),
     Case("missing config key", "n_freq", MISSING, drop=("n_freq",), allowed="required"),

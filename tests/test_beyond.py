@@ -92,8 +92,8 @@ def test_actuator_cost_three_routes_agree(case, designs, systems, sid):
     mc = random_road_run(case, SPEED, designs[sid], tp, outputs, pairs, MonteCarloSettings(min_batches=12, max_batches=12))
     for row_c, row_s, pair in zip(cov, spec, pairs):
         for key in ("force_rms_N", "stroke_rate_rms_m_s", "power_rms_W"):
-            assert row_s[key] == pytest.approx(row_c[key], rel=2e-3), key
-        assert row_s["power_mean_W"] == pytest.approx(row_c["power_mean_W"], rel=2e-3, abs=1e-3 * row_c["power_rms_W"])
+            assert row_s[key] == pytest.approx(row_c[key], rel=1e-4), key
+        assert row_s["power_mean_W"] == pytest.approx(row_c["power_mean_W"], rel=1e-4, abs=1e-5 * row_c["power_rms_W"])
         low, high = mc.product_ci[pair]
         assert low - 0.02 * row_c["power_rms_W"] <= row_c["power_mean_W"] <= high + 0.02 * row_c["power_rms_W"]
         assert np.sqrt(mc.product_square[pair][0]) == pytest.approx(row_c["power_rms_W"], rel=0.08)

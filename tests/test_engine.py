@@ -24,7 +24,8 @@ PREVIEW_TIME = 0.2
 TOLERANCE = 1e-10
 QUADRATURE_TOLERANCE = 1e-8  # the quadrature's own error is far smaller
 SYSTEMS = load_systems()
-PREVIEWING = [sid for sid, s in SYSTEMS.items() if s.preview_windows(PREVIEW_TIME, 0.128)]
+# Every system with a previewed channel: look-ahead, or the exact-delay wheelbase preview (listed, not derived from the code under test).
+PREVIEWING = ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la", "sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"]
 
 
 def make_loop(system_id, case, speed=SPEED, preview_time=PREVIEW_TIME):

@@ -9,7 +9,6 @@ import yaml
 
 import independent as ind
 from conftest import DATA
-from halfcar.case import Case
 from halfcar.criteria import CRITERIA
 from halfcar.modal import modes
 from halfcar.models import passive, slow_active
@@ -41,7 +40,7 @@ def agree(s, theirs, rms_theirs):
 def test_passive_modes_and_rms_agree(vehicle, road, grid_case):
     p = asdict(vehicle)
     mine = sorted((m.wn_rad_s, m.zeta) for m in modes(passive(vehicle), vehicle))
-    for (wn, z), (wn_i, z_i) in zip(mine, ind.passive_modes(p)):
+    for (wn, z), (wn_i, z_i) in zip(mine, ind.passive_modes(p), strict=True):
         assert wn == pytest.approx(wn_i, rel=1e-10) and z == pytest.approx(z_i, rel=1e-10)
     A, B, D, rows = ind.augmented(p, road.alpha, SPEED)
     S = ind.closed_loop_psd(A, B, D, np.zeros((2, A.shape[0])), {c: rows[c] for c in CRITERIA}, road="exact",
@@ -113,3 +112,17 @@ def test_fully_active_design_agrees(vehicle, road, grid_case):
     S = ind.closed_loop_psd(A, B, D, K1, {c: rows[c] for c in CRITERIA}, road="exact", tau=vehicle.wheelbase / SPEED,
                             alpha=road.alpha, sigma2=road.sigma2, v=SPEED, f_hz=F_HZ)
     agree(ours(grid_case, "fa_ic")[0], S, ind.rms(F_HZ, S))
+
+
+def test_lq_cost_agrees(vehicle, road, case):
+    """The performance index of eq 74 of SA+IC on the exact road: the package's covariance route against the
+    hand-typed model's PSDs (the weighted signals and both inputs), integrated over a wide band."""
+    from halfcar.moments import lq_cost
+
+    A, B, D, rows, K1, P = _sa_ic(vehicle, road)
+    wide = np.geomspace(1e-7, 1e5, 50000)  # the integral states p carry power down to very low frequencies
+    outputs = {k: rows[k] for k in ("FTD", "RTD", "FSD", "RSD", "HPA", "p1", "p2")} | {"u1": np.zeros(A.shape[0]), "u2": np.zeros(A.shape[0])}
+    S = ind.closed_loop_psd(A, B, D, K1, outputs, Cu={"u1": [1.0, 0.0], "u2": [0.0, 1.0]}, road="exact",
+                            tau=vehicle.wheelbase / SPEED, alpha=road.alpha, sigma2=road.sigma2, v=SPEED, f_hz=wide)
+    theirs = ind.lq_cost(wide, S, WEIGHTS["slow_active"])
+    assert lq_cost(case, SPEED, "exact", design("sa_ic", case, SPEED)) == pytest.approx(theirs, rel=1e-4)

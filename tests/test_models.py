@@ -3,10 +3,9 @@
 import numpy as np
 import pytest
 
-from halfcar.augment import augmented, design_model
-from halfcar.linear import Lin, assemble, from_dict, to_dict
+from halfcar.augment import design_model
+from halfcar.linear import Lin, assemble
 from halfcar.models import fully_active, passive, slow_active
-from halfcar.readings import Readings
 
 
 def steady_state(model, inputs=None, road=(1.0, 1.0)):
@@ -114,12 +113,6 @@ def test_driver_acceleration_readings(vehicle):
 def test_outputs_by_name_refuse_unknown_names(vehicle):
     with pytest.raises(KeyError, match="unknown"):
         passive(vehicle).output(Lin.of("q1"))
-
-
-def test_model_round_trip(vehicle, road):
-    model = augmented("slow_active", vehicle, road, 20.0, pade_order=2, readings=Readings())
-    back = from_dict(to_dict(model))
-    assert back.states == model.states and np.array_equal(back.A, model.A) and np.array_equal(back.D, model.D)
 
 
 def test_assemble_rejects_unknown_names():

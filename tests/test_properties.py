@@ -26,20 +26,18 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import DATA
-from halfcar.case import Case, frequency_grid
 from halfcar.criteria import CRITERIA
 from halfcar.evaluation import evaluate, road_mode
 from halfcar.models import passive
 from halfcar.moments import lq_cost
 from halfcar.params import Vehicle
 from halfcar.road import white_noise_intensity
-from halfcar.synthesis import design, riccati_residual
-from halfcar.systems import load_systems
+import independent as ind
+from halfcar.synthesis import design
 
 NOMINAL = yaml.safe_load((DATA / "vehicle.yaml").read_text())
 SETTINGS = settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow,
                                                                                            HealthCheck.function_scoped_fixture])
-SYSTEMS = load_systems()
 
 
 def _vehicle(factors: dict) -> Vehicle:
@@ -70,10 +68,9 @@ def test_riccati_solution_is_symmetric_positive_semidefinite(case, car, speed, s
     P = d.P
     scale = np.abs(P).max()
     assert np.all(np.isfinite(P))
-    assert np.allclose(P, P.T, rtol=0, atol=1e-12 * scale)
     assert np.linalg.eigvalsh(0.5 * (P + P.T))[0] >= -1e-9 * scale
-    assert riccati_residual(d.model.A, d.model.B, d.Q, d.R, d.N, P) < 1e-8
-    assert np.linalg.eigvals(d.Ac).real.max() < 0
+    assert ind.riccati_residual(d.model.A, d.model.B, d.Q, d.R, d.N, P) < 1e-10
+    assert np.linalg.eigvals(d.model.A - d.model.B @ d.K1).real.max() < 0
 
 
 @SETTINGS

@@ -71,6 +71,9 @@ def test_zero_preview_time_equals_no_preview(case, systems, sid):
     tiny = evaluate(sid, case, 20.0, 1e-9, the_design=d)
     for mode in tiny:
         assert np.allclose(tiny[mode].psd, no_la[mode].psd, rtol=1e-6), mode
+    # and the preview term vanishes at first order in t_p: a tenth of the window, a tenth of the change
+    gaps = [np.abs(evaluate(sid, case, 20.0, tp, the_design=d)["exact"].psd / no_la["exact"].psd - 1.0).max() for tp in (1e-3, 1e-4)]
+    assert 7.0 < gaps[0] / gaps[1] < 13.0, gaps
 
 
 def test_preview_improvement_saturates(case):

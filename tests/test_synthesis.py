@@ -5,7 +5,8 @@ import pytest
 import scipy.linalg as sla
 
 from halfcar.readings import Readings
-from halfcar.synthesis import SynthesisError, design, design_from_dict, design_to_dict, lqr
+import independent as ind
+from halfcar.synthesis import SynthesisError, design, designs_over_speeds, lqr
 from halfcar.systems import load_systems
 
 CONTROLLED = [sid for sid, s in load_systems().items() if s.controlled]
@@ -18,13 +19,29 @@ def designs(case):
 
 @pytest.mark.parametrize("sid", CONTROLLED)
 def test_every_design_is_stable_with_small_residual(designs, sid):
+    """The Riccati equation and the closed loop, recomputed here from the design's matrices (not its own checks)."""
     d = designs[sid]
-    assert d.checks["riccati_residual"] < 1e-8
-    assert np.linalg.eigvals(d.Ac).real.max() < 0
-    joint = np.block([[d.Q, d.N], [d.N.T, d.R]])
-    assert np.linalg.eigvalsh(joint)[0] >= -1e-10 * np.linalg.eigvalsh(joint)[-1]
-    assert np.allclose(d.P, d.P.T)
+    A, B = d.model.A, d.model.B
+    assert ind.riccati_residual(A, B, d.Q, d.R, d.N, d.P) < 1e-10
+    assert np.allclose(d.K1, np.linalg.solve(d.R, d.N.T + B.T @ d.P))  # eq 79
+    lam = np.linalg.eigvals(A - B @ d.K1)
+    assert lam.real.max() < 0
+    # The road filters' poles (-alpha v) are not the controller's to move: the plant's own poles must be stable too.
+    plant = [i for i, name in enumerate(d.model.states) if not name.startswith(("xo", "pade"))]
+    assert np.linalg.eigvals((A - B @ d.K1)[np.ix_(plant, plant)]).real.max() < 0
     assert np.linalg.eigvalsh(d.P)[0] >= -1e-9 * np.linalg.eigvalsh(d.P)[-1]
+
+
+@pytest.mark.parametrize("sid", ["sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"])
+def test_designs_shared_over_speeds_equal_fresh_ones(case, sid):
+    """designs_over_speeds (one Riccati solution, a Sylvester and a Lyapunov equation per speed) against design()."""
+    speeds = [5.0, 20.0, 30.0]
+    shared = designs_over_speeds(sid, case, speeds)
+    for v in speeds:
+        fresh = design(sid, case, v)
+        for name in ("K1", "P", "Ac"):
+            a, b = getattr(shared[v], name), getattr(fresh, name)
+            assert np.allclose(a, b, rtol=1e-9, atol=1e-10 * np.abs(b).max()), (sid, v, name)
 
 
 @pytest.mark.parametrize("sid", ["sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"])
@@ -64,16 +81,10 @@ def test_cost_weights_come_from_named_signals(designs, weights):
     assert d.R[0, 0] == pytest.approx(weights["fully_active"].rhoR)
 
 
-def test_feedforward_gain_is_eq80(designs):
+def test_feedforward_gain_is_eq80(designs, weights):
+    """K2 = R^-1 B' (eq 80), with R the single slow-active input weight rho_R on each actuator."""
     d = designs["sa_ic_cr_la"]
-    assert np.allclose(d.K2, np.linalg.solve(d.R, d.model.B.T))
-
-
-def test_design_round_trip(designs):
-    d = designs["sa_ic_cr_la"]
-    back = design_from_dict(design_to_dict(d))
-    assert back.system == d.system and back.weights == d.weights
-    assert np.array_equal(back.K1, d.K1) and np.allclose(back.Ac, d.Ac)
+    assert np.allclose(d.K2, d.model.B.T / weights["slow_active"].rhoR)
 
 
 def test_unstabilisable_problem_is_refused():

@@ -70,7 +70,7 @@ def test_exact_preview_table_agrees_with_an_independent_implementation(built_pro
     for sid, tp in (("fa_ic_crx", 0.0), ("fa_ic_crx_la", 0.0), ("fa_ic_crx_la", 0.2)):
         theirs = ind.exact_preview_rms(car, w, road["alpha"], road["sigma2"], 20.0, tp)
         for c, value in theirs.items():
-            assert ep.loc[(sid, "exact", tp), c] == pytest.approx(value, rel=0.01), (sid, tp, c)
+            assert ep.loc[(sid, "exact", tp), c] == pytest.approx(value, rel=1e-6), (sid, tp, c)
 
 
 def test_second_clean_build_is_byte_identical(built_project, tmp_path):
@@ -148,13 +148,13 @@ def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_proje
     assert outputs(root) == before  # the paper run's figures, tables and report: byte for byte
     run = root / "report/runs/my_car"
     t4 = pd.read_csv(run / "tables/table4_passive_modes.csv")
-    for (wn, z), (wn_i, z_i) in zip(sorted(zip(t4.wn_rad_s, t4.zeta)), ind.passive_modes(asdict(car))):
-        assert wn == pytest.approx(wn_i, rel=1e-3) and z == pytest.approx(z_i, rel=1e-3)
+    for (wn, z), (wn_i, z_i) in zip(sorted(zip(t4.wn_rad_s, t4.zeta)), ind.passive_modes(asdict(car)), strict=True):
+        assert wn == pytest.approx(wn_i, rel=1e-6) and z == pytest.approx(z_i, rel=1e-6)
     A, _, D, rows = ind.augmented(asdict(car), road.alpha, 20.0)
     theirs = ind.rms_exact_delay(A, D, rows, road.alpha, road.sigma2, 20.0, car.wheelbase, np.geomspace(0.1, 30, 8000))
     t5 = pd.read_csv(run / "tables/table5_passive_rms.csv").set_index("criterion")
     for c, value in theirs.items():
-        assert t5.loc[c, "rms"] == pytest.approx(value, rel=1e-3), c
+        assert t5.loc[c, "rms"] == pytest.approx(value, rel=1e-6), c
     prov = json.loads((run / "provenance.json").read_text())
     assert prov["run"] == "my_car" and prov["data_files"]["vehicle"] == {"path": "my_car.yaml", "sha256": sha256(root / "my_car.yaml")}
     # and the paper run is still up to date: nothing of it reruns

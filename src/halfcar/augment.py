@@ -88,10 +88,7 @@ def augmented(
     signals["HPA"] = hpa_signal
 
     if base.inputs:
-        integrand = INTEGRANDS[readings.integral_signal]
-        if integrand[0] not in signals:
-            integrand = INTEGRANDS["suspension_deflection"]  # the fully active car has no stroke distinct from FSD
-        for p, name in zip(INTEGRAL_STATES, integrand):
+        for p, name in zip(INTEGRAL_STATES, INTEGRANDS[readings.integral_signal]):
             rates[p] = signals[name]
             signals[p] = L(p)
         states += list(INTEGRAL_STATES)

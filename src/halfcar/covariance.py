@@ -56,6 +56,8 @@ def gramian(M: np.ndarray, v: np.ndarray, length: float) -> np.ndarray:
     big[n:, n:] = M.T
     E = sla.expm(big * h)
     gram = E[n:, n:].T @ E[:n, n:]
+    # e^{M h} on its own, not from the Van Loan block: with a growing window part (-K) the big
+    # exponential's lower block is not accurate enough to be squared up (test_lq_cost_never_rises_with_the_preview_window fails).
     phi = sla.expm(M * h)
     for _ in range(doublings):
         gram = gram + phi @ gram @ phi.T
@@ -63,7 +65,7 @@ def gramian(M: np.ndarray, v: np.ndarray, length: float) -> np.ndarray:
     return 0.5 * (gram + gram.T)
 
 
-def source_covariance(loop: ClosedLoop, A: np.ndarray, G: np.ndarray | None, K: np.ndarray | None,
+def source_covariance(A: np.ndarray, G: np.ndarray | None, K: np.ndarray | None,
                       pieces: list[Piece]) -> np.ndarray:
     """``int k k'`` of one white-noise source feeding ``pieces``, as the covariance of ``z = [x; r]``."""
     n = A.shape[0]
@@ -97,8 +99,7 @@ def source_covariance(loop: ClosedLoop, A: np.ndarray, G: np.ndarray | None, K: 
         v = np.concatenate([state[j] for j in active])
         S = np.hstack([np.eye(dim)] * len(active))  # z is the sum over the pieces
         total += S @ gramian(M, v, length) @ S.T
-        E = sla.expm(M * length)
-        v = E @ v
+        v = sla.expm(M * length) @ v
         for k, j in enumerate(active):
             state[j] = v[k * dim:(k + 1) * dim]
     x_last = sum(s[:n] for s in state)
@@ -122,9 +123,9 @@ def stationary_covariance(loop: ClosedLoop, road: str, tau: float, intensity: fl
     H = loop.H if preview else np.zeros((0, D.shape[1]))
     T = loop.windows if preview else np.zeros(D.shape[1])
     if road == "independent":
-        total = sum(source_covariance(loop, A, G, K, [Piece(D[:, c], H[:, c], T[c], 0.0)]) for c in range(D.shape[1]))
+        total = sum(source_covariance(A, G, K, [Piece(D[:, c], H[:, c], T[c], 0.0)]) for c in range(D.shape[1]))
     elif road == "exact":
-        total = source_covariance(loop, A, G, K, [Piece(D[:, 0], H[:, 0], T[0], 0.0), Piece(D[:, 1], H[:, 1], T[1], tau)])
+        total = source_covariance(A, G, K, [Piece(D[:, 0], H[:, 0], T[0], 0.0), Piece(D[:, 1], H[:, 1], T[1], tau)])
     else:
         order = road_pade_order(road, pade_default)
         if order is None:
@@ -137,7 +138,7 @@ def stationary_covariance(loop: ClosedLoop, road: str, tau: float, intensity: fl
         d_big = np.concatenate([D[:, 0] + Dp * D[:, 1], Bp])
         G_big = None if G is None else np.vstack([G, np.zeros((m, nk))])
         h = H[:, 0] if preview else np.zeros(0)
-        big = source_covariance(loop, A_big, G_big, K, [Piece(d_big, h, T[0], 0.0)])
+        big = source_covariance(A_big, G_big, K, [Piece(d_big, h, T[0], 0.0)])
         keep = np.r_[0:n, n + m:n + m + nk]
         total = big[np.ix_(keep, keep)]
     return intensity * total

@@ -3,9 +3,8 @@
 Each criterion is a named signal of the models (:mod:`halfcar.models`,
 :mod:`halfcar.augment`); this table says how it is reported. Internally every
 signal is in SI units (m, m/s^2); the paper reports accelerations in g, so a
-criterion carries the factor from its SI value to its reporting unit. Actuator
-signals (beyond the paper) are listed in :data:`ACTUATOR_SIGNALS` with the same
-fields.
+criterion carries the factor from its SI value to its reporting unit. The
+actuator signals (beyond the paper) are in :mod:`halfcar.moments`.
 """
 
 from __future__ import annotations
@@ -40,12 +39,6 @@ TABLE = (
 )
 CRITERIA = tuple(c.name for c in TABLE)
 BY_NAME = {c.name: c for c in TABLE}
-# Front and rear pairs of Table 5: handling is the tyre deflections, packaging the suspension deflections.
-HANDLING = ("FTD", "RTD")
-PACKAGING = ("FSD", "RSD")
-RIDE = ("HPA",)
-REAR_STATION = ("RTD", "RSD")
-FRONT_STATION = ("FTD", "FSD")
 
 
 def criterion(name: str) -> Criterion:

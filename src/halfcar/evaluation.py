@@ -140,11 +140,6 @@ def preview_sweep(system: System | str, case: Case, speed: float, preview_times:
     return pd.DataFrame(rows)
 
 
-def rms_lookup(table: pd.DataFrame) -> dict:
-    """``{(system, mode): {criterion: rms}}`` of an RMS table."""
-    return {(r.system, r.mode): {c: float(getattr(r, c)) for c in CRITERIA} for r in table.itertuples(index=False)}
-
-
 def designs_for(systems: Iterable[System | str], case: Case, speed: float) -> dict[str, Design]:
     """Designs of the controlled ``systems`` at ``speed``, by id."""
     return {s.id: design(s, case, speed) for s in map(get, systems) if s.controlled}
@@ -155,7 +150,7 @@ def grid_convergence(systems: Iterable[System | str], case: Case, speed: float, 
     """How far the RMS on an ``n_coarse``-point frequency grid is from the ``n_fine``-point one, per system, mode and
     criterion: ``system, mode, criterion, rms_fine, rms_coarse, rel_diff`` (the designs do not depend on the grid)."""
     systems = [get(s) for s in systems]
-    designs = {s.id: design(s, case, speed) for s in systems if s.controlled}
+    designs = designs_for(systems, case, speed)
     fine, coarse = (nominal_results(systems, case.replace(omega=frequency_grid(band_hz, n)), speed, preview_time, designs)[0]
                     for n in (n_fine, n_coarse))
     rows = []

@@ -138,28 +138,3 @@ def assemble(
     B = np.array([rates[s].vector(inputs) for s in states]).reshape(len(states), len(inputs))
     D = np.array([rates[s].vector(disturbances) for s in states]).reshape(len(states), len(disturbances))
     return StateSpace(A, B, D, states, inputs, disturbances, dict(rates), dict(signals or {}))
-
-
-def to_dict(model: StateSpace) -> dict:
-    """A JSON-ready description: names, rates and signals (the matrices follow from them)."""
-    return {
-        "states": list(model.states),
-        "inputs": list(model.inputs),
-        "disturbances": list(model.disturbances),
-        "rates": {k: dict(v) for k, v in model.rates.items()},
-        "signals": {k: dict(v) for k, v in model.signals.items()},
-        "A": model.A.tolist(),
-        "B": model.B.tolist(),
-        "D": model.D.tolist(),
-    }
-
-
-def from_dict(data: Mapping) -> StateSpace:
-    """Rebuild a model written by :func:`to_dict` (matrices re-assembled from the rates)."""
-    return assemble(
-        {k: Lin(v) for k, v in data["rates"].items()},
-        data["states"],
-        data["inputs"],
-        data["disturbances"],
-        {k: Lin(v) for k, v in data["signals"].items()},
-    )

@@ -19,8 +19,8 @@ import numpy as np
 from .case import Case
 from .covariance import output_covariance
 from .criteria import CRITERIA, scale
-from .psd import system_loop
-from .road import white_noise_intensity
+from .psd import cross_spectra, loop_response, simpson_weights, system_loop
+from .road import channel_weights, white_noise_intensity, white_noise_psd
 from .synthesis import Design, weighted_signals
 
 ACTUATORS = (("front", "1"), ("rear", "2"))
@@ -79,12 +79,9 @@ def actuator_cost(case: Case, speed: float, design: Design, preview_time: float 
 
 def spectral_actuator_cost(case: Case, speed: float, design: Design, preview_time: float = 0.0, road: str = "exact") -> list[dict]:
     """The same moments from the frequency engine's cross-spectra, integrated over ``case.omega`` (a wide grid)."""
-    from .psd import cross_spectra, loop_response
-    from .road import channel_weights, white_noise_psd
-
     loop = system_loop(case, speed, design, preview_time, ACTUATOR_SIGNALS)
     Y = loop_response(loop, case.omega, design.system.id)
     G = channel_weights(road, case.vehicle.delay(speed), case.omega, case.readings.pade_order)
     S = cross_spectra(Y, white_noise_psd(case.road, speed), G).real
-    cov = np.trapezoid(S, case.omega, axis=0)
+    cov = np.tensordot(simpson_weights(case.omega), S, axes=1)  # the rule every RMS of the package integrates with
     return actuator_rows(cov, ACTUATOR_SIGNALS)

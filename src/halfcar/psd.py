@@ -22,7 +22,6 @@ from .engine import ClosedLoop, SpectrumError, closed_loop
 from .params import check_preview_time, check_speed
 from .road import channel_weights, white_noise_psd
 from .synthesis import Design
-from .systems import System
 
 
 def psd_from_response(Y: np.ndarray, S_Q: float, G: np.ndarray | None) -> np.ndarray:
@@ -105,13 +104,18 @@ class Spectra:
 
 
 def system_loop(case: Case, speed: float, design: Design | None = None, preview_time: float = 0.0,
-                outputs: tuple[str, ...] = CRITERIA, system: System | None = None) -> ClosedLoop:
-    """The closed loop of ``design`` (``None``: the passive car) at ``speed`` with look-ahead ``preview_time`` (s)."""
+                outputs: tuple[str, ...] = CRITERIA) -> ClosedLoop:
+    """The closed loop of ``design`` (``None``: the passive car) at ``speed`` with look-ahead ``preview_time`` (s).
+
+    The truth model and the road weights both follow ``case.readings``; a design made under other readings
+    is refused rather than wired to a model it was not made for."""
     speed = check_speed(speed)
     preview_time = check_preview_time(preview_time)
     if design is None:
-        return closed_loop(truth_model(system, case.vehicle, case.road, speed, case.readings), outputs)
-    truth = truth_model(design.system, case.vehicle, case.road, speed, design.readings)
+        return closed_loop(truth_model(None, case.vehicle, case.road, speed, case.readings), outputs)
+    if design.readings != case.readings:
+        raise ValueError(f"{design.system.id}: designed under readings {design.readings}, evaluated under {case.readings}")
+    truth = truth_model(design.system, case.vehicle, case.road, speed, case.readings)
     windows = design.system.preview_windows(preview_time, case.vehicle.delay(speed))
     return closed_loop(truth, outputs, design, windows)
 

@@ -14,7 +14,7 @@ from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
 from .params import InputError
-from .road import MAX_PADE_ORDER
+from .road import check_pade_order
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
 INTEGRAL_SIGNALS = ("suspension_deflection", "actuator_stroke")
@@ -46,12 +46,15 @@ class Readings:
             "weighted_acceleration": WEIGHTED_ACCELERATIONS,
             "integral_signal": INTEGRAL_SIGNALS,
             "preview_kernel": PREVIEW_KERNELS,
-            "pade_order": tuple(range(1, MAX_PADE_ORDER + 1)),
         }
         for key, options in allowed.items():
             value = getattr(self, key)
             if value not in options:
                 raise InputError("readings", key, value, f"must be one of {list(options)}")
+        try:
+            check_pade_order(self.pade_order)
+        except InputError as exc:
+            raise InputError("readings", "pade_order", self.pade_order, exc.allowed) from None
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any] | None, source: str = "readings") -> "Readings":

@@ -8,17 +8,17 @@ equation with the cross term through scipy and checks the answer.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
 
-from .augment import design_model
+from .augment import PADE_PREFIX, ROAD_STATES, design_model
 from .case import Case
-from .linear import StateSpace, from_dict, to_dict
+from .linear import StateSpace
 from .params import Weights
 from .readings import Readings
-from .systems import System, from_dict as system_from_dict, get
+from .systems import System, get
 
 
 class SynthesisError(RuntimeError):
@@ -167,33 +167,7 @@ def design(system: System | str, case: Case, speed: float) -> Design:
     return Design(sys, float(speed), model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings, w)
 
 
-def design_to_dict(d: Design) -> dict:
-    """Everything a downstream job needs to use the design, JSON-ready."""
-    eigs = d.closed_loop_eigenvalues
-    order = np.lexsort((eigs.imag, eigs.real))
-    return {
-        "system": d.system.as_dict(),
-        "speed": d.speed,
-        "readings": d.readings.as_dict(),
-        "weights": asdict(d.weights),
-        "model": to_dict(d.model),
-        "Q": d.Q, "R": d.R, "N": d.N, "P": d.P, "K1": d.K1, "K2": d.K2,
-        "checks": d.checks,
-        "closed_loop_eigenvalues": {"real": eigs.real[order], "imag": eigs.imag[order]},
-    }
-
-
-def design_from_dict(data: dict) -> Design:
-    """Rebuild a :class:`Design` from :func:`design_to_dict` output."""
-    model = from_dict(data["model"])
-    arr = {k: np.asarray(data[k], dtype=float) for k in ("Q", "R", "N", "P", "K1", "K2")}
-    Ac = model.A - model.B @ arr["K1"]
-    return Design(system_from_dict(data["system"]), float(data["speed"]), model,
-                  arr["Q"], arr["R"], arr["N"], arr["P"], arr["K1"], arr["K2"], Ac, dict(data["checks"]),
-                  Readings(**data["readings"]), Weights(**data["weights"]))
-
-
-EXOGENOUS_PREFIXES = ("xo", "pade")  # road filters and Padé delay states: driven by the noise, never by u
+EXOGENOUS_STATES = ROAD_STATES + (PADE_PREFIX,)  # road filters and Padé delay states: driven by the noise, never by u
 
 
 def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float, Design]:
@@ -222,7 +196,7 @@ def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float,
     for speed in speeds:
         model = design_model(sys, case.vehicle, case.road, speed, readings)
         Q, R, N = cost_matrices(model, w, readings)
-        e = np.array([s.startswith(EXOGENOUS_PREFIXES) for s in model.states])
+        e = np.array([s.startswith(EXOGENOUS_STATES) for s in model.states])
         p = ~e
         A, B = model.A, model.B
         if np.any(B[e]) or np.any(A[np.ix_(e, p)]):

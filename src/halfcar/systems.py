@@ -8,16 +8,16 @@ here only (:meth:`System.preview_windows`).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Mapping
 
+from .models import PLANTS
 from .params import InputError, read_yaml_document
-from .road import MAX_PADE_ORDER
+from .road import check_pade_order
 
-PLANTS = ("passive", "slow_active", "fully_active")
 WHEELBASE_KINDS = ("none", "pade", "exact")
 DEFAULT_TABLE = "systems.yaml"
 COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead", "colour", "linestyle", "figures")
@@ -61,10 +61,6 @@ class System:
         """Whether the design model carries Padé delay states (eq 62-72)."""
         return self.wheelbase == "pade"
 
-    @property
-    def wheelbase_preview(self) -> bool:
-        return self.wheelbase != "none"
-
     def design_pade_order(self, reading: int) -> int | None:
         """Order of the Padé states in the design model, or ``None`` without them."""
         if not self.delay_model:
@@ -90,11 +86,6 @@ class System:
         if self.wheelbase == "exact":
             windows["xi_r"] = tp + float(delay)
         return windows
-
-    def as_dict(self) -> dict[str, Any]:
-        data = asdict(self)
-        data["figures"] = list(self.figures)
-        return data
 
     def replace(self, **changes) -> "System":
         return replace(self, **changes)
@@ -135,8 +126,10 @@ def parse_table(rows: Any, source: str) -> dict[str, System]:
         if order is not None:
             if row["wheelbase"] != "pade":
                 raise _row_error(source, i, row, "pade_order", order, "applies only to wheelbase: pade")
-            if not (isinstance(order, int) and not isinstance(order, bool) and 1 <= order <= MAX_PADE_ORDER):
-                raise _row_error(source, i, row, "pade_order", order, f"must be a whole number from 1 to {MAX_PADE_ORDER}")
+            try:
+                check_pade_order(order)
+            except InputError as exc:
+                raise _row_error(source, i, row, "pade_order", order, exc.allowed) from None
         if row["plant"] == "passive" and (row["wheelbase"] != "none" or row["look_ahead"]):
             raise _row_error(source, i, row, "wheelbase" if row["wheelbase"] != "none" else "look_ahead",
                              row["wheelbase"] if row["wheelbase"] != "none" else row["look_ahead"],
@@ -185,14 +178,3 @@ def with_tag(tag: str, table: Mapping[str, System] | None = None) -> list[System
     """The systems whose ``figures`` list ``tag``, in table order."""
     table = table if table is not None else load_systems()
     return [s for s in table.values() if tag in s.figures]
-
-
-def ids(systems: Iterable[System]) -> list[str]:
-    return [s.id for s in systems]
-
-
-def from_dict(data: Mapping[str, Any]) -> System:
-    """Inverse of :meth:`System.as_dict`."""
-    data = dict(data)
-    data["figures"] = tuple(data.get("figures", ()))
-    return System(**data)
