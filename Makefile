@@ -18,7 +18,7 @@ export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all help test test-slurm bench bench-snapshot repro study lock clean distclean check-python FORCE
+.PHONY: all help test test-slurm bench bench-snapshot repro study diagnosis lock clean distclean check-python FORCE
 
 all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
@@ -59,9 +59,11 @@ bench-snapshot: ## copy the last `make bench` into report/benchmarks/ (tracked: 
 	@test -n "$$(ls data/derived/benchmarks/*.json 2>/dev/null)" || { echo "halfcar: run make bench first" >&2; exit 1; }
 	mkdir -p report/benchmarks && cp data/derived/benchmarks/*.json report/benchmarks/
 
-study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores), snapshot into report/snapshots/ (tracked)
-	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default study_table1_pm10
-	rm -rf report/snapshots/study_table1_pm10 && mkdir -p report/snapshots && cp -r report/studies/table1_pm10 report/snapshots/study_table1_pm10
+study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores), snapshot into report/snapshots/ (tracked; refuses a dirty tree)
+	@$(BIN)/python -m halfcar.glue.snapshots table1_pm10 $(CORES)
+
+diagnosis: $(STAMP) ## the reading search over the ambiguity register (a few minutes), snapshot into report/snapshots/ (tracked; refuses a dirty tree)
+	@$(BIN)/python -m halfcar.glue.snapshots readings $(CORES)
 
 # The SLURM path: a single-node cluster from Debian packages (needs root and apt), the
 # executor plugin in its own venv (kept out of .venv: it slows every local start).

@@ -281,21 +281,19 @@ def _evaluate_chunk(args):
     root = Path(root)
     from halfcar.evidence.robustness import evaluate_cars
     from halfcar.evidence.wording import load_rules
-    from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
     from halfcar.glue.studies import load_study
     from halfcar.params import load_bump
     from halfcar.population import vehicle_of
     from halfcar.replicate import RunSettings
 
     cfg = yaml.safe_load((root / "workflow/config.yaml").read_text())
-    study = load_study(spec, root / cfg["vehicle"])
+    study = load_study(spec, {**cfg, **{k: root / cfg[k] for k in ("vehicle", "road", "weights", "ambiguities")}})
     base = paper_case(root, study["n_freq"])
     cars = [(name, base.replace(vehicle=vehicle_of(values))) for name, values in study["cars"][k::cores]]
     systems = load_systems(root / "src/halfcar/systems.yaml")
     settings = RunSettings.from_config(cfg)
-    bump_systems = Plan(cfg, str(root / "workflow/figures.yaml")).bump_systems
     evaluate_cars(cars, load_bump(root / cfg["bump"]), settings, systems, yaml.safe_load((root / cfg["claims"]).read_text()),
-                  load_rules(root / cfg["wording_rules"]), CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, bump_systems)
+                  load_rules(root / cfg["wording_rules"]))
 
 
 # --------------------------------------------------------------------------- command line

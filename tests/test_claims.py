@@ -3,15 +3,23 @@
 import copy
 import shutil
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
 
 from conftest import DATA, snakemake
+from halfcar.case import Case
 from halfcar.evidence.calibration import best
+from halfcar.evidence.diagnosis import slow_active_claims
+from halfcar.evidence.robustness import evaluate_car
+from halfcar.params import load_bump
+from halfcar.replicate import RunSettings
+from support import ledger_check
 from halfcar.evidence.claims import CHECKERS, CLAIM_COLUMNS, Tables, check_claims, verdict_counts
 from halfcar.evidence.claims_file import KINDS, check_document
-from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED, judge_cases, judge_value, load_rules
+from halfcar.evidence.claims import frequency_range_case
+from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED, combine, combine_earlier, judge_cases, judge_value, load_rules
 from halfcar.params import InputError
 from halfcar.systems import load_systems
 
@@ -64,12 +72,30 @@ def test_rule_examples(rule, value, paper, expected, margin):
 
 
 def test_partly_has_one_meaning_for_cases():
+    """As the rules file says: partly when the half-as-demanding test passes in every case, never because
+    half of the cases pass as stated (the earlier definition, kept only for the report's before/after counts)."""
     j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 5.0), ("c", -5.0), ("d", -5.0)])
-    assert j.verdict == PARTLY and j.holding == "2/4"  # at least half hold as stated
-    j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", -5.0), ("c", -5.0)])
-    assert j.verdict == NOT
+    assert j.verdict == NOT and j.holding == "2 of 4"
+    assert j.earlier_verdict == PARTLY  # the earlier definition: at least half hold as stated
     j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 1.5)])  # the tie threshold halved
-    assert j.verdict == PARTLY and j.margin == pytest.approx(-0.5)
+    assert j.verdict == PARTLY and j.margin == pytest.approx(-0.5) and j.holding == "1 of 2"
+    j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 0.5)])
+    assert j.verdict == NOT
+
+
+def test_a_frequency_range_is_one_test_of_coverage_and_edges():
+    """The coverage of the band and its stated edges are one case (the rule's test): an edge far off makes the
+    case fail, however well the band is covered; the earlier definition counted them apart."""
+    f = np.geomspace(0.1, 30.0, 2000)
+    below = lambda lo, hi: ((f >= lo) & (f <= hi)).astype(float) * -0.5 + 1.0  # noqa: E731  (ratio < 1 inside [lo, hi])
+    band = (0.6, 2.0)
+    right = frequency_range_case("S", f, below(0.6, 2.0) < 1, band, True, (0.1, 30.0), RULES)
+    assert right.verdict == REPRODUCED and len(right.parts) == 3
+    far = frequency_range_case("S", f, below(0.1, 2.0) < 1, band, True, (0.1, 30.0), RULES)  # the 0.6 Hz edge at 0.1 Hz
+    assert far.verdict == NOT and [p.verdict for p in far.parts] == [REPRODUCED, NOT, REPRODUCED]
+    assert combine([far])[0] == NOT and combine_earlier([far])[0] == PARTLY
+    near = frequency_range_case("S", f, below(0.35, 2.0) < 1, band, True, (0.1, 30.0), RULES)  # factor 1.7: within 1.5^2
+    assert near.verdict == PARTLY
 
 
 def test_a_tie_is_not_an_order():
@@ -114,7 +140,8 @@ def test_ledger_columns_modes_and_bases(ledger):
     assert not ledger.id.str.startswith("A1-rhoR").any()
     assert set(ledger.basis) == {"calibrated", "validated"}
     calibrated = {i.split("@")[0] for i in ledger[ledger.basis == "calibrated"].id}
-    assert calibrated == set(DOCUMENT["calibration"]["fit"])
+    assert calibrated == {cid for cal in DOCUMENT["calibrations"] for cid in cal["fit"]}
+    assert {"T5-HPA", "F6-peak-49"} <= calibrated  # the seat side (A2) and rho_R (A1) are declared fits
     assert ledger.margin.notna().all()
 
 
@@ -137,23 +164,61 @@ def test_fig5_statements_are_tested_over_every_pair(built_project, ledger, cid, 
              if fa.plant == "fully_active" and (fa.wheelbase, fa.look_ahead) == (sa.wheelbase, sa.look_ahead)]
     assert len(pairs) == 3
     for mode in ("paper", "pade", "exact"):
-        holds = [100 * (1 - rms.loc[(sa, mode), c] / rms.loc[(fa, mode), c]) > RULES.tie_pct for sa, fa in pairs for c in criteria]
-        expected = REPRODUCED if all(holds) else PARTLY if 2 * sum(holds) >= len(holds) else NOT
+        gains = [100 * (1 - rms.loc[(sa, mode), c] / rms.loc[(fa, mode), c]) for sa, fa in pairs for c in criteria]
+        holds = [g > RULES.tie_pct for g in gains]
+        expected = REPRODUCED if all(holds) else PARTLY if all(g > RULES.tie_pct / 2 for g in gains) else NOT
         row = ledger.set_index("id").loc[f"{cid}@{mode}"]
-        assert row.verdict == expected and row.cases == f"{sum(holds)}/{len(holds)}", mode
+        assert row.verdict == expected and row.cases == f"{sum(holds)} of {len(holds)}", mode
 
 
 @pytest.mark.workflow
-def test_ledger_is_recomputable_from_the_tables(built_project, ledger):
-    again = check_claims(DOCUMENT, tables_of(built_project), RULES)
-    assert verdicts(again) == verdicts(ledger)
+def test_ledger_rows_recomputed_by_separate_code(built_project, ledger):
+    """tests/support/ledger_check.py reads the rules file and the raw tables and imports nothing from halfcar:
+    every row of the kinds it covers (about 100 of them, the frequency ranges included) gets the same verdict
+    and margin (to rounding: the two codes differ only in the order of their arithmetic)."""
+    rules = ledger_check.Rules(DATA / "wording_rules.yaml")
+    tables = ledger_check.load_tables(built_project)
+    rows = ledger.set_index("id")
+    checked = set()
+    for claim in DOCUMENT["claims"]:
+        per_mode = claim["kind"] not in ("table_value", "bump")
+        for mode in ("paper", "pade", "exact") if per_mode else (None,):
+            got = ledger_check.recompute(claim, rules, tables, mode)
+            if got is None:
+                continue
+            rid = claim["id"] + (f"@{mode}" if per_mode else "")
+            assert got[0] == rows.loc[rid, "verdict"], rid
+            assert got[1] == pytest.approx(rows.loc[rid, "margin"], rel=1e-9, abs=1e-12), rid
+            checked.add(claim["kind"])
+    assert checked == {"table_value", "rms_pairs", "preview_gain", "psd_band", "speed_metric"}
+    assert rows.loc["F4a-SA-attenuates@exact", "verdict"] == NOT  # one case: its 0.6 Hz edge is found at 0.1 Hz
 
 
 @pytest.mark.workflow
 def test_weights_in_use_are_the_calibration_s_best(built_project):
+    """The score of each candidate recomputed by hand from its rows' margins (sum of -margin / half-width, the
+    half-width written out from the rules file), and the rho_R in weights.yaml is its minimum."""
     search = pd.read_csv(built_project / "report/tables/rho_r_search.csv")
+    rows = pd.read_csv(built_project / "report/tables/calibration_rows.csv")
     weights = yaml.safe_load((DATA / "weights.yaml").read_text())
-    assert best(search, "fit") == weights["slow_active"]["rhoR"]
+    rules = yaml.safe_load((DATA / "wording_rules.yaml").read_text())["rules"]
+    claims = {c["id"]: c for c in DOCUMENT["claims"]}
+    fit = next(c for c in DOCUMENT["calibrations"] if c["parameter"] == "slow_active.rhoR")["fit"]
+
+    def half_width(claim):
+        if claim["rule"] == "in_range":
+            return (claim["range"][1] - claim["range"][0]) / 2
+        r = rules[claim["rule"]]
+        return max(r["tolerance_rel"] * abs(claim["paper_value"]), r["floor"])
+
+    by_hand = {}
+    for rho, sub in rows[rows.id.str.split("@").str[0].isin(fit)].groupby("rhoR"):
+        by_hand[rho] = sum(-r.margin / half_width(claims[r.id.split("@")[0]]) for r in sub.itertuples())
+    table = search[search.subset == "fit"].set_index("rhoR").score
+    assert set(by_hand) == set(table.index)
+    for rho, score in by_hand.items():
+        assert table[rho] == pytest.approx(score, rel=1e-12)
+    assert min(by_hand, key=lambda r: (by_hand[r], r)) == weights["slow_active"]["rhoR"] == best(search, "fit")
     check = pd.read_csv(built_project / "report/tables/calibration_check.csv")
     assert set(check.fitted_on) == {"fit", "held_out"} and set(check.role) == {"fitted", "predicted"}
 
@@ -176,10 +241,17 @@ def test_a_changed_weight_changes_the_affected_verdicts(built_project, tmp_path)
     (root / "data/paper/weights.yaml").write_text(yaml.safe_dump(weights))
     snakemake(root, "report/tables/claims.csv", "-c2", "--quiet")
     before = verdicts(pd.read_csv(built_project / "report/tables/claims.csv"))
-    after = verdicts(pd.read_csv(root / "report/tables/claims.csv"))
+    after_table = pd.read_csv(root / "report/tables/claims.csv")
+    after = verdicts(after_table)
     changed = {k for k in before if before[k] != after[k]}
-    assert len(changed) >= 3
-    assert all(before[k] == after[k] for k in before if k.startswith(("T4-", "T5-")))  # the passive car has no weights
+    # A second route: the same car evaluated in one process, as a study evaluates a car, with the changed weight.
+    case = Case.from_files(DATA / "vehicle.yaml", DATA / "road.yaml", DATA / "weights.yaml").with_weight("slow_active", rhoR=0.01)
+    config = yaml.safe_load((root / "workflow/config.yaml").read_text())
+    in_process, _ = evaluate_car(case, load_bump(DATA / "bump.yaml"), RunSettings.from_config(config), load_systems(), DOCUMENT, RULES)
+    assert verdicts(in_process) == after
+    assert np.allclose(in_process.set_index("id").margin, after_table.set_index("id").margin.loc[in_process.id], rtol=1e-6, atol=1e-9)
+    slow_active = set(slow_active_claims(DOCUMENT, load_systems()))
+    assert changed and all(k.split("@")[0] in slow_active for k in changed)  # only the slow-active rows can move
     from repro import compare_golden
 
     problems = compare_golden(root)

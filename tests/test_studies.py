@@ -13,7 +13,7 @@ from conftest import DATA, ROOT, copy_project, snakemake
 from halfcar.case import frequency_grid
 from halfcar.evidence.robustness import evaluate_cars, robustness
 from halfcar.evidence.wording import load_rules
-from halfcar.glue.dag import CLAIM_PREVIEW_SYSTEMS, CLAIM_SPEED_SYSTEMS, Plan
+from halfcar.glue.dag import Plan
 from halfcar.glue.studies import chunk, load_study
 from halfcar.params import InputError, load_bump, load_vehicle
 from halfcar.population import TABLE1
@@ -29,17 +29,17 @@ def dump(data) -> str:
 
 
 def test_the_shipped_studies():
-    smoke = load_study(ROOT / "data/studies/smoke.yaml", VEHICLE)
+    smoke = load_study(ROOT / "data/studies/smoke.yaml", CONFIG)
     assert len(smoke["cars"]) == 20 and smoke["chunks"] == 2
     assert sum(len(chunk(smoke, i)) for i in range(smoke["chunks"])) == 20
-    big = load_study(ROOT / "data/studies/table1_pm10.yaml", VEHICLE)
+    big = load_study(ROOT / "data/studies/table1_pm10.yaml", CONFIG)
     assert len(big["cars"]) == 1000
     base = asdict(load_vehicle(VEHICLE))
     factors = np.array([[values[k] / base[k] for k in TABLE1] for _, values in big["cars"]])
     assert factors.min() >= 0.9 and factors.max() <= 1.1  # every Table 1 parameter within +-10 %
     assert factors.min() < 0.91 and factors.max() > 1.09  # and the whole range is used
     assert np.abs(np.corrcoef(factors.T) - np.eye(len(TABLE1))).max() < 0.1  # drawn independently
-    again = load_study(ROOT / "data/studies/table1_pm10.yaml", VEHICLE)
+    again = load_study(ROOT / "data/studies/table1_pm10.yaml", CONFIG)
     assert again["cars"] == big["cars"]  # the seed fixes the population
 
 
@@ -47,13 +47,13 @@ def test_grid_and_cases_populations(tmp_path):
     grid = tmp_path / "grid.yaml"
     grid.write_text(dump({"population": {"kind": "grid", "parameters": {"m": [450.0, 600.0], "k1": [15000.0, 20000.0, 25000.0]}},
                                     "rho_r": "fixed", "chunk_size": 4, "n_freq": 400}))
-    study = load_study(grid, VEHICLE)
+    study = load_study(grid, CONFIG)
     assert len(study["cars"]) == 6 and study["chunks"] == 2
     assert {(v["m"], v["k1"]) for _, v in study["cars"]} == {(m, k) for m in (450.0, 600.0) for k in (15000.0, 20000.0, 25000.0)}
     cases = tmp_path / "cases.yaml"
     cases.write_text(dump({"population": {"kind": "cases", "cases": {"loaded": {"m": 700.0}, "empty": {}}},
                                      "rho_r": "recalibrate", "chunk_size": 1, "n_freq": 400}))
-    study = load_study(cases, VEHICLE)
+    study = load_study(cases, CONFIG)
     assert [name for name, _ in study["cars"]] == ["loaded", "empty"] and study["cars"][0][1]["m"] == 700.0
     assert study["cars"][1][1] == asdict(load_vehicle(VEHICLE))
 
@@ -85,7 +85,7 @@ def test_a_bad_study_names_the_file_key_and_value(tmp_path, data, key, value):
     path = tmp_path / "bad.yaml"
     path.write_text(dump(data))
     with pytest.raises(InputError) as info:
-        load_study(path, VEHICLE)
+        load_study(path, CONFIG)
     assert info.value.source == str(path) and info.value.key == key and info.value.value == value, str(info.value)
     assert str(path) in str(info.value) and key in str(info.value)
 
@@ -104,8 +104,7 @@ def _evaluate(cases):
     plan = Plan(CONFIG, str(ROOT / "workflow/figures.yaml"))
     settings = RunSettings.from_config(CONFIG)
     return evaluate_cars(cases, load_bump(DATA / "bump.yaml"), settings, plan.systems,
-                         yaml.safe_load((DATA / "claims.yaml").read_text()), load_rules(DATA / "wording_rules.yaml"),
-                         CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, plan.bump_systems)
+                         yaml.safe_load((DATA / "claims.yaml").read_text()), load_rules(DATA / "wording_rules.yaml"))
 
 
 def test_a_failing_car_is_reported_and_the_others_go_on(case):

@@ -8,18 +8,25 @@
 # rule (a key of wording_rules.yaml), and the kind's parameters. Claims whose
 # kind depends on the evaluation road give one row per mode (@paper, @pade, @exact).
 #
-# Systems are named by id or by a figure tag of the systems table
-# (src/halfcar/systems.yaml): "tag:fig5" is every system Fig 5 shows; pairs of
-# two lists are matched by position unless "pairs: all".
+# Systems are named by id (src/halfcar/systems.yaml), explicitly: a new row of
+# the systems table never joins a claim of the paper. Two lists of systems are
+# matched by position unless "pairs: all". The speeds, bands and preview times a
+# claim reads are written in the claim; the evidence code has none of its own.
 
-# The slow-active rho_R is not given by the paper (ambiguity A1): it is fitted
-# to the "fit" claims, which are therefore "calibrated" and never counted as
-# reproduced. The "held_out" claims are predicted by that fit; the held-out
-# check of the register swaps the two subsets.
-calibration:
-  parameter: slow_active.rhoR
-  fit: [F6-peak-49, F6-peak-speed, F6-limit-17]
-  held_out: [C1-rsd-11, C1-ride-3.5, C1-handling-0]
+# Calibrations: choices the paper leaves open that were made knowing some of its
+# values. The claims a choice was fitted to ("fit") are "calibrated": shown, never
+# counted as reproduced. "held_out" claims are predicted by the fit; the held-out
+# check of the register swaps the two subsets (rho_R only: it is searched).
+calibrations:
+  - entry: A1
+    parameter: slow_active.rhoR
+    how: "searched over the config's rho_r_candidates (report/tables/rho_r_search.csv); the best score on the fit claims is used"
+    fit: [F6-peak-49, F6-peak-speed, F6-limit-17]
+    held_out: [C1-rsd-11, C1-ride-3.5, C1-handling-0]
+  - entry: A2
+    parameter: readings.driver_side
+    how: "chosen by hand between a seat in front of and behind the CG, knowing that behind brings the passive HPA nearest Table 5 (report/tables/hpa_readings.csv); the text alone (eq 56, with its rows read as heave + d pitch) points to the seat in front"
+    fit: [T5-HPA]
 
 claims:
   # ---- Table 4: passive modes (matched by mode shape, ambiguity A7)
@@ -52,19 +59,19 @@ claims:
   - {id: F4-marginal, where: "Section 4.1, after Fig 4", claim: "The fully active systems have only marginally greater performance potential than the slow-active one", kind: rms_pairs, rule: marginally_greater, better: [fa_ic], than: [sa_ic], criteria: [FTD, RTD, FSD, RSD, HPA]}
 
   # ---- Section 4.1, Fig 5 (20 m/s; look-ahead at the nominal preview time)
-  - {id: F5-ride, where: "Section 4.1, Fig 5", claim: "The fully active suspension system has better improvements than all other systems in terms of ride quality", kind: rms_pairs, rule: better_than_all, better: "tag:fig5 fully_active", than: "tag:fig5 slow_active", pairs: all, criteria: [HPA]}
-  - {id: F5-handling, where: "Section 4.1, Fig 5", claim: "... while the slow-active systems have more improvements in terms of handling [tyre deflections]", kind: rms_pairs, rule: better_than, better: "tag:fig5 slow_active", than: "tag:fig5 fully_active", criteria: [FTD, RTD]}
-  - {id: F5-packaging, where: "Section 4.1, Fig 5", claim: "... and packaging [suspension deflections]", kind: rms_pairs, rule: better_than, better: "tag:fig5 slow_active", than: "tag:fig5 fully_active", criteria: [FSD, RSD]}
+  - {id: F5-ride, where: "Section 4.1, Fig 5", claim: "The fully active suspension system has better improvements than all other systems in terms of ride quality", kind: rms_pairs, rule: better_than_all, better: [fa_ic, fa_ic_cr, fa_ic_cr_la], than: [sa_ic, sa_ic_cr, sa_ic_cr_la], pairs: all, criteria: [HPA]}
+  - {id: F5-handling, where: "Section 4.1, Fig 5", claim: "... while the slow-active systems have more improvements in terms of handling [tyre deflections]", kind: rms_pairs, rule: better_than, better: [sa_ic, sa_ic_cr, sa_ic_cr_la], than: [fa_ic, fa_ic_cr, fa_ic_cr_la], criteria: [FTD, RTD]}
+  - {id: F5-packaging, where: "Section 4.1, Fig 5", claim: "... and packaging [suspension deflections]", kind: rms_pairs, rule: better_than, better: [sa_ic, sa_ic_cr, sa_ic_cr_la], than: [fa_ic, fa_ic_cr, fa_ic_cr_la], criteria: [FSD, RSD]}
   - {id: F5-rear-station, where: "Section 4.1, Fig 5", claim: "The wheelbase preview control gives significant improvement for RMS values of performance for the rear wheel station", kind: rms_pairs, rule: significant, better: [sa_ic_cr, fa_ic_cr], than: [sa_ic, fa_ic], criteria: [RTD, RSD]}
 
   # ---- Section 4.1, Fig 6 and conclusion 1 (slow-active wheelbase preview against speed)
-  - {id: F6-limit-17, where: "Section 4.1, Fig 6", claim: "The individual performance improvement of this type of preview, in the case of slow-active suspensions, is limited to low speeds, up to 17 m/s", kind: speed_metric, rule: limited_to, metric: limit_speed, paper_value: 17.0, unit: m/s}
-  - {id: F6-mainly-RSD, where: "Section 4.1, Fig 6", claim: "This performance improvement is mainly in the rear suspension deflection (at 7.5 m/s here, the speed of conclusion 1)", kind: speed_metric, rule: mainly, metric: gains_7p5, criterion: RSD, unit: "%"}
-  - {id: F6-peak-49, where: "Section 4.1, Fig 6", claim: "The optimum improvement in the RMS value of the rear suspension deflection, up to 49 %, is achieved at speeds from 7 to 10 m/s", kind: speed_metric, rule: up_to, metric: rsd_peak_7_10, paper_value: 49.0, unit: "%"}
-  - {id: F6-peak-speed, where: "Section 4.1, Fig 6", claim: "... achieved at speeds from 7 to 10 m/s", kind: speed_metric, rule: in_range, metric: rsd_peak_speed, range: [7.0, 10.0], unit: m/s}
-  - {id: C1-rsd-11, where: "Conclusion 1", claim: "For a slow-active system, at a speed of 7.5 m/s, an improvement, over the uncorrelated case, of about 11 % in rear suspension deflection is achieved", kind: speed_metric, rule: about, metric: cr_rsd_gain_7p5, paper_value: 11.0, unit: "%"}
-  - {id: C1-ride-3.5, where: "Conclusion 1", claim: "... along with a degradation in ride quality of about 3.5 %", kind: speed_metric, rule: about, metric: cr_ride_loss_7p5, paper_value: 3.5, unit: "%"}
-  - {id: C1-handling-0, where: "Conclusion 1", claim: "... and no effect on handling", kind: speed_metric, rule: negligible, metric: cr_handling_change_7p5, unit: "%"}
+  - {id: F6-limit-17, where: "Section 4.1, Fig 6", claim: "The individual performance improvement of this type of preview, in the case of slow-active suspensions, is limited to low speeds, up to 17 m/s", kind: speed_metric, rule: limited_to, metric: limit_speed, criterion: RSD, preview: sa_ic_cr, baseline: sa_ic, reference: passive, paper_value: 17.0, unit: m/s}
+  - {id: F6-mainly-RSD, where: "Section 4.1, Fig 6", claim: "This performance improvement is mainly in the rear suspension deflection (at 7.5 m/s here, the speed of conclusion 1)", kind: speed_metric, rule: mainly, metric: lead_at_speed, criterion: RSD, at_speed: 7.5, preview: sa_ic_cr, baseline: sa_ic, reference: passive, unit: "%"}
+  - {id: F6-peak-49, where: "Section 4.1, Fig 6", claim: "The optimum improvement in the RMS value of the rear suspension deflection, up to 49 %, is achieved at speeds from 7 to 10 m/s", kind: speed_metric, rule: up_to, metric: peak_improvement, criterion: RSD, over_speeds: [7.0, 10.0], preview: sa_ic_cr, baseline: sa_ic, reference: passive, paper_value: 49.0, unit: "%"}
+  - {id: F6-peak-speed, where: "Section 4.1, Fig 6", claim: "... achieved at speeds from 7 to 10 m/s", kind: speed_metric, rule: in_range, metric: peak_speed, criterion: RSD, preview: sa_ic_cr, baseline: sa_ic, reference: passive, range: [7.0, 10.0], unit: m/s}
+  - {id: C1-rsd-11, where: "Conclusion 1", claim: "For a slow-active system, at a speed of 7.5 m/s, an improvement, over the uncorrelated case, of about 11 % in rear suspension deflection is achieved", kind: speed_metric, rule: about, metric: gain_at_speed, criterion: RSD, at_speed: 7.5, preview: sa_ic_cr, baseline: sa_ic, reference: passive, paper_value: 11.0, unit: "%"}
+  - {id: C1-ride-3.5, where: "Conclusion 1", claim: "... along with a degradation in ride quality of about 3.5 %", kind: speed_metric, rule: about, metric: loss_at_speed, criterion: HPA, at_speed: 7.5, preview: sa_ic_cr, baseline: sa_ic, reference: passive, paper_value: 3.5, unit: "%"}
+  - {id: C1-handling-0, where: "Conclusion 1", claim: "... and no effect on handling", kind: speed_metric, rule: negligible, metric: change_at_speed, criteria: [FTD, RTD], at_speed: 7.5, preview: sa_ic_cr, baseline: sa_ic, reference: passive, unit: "%"}
   - {id: C1-comparable, where: "Conclusion 1", claim: "A slow-active suspension system appears to have good performance comparable to that of a fully active system", kind: rms_pairs, rule: comparable, better: [sa_ic], than: [fa_ic], criteria: [FTD, RTD, FSD, RSD, HPA]}
   - {id: C1-damps, where: "Conclusion 1", claim: "It [the slow-active system] damps, very effectively, the body resonances", kind: band_rms, rule: significant, systems: [sa_ic], reference: passive, criterion: HPA, band: body_resonance}
 
@@ -77,12 +84,12 @@ claims:
   - {id: F7-front-no-gain, where: "Section 4.1, Fig 7", claim: "Nevertheless, the application of this combined preview control scheme gives no further improvement in the front wheel station relative to individual wheelbase and look-ahead preview cases", kind: rms_best_other, rule: negligible, system: sa_ic_cr_la, others: [sa_ic_cr, sa_ic_la], criteria: [FTD, FSD], one_sided: better}
 
   # ---- Section 4.1, Fig 8 and conclusion 2 (SA+IC+Cr+LA against preview time, 20 m/s)
-  - {id: F8-all-significant, where: "Section 4.1, Fig 8", claim: "The presence of combined preview actions in the vehicle slow-active suspension significantly reduces the RMS of all vehicle characteristics, compared to a slow-active system without these preview actions (at t_p = 0.4 s here)", kind: preview_gain, rule: significant, criteria: [FTD, RTD, FSD, RSD, HPA], preview_s: 0.4}
-  - {id: F8-optimum, where: "Section 4.1, Fig 8", claim: "There is an optimum preview time beyond which there is no further improvement (from 0.4 s to the end of the sweep here)", kind: preview_saturation, rule: negligible, criteria: [FTD, RTD, FSD, RSD, HPA], from_s: 0.4, one_sided: better}
-  - {id: F8a-RTD-7, where: "Section 4.1, Fig 8(a)", claim: "A reduction of more than 7 % in the RMS of rear tire deflection, with respect to the non-preview case, is achieved with a preview time of 0.3 s", kind: preview_gain, rule: more_than, criteria: [RTD], preview_s: 0.3, paper_value: 7.0}
-  - {id: F8b-SD-10, where: "Section 4.1, Fig 8(b)", claim: "A reduction of more than 10 % in the RMS of suspension deflections is achieved with a preview time of 0.3 s", kind: preview_gain, rule: more_than, criteria: [FSD, RSD], preview_s: 0.3, paper_value: 10.0}
-  - {id: F8c-HPA-7, where: "Section 4.1, Fig 8(c)", claim: "A reduction of more than 7 % in HPA is achieved with a preview time of 0.4 s", kind: preview_gain, rule: more_than, criteria: [HPA], preview_s: 0.4, paper_value: 7.0}
-  - {id: C2-ride-7, where: "Conclusion 2", claim: "In the case of a slow-active system, an improvement of about 7 % in ride comfort is obtained by using the combined preview control strategy over that without preview at a speed of 20 m/s and preview time of 0.4 s", kind: preview_gain, rule: about, criteria: [HPA], preview_s: 0.4, paper_value: 7.0}
+  - {id: F8-all-significant, where: "Section 4.1, Fig 8", claim: "The presence of combined preview actions in the vehicle slow-active suspension significantly reduces the RMS of all vehicle characteristics, compared to a slow-active system without these preview actions (at t_p = 0.4 s here)", kind: preview_gain, system: sa_ic_cr_la, baseline: sa_ic, rule: significant, criteria: [FTD, RTD, FSD, RSD, HPA], preview_s: 0.4}
+  - {id: F8-optimum, where: "Section 4.1, Fig 8", claim: "There is an optimum preview time beyond which there is no further improvement (from 0.4 s to the end of the sweep here)", kind: preview_saturation, system: sa_ic_cr_la, rule: negligible, criteria: [FTD, RTD, FSD, RSD, HPA], from_s: 0.4, one_sided: better}
+  - {id: F8a-RTD-7, where: "Section 4.1, Fig 8(a)", claim: "A reduction of more than 7 % in the RMS of rear tire deflection, with respect to the non-preview case, is achieved with a preview time of 0.3 s", kind: preview_gain, system: sa_ic_cr_la, baseline: sa_ic, rule: more_than, criteria: [RTD], preview_s: 0.3, paper_value: 7.0}
+  - {id: F8b-SD-10, where: "Section 4.1, Fig 8(b)", claim: "A reduction of more than 10 % in the RMS of suspension deflections is achieved with a preview time of 0.3 s", kind: preview_gain, system: sa_ic_cr_la, baseline: sa_ic, rule: more_than, criteria: [FSD, RSD], preview_s: 0.3, paper_value: 10.0}
+  - {id: F8c-HPA-7, where: "Section 4.1, Fig 8(c)", claim: "A reduction of more than 7 % in HPA is achieved with a preview time of 0.4 s", kind: preview_gain, system: sa_ic_cr_la, baseline: sa_ic, rule: more_than, criteria: [HPA], preview_s: 0.4, paper_value: 7.0}
+  - {id: C2-ride-7, where: "Conclusion 2", claim: "In the case of a slow-active system, an improvement of about 7 % in ride comfort is obtained by using the combined preview control strategy over that without preview at a speed of 20 m/s and preview time of 0.4 s", kind: preview_gain, system: sa_ic_cr_la, baseline: sa_ic, rule: about, criteria: [HPA], preview_s: 0.4, paper_value: 7.0}
   - {id: C2-significant, where: "Conclusion 2", claim: "The use of combined preview actions, wheelbase and look-ahead, improves the performance of the actively controlled suspensions significantly", kind: rms_pairs, rule: significant, better: [sa_ic_cr_la, fa_ic_cr_la], than: [sa_ic, fa_ic], criteria: [FTD, RTD, FSD, RSD, HPA]}
   - {id: C2-correlation, where: "Conclusion 2", claim: "It is strongly recommended to consider the use of correlation between front and rear wheel inputs in the design of the LQR of an active suspension system with look-ahead preview to get the optimum performance", kind: rms_pairs, rule: better_than, better: [sa_ic_cr_la, fa_ic_cr_la], than: [sa_ic_la, fa_ic_la], criteria: [FTD, RTD, FSD, RSD, HPA]}
 

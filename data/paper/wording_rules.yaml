@@ -1,40 +1,58 @@
 # Wording rules: how a class of the paper's words becomes a test.
 #
 # Every claim of data/paper/claims.yaml names one rule; no claim carries a
-# tolerance of its own. halfcar.evidence.wording applies them.
+# tolerance of its own. halfcar.evidence.wording applies them, exactly as
+# written here.
 #
-# How they were set: from the words and from the paper's own usage, in one pass,
-# before this ledger's code compared anything with them, but by someone who knew
-# the values of the earlier ledger (per-claim tolerances, rho_R = 1). Against those
-# earlier bands, some rules are looser and some stricter:
-#   looser  up_to       "up to 49 %": +-3 points before, now +-9.8 (20 %)
-#           limited_to  "up to 17 m/s": +-2 m/s before, now +-3.4 (20 %)
-#           negligible  "no effect on handling": 1 % before, now 2 %; "no further
-#                       improvement" (Fig 8): 1 point of improvement before, now 2 %
-#   stricter about      "about 7 %": +-3 points before, now +-1.4; "about 3.5 %": +-2, now +-1;
-#                       "about 11 %": +-3, now +-2.2
-#           comparable  "follows", "as effective as": within a factor 2 or 1.5 before, now 20 %
-#           negligible  "negligible compromise at the wheel hop": at most twice the passive
-#                       spectrum before, now a band RMS at most 2 % higher
-#           in_range    "from 7 to 10 m/s": 1 m/s of slack on each side before, none now
-# With today's values, only two rows pass because a band was loosened, and both are
-# calibrated (rho_R is fitted to them, so they are not counted): F6-peak-49 (52.1 against
-# 49 +- 3 before) and F6-limit-17 in the pade and exact modes (14.8-14.9 against 17 +- 2).
-# No validated verdict depends on a loosened band: C1-handling-0 (0.7 % at most) and
-# F8-optimum (0.5 % at most) pass the earlier bands too. C2-ride-7@paper (9.2 %) passed
-# the earlier +-3 and is "partly" now.
+# When they were written and what was known then (so that "rules before results"
+# is not claimed where it does not hold):
+# - The rules and their bands were set on 2026-12-14, from the words and the
+#   paper's own usage, in one pass before this ledger's code compared anything
+#   with them, but by someone who knew the values of the earlier ledger (its
+#   per-claim tolerances, rho_R = 1). Against those earlier bands, some rules are
+#   looser and some stricter:
+#     looser  up_to       "up to 49 %": +-3 points before, now +-9.8 (20 %)
+#             limited_to  "up to 17 m/s": +-2 m/s before, now +-3.4 (20 %)
+#             negligible  "no effect on handling": 1 % before, now 2 %; "no further
+#                         improvement" (Fig 8): 1 point of improvement before, now 2 %
+#     stricter about      "about 7 %": +-3 points before, now +-1.4; "about 3.5 %": +-2, now +-1;
+#                         "about 11 %": +-3, now +-2.2
+#             comparable  "follows", "as effective as": within a factor 2 or 1.5 before, now 20 %
+#             negligible  "negligible compromise at the wheel hop": at most twice the passive
+#                         spectrum before, now a band RMS at most 2 % higher
+#             in_range    "from 7 to 10 m/s": 1 m/s of slack on each side before, none now
+#   With the values of 2026-12-14, only two rows passed because a band was
+#   loosened, both calibrated (rho_R is fitted to them, so they are not counted):
+#   F6-peak-49 (52.1 against 49 +- 3 before) and F6-limit-17 in the pade and exact
+#   modes (14.8-14.9 against 17 +- 2). No validated verdict depended on a loosened
+#   band: C1-handling-0 (0.7 % at most) and F8-optimum (0.5 % at most) pass the
+#   earlier bands too. C2-ride-7@paper (9.2 %) passed the earlier +-3 and is
+#   "partly" now.
+# - On 2026-12-16 "partly" was made strict, knowing every verdict: until then the
+#   code also granted "partly" when at least half of a sentence's cases passed, and
+#   it counted a frequency range's coverage and each of its edges as separate cases,
+#   although the rule below makes them one test. Both made "partly" easier than this
+#   file said. The change only moves rows from "partly" to "not reproduced"; the
+#   report gives the counts under both definitions (claims.csv, verdict_earlier).
+#   No band or threshold was changed with it.
 #
 # One meaning of "partly" for every row: a claim that fails as stated is
-# "partly" reproduced when it passes the same test made half as demanding
-# (tolerances doubled, thresholds halved, ranges twice as wide, fractions of a
-# band halved) or when at least half of the cases its sentence covers pass as
-# stated; otherwise it is "not reproduced".
+# "partly" reproduced when the same test made half as demanding passes in every
+# case the sentence covers (tolerances doubled, thresholds halved, ranges twice as
+# wide, band fractions halved, edge factors squared); otherwise it is "not
+# reproduced". A case is one application of the rule's test: one system, pair of
+# systems or criterion the sentence covers.
 #
 # margin: the signed distance from our value to the nearest boundary of the
 # reproduced band, in the claim's own unit: positive inside (reproduced),
 # negative outside. A small margin is a fragile verdict.
 
-partly: "fails as stated, but passes the same test made half as demanding (tolerances doubled, thresholds halved, ranges twice as wide, band fractions halved), or passes as stated in at least half of the cases the sentence covers"
+# The same history, for the report's method section.
+history:
+  - {date: "2026-12-14", change: "the rules and their bands written, from the words and the paper's own usage", known: "the earlier ledger's values and per-claim tolerances (rho_R = 1); the bands moved against those are listed in this file's header"}
+  - {date: "2026-12-16", change: "'partly' made strict: the half-as-demanding test must pass in every case, and a frequency range's coverage and edges are one case", known: "every verdict of the ledger; the change only moves rows from partly to not reproduced, and no band or threshold changed with it"}
+
+partly: "fails as stated, but the same test made half as demanding (tolerances doubled, thresholds halved, ranges twice as wide, band fractions halved, edge factors squared) passes in every case the sentence covers"
 
 # Two values closer than this (relative difference of RMS, peaks or settling
 # times, %) are a tie: a difference the "negligible" rule calls negligible
@@ -115,7 +133,7 @@ rules:
     reason: "'Mainly' singles one criterion out among the five of Table 5."
   frequency_range:
     words: "in the frequency range f1 to f2 Hz; above f Hz; at low frequencies; around body resonance; at the wheel-hop frequency"
-    test: "the relation holds on at least min_fraction of the band (log-spaced grid), and each stated edge inside the analysis band lies within a factor edge_factor of where the relation stops holding"
+    test: "one test per system, coverage and edges together: the relation holds on at least min_fraction of the band (log-spaced grid), and each stated edge inside the analysis band lies within a factor edge_factor of where the relation stops holding"
     min_fraction: 0.9
     edge_factor: 1.5
     reason: "The paper reads bands off log-frequency plots: 90 % of the band allows a crossing or two of nearly equal curves, and a factor 1.5 (about half an octave) is what an edge read off a small log plot is good to. Edges are tested so that a band much wider or narrower than stated does not pass."

@@ -283,9 +283,12 @@ def check_keys(entry: Mapping[str, Any], source: str, where: str, allowed: Itera
             raise InputError(source, f"{prefix}{key}", "<missing>", "required key is missing")
 
 
-def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", label: str = "row {n}"):
-    """The rows of a table file (a list of mappings with ``keys``, all required, and unique ids), checked, as
-    ``(where, row)`` pairs; ``where`` names the row (``label`` with ``n`` from 1, and its id) for later messages."""
+def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", label: str = "row {n}",
+               optional: Iterable[str] = ()):
+    """The rows of a table file (a list of mappings with ``keys``, all required, ``optional`` keys allowed too, and
+    unique ids), checked, as ``(where, row)`` pairs; ``where`` names the row (``label`` with ``n`` from 1, and its id)
+    for later messages."""
+    keys, optional = set(keys), set(optional)
     if not isinstance(rows, list):
         raise InputError(source, "<file>", type(rows).__name__, f"must be a list of {what}")
     seen = set()
@@ -293,7 +296,7 @@ def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", 
         where = label.format(n=i + 1, i=i) + (f" ({row.get('id')})" if isinstance(row, Mapping) and row.get("id") else "")
         if not isinstance(row, Mapping):
             raise InputError(source, where, row, "must be a mapping")
-        check_keys(row, source, where, keys, keys)
+        check_keys(row, source, where, keys | optional, keys)
         if row["id"] in seen:
             raise InputError(source, f"{where}.id", row["id"], "must be unique")
         seen.add(row["id"])

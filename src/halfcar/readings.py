@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
-from .params import InputError
+from .params import InputError, is_number
 from .road import check_pade_order
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
@@ -32,6 +32,8 @@ class Readings:
     preview_kernel: ``e^{A_c^T s}`` of eq 83 or the ``e^{A_c s}`` printed in
         eqs 85 and 88 (issue 4).
     pade_order: order of the wheelbase-delay model in the design (issue 5).
+    settling_fraction: a bump response has settled once it stays below this
+        fraction of its own peak ("better damped", section 4.2; entry A12).
     """
 
     driver_side: str = "rear"
@@ -39,6 +41,7 @@ class Readings:
     integral_signal: str = "suspension_deflection"
     preview_kernel: str = "closed_loop_transpose"
     pade_order: int = 2
+    settling_fraction: float = 0.05
 
     def __post_init__(self):
         allowed = {
@@ -55,6 +58,8 @@ class Readings:
             check_pade_order(self.pade_order)
         except InputError as exc:
             raise InputError("readings", "pade_order", self.pade_order, exc.allowed) from None
+        if not (is_number(self.settling_fraction) and 0 < self.settling_fraction < 1):
+            raise InputError("readings", "settling_fraction", self.settling_fraction, "must be a number in (0, 1) (of the peak)")
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any] | None, source: str = "readings") -> "Readings":

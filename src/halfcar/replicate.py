@@ -71,7 +71,7 @@ def bump_table(case: Case, bump: Bump, settings: RunSettings, systems: Sequence[
     designs = designs or Designs(case)
     responses = [bump_response(case, bump, settings.bump_speed, settings.bump_duration, designs.get(s, settings.bump_speed),
                                settings.bump_preview_time) for s in systems]
-    return pd.DataFrame(peak_table(responses)), responses
+    return pd.DataFrame(peak_table(responses, case.readings.settling_fraction)), responses
 
 
 def ledger_tables(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System],

@@ -1,3 +1,18 @@
+# The reading search's tracked snapshot (make diagnosis): the paper run copies its diagnosis beside the ledger,
+# matched to today's verdicts. Named runs (another car) have no reading search of their own.
+READINGS_SNAPSHOT = "report/snapshots/study_readings"
+_have_diagnosis = LAYOUT.run == "paper" and os.path.isfile(f"{READINGS_SNAPSHOT}/provenance.json")
+DIAGNOSIS_SNAPSHOT = {key: ancient(f"{READINGS_SNAPSHOT}/{name}.csv") for key, name in
+                      (("snap_diagnosis", "diagnosis"), ("snap_profile", "rho_r_profile"), ("snap_joint", "rho_r_joint"),
+                       ("snap_effects", "diagnosis_readings"))} if _have_diagnosis else {}
+if _have_diagnosis:
+    DIAGNOSIS_SNAPSHOT["snap_provenance"] = ancient(f"{READINGS_SNAPSHOT}/provenance.json")
+DIAGNOSIS_TABLES = {key: PLAN.table(f"{name}.csv") for key, name in
+                    (("diagnosis", "diagnosis"), ("rho_r_profile", "rho_r_profile"), ("rho_r_joint", "rho_r_joint"),
+                     ("diagnosis_readings", "diagnosis_readings"))} if _have_diagnosis else {}
+REPORT_TABLES.update(DIAGNOSIS_TABLES)
+
+
 EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
 
 
@@ -49,7 +64,9 @@ rule evidence:
         calibration_check=REPORT_TABLES["calibration_check"],
         shapes=REPORT_TABLES["shapes"],
         actuator_cost=REPORT_TABLES["actuator_cost"],
+        **DIAGNOSIS_SNAPSHOT,
     output:
+        **DIAGNOSIS_TABLES,
         claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
         claims_md=PLAN.table("claims.md"),
         register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),

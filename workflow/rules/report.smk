@@ -17,6 +17,8 @@ rule report:
         study=ancient(glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv")),
         study_provenance=ancient(glob.glob(f"{STUDY_SNAPSHOT}/provenance.json")),
         wording_rules=DATA["wording_rules"],
+        claims_file=DATA["claims"],
+        snapshots=ancient(glob.glob("report/snapshots/*/provenance.json")),
     output:
         md=f"{LAYOUT.report}/report.md",
         tex=f"{LAYOUT.report}/report.tex",

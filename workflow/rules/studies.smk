@@ -1,21 +1,18 @@
-# Studies: populations of cars (data/studies/<name>.yaml), fanned out in chunks of
-# chunk_size cars, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
-from halfcar.glue.studies import load_study, study_names
+# Studies: populations of cars, or of readings (data/studies/<name>.yaml), fanned out in chunks of
+# chunk_size members, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
+from halfcar.glue.studies import READINGS, load_study, study_names
 
-STUDIES = {name: load_study(f"data/studies/{name}.yaml", config["vehicle"], config["band_hz"]) for name in study_names()}
+STUDIES = {name: load_study(f"data/studies/{name}.yaml", config) for name in study_names()}
 STUDY_OUT = "report/studies"
+STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
 
 
 rule study_chunk:
-    """One chunk of a study's cars: every car's ledger verdicts and headline improvements."""
+    """One chunk of a study's members: every member's ledger verdicts and headline improvements."""
     input:
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
-        vehicle=DATA["vehicle"],
-        road=DATA["road"],
-        weights=DATA["weights"],
-        bump=DATA["bump"],
-        **EVIDENCE_FILES,
+        **STUDY_DATA,
     output:
         verdicts=PLAN.derived("studies/{study}/chunk_{chunk}_verdicts.csv"),
         cars=PLAN.derived("studies/{study}/chunk_{chunk}_cars.csv"),
@@ -25,7 +22,7 @@ rule study_chunk:
     params:
         **CASE,
         **NOMINAL,
-        **settings("speeds", "preview_times"),
+        **settings("speeds", "preview_times", "rho_r_candidates"),
         **BUMP,
         candidates=config["rho_r_candidates"],
     log:
@@ -36,36 +33,78 @@ rule study_chunk:
         "../scripts/study_chunk.py"
 
 
-for _name, _study in STUDIES.items():
+def study_chunks(name, what):
+    return [PLAN.derived(f"studies/{name}/chunk_{i}_{what}.csv") for i in range(STUDIES[name]["chunks"])]
 
-    rule:
-        name:
-            f"study_{_name}"
-        input:
-            code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
-            study=f"data/studies/{_name}.yaml",
-            verdicts=[PLAN.derived(f"studies/{_name}/chunk_{i}_verdicts.csv") for i in range(_study["chunks"])],
-            cars=[PLAN.derived(f"studies/{_name}/chunk_{i}_cars.csv") for i in range(_study["chunks"])],
-            **DATA,
-        output:
-            robustness=report(f"{STUDY_OUT}/{_name}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
-            cars=f"{STUDY_OUT}/{_name}/cars.csv",
-            distributions=f"{STUDY_OUT}/{_name}/distributions.csv",
-            convergence=f"{STUDY_OUT}/{_name}/convergence.csv",
-            png=f"{STUDY_OUT}/{_name}/fractions.png",
-            pdf=f"{STUDY_OUT}/{_name}/fractions.pdf",
-            md=f"{STUDY_OUT}/{_name}/report.md",
-            provenance=f"{STUDY_OUT}/{_name}/provenance.json",
-        params:
-            **CASE,
-            **NOMINAL,
-            name=_name,
-            git=GIT,
-            settings=SETTINGS,
-            shown=PLAN.figure_systems["fig5"],
-        log:
-            f"{LOGS}/study_{_name}.log",
-        conda:
-            CONDA_ENV
-        script:
-            "../scripts/study_report.py"
+
+for _name, _study in STUDIES.items():
+    if _study["population"]["kind"] == READINGS:
+
+        rule:
+            name:
+                f"study_{_name}"
+            input:
+                code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
+                study=f"data/studies/{_name}.yaml",
+                verdicts=study_chunks(_name, "verdicts"),
+                cars=study_chunks(_name, "cars"),
+                **DATA,
+            output:
+                diagnosis=f"{STUDY_OUT}/{_name}/diagnosis.csv",
+                effects=f"{STUDY_OUT}/{_name}/diagnosis_readings.csv",
+                profile=f"{STUDY_OUT}/{_name}/rho_r_profile.csv",
+                joint=f"{STUDY_OUT}/{_name}/rho_r_joint.csv",
+                variants=f"{STUDY_OUT}/{_name}/variants.csv",
+                verdicts=f"{STUDY_OUT}/{_name}/verdicts.csv",
+                png=f"{STUDY_OUT}/{_name}/rho_r_profile.png",
+                pdf=f"{STUDY_OUT}/{_name}/rho_r_profile.pdf",
+                md=f"{STUDY_OUT}/{_name}/report.md",
+                provenance=f"{STUDY_OUT}/{_name}/provenance.json",
+            params:
+                **CASE,
+                **settings("rho_r_candidates"),
+                name=_name,
+                data_keys=list(DATA),
+                git=GIT,
+                settings=SETTINGS,
+            log:
+                f"{LOGS}/study_{_name}.log",
+            conda:
+                CONDA_ENV
+            script:
+                "../scripts/study_diagnosis.py"
+
+    else:
+
+        rule:
+            name:
+                f"study_{_name}"
+            input:
+                code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
+                study=f"data/studies/{_name}.yaml",
+                verdicts=study_chunks(_name, "verdicts"),
+                cars=study_chunks(_name, "cars"),
+                **DATA,
+            output:
+                robustness=report(f"{STUDY_OUT}/{_name}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
+                cars=f"{STUDY_OUT}/{_name}/cars.csv",
+                distributions=f"{STUDY_OUT}/{_name}/distributions.csv",
+                convergence=f"{STUDY_OUT}/{_name}/convergence.csv",
+                png=f"{STUDY_OUT}/{_name}/fractions.png",
+                pdf=f"{STUDY_OUT}/{_name}/fractions.pdf",
+                md=f"{STUDY_OUT}/{_name}/report.md",
+                provenance=f"{STUDY_OUT}/{_name}/provenance.json",
+            params:
+                **CASE,
+                **NOMINAL,
+                **settings("rho_r_candidates"),
+                name=_name,
+                git=GIT,
+                settings=SETTINGS,
+                shown=PLAN.figure_systems["fig5"],
+            log:
+                f"{LOGS}/study_{_name}.log",
+            conda:
+                CONDA_ENV
+            script:
+                "../scripts/study_report.py"

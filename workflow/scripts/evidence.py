@@ -2,6 +2,7 @@
 import pandas as pd
 
 from halfcar.evidence.claims import Tables, check_claims, verdict_counts
+from halfcar.evidence.diagnosis import matched_to_ledger
 from halfcar.evidence.register import Context, build_register
 from halfcar.evidence.sensitivity import hpa_readings
 from halfcar.evidence.wording import load_rules
@@ -31,6 +32,10 @@ def main(sm, log):
     write_csv(sm.output.register, register)
     write_csv(sm.output.sensitivity, runs)
     write_text(sm.output.register_md, markdown_table(register[["id", "reading_chosen", "effect"]]) + "\n")
+    if "diagnosis" in sm.output.keys():  # the paper run, beside the reading search's snapshot
+        write_csv(sm.output.diagnosis, matched_to_ledger(pd.read_csv(i.snap_diagnosis), ledger), allow_missing=True)
+        for key, snap in (("rho_r_profile", "snap_profile"), ("rho_r_joint", "snap_joint"), ("diagnosis_readings", "snap_effects")):
+            write_csv(sm.output[key], pd.read_csv(i[snap]), allow_missing=True)
 
 
 job(snakemake, main)  # noqa: F821

@@ -10,6 +10,7 @@ from halfcar.glue.dag import Plan
 from halfcar.glue.io import write_json, write_text
 from halfcar.glue.job import job
 from halfcar.glue.provenance import provenance
+from halfcar.glue.snapshots import describe, statuses
 from halfcar.params import read_yaml_document
 from halfcar.presentation.report import context, render
 
@@ -22,11 +23,13 @@ def main(sm, log):
     plan = Plan(sm.config)
     tables = {key: pd.read_csv(sm.input[key]) for key in sm.params.tables}
     ledger = tables["claims"]
-    evidence = ledger_summary(ledger, read_yaml_document(sm.input.wording_rules, "wording rules"))
+    evidence = ledger_summary(ledger, read_yaml_document(sm.input.wording_rules, "wording rules"), read_yaml_document(sm.input.claims_file, "claims"),
+                              tables.get("diagnosis"))
     folder = sm.params.layout["report"]
     figures = [{"file": f.file, "section": f.section, "caption": caption(Path(f"workflow/report/{f.file}.rst")),
                 "path": os.path.relpath(plan.figure_paths(f)[0], folder)} for f in plan.figures]
     extras = {"bench": {p.stem: json.loads(p.read_text()) for p in map(Path, sm.input.bench)},
+              "snapshots": {s["name"]: {**s, "text": describe(s)} for s in statuses()},
               "study": pd.read_csv(sm.input.study[0]) if sm.input.study else None,
               "study_settings": json.loads(Path(sm.input.study_provenance[0]).read_text())["settings"]["study"]
               if sm.input.study_provenance else None}

@@ -35,7 +35,7 @@ def main(sm, log):
                                     **resp.outputs}))
         log.info("%s: dt %.4g s, %d steps", s.id, resp.dt, resp.time.size - 1)
     write_csv(sm.output.histories, pd.concat(frames, ignore_index=True))
-    write_csv(sm.output.peaks, pd.DataFrame(peak_table(responses)))
+    write_csv(sm.output.peaks, pd.DataFrame(peak_table(responses, case.readings.settling_fraction)))
     write_csv(sm.output.checks, pd.DataFrame(checks))
 
 

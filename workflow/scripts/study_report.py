@@ -16,7 +16,7 @@ from halfcar.systems import load_systems
 
 def main(sm, log):
     i, p = sm.input, sm.params
-    study = load_study(i.study, i.vehicle, p.band_hz)
+    study = load_study(i.study, {**p, **{k: i[k] for k in ("vehicle", "road", "weights", "ambiguities")}})
     verdicts = pd.concat([pd.read_csv(f) for f in i.verdicts], ignore_index=True)
     cars = pd.concat([pd.read_csv(f) for f in i.cars], ignore_index=True)
     cars["reason"] = cars["reason"].fillna("")

@@ -14,7 +14,7 @@ verdicts move when the roles of the two subsets are swapped.
 from __future__ import annotations
 
 import math
-from typing import Any, Iterable, Mapping
+from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -22,8 +22,8 @@ import pandas as pd
 from ..case import Case
 from ..evaluation import EVALUATION_MODES, speed_sweep
 from ..systems import System
-from .claims import Tables, calibration_subset, check_claims
-from .claims_file import SA_WHEELBASE
+from .claims import Tables, check_claims
+from .claims_file import searched_calibration, swept_systems
 from .wording import Rules
 
 FIT, HELD_OUT = "fit", "held_out"
@@ -48,11 +48,17 @@ def half_width(claim: Mapping[str, Any], rules: Rules) -> float:
     return max(rules.tie_pct, 1.0)
 
 
-def sweep_tables(case: Case, speeds: Iterable[float], systems: Mapping[str, System],
-                 reference: Mapping[str, pd.DataFrame] | None = None) -> dict[str, pd.DataFrame]:
-    """Speed sweeps of the wheelbase-preview claims' systems (``reference`` supplies those that do not depend on rho_R)."""
+def subsets(document: Mapping[str, Any]) -> tuple[set[str], set[str]]:
+    """The claim ids rho_R is fitted to and those it predicts (the searched calibration of the claims file)."""
+    cal = searched_calibration(document)
+    return set(cal.get(FIT, [])), set(cal.get(HELD_OUT, []))
+
+
+def sweep_tables(case: Case, speeds: Iterable[float], systems: Mapping[str, System], ids: Sequence[str],
+                 document: Mapping[str, Any], reference: Mapping[str, pd.DataFrame] | None = None) -> dict[str, pd.DataFrame]:
+    """Speed sweeps of the systems the claims ``ids`` read (``reference`` supplies those that do not depend on rho_R)."""
     out = dict(reference or {})
-    for sid in SA_WHEELBASE:
+    for sid in swept_systems(document, set(ids))["speed"]:
         if sid not in out:
             out[sid] = speed_sweep(systems[sid], case, speeds)
     return out
@@ -76,12 +82,14 @@ def search(case: Case, candidates: Iterable[float], speeds: Iterable[float], doc
     of the calibration claims under each candidate (long).
     """
     speeds = list(speeds)
-    passive = speed_sweep(systems["passive"], case, speeds)  # the passive car does not depend on rho_R
-    fit, held = calibration_subset(document, FIT), calibration_subset(document, HELD_OUT)
+    fit, held = subsets(document)
+    # the passive car and the fully active designs do not depend on the slow-active rho_R
+    fixed = {sid: speed_sweep(systems[sid], case, speeds) for sid in swept_systems(document, fit | held)["speed"]
+             if systems[sid].plant != "slow_active"}
     rows, details = [], []
     for rho in candidates:
         c = case.with_weight("slow_active", rhoR=float(rho))
-        sweeps = sweep_tables(c, speeds, systems, {"passive": passive})
+        sweeps = sweep_tables(c, speeds, systems, sorted(fit | held), document, fixed)
         tables = Tables.from_frames(systems, speed=sweeps)
         ledger = check_claims(document, tables, rules, EVALUATION_MODES, only=fit | held)
         ledger.insert(0, "rhoR", float(rho))

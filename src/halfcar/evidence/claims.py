@@ -4,9 +4,10 @@ Claims are data (``data/paper/claims.yaml``). Each names a ``kind`` (which
 quantity is computed, by one checker below, from the pipeline's tables) and a
 ``rule`` (how the paper's words are judged, :mod:`halfcar.evidence.wording`).
 Kinds that depend on the evaluation road give one row per evaluation mode
-(``<id>@paper``, ``@pade``, ``@exact``). Claims in the calibration subset of
-the file are ``calibrated`` (the slow-active rho_R was fitted to them) and the
-rest ``validated``; only validated rows count as evidence.
+(``<id>@paper``, ``@pade``, ``@exact``). Claims a calibration of the file was
+fitted to (the slow-active rho_R, the seat side) are ``calibrated`` and the
+rest ``validated``; only validated rows count as evidence. Every system, speed
+and preview time a checker reads comes from its claim.
 """
 
 from __future__ import annotations
@@ -20,12 +21,12 @@ import pandas as pd
 
 from ..criteria import CRITERIA
 from ..road import EVALUATION_MODES
-from ..systems import System, with_tag
-from .claims_file import BAND_7_10, PREVIEW_BASELINE, PREVIEW_SYSTEM, SPEED_7P5
+from ..systems import System
+from .claims_file import calibrations
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 
 CLAIM_COLUMNS = ["id", "claim", "paper_value", "reproduced_value", "unit", "tolerance", "verdict", "basis", "margin", "note",
-                 "rule", "cases"]
+                 "rule", "cases", "verdict_earlier"]
 CALIBRATED, VALIDATED = "calibrated", "validated"
 
 
@@ -38,7 +39,7 @@ class Tables:
     rms: dict  # (system, mode) -> {criterion: rms}
     psd: dict  # (system, mode) -> (f_hz, {criterion: psd})
     speed: dict  # system -> mode -> (speeds, {criterion: rms})
-    preview: dict  # mode -> (preview_s, {criterion: rms})
+    preview: dict  # (system, mode) -> (preview_s, {criterion: rms})
     bump: dict  # (system, signal) -> row
     systems: Mapping[str, System]
     band_hz: tuple[float, float] = (0.1, 30.0)
@@ -60,10 +61,9 @@ class Tables:
                 sub = sub.sort_values("speed")
                 speed_d[sid][mode] = (sub.speed.to_numpy(), {c: sub[c].to_numpy() for c in CRITERIA})
         prev_d = {}
-        preview = preview[preview.system == PREVIEW_SYSTEM] if "system" in preview else preview
-        for mode, sub in preview.groupby("mode", sort=False):
+        for key, sub in preview.groupby(["system", "mode"], sort=False):
             sub = sub.sort_values("preview_s")
-            prev_d[mode] = (sub.preview_s.to_numpy(), {c: sub[c].to_numpy() for c in CRITERIA})
+            prev_d[key] = (sub.preview_s.to_numpy(), {c: sub[c].to_numpy() for c in CRITERIA})
         bump_d = {(r["system"], r["signal"]): r for r in bump.to_dict("records")}
         f = next(iter(psd_d.values()))[0] if psd_d else np.array([0.1, 30.0])  # the analysis band
         return cls(table4, table5, rms_d, psd_d, speed_d, prev_d, bump_d, systems, (float(f[0]), float(f[-1])))
@@ -83,27 +83,16 @@ class Tables:
 # --------------------------------------------------------------------------- helpers
 
 
-def resolve(spec: str | Sequence[str], systems: Mapping[str, System]) -> list[str]:
-    """System ids of a claim's list: ids, or ``"tag:<figure> [plant]"`` for the systems a figure shows."""
-    if isinstance(spec, str):
-        parts = spec.split()
-        if not parts[0].startswith("tag:"):
-            return [spec]
-        tag, plant = parts[0][4:], parts[1] if len(parts) > 1 else None
-        return [s.id for s in with_tag(tag, systems) if s.controlled and (plant is None or s.plant == plant)]
-    return list(spec)
+def as_list(spec: str | Sequence[str]) -> list[str]:
+    """A claim's system (or criterion) list: one id or several."""
+    return [spec] if isinstance(spec, str) else list(spec)
 
 
 def pairs_of(claim: Mapping, systems: Mapping[str, System]) -> list[tuple[str, str]]:
-    """The (better, than) pairs a sentence covers: all combinations, or matched (by preview configuration
-    when the lists come from figure tags, by position otherwise)."""
-    better, than = resolve(claim["better"], systems), resolve(claim["than"], systems)
+    """The (better, than) pairs a sentence covers: every combination with ``pairs: all``, else matched by position."""
+    better, than = as_list(claim["better"]), as_list(claim["than"])
     if claim.get("pairs") == "all":
         return [(b, t) for b in better for t in than if b != t]
-    if isinstance(claim["better"], str) and isinstance(claim["than"], str):
-        key = lambda sid: (systems[sid].wheelbase, systems[sid].pade_order, systems[sid].look_ahead)  # noqa: E731
-        by_key = {key(t): t for t in than}
-        return [(b, by_key[key(b)]) for b in better if key(b) in by_key]
     if len(better) != len(than):
         raise ValueError(f"claim {claim['id']}: 'better' and 'than' lists differ in length ({better} vs {than})")
     return list(zip(better, than))
@@ -130,7 +119,8 @@ def band_mean_square(f: np.ndarray, S: np.ndarray, band: tuple[float, float]) ->
 def row(claim: Mapping, suffix: str, j: Judgement, unit: str, note: str) -> dict:
     return {"id": claim["id"] + suffix, "claim": claim["claim"], "paper_value": j.paper, "reproduced_value": j.value,
             "unit": unit, "tolerance": j.tolerance, "verdict": j.verdict, "basis": "", "margin": j.margin,
-            "note": f"{claim.get('where', '')}. {note}".strip(), "rule": claim["rule"], "cases": j.holding}
+            "note": f"{claim.get('where', '')}. {note}".strip(), "rule": claim["rule"], "cases": j.holding,
+            "verdict_earlier": j.earlier_verdict}
 
 
 def case_note(j: Judgement) -> str:
@@ -172,47 +162,67 @@ def _transition(f: np.ndarray, holds: np.ndarray, edge: float, upward: bool) -> 
     return float(f[i])
 
 
+def relation_holds(ratio: np.ndarray, relation: str, rules: Rules, cid: str) -> np.ndarray:
+    """Where a PSD ratio (system / reference) satisfies the claim's relation: below, above or comparable
+    (the amplitude spectra within the ``comparable`` tolerance)."""
+    if relation == "below":
+        return ratio < 1.0
+    if relation == "above":
+        return ratio > 1.0
+    if relation == "comparable":
+        return np.abs(np.sqrt(ratio) - 1.0) <= rules["comparable"]["tolerance_pct"] / 100.0
+    raise ValueError(f"claim {cid}: relation {relation!r} is not below, above or comparable")
+
+
+def frequency_range_case(who: str, f: np.ndarray, holds: np.ndarray, band: tuple[float, float], stated: bool,
+                         analysis_band: tuple[float, float], rules: Rules) -> Case:
+    """One system's ``frequency_range`` test, coverage and edges together (one case, as the rule defines it).
+
+    Passes as stated when the relation holds on at least ``min_fraction`` of the band (log-spaced points) and
+    every stated edge inside the analysis band lies within a factor ``edge_factor`` of where the relation
+    stops holding; half as demanding: half the fraction and the factor squared (twice the distance in octaves).
+    The margin, in % of the band's log width, is the smaller of the coverage's and the worst edge's.
+    """
+    p = rules["frequency_range"]
+    f1, f2 = band
+    inside = (f >= f1) & (f <= f2)
+    frac = 100.0 * float(holds[inside].mean())
+    need = 100.0 * p["min_fraction"]
+    coverage = Case(f"{who} coverage", frac, REPRODUCED if frac >= need else PARTLY if frac >= need / 2 else NOT, frac - need,
+                    f"holds on {frac:.0f} % of {f1:g}-{f2:g} Hz")
+    octaves = math.log2(f2 / f1)
+    allowed = math.log2(p["edge_factor"])
+    parts = [coverage]
+    for edge, upward in ((f1, False), (f2, True)):
+        if not stated or edge <= analysis_band[0] * 1.0001 or edge >= analysis_band[1] * 0.9999:
+            continue  # named bands state no edges; an edge at the end of the analysis band is the plot's end
+        g = _transition(f, holds, edge, upward)
+        off = abs(math.log2(g / edge))
+        verdict = REPRODUCED if off <= allowed else PARTLY if off <= 2 * allowed else NOT
+        parts.append(Case(f"{who} edge {edge:g} Hz", g, verdict, 100.0 * (allowed - off) / octaves,
+                          f"edge {edge:g} Hz found at {g:.3g} Hz"))
+    verdict, margin = combine(parts)
+    return Case(who, frac, verdict, margin, f"{who}: " + "; ".join(c.text for c in parts), tuple(parts))
+
+
 def check_psd_band(claim, T: Tables, rules: Rules, mode) -> dict:
     p = rules["frequency_range"]
-    (f1, f2), stated = band_of(claim, rules)
-    c = claim["criterion"]
+    band, stated = band_of(claim, rules)
+    c, rel = claim["criterion"], claim["relation"]
     cases = []
     for sid in claim["systems"]:
         f, S = T.psd[(sid, mode)]
         _, R = T.psd[(claim["reference"], mode)]
-        ratio = S[c] / R[c]
-        rel = claim["relation"]
-        if rel == "below":
-            holds = ratio < 1.0
-        elif rel == "above":
-            holds = ratio > 1.0
-        elif rel == "comparable":
-            holds = np.abs(np.sqrt(ratio) - 1.0) <= rules["comparable"]["tolerance_pct"] / 100.0
-        else:
-            raise ValueError(f"claim {claim['id']}: relation {rel!r} is not below, above or comparable")
-        inside = (f >= f1) & (f <= f2)
-        frac = 100.0 * float(holds[inside].mean())
-        need = 100.0 * p["min_fraction"]
-        verdict, margin = (REPRODUCED, frac - need) if frac >= need else ((PARTLY if frac >= need / 2 else NOT), frac - need)
+        holds = relation_holds(S[c] / R[c], rel, rules, claim["id"])
         who = label(sid, T.systems)
-        cases.append(Case(f"{who} coverage", frac, verdict, margin, f"{who}: holds on {frac:.0f} % of {f1:g}-{f2:g} Hz"))
-        octaves = math.log2(f2 / f1)
-        allowed = math.log2(p["edge_factor"])
-        for edge, upward in ((f1, False), (f2, True)):
-            if not stated or edge <= T.band_hz[0] * 1.0001 or edge >= T.band_hz[1] * 0.9999:
-                continue  # named bands state no edges; an edge at the end of the analysis band is the plot's end
-            g = _transition(f, holds, edge, upward)
-            off = abs(math.log2(g / edge))
-            m = 100.0 * (allowed - off) / octaves  # in % of the band's log width, like the coverage
-            v = REPRODUCED if off <= allowed else (PARTLY if off <= 2 * allowed else NOT)
-            cases.append(Case(f"{who} edge {edge:g} Hz", g, v, m, f"{who}: edge {edge:g} Hz found at {g:.3g} Hz"))
-        if claim.get("strength") == "significant":
-            impr = 100.0 * (1.0 - math.sqrt(band_mean_square(f, S[c], (f1, f2)) / band_mean_square(f, R[c], (f1, f2))))
+        cases.append(frequency_range_case(who, f, holds, band, stated, T.band_hz, rules))
+        if claim.get("strength") == "significant":  # "remarkable", "significant": a second rule's test, its own case
+            impr = 100.0 * (1.0 - math.sqrt(band_mean_square(f, S[c], band) / band_mean_square(f, R[c], band)))
             v, m, _, _ = judge_value(rules, "significant", impr)
             cases.append(Case(f"{who} band RMS", impr, v, m, f"{who}: band RMS {impr:+.1f} % vs {label(claim['reference'], T.systems)}"))
     verdict, margin = combine(cases)
     j = Judgement(verdict, margin, f">= {100 * p['min_fraction']:.0f} % of band, edges within x{p['edge_factor']:g}",
-                  f"{rel} {f1:g}-{f2:g} Hz", ", ".join(f"{cs.value:.3g}" for cs in cases), cases)
+                  f"{rel} {band[0]:g}-{band[1]:g} Hz", "; ".join(cs.text for cs in cases), cases)
     return row(claim, suffix(mode), j, "% of band", "; ".join(cs.text + f" ({cs.verdict})" for cs in cases))
 
 
@@ -324,75 +334,109 @@ def limit_speed(speeds: np.ndarray, gain: np.ndarray, threshold: float) -> tuple
     return float(speeds[i] + frac * (speeds[i + 1] - speeds[i])), ""
 
 
-def wheelbase_quantities(T: Tables, mode: str, threshold: float) -> dict:
-    """The Fig 6 / conclusion 1 quantities of SA+IC+Cr against SA+IC and passive, from the speed sweeps."""
-    sp, passive = _sweep(T, "passive", mode)
-    s1, ic = _sweep(T, "sa_ic", mode)
-    s2, cr = _sweep(T, "sa_ic_cr", mode)
-    if not (np.array_equal(sp, s1) and np.array_equal(sp, s2)):
-        raise ValueError("the speed sweeps of passive, sa_ic and sa_ic_cr use different speeds")
-    impr = 100.0 * (1.0 - cr["RSD"] / passive["RSD"])
-    gains = {c: 100.0 * (1.0 - cr[c] / ic[c]) for c in CRITERIA}
-    band = (sp >= BAND_7_10[0]) & (sp <= BAND_7_10[1])
-    i75 = np.nonzero(np.isclose(sp, SPEED_7P5))[0]
-    if not i75.size:
-        raise KeyError(f"the speed sweep has no {SPEED_7P5:g} m/s (conclusion 1)")
-    i75 = int(i75[0])
-    limit, note = limit_speed(sp, gains["RSD"], threshold)
-    return {
-        "limit_speed": (limit, note),
-        "rsd_peak_7_10": (float(impr[band].max()), f"at {sp[band][np.argmax(impr[band])]:g} m/s"),
-        "rsd_peak_speed": (float(sp[int(np.argmax(impr))]), f"best RSD improvement over passive {impr.max():.1f} %"),
-        "cr_rsd_gain_7p5": (float(gains["RSD"][i75]), ""),
-        "cr_ride_loss_7p5": (float(-gains["HPA"][i75]), ""),
-        "gains_7p5": {c: float(g[i75]) for c, g in gains.items()},
-    }
+@dataclass(frozen=True)
+class WheelbaseSweeps:
+    """The speed sweeps a Fig 6 / conclusion 1 claim reads: its design with wheelbase preview, the one without,
+    and the passive reference, on one speed grid (m/s)."""
+
+    speeds: np.ndarray
+    preview: Mapping[str, np.ndarray]
+    baseline: Mapping[str, np.ndarray]
+    reference: Mapping[str, np.ndarray]
+    names: tuple[str, str, str]
+
+    @classmethod
+    def of(cls, claim: Mapping, T: Tables, mode: str) -> "WheelbaseSweeps":
+        ids = (claim["preview"], claim["baseline"], claim["reference"])
+        grids, values = zip(*(_sweep(T, sid, mode) for sid in ids))
+        if not all(np.array_equal(grids[0], g) for g in grids[1:]):
+            raise ValueError(f"claim {claim['id']}: the speed sweeps of {', '.join(ids)} use different speeds")
+        return cls(grids[0], *values, tuple(label(s, T.systems) for s in ids))
+
+    def gain(self, criterion: str) -> np.ndarray:
+        """Improvement of the preview design over the baseline (%)."""
+        return 100.0 * (1.0 - self.preview[criterion] / self.baseline[criterion])
+
+    def improvement(self, criterion: str) -> np.ndarray:
+        """Improvement of the preview design over the reference (%)."""
+        return 100.0 * (1.0 - self.preview[criterion] / self.reference[criterion])
+
+    def at(self, speed: float, claim_id: str) -> int:
+        hit = np.nonzero(np.isclose(self.speeds, speed))[0]
+        if not hit.size:
+            raise KeyError(f"claim {claim_id}: the speed sweep has no {speed:g} m/s")
+        return int(hit[0])
+
+
+def _value_metric(claim, w: WheelbaseSweeps, rules: Rules) -> tuple[float, str]:
+    """The single-valued speed metrics: value in the claim's unit and a note."""
+    metric, c = claim["metric"], claim["criterion"]
+    pre, base, ref = w.names
+    if metric == "limit_speed":
+        return limit_speed(w.speeds, w.gain(c), rules["significant"]["threshold_pct"])
+    if metric == "peak_improvement":
+        lo, hi = claim["over_speeds"]
+        inside = (w.speeds >= lo) & (w.speeds <= hi)
+        impr = w.improvement(c)[inside]
+        return float(impr.max()), f"{c} of {pre} over {ref}, best at {w.speeds[inside][np.argmax(impr)]:g} m/s"
+    if metric == "peak_speed":
+        impr = w.improvement(c)
+        return float(w.speeds[int(np.argmax(impr))]), f"best {c} improvement of {pre} over {ref}: {impr.max():.1f} %"
+    i = w.at(claim["at_speed"], claim["id"])
+    if metric == "gain_at_speed":
+        return float(w.gain(c)[i]), f"{c} of {pre} over {base} at {claim['at_speed']:g} m/s"
+    if metric == "loss_at_speed":
+        return float(-w.gain(c)[i]), f"{c} loss of {pre} against {base} at {claim['at_speed']:g} m/s"
+    raise ValueError(f"claim {claim['id']}: speed metric {metric!r} is not single-valued")
 
 
 def check_speed_metric(claim, T: Tables, rules: Rules, mode) -> dict:
-    q = wheelbase_quantities(T, mode, rules["significant"]["threshold_pct"])
+    w = WheelbaseSweeps.of(claim, T, mode)
     metric, rule = claim["metric"], claim["rule"]
-    if metric == "cr_handling_change_7p5":
-        changes = [(c, -q["gains_7p5"][c]) for c in ("FTD", "RTD")]
-        j = judge_cases(rules, rule, changes)
-        return row(claim, suffix(mode), j, claim["unit"], "SA+IC+Cr against SA+IC at 7.5 m/s: " + case_note(j))
-    if metric == "gains_7p5":
-        gains = q["gains_7p5"]
+    pre, base, _ = w.names
+    if metric == "change_at_speed":
+        i = w.at(claim["at_speed"], claim["id"])
+        j = judge_cases(rules, rule, [(c, -float(w.gain(c)[i])) for c in claim["criteria"]])
+        return row(claim, suffix(mode), j, claim["unit"], f"{pre} against {base} at {claim['at_speed']:g} m/s: " + case_note(j))
+    if metric == "lead_at_speed":
+        i = w.at(claim["at_speed"], claim["id"])
+        gains = {c: float(w.gain(c)[i]) for c in CRITERIA}
         named = claim["criterion"]
         lead = gains[named] - max(v for c, v in gains.items() if c != named)
-        verdict, margin, tol, paper = judge_value(rules, rule, lead)
+        verdict, margin, tol, _ = judge_value(rules, rule, lead)
         shown = ", ".join(f"{c} {v:+.1f}" for c, v in gains.items())
         j = Judgement(verdict, margin, tol, f"mainly {named}", f"{lead:+.1f}")
-        return row(claim, suffix(mode), j, claim["unit"], f"gains of SA+IC+Cr over SA+IC at 7.5 m/s: {shown} %; lead of {named} {lead:+.1f} pp")
-    value, note = q[metric]
+        return row(claim, suffix(mode), j, claim["unit"],
+                   f"gains of {pre} over {base} at {claim['at_speed']:g} m/s: {shown} %; lead of {named} {lead:+.1f} pp")
+    value, note = _value_metric(claim, w, rules)
     paper = claim.get("range", claim.get("paper_value"))
     verdict, margin, tol, paper_text = judge_value(rules, rule, value, paper)
     j = Judgement(verdict, margin, tol, paper_text, fmt(value))
     return row(claim, suffix(mode), j, claim["unit"], note)
 
 
-def _preview_improvement(T: Tables, mode: str, tp: float) -> dict:
-    times, rms = T.preview[mode]
+def _preview_curve(T: Tables, claim: Mapping, mode: str, tp: float) -> tuple[np.ndarray, dict, int]:
+    try:
+        times, rms = T.preview[(claim["system"], mode)]
+    except KeyError:
+        raise KeyError(f"claim {claim['id']}: no preview sweep of {claim['system']} ({mode})") from None
     hit = np.nonzero(np.isclose(times, tp))[0]
     if not hit.size:
-        raise KeyError(f"the preview sweep has no row at t_p = {tp:g} s ({mode})")
-    base = T.rms[(PREVIEW_BASELINE, mode)]
-    return {c: 100.0 * (1.0 - rms[c][hit[0]] / base[c]) for c in CRITERIA}
+        raise KeyError(f"claim {claim['id']}: the preview sweep has no row at t_p = {tp:g} s ({mode})")
+    return times, rms, int(hit[0])
 
 
 def check_preview_gain(claim, T: Tables, rules: Rules, mode) -> dict:
-    impr = _preview_improvement(T, mode, claim["preview_s"])
-    j = judge_cases(rules, claim["rule"], [(c, impr[c]) for c in claim["criteria"]], claim.get("paper_value"))
-    return row(claim, suffix(mode), j, "%", f"SA+IC+Cr+LA over SA+IC at t_p = {claim['preview_s']:g} s: "
-               + ", ".join(f"{c} {impr[c]:+.1f} %" for c in claim["criteria"]))
+    _, rms, i = _preview_curve(T, claim, mode, claim["preview_s"])
+    base = T.rms[(claim["baseline"], mode)]
+    impr = {c: 100.0 * (1.0 - rms[c][i] / base[c]) for c in claim["criteria"]}
+    j = judge_cases(rules, claim["rule"], list(impr.items()), claim.get("paper_value"))
+    return row(claim, suffix(mode), j, "%", f"{label(claim['system'], T.systems)} over {label(claim['baseline'], T.systems)} "
+               f"at t_p = {claim['preview_s']:g} s: " + ", ".join(f"{c} {v:+.1f} %" for c, v in impr.items()))
 
 
 def check_preview_saturation(claim, T: Tables, rules: Rules, mode) -> dict:
-    times, rms = T.preview[mode]
-    hit = np.nonzero(np.isclose(times, claim["from_s"]))[0]
-    if not hit.size:
-        raise KeyError(f"the preview sweep has no row at t_p = {claim['from_s']:g} s ({mode})")
-    i = int(hit[0])
+    times, rms, i = _preview_curve(T, claim, mode, claim["from_s"])
     gains = [(c, 100.0 * (1.0 - rms[c][-1] / rms[c][i])) for c in claim["criteria"]]
     j = judge_cases(rules, claim["rule"], gains, one_sided=claim.get("one_sided"))
     return row(claim, suffix(mode), j, "%", f"further gain from {claim['from_s']:g} s to {times[-1]:g} s: " + case_note(j))
@@ -441,8 +485,8 @@ CHECKERS: dict[str, tuple[Callable, bool]] = {
 
 
 def calibration_subset(document: Mapping[str, Any], which: str = "fit") -> set[str]:
-    """Ids of the calibration's ``fit`` (or ``held_out``) claims."""
-    return set(document.get("calibration", {}).get(which, []))
+    """Ids of the claims every calibration of the file was fitted to (``fit``), or predicts (``held_out``)."""
+    return {cid for cal in calibrations(document) for cid in cal.get(which, [])}
 
 
 def check_claims(document: Mapping[str, Any], tables: Tables, rules: Rules, modes: Sequence[str] = EVALUATION_MODES,
@@ -471,15 +515,33 @@ def verdict_counts(ledger: pd.DataFrame, basis: str | None = VALIDATED) -> dict:
     return {v: int((rows.verdict == v).sum()) for v in VERDICTS}
 
 
-def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any]) -> dict:
-    """What the report says of the ledger: verdict counts by basis and the wording rules
-    (``rules``: the parsed wording-rules file) with the printed-value tolerance in %."""
+def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any], document: Mapping[str, Any],
+                   diagnosis: pd.DataFrame | None = None) -> dict:
+    """What the report says of the ledger: verdict counts by basis, under today's definition of "partly" and the
+    earlier one, the wording rules (``rules``: the parsed rules file) with their history, the calibrations of the
+    claims ``document``, and, with the reading search's ``diagnosis``, the three headline numbers and the
+    statements no reading tried reproduces."""
     validated = ledger[ledger.basis == VALIDATED]
-    return {
+    earlier = ledger.assign(verdict=ledger.verdict_earlier)
+    out = {
         "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
+        "validated_earlier": verdict_counts(earlier, VALIDATED),
         "n_validated": len(validated), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
         "rules": pd.DataFrame([{"rule": k, "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()]),
-        "partly": rules["partly"], "tie_pct": rules["tie_pct"],
+        "partly": rules["partly"], "tie_pct": rules["tie_pct"], "history": list(rules.get("history", [])),
         "printed_tolerance_pct": 100.0 * rules["rules"]["printed_value"]["tolerance_rel"],
+        "calibrations": calibrations(document), "diagnosis": None,
     }
+    if diagnosis is not None:
+        classes = diagnosis["class"].value_counts()
+        unexplained = diagnosis[diagnosis["class"] == "unexplained"].id.str.split("@").str[0]
+        sentences = {c["id"]: c for c in document["claims"]}
+        out["diagnosis"] = {
+            "counts": {k: int(classes.get(k, 0)) for k in ("reproduced", "explained by a reading", "unexplained", "not diagnosed")},
+            "unexplained": [{"id": cid, "where": sentences[cid].get("where", ""), "claim": sentences[cid]["claim"],
+                             "modes": " ".join(i.split("@")[1] for i in diagnosis[diagnosis["class"] == "unexplained"].id
+                                               if i.split("@")[0] == cid and "@" in i)}
+                            for cid in dict.fromkeys(unexplained)],
+        }
+    return out
 

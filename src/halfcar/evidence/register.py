@@ -20,6 +20,7 @@ from ..systems import System
 
 REGISTER_COLUMNS = ["id", "paper_text", "reading_chosen", "alternatives", "effect"]
 ENTRY_KEYS = {"id", "paper_text", "reading", "alternatives", "effect"}
+SEARCH_KEYS = {"search", "not_searched"}  # what the reading search tries (halfcar.evidence.diagnosis), or why nothing
 
 
 @dataclass
@@ -184,12 +185,19 @@ def _settling(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
             f"{ctx.label(worst.system)} {worst.signal} at {worst.settle_time_s:.2f} s.")
 
 
-def check_entries(entries: Any, source: str) -> None:
-    """The register file: a list of entries with the known keys and an effect of a registered kind."""
-    for where, e in table_rows(entries, source, ENTRY_KEYS, "entries", label="[{i}]"):
+def check_entries(entries: Any, source: str, settings: Mapping[str, Any]) -> None:
+    """The register file: a list of entries with the known keys, an effect of a registered kind, and either a
+    reading search (checked against the run's ``settings``) or the reason there is none."""
+    from .diagnosis import check_search
+
+    for where, e in table_rows(entries, source, ENTRY_KEYS, "entries", label="[{i}]", optional=SEARCH_KEYS):
         kind = e["effect"].get("kind") if isinstance(e["effect"], Mapping) else None
         if kind not in EFFECTS:
             raise InputError(source, f"{where}.effect.kind", kind, f"must be one of {sorted(EFFECTS)}")
+        if ("search" in e) == ("not_searched" in e):
+            raise InputError(source, f"{where}.search", e.get("search", "<missing>"),
+                             "give either search: [alternatives to try] or not_searched: <why there is nothing to try>")
+    check_search(entries, source, settings)
 
 
 def build_register(entries: list[Mapping[str, Any]], ctx: Context):

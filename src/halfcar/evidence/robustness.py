@@ -23,6 +23,7 @@ from ..synthesis import SynthesisError
 from ..systems import System
 from .calibration import FIT, best, search
 from .claims import VALIDATED, Tables, check_claims
+from .claims_file import swept_systems
 from .wording import REPRODUCED, Rules
 
 FAILURES = (SynthesisError, SpectrumError, StepError, InputError, ValueError, ArithmeticError)
@@ -30,15 +31,16 @@ HEADLINE_MODE = "exact"
 
 
 def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System], document: Mapping[str, Any],
-                 rules: Rules, speed_systems: Sequence[str], preview_systems: Sequence[str], bump_systems: Sequence[str],
-                 rho_r: str = "fixed", candidates: Sequence[float] = ()) -> tuple[pd.DataFrame, dict]:
-    """The ledger rows of one car (id, verdict, margin, basis) and its headline numbers (improvements over passive)."""
+                 rules: Rules, rho_r: str = "fixed", candidates: Sequence[float] = ()) -> tuple[pd.DataFrame, dict]:
+    """The ledger rows of one car (id, verdict, margin, basis) and its headline numbers (improvements over passive);
+    the sweeps and bump runs are those the claims read."""
     extra = {}
     if rho_r == "recalibrate":
         table, _ = search(case, candidates, settings.speeds, document, rules, systems)
         extra["rhoR"] = best(table, FIT)
         case = case.with_weight("slow_active", rhoR=extra["rhoR"])
-    t = ledger_tables(case, bump, settings, systems, list(systems), speed_systems, preview_systems, bump_systems)
+    swept = swept_systems(document)
+    t = ledger_tables(case, bump, settings, systems, list(systems), swept["speed"], swept["preview"], swept["bump"])
     tables = Tables.from_frames(systems, t["table4"], t["table5"], t["rms"], t["psd"], t["speed"], t["preview"], t["bump"])
     ledger = check_claims(document, tables, rules)
     rms = t["rms"][t["rms"]["mode"] == HEADLINE_MODE]
@@ -47,10 +49,13 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
     return ledger[["id", "rule", "verdict", "margin", "basis"]], {**extra, **headline}
 
 
-def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline)."""
+def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, progress=None, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline).
+    ``progress``, if given, is called with a short text after each car."""
     verdicts, rows = [], []
-    for name, case in cars:
+    for k, (name, case) in enumerate(cars, 1):
+        if progress is not None and k > 1:
+            progress(f"{k - 1} of {len(cars)} done, next: {name}")
         try:
             ledger, headline = evaluate_car(case, *args, **kwargs)
         except FAILURES as exc:

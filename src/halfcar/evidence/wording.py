@@ -3,9 +3,11 @@
 Each rule turns our value (or one value per case the sentence covers) into a
 verdict, a tolerance text and a margin: the signed distance from the value to
 the nearest boundary of the reproduced band, in the claim's unit (positive
-inside). "Partly" has one meaning for every rule: the claim fails as stated
-but passes the same test made half as demanding, or passes as stated in at
-least half of its cases.
+inside). "Partly" has one meaning for every rule, the one written in the rules
+file: the claim fails as stated, but the same test made half as demanding
+passes in every case the sentence covers (:func:`combine`). A case is one
+application of the rule's test: one pair of systems and one criterion, or, for
+``frequency_range``, one system's coverage of the band together with its edges.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ RULE_PARAMETERS = {
     "frequency_range": {"min_fraction", "edge_factor"},
     "peak_count": {"min_prominence_db"},
 }
-TOP_KEYS = {"partly", "tie_pct", "named_bands_hz", "rules"}
+TOP_KEYS = {"partly", "tie_pct", "named_bands_hz", "rules", "history"}
 
 
 @dataclass(frozen=True)
@@ -101,13 +103,19 @@ def load_rules(path: str | Path) -> Rules:
 
 @dataclass(frozen=True)
 class Case:
-    """One case a sentence covers: a label, our value and its verdict and margin under the rule."""
+    """One case a sentence covers: a label, our value and its verdict and margin under the rule.
+
+    ``parts`` are the sub-tests of a case whose rule joins several tests into one (``frequency_range``: the
+    band coverage and each stated edge); the definition of "partly" used before this one counted them as
+    cases of their own (:func:`combine_earlier`).
+    """
 
     label: str
     value: float
     verdict: str
     margin: float
     text: str = ""
+    parts: tuple["Case", ...] = ()
 
 
 @dataclass(frozen=True)
@@ -123,10 +131,14 @@ class Judgement:
 
     @property
     def holding(self) -> str:
-        """``k/n`` cases reproduced (empty for a single value)."""
-        if len(self.cases) <= 1:
-            return ""
-        return f"{sum(c.verdict == REPRODUCED for c in self.cases)}/{len(self.cases)}"
+        """``k of n``: how many of the cases the sentence covers pass as stated (a single value is one case)."""
+        cases = self.cases or [Case("", math.nan, self.verdict, self.margin)]
+        return f"{sum(c.verdict == REPRODUCED for c in cases)} of {len(cases)}"
+
+    @property
+    def earlier_verdict(self) -> str:
+        """The verdict under the definition of "partly" used before the strict one (:func:`combine_earlier`)."""
+        return combine_earlier(self.cases)[0] if self.cases else self.verdict
 
 
 def band_verdict(value: float, low: float, high: float, low2: float, high2: float) -> tuple[str, float]:
@@ -140,10 +152,25 @@ def band_verdict(value: float, low: float, high: float, low2: float, high2: floa
 
 
 def combine(cases: Sequence[Case]) -> tuple[str, float]:
-    """A sentence's verdict over its cases: all reproduced; else partly if every case is at least partly or
-    at least half are reproduced; the margin is the worst case's."""
+    """A sentence's verdict over its cases, as the rules file defines it: reproduced when every case passes as
+    stated; partly when every case passes the test made half as demanding (no case is ``not reproduced``);
+    otherwise not reproduced. The margin is the worst case's."""
     verdicts = [c.verdict for c in cases]
     margin = min(c.margin for c in cases)
+    if all(v == REPRODUCED for v in verdicts):
+        return REPRODUCED, margin
+    if all(v != NOT for v in verdicts):
+        return PARTLY, margin
+    return NOT, margin
+
+
+def combine_earlier(cases: Sequence[Case]) -> tuple[str, float]:
+    """The definition of "partly" this project used until 2026-12-16, kept only so the report can state the
+    counts before and after the change: the sub-tests of a case (``parts``) counted as cases of their own, and
+    a sentence was "partly" when every case was at least partly, or when at least half of them passed."""
+    flat = [p for c in cases for p in (c.parts or (c,))]
+    verdicts = [c.verdict for c in flat]
+    margin = min(c.margin for c in flat)
     if all(v == REPRODUCED for v in verdicts):
         return REPRODUCED, margin
     if all(v != NOT for v in verdicts) or 2 * sum(v == REPRODUCED for v in verdicts) >= len(verdicts):

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..evidence.claims_file import PREVIEW_SYSTEM, SA_WHEELBASE
+from ..evidence.claims_file import swept_systems
 from ..params import InputError, read_yaml_document, table_rows
 from ..systems import System, load_systems, with_tag
 from .settings import Layout, speed_tag
@@ -21,9 +21,6 @@ FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
 DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
              "monte_carlo", "actuator_cost")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
-# The systems the claims read from the sweeps, whatever the figures show.
-CLAIM_SPEED_SYSTEMS = SA_WHEELBASE
-CLAIM_PREVIEW_SYSTEMS = (PREVIEW_SYSTEM,)
 
 
 @dataclass(frozen=True)
@@ -61,7 +58,9 @@ class Plan:
         self.figures = load_figures(figures_path)
         self.figure_systems = {f.id: list(self.systems) if f.params.get("systems") == "all"
                                else [s.id for s in with_tag(f.id, self.systems)] for f in self.figures}
-        speed, preview = list(CLAIM_SPEED_SYSTEMS), list(CLAIM_PREVIEW_SYSTEMS)
+        # the systems the claims read from the sweeps, whatever the figures show
+        self.claim_sweeps = swept_systems(read_yaml_document(config["claims"], "claims"))
+        speed, preview = list(self.claim_sweeps["speed"]), list(self.claim_sweeps["preview"])
         for f in self.figures:
             if "speed_sweeps" in f.inputs:
                 speed += self.figure_systems[f.id]

@@ -21,7 +21,7 @@ from typing import Any, Mapping, MutableMapping
 
 import yaml
 
-from ..evidence.claims_file import SPEED_7P5, check_document, required_sweep_points
+from ..evidence.claims_file import check_document, required_sweep_points
 from ..evidence.wording import load_rules
 from ..params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
 from ..readings import Readings
@@ -31,7 +31,6 @@ MIN_POINTS_PER_DECADE = 100
 DATA_FILE_KEYS = ("vehicle", "road", "bump", "weights", "reference", "claims", "wording_rules", "ambiguities")
 RUN_NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 PAPER_RUN = "paper"
-CLAIM_SPEEDS = (SPEED_7P5,)  # the ledger reads the speed sweep there
 # Systems synthesised by the preflight, per family: the look-ahead preview does not
 # change the Riccati problem and the wheelbase preview only adds stable exogenous
 # states, so the IC design stands for its family.
@@ -163,10 +162,9 @@ def _coerce_overrides(config: MutableMapping[str, Any], schema: Mapping[str, Any
             config[key] = _coerce(config[key], prop)
     if _overridden("readings", config, in_file) and isinstance(config.get("readings"), Mapping):
         defaults = Readings().as_dict()
-        config["readings"] = {
-            k: _as_number(v, "integer") if isinstance(defaults.get(k), int) and not isinstance(defaults.get(k), bool) else v
-            for k, v in config["readings"].items()
-        }
+        kinds = {k: "integer" if isinstance(v, int) else "number" for k, v in defaults.items()
+                 if isinstance(v, (int, float)) and not isinstance(v, bool)}
+        config["readings"] = {k: _as_number(v, kinds[k]) if k in kinds else v for k, v in config["readings"].items()}
 
 
 def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> Readings:
@@ -206,11 +204,12 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
     check_document(document, rules, systems, config["claims"])
     from ..evidence.register import check_entries  # the effects registry lives with the numerics; import only here
 
-    check_entries(read_yaml_document(config["ambiguities"], "ambiguities"), config["ambiguities"])
-    for speed in CLAIM_SPEEDS:
+    check_entries(read_yaml_document(config["ambiguities"], "ambiguities"), config["ambiguities"], config)
+    points = required_sweep_points(document)
+    for speed in sorted(points["speeds"]):
         if speed not in config["speeds"]:
-            raise InputError(source, "speeds", list(config["speeds"]), f"must contain {speed:g} m/s (the ledger reads conclusion 1 there)")
-    for tp in sorted(required_sweep_points(document)["preview_times"]):
+            raise InputError(source, "speeds", list(config["speeds"]), f"must contain {speed:g} m/s (a claim of {config['claims']} reads it)")
+    for tp in sorted(points["preview_times"]):
         if tp not in config["preview_times"]:
             raise InputError(source, "preview_times", list(config["preview_times"]), f"must contain {tp:g} s (a claim of {config['claims']} reads it)")
     if config["bump_duration"] * config["bump_speed"] < bump.Lb1 + bump.Lb + vehicle.wheelbase:

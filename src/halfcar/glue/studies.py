@@ -5,8 +5,10 @@ evaluated car by car as the pipeline evaluates the paper's car, and judged by
 the ledger's code (:mod:`halfcar.evidence.robustness`). Its settings:
 
 ``population``  ``kind: monte_carlo`` (``n``, ``seed``, ``distribution`` uniform or normal, relative ``spread``,
-                ``parameters``: ``all`` or a list of Table 1 keys), ``kind: grid`` (``parameters``: values per key)
-                or ``kind: cases`` (``cases``: named changes of the car)
+                ``parameters``: ``all`` or a list of Table 1 keys), ``kind: grid`` (``parameters``: values per key),
+                ``kind: cases`` (``cases``: named changes of the car), or ``kind: readings``: the paper's car under
+                the alternative readings of the ambiguity register, alone and in pairs (the reading search,
+                :mod:`halfcar.evidence.diagnosis`; ``pairs: false`` tries them one at a time only)
 ``rho_r``       ``fixed`` (the paper car's calibrated slow-active rho_R) or ``recalibrate`` (the calibration redone per car)
 ``chunk_size``  cars per job
 ``n_freq``      frequency points per evaluation (the RMS has converged there: the study report shows it)
@@ -18,14 +20,16 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..case import DEFAULT_BAND_HZ
-from ..params import InputError, check_keys, is_number, load_vehicle, read_yaml_document
-from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars
+from ..case import Case
+from ..params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
+from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
+from ..readings import Readings
 from .settings import min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
+READINGS = "readings"  # the population kind of the reading search
 POPULATION_KEYS = {"monte_carlo": {"kind", "n", "seed", "distribution", "spread", "parameters"},
-                   "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}}
+                   "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}, READINGS: {"kind", "pairs", "entries"}}
 RHO_R = ("fixed", "recalibrate")
 
 
@@ -38,17 +42,27 @@ def _need(ok: bool, source: str, key: str, value: Any, allowed: str) -> None:
         raise InputError(source, key, value, allowed)
 
 
-def load_study(path: str | Path, vehicle_path: str | Path, band_hz=DEFAULT_BAND_HZ) -> dict:
-    """The study file, checked, with its cars generated (``study["cars"]``: ``(name, Vehicle)``) and its chunks;
-    ``band_hz`` (the run's RMS band) sets the fewest frequency points ``n_freq`` may give."""
+def base_case(config: Mapping[str, Any]) -> Case:
+    """The run's case (its vehicle, road, weights and readings) without a frequency grid's cost: the base of a study."""
+    return Case(load_vehicle(config["vehicle"]), load_road(config["road"]), load_weights(config["weights"]),
+                Readings.from_mapping(config.get("readings"), "config"))
+
+
+def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
+    """The study file, checked, with its members generated (``study["cars"]``: ``(name, member)``, a member being
+    a car's Table 1 values or, for the reading search, ``{"changes": ...}``) and its chunks. ``config`` is the run's
+    (its vehicle, road, weights, readings, ambiguities, rho_r_candidates and band_hz: the RMS band sets the
+    fewest frequency points ``n_freq`` may give)."""
     source = str(path)
+    band_hz = tuple(config["band_hz"])
     data = read_yaml_document(path, "study")
     _need(isinstance(data, Mapping), source, "<file>", type(data).__name__, "must be a mapping of study settings")
     check_keys(data, source, "", STUDY_KEYS, STUDY_KEYS - {"description"})
     pop = data["population"]
-    _need(isinstance(pop, Mapping) and pop.get("kind") in KINDS, source, "population.kind",
-          pop.get("kind") if isinstance(pop, Mapping) else pop, f"must be one of {list(KINDS)}")
-    check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]])
+    kinds = (*KINDS, READINGS)
+    _need(isinstance(pop, Mapping) and pop.get("kind") in kinds, source, "population.kind",
+          pop.get("kind") if isinstance(pop, Mapping) else pop, f"must be one of {list(kinds)}")
+    check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]] - {"entries"})
     if pop["kind"] == "monte_carlo":
         n = pop["n"]
         _need(isinstance(n, int) and not isinstance(n, bool) and n >= 1, source, "population.n", n, "must be a whole number >= 1 (cars)")
@@ -67,6 +81,12 @@ def load_study(path: str | Path, vehicle_path: str | Path, band_hz=DEFAULT_BAND_
             _need(k in TABLE1, source, f"population.parameters.{k}", values, f"is not a Table 1 parameter ({list(TABLE1)})")
             _need(isinstance(values, list) and values and all(is_number(v) for v in values), source,
                   f"population.parameters.{k}", values, "must be a non-empty list of numbers")
+    elif pop["kind"] == READINGS:
+        _need(isinstance(pop["pairs"], bool), source, "population.pairs", pop["pairs"], "must be true or false")
+        register = read_yaml_document(config["ambiguities"], "ambiguity register")
+        known = [e["id"] for e in register]
+        for entry in pop.get("entries", known):
+            _need(entry in known, source, "population.entries", entry, f"is not an entry of {config['ambiguities']} ({known})")
     else:
         _need(isinstance(pop["cases"], Mapping) and pop["cases"], source, "population.cases", pop["cases"],
               "must map case names to changes of the car (an empty population has no cars)")
@@ -80,11 +100,69 @@ def load_study(path: str | Path, vehicle_path: str | Path, band_hz=DEFAULT_BAND_
     fewest = min_n_freq(band_hz)
     _need(isinstance(data["n_freq"], int) and data["n_freq"] >= fewest, source, "n_freq", data["n_freq"],
           f"must be a whole number >= {fewest} (to resolve the band {band_hz[0]:g}-{band_hz[1]:g} Hz)")
-    population = cars(load_vehicle(vehicle_path), pop, source)
+    population = (reading_variants(config, pop["pairs"], pop.get("entries")) if pop["kind"] == READINGS
+                  else cars(load_vehicle(config["vehicle"]), pop, source))
     _need(len(population) >= 1, source, "population", pop, "has no cars")
     return {**data, "cars": population, "chunks": math.ceil(len(population) / size)}
+
+
+def reading_variants(config: Mapping[str, Any], pairs: bool = True, entries=None) -> list[tuple[str, dict]]:
+    """The reading search's members: the base case, every plausible alternative of the register (of ``entries``
+    only, if given), and (``pairs``) every pair of alternatives of two entries, as ``(name, record)``."""
+    from ..evidence.diagnosis import alternatives, variant_record, variants
+
+    register = read_yaml_document(config["ambiguities"], "ambiguity register")
+    register = [e for e in register if entries is None or e["id"] in entries]
+    tried, _ = alternatives(register, config["ambiguities"], config, base_case(config))
+    chosen = variants(tried) if pairs else variants(tried)[: len(tried) + 1]
+    return [(r["variant"], r) for r in map(variant_record, chosen)]
+
+
+def member_case(study: Mapping[str, Any], member: Mapping[str, Any], base: Case) -> Case:
+    """The case of one study member: ``base`` with the member's car, or under the member's readings."""
+    if study["population"]["kind"] == READINGS:
+        from ..evidence.diagnosis import apply_changes, parse_changes
+
+        return apply_changes(base, parse_changes(member["changes"]))
+    return base.replace(vehicle=vehicle_of(member))
 
 
 def chunk(study: Mapping[str, Any], index: int) -> list:
     size = study["chunk_size"]
     return study["cars"][index * size:(index + 1) * size]
+
+
+def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[str, Any], index: int, verdicts_path: str,
+                   members_path: str, log) -> None:
+    """Evaluate chunk ``index`` of a study and write its verdicts (member, id, rule, verdict, margin, basis) and its
+    members (their parameters, status and reason, headline numbers). ``files`` are the run's data files by config
+    key, ``params`` the run's settings (band_hz, n_freq, readings, speeds, ... as the rule passes them)."""
+    import pandas as pd
+
+    from ..case import frequency_grid
+    from ..evidence.robustness import evaluate_cars
+    from ..evidence.wording import load_rules
+    from ..params import load_bump
+    from ..replicate import RunSettings
+    from ..systems import load_systems
+    from .io import write_csv
+
+    config = {**params, **files}
+    study = load_study(study_path, config)
+    base = base_case(config).replace(omega=frequency_grid(tuple(params["band_hz"]), study["n_freq"]))
+    cases, invalid = [], []
+    for name, member in chunk(study, index):
+        try:
+            cases.append((name, member_case(study, member, base)))
+        except InputError as exc:
+            invalid.append({"car": name, "status": "failed", "reason": f"InputError: {exc}"})
+    verdicts, rows = evaluate_cars(cases, load_bump(files["bump"]), RunSettings.from_config(params), load_systems(),
+                                   read_yaml_document(files["claims"], "claims"), load_rules(files["wording_rules"]),
+                                   rho_r=study["rho_r"], candidates=params["candidates"],
+                                   progress=lambda text: log.info("%s", text))
+    members = pd.DataFrame([{"car": name, **member} for name, member in chunk(study, index)])
+    table = members.merge(pd.concat([rows, pd.DataFrame(invalid)], ignore_index=True)[
+        [c for c in rows.columns if c not in members.columns or c == "car"]], on="car", how="left")
+    write_csv(verdicts_path, verdicts)
+    write_csv(members_path, table, allow_missing=True)
+    log.info("%d members, %d failed", len(table), int((table.status != "ok").sum()))

@@ -359,3 +359,49 @@ def study_fractions(data, systems, params):
     ax.invert_yaxis()
     ax.set_xlabel("improvement over passive, %\n(whiskers: 2.5 and 97.5 % of the cars)")
     return fig
+
+
+VERDICT_COLOURS = {"reproduced": "#2ca02c", "partly": "#ffbf00", "not reproduced": "#d62728"}
+
+
+@figure("rho_r_profile")
+def rho_r_profile(data, systems, params):
+    """The reading search's rho_R profile: each slow-active claim's verdict (colour) at each rho_R candidate.
+
+    Columns: evaluation modes (a claim without a mode, from a table or the bump, is shown in each); rows of
+    panels: the claims in file order, in two halves so no axis carries more than about 25 labels. The value in
+    use (``params["rho_in_use"]``, optional) is outlined.
+    """
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch, Rectangle
+
+    t = data["rho_r_profile"]
+    modes = [m for m in ("paper", "pade", "exact") if m in set(t["mode"])]
+    claims = list(dict.fromkeys(t.claim))
+    halves = [claims[: (len(claims) + 1) // 2], claims[(len(claims) + 1) // 2:]]
+    rhos = sorted(set(t.rhoR))
+    code = {v: k for k, v in enumerate(VERDICT_COLOURS)}
+    cmap = ListedColormap(list(VERDICT_COLOURS.values()))
+    fig, axes = grid(2, len(modes), 0.13 * len(claims) + 2.4, params, bottom=0.95, wspace=0.06, hspace=0.12, left=0.2)
+    for row, shown in enumerate(halves):
+        for col, mode in enumerate(modes):
+            ax = axes[row, col]
+            sub = t[t["mode"].isin([mode, ""]) | t["mode"].isna()]
+            table = sub.pivot_table(index="claim", columns="rhoR", values="verdict", aggfunc="first").reindex(index=shown, columns=rhos)
+            z = np.vectorize(lambda v: code.get(v, np.nan), otypes=[float])(table.to_numpy(dtype=object))
+            ax.imshow(z, aspect="auto", cmap=cmap, vmin=-0.5, vmax=2.5, interpolation="nearest")
+            ax.grid(False)
+            ax.set_yticks(range(len(shown)), shown if col == 0 else [], fontsize=6)
+            ax.set_xticks(range(len(rhos)), [f"{r:g}" for r in rhos] if row == 1 else [], rotation=90, fontsize=6)
+            if row == 0:
+                ax.set_title(MODE_TITLES[mode])
+            if row == 1:
+                ax.set_xlabel("slow-active rho_R, m^-2")
+            if params.get("rho_in_use") in rhos:
+                k = rhos.index(params["rho_in_use"])
+                ax.add_patch(Rectangle((k - 0.5, -0.5), 1, len(shown), fill=False, lw=1.2, ec="black"))
+    handles = [Patch(color=c, label=v) for v, c in VERDICT_COLOURS.items()]
+    if "rho_in_use" in params:
+        handles.append(Patch(fill=False, ec="black", label=f"in use ({params['rho_in_use']:g})"))
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
+    return fig

@@ -1,0 +1,379 @@
+"""Why a claim fails: the reading search over the ambiguity register.
+
+Every validated ledger row that is not reproduced gets a class: ``explained by a reading`` when some
+alternative reading the register lists as plausible, alone or paired with another entry's, makes it
+reproduced, and ``unexplained`` otherwise. Many readings tried are many chances to pass, so the search is
+bounded and counted:
+
+* the register's plausible alternatives (``search`` of each entry of ``data/paper/ambiguities.yaml``; the
+  slow-active rho_R over the run's candidate grid) are tried one at a time on the whole ledger;
+* for a failing row, the pairs tried are those of two single readings from different entries that both
+  move that row (change its margin); every other pair is evaluated (the study is one pass) but not used
+  for that row;
+* each row's ``readings_tried`` is the number of variants its diagnosis looked at.
+
+An explaining reading is judged on the whole ledger too: the rows it turns reproduced and the rows it breaks.
+The search runs as a study (``data/studies/readings.yaml``): its variants fan out in chunks like cars.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
+
+from ..params import FAMILIES, InputError, Weights, check_keys
+from ..readings import Readings
+from .claims_file import SYSTEM_KEYS, calibrations
+from .wording import NOT, PARTLY, REPRODUCED
+
+if TYPE_CHECKING:  # the variants are generated at the pipeline's start: no numerics imported for them
+    import pandas as pd
+
+    from ..case import Case
+
+BASE = "base"
+SEARCH_KEYS = {"reading", "weight", "value", "values", "plausible", "why"}
+GRIDS = ("rho_r_candidates",)  # the run settings a search entry may take its values from
+MOVE_TOL = 1e-9  # relative change of a margin that counts as moving a row (rounding is far below it)
+EXPLAINED, UNEXPLAINED = "explained by a reading", "unexplained"
+CLASSES = (REPRODUCED, EXPLAINED, UNEXPLAINED)
+
+
+@dataclass(frozen=True, order=True)
+class Alternative:
+    """One alternative of one register entry: ``target`` is ``readings.<field>`` or ``weights.<family>.<key>``."""
+
+    entry: str
+    target: str
+    value: Any
+    why: str = ""
+
+    @property
+    def key(self) -> str:
+        return self.target.split(".", 1)[1]
+
+    @property
+    def label(self) -> str:
+        """``A3 weighted_acceleration = a_d``, ``A1 slow_active.rhoR = 0.001``."""
+        value = f"{self.value:g}" if isinstance(self.value, float) else str(self.value)
+        return f"{self.entry} {self.key} = {value}"
+
+
+def _entry_alternatives(entry: Mapping[str, Any], source: str, settings: Mapping[str, Any]):
+    """``(plausible, excluded)`` alternatives of one register entry, checked."""
+    plausible, excluded = [], []
+    readings = {f.name for f in fields(Readings)}
+    weight_keys = {f.name for f in fields(Weights)}
+    for i, item in enumerate(entry.get("search", []) or []):
+        where = f"{entry['id']}.search[{i}]"
+        if not isinstance(item, Mapping):
+            raise InputError(source, where, item, "must be a mapping: {reading: ..., value: ...} or {weight: ..., value: ...}")
+        check_keys(item, source, where, SEARCH_KEYS, {"plausible", "why"})
+        if ("reading" in item) == ("weight" in item):
+            raise InputError(source, where, dict(item), "names exactly one of reading or weight")
+        if ("value" in item) == ("values" in item):
+            raise InputError(source, where, dict(item), "gives exactly one of value or values")
+        if "reading" in item:
+            if item["reading"] not in readings:
+                raise InputError(source, f"{where}.reading", item["reading"], f"must be a reading: one of {sorted(readings)}")
+            target = f"readings.{item['reading']}"
+        else:
+            family, _, key = str(item["weight"]).partition(".")
+            if family not in FAMILIES or key not in weight_keys:
+                raise InputError(source, f"{where}.weight", item["weight"], f"must be <family>.<key>: {list(FAMILIES)} and {sorted(weight_keys)}")
+            target = f"weights.{family}.{key}"
+        if "values" in item:
+            if item["values"] not in GRIDS:
+                raise InputError(source, f"{where}.values", item["values"], f"must be a grid of the run's settings: one of {list(GRIDS)}")
+            values = [float(v) for v in settings[item["values"]]]
+        else:
+            values = [item["value"]]
+        if not isinstance(item["plausible"], bool):
+            raise InputError(source, f"{where}.plausible", item["plausible"], "must be true or false")
+        for v in values:
+            (plausible if item["plausible"] else excluded).append(Alternative(entry["id"], target, v, str(item["why"])))
+    return plausible, excluded
+
+
+def check_search(entries: Sequence[Mapping[str, Any]], source: str, settings: Mapping[str, Any]) -> None:
+    """The register's search entries are well formed (an :class:`InputError` names the file, entry and key)."""
+    for e in entries:
+        _entry_alternatives(e, source, settings)
+
+
+def current_value(case: Case, alt: Alternative) -> Any:
+    """The value ``alt``'s target has in ``case``."""
+    if alt.target.startswith("readings."):
+        return getattr(case.readings, alt.key)
+    _, family, key = alt.target.split(".")
+    return getattr(case.weights[family], key)
+
+
+def alternatives(entries: Sequence[Mapping[str, Any]], source: str, settings: Mapping[str, Any],
+                 case: Case) -> tuple[list[Alternative], list[Alternative]]:
+    """The plausible alternatives the search tries (those equal to the reading in use left out) and the ones the
+    register excludes, each in register order."""
+    tried, excluded = [], []
+    for e in entries:
+        p, x = _entry_alternatives(e, source, settings)
+        tried += [a for a in p if current_value(case, a) != a.value]
+        excluded += x
+    return tried, excluded
+
+
+Variant = tuple[Alternative, ...]
+
+
+def variants(tried: Sequence[Alternative]) -> list[Variant]:
+    """The base (no change), every single alternative, and every pair of alternatives of two different entries."""
+    singles = [(a,) for a in tried]
+    pairs = [(a, b) for a, b in itertools.combinations(tried, 2) if a.entry != b.entry]
+    return [()] + singles + pairs
+
+
+def variant_name(variant: Variant) -> str:
+    return " + ".join(a.label for a in variant) if variant else BASE
+
+
+def apply(case: Case, variant: Variant) -> Case:
+    """``case`` under the alternatives of ``variant``."""
+    for alt in variant:
+        if alt.target.startswith("readings."):
+            case = case.replace(readings=case.readings.replace(**{alt.key: alt.value}))
+        else:
+            _, family, key = alt.target.split(".")
+            case = case.with_weight(family, **{key: alt.value})
+    return case
+
+
+def variant_record(variant: Variant) -> dict:
+    """A variant as the study's files write it: its name, the entries it changes, its changes as
+    ``target=value`` (:func:`parse_changes` reads them back) and its size."""
+    return {"variant": variant_name(variant), "entries": " ".join(a.entry for a in variant),
+            "changes": "; ".join(f"{a.target}={a.value!r}" for a in variant), "size": len(variant)}
+
+
+def parse_changes(text: str) -> list[tuple[str, Any]]:
+    """The changes of a variant written by :func:`variants_table` (``target=repr(value)``)."""
+    import ast
+
+    out = []
+    for part in filter(None, (p.strip() for p in str(text or "").split(";"))):
+        target, _, value = part.partition("=")
+        out.append((target, ast.literal_eval(value)))
+    return out
+
+
+def apply_changes(case: Case, changes: Iterable[tuple[str, Any]]) -> Case:
+    return apply(case, tuple(Alternative("", target, value) for target, value in changes))
+
+
+# --------------------------------------------------------------------------- the diagnosis
+
+
+def _frame(verdicts: pd.DataFrame) -> pd.DataFrame:
+    """Long verdicts (variant, id, verdict, margin, basis) as a table indexed by (variant, id)."""
+    return verdicts.set_index(["variant", "id"]).sort_index()
+
+
+def _moves(base_margin: float, margin: float, base_verdict: str, verdict: str) -> bool:
+    if verdict != base_verdict:
+        return True
+    if not (math.isfinite(base_margin) and math.isfinite(margin)):
+        return base_margin != margin
+    return abs(margin - base_margin) > MOVE_TOL * max(1.0, abs(base_margin))
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """The search's results: per failing row, per variant's whole-ledger effect, the best joint reading."""
+
+    rows: pd.DataFrame  # diagnosis.csv
+    effects: pd.DataFrame  # diagnosis_readings.csv
+    joint: Mapping[str, Any]
+    tried: int
+    excluded: int  # alternatives the register lists as not plausible, not tried
+
+
+def diagnose(verdicts: pd.DataFrame, variant_rows: pd.DataFrame, document: Mapping[str, Any], excluded: int = 0) -> Diagnosis:
+    """Classify every validated row of the base ledger (variant ``base``) from the search's long verdict table
+    (columns variant, id, verdict, margin, basis) and the variants table (variant, entries, size)."""
+    v = _frame(verdicts)
+    entries = dict(zip(variant_rows.variant, variant_rows.entries.fillna("").str.split()))
+    base = v.loc[BASE]
+    validated = base[base.basis == "validated"].index
+    singles = [n for n, e in entries.items() if len(e) == 1]
+    pairs = [n for n, e in entries.items() if len(e) == 2]
+    single_parts = {n: set(n.split(" + ")) for n in pairs}
+    effects = _effects(v, base, validated, entries)
+    net = effects.set_index("variant")["net"]
+    calibrated_entries = {c["entry"] for c in calibrations(document)}
+    rows = []
+    for rid in dict.fromkeys(verdicts[verdicts.variant == BASE].id):  # in ledger order
+        b = base.loc[rid]
+        movers = [n for n in singles if (n, rid) in v.index and _moves(b.margin, v.loc[(n, rid), "margin"], b.verdict, v.loc[(n, rid), "verdict"])]
+        depends = sorted({entries[n][0] for n in movers if entries[n][0] in calibrated_entries
+                          and v.loc[(n, rid), "verdict"] != b.verdict})
+        if b.basis != "validated":
+            continue
+        tried = singles + [p for p in pairs if single_parts[p] <= set(movers)]
+        record = {"id": rid, "verdict": b.verdict, "margin": b.margin, "class": REPRODUCED, "explained_by": "",
+                  "verdict_under_best": b.verdict, "margin_under_best": b.margin, "best_net_rows": 0,
+                  "readings_tried": len(tried), "movers": len(movers), "depends_on": " ".join(depends)}
+        if b.verdict != REPRODUCED:
+            under = [(n, v.loc[(n, rid)]) for n in tried if (n, rid) in v.index]
+            explaining = [(n, r) for n, r in under if r.verdict == REPRODUCED]
+            if explaining:
+                name, best = max(explaining, key=lambda nr: (net[nr[0]], -len(entries[nr[0]]), nr[1].margin))
+                record.update({"class": EXPLAINED, "explained_by": "; ".join(name.split(" + "))})
+            else:
+                name, best = max(under, key=lambda nr: (nr[1].margin, -len(entries[nr[0]])))
+                record.update({"class": UNEXPLAINED})
+            record.update({"verdict_under_best": best.verdict, "margin_under_best": best.margin,
+                           "best_net_rows": int(net[name]) if record["class"] == EXPLAINED else 0,
+                           "best_reading": name})
+        rows.append(record)
+    import pandas as pd
+
+    table = pd.DataFrame(rows)
+    if "best_reading" not in table:
+        table["best_reading"] = ""
+    table["best_reading"] = table["best_reading"].fillna("")
+    # the most validated rows reproduced; among equals the smaller change, then the better net effect, then file order
+    best_joint = effects.sort_values(["reproduced", "size", "net"], ascending=[False, True, False], kind="stable").iloc[0]
+    joint = {"variant": best_joint.variant, "reproduced": int(best_joint.reproduced), "partly": int(best_joint.partly),
+             "not_reproduced": int(best_joint.not_reproduced), "base_reproduced": int(effects.set_index("variant").loc[BASE, "reproduced"]),
+             "fixes": best_joint.fixes, "breaks": best_joint.breaks}
+    return Diagnosis(table, effects, joint, tried=len(singles) + len(pairs), excluded=excluded)
+
+
+def _effects(v: pd.DataFrame, base: pd.DataFrame, validated, entries: Mapping[str, list]) -> pd.DataFrame:
+    """Each variant's effect on the validated rows: counts, the rows it turns reproduced and those it breaks."""
+    import pandas as pd
+
+    out = []
+    base_ok = set(base.loc[validated][base.loc[validated].verdict == REPRODUCED].index)
+    for name, e in entries.items():
+        if name not in v.index.get_level_values(0):
+            continue  # a variant whose evaluation failed: no verdicts
+        rows = v.loc[name].reindex(validated)
+        ok = set(rows[rows.verdict == REPRODUCED].index)
+        fixes, breaks = sorted(ok - base_ok), sorted(base_ok - ok)
+        out.append({"variant": name, "entries": " ".join(e), "size": len(e), "reproduced": len(ok),
+                    "partly": int((rows.verdict == PARTLY).sum()), "not_reproduced": int((rows.verdict == NOT).sum()),
+                    "fixes_n": len(fixes), "breaks_n": len(breaks), "net": len(fixes) - len(breaks),
+                    "fixes": " ".join(fixes), "breaks": " ".join(breaks)})
+    return pd.DataFrame(out)
+
+
+def slow_active_claims(document: Mapping[str, Any], systems: Mapping[str, Any]) -> list[str]:
+    """Ids of the claims that name a slow-active system."""
+    out = []
+    for c in document["claims"]:
+        named = [s for key in SYSTEM_KEYS for s in ([c[key]] if isinstance(c.get(key), str) else c.get(key, []))]
+        if any(systems[s].plant == "slow_active" for s in named if s in systems):
+            out.append(c["id"])
+    return out
+
+
+def rho_r_profile(verdicts: pd.DataFrame, variant_rows: pd.DataFrame, document: Mapping[str, Any], systems: Mapping[str, Any],
+                  rho_in_use: float) -> pd.DataFrame:
+    """Every slow-active row's verdict and margin at each rho_R candidate (the base run at the value in use):
+    ``id, claim, mode, rhoR, verdict, margin, basis``."""
+    v = verdicts.copy()
+    v["claim"] = v.id.str.split("@").str[0]
+    v = v[v.claim.isin(slow_active_claims(document, systems))]
+    rho = {BASE: float(rho_in_use)}
+    for r in variant_rows.itertuples(index=False):
+        if r.size == 1 and str(r.changes).startswith("weights.slow_active.rhoR="):
+            rho[r.variant] = float(parse_changes(r.changes)[0][1])
+    v = v[v.variant.isin(rho)]
+    order = {cid: k for k, cid in enumerate(c["id"] for c in document["claims"])}
+    v = v.assign(rhoR=v.variant.map(rho), mode=v.id.str.split("@").str[1].fillna(""), order=v.claim.map(order))
+    v = v.sort_values(["order", "id", "rhoR"], kind="stable")  # claims in file order
+    return v[["id", "claim", "mode", "rhoR", "verdict", "margin", "basis"]].reset_index(drop=True)
+
+
+def joint_rho_r(profile: pd.DataFrame, groups: Mapping[str, Sequence[str]]) -> pd.DataFrame:
+    """For each mode and each group of claims (``{"Fig 6": [ids], "conclusion 1": [ids]}``): the rho_R
+    candidates at which every row of the group is reproduced, and at which every group is at once."""
+    import pandas as pd
+
+    rows = []
+    wanted = {i for ids in groups.values() for i in ids}
+    for mode, sub in profile.groupby("mode", sort=False):
+        if not sub.claim.isin(wanted).any():
+            continue  # rows without a mode (tables, the bump): no claim of the groups
+        ok = {}
+        for name, ids in groups.items():
+            part = sub[sub.claim.isin(ids)]
+            per_rho = part.groupby("rhoR").verdict.apply(lambda s: bool((s == REPRODUCED).all()))
+            ok[name] = set(per_rho[per_rho].index)
+            rows.append({"mode": mode, "group": name, "rows": int(part.id.nunique()), "rhoR_all_reproduced": " ".join(f"{r:g}" for r in sorted(ok[name]))})
+        together = set.intersection(*ok.values()) if ok else set()
+        rows.append({"mode": mode, "group": " and ".join(groups), "rows": int(sub[sub.claim.isin([i for g in groups.values() for i in g])].id.nunique()),
+                     "rhoR_all_reproduced": " ".join(f"{r:g}" for r in sorted(together))})
+    return pd.DataFrame(rows)
+
+
+
+def calibration_groups(document: Mapping[str, Any]) -> dict[str, list[str]]:
+    """The claims whose joint fit by one rho_R the report answers: the calibration's fit and held-out claims."""
+    from .claims_file import searched_calibration
+
+    cal = searched_calibration(document)
+    return {"fit": list(cal.get("fit", [])), "held out": list(cal.get("held_out", []))}
+
+
+def search_results(verdicts: pd.DataFrame, members: pd.DataFrame, document: Mapping[str, Any],
+                   register: Sequence[Mapping[str, Any]], register_source: str, settings: Mapping[str, Any],
+                   systems: Mapping[str, Any]) -> dict:
+    """Everything the reading search writes, from its chunks' long verdicts (variant, id, ...) and members
+    (variant, entries, changes, size, status, reason): the diagnosis of every validated row, each variant's
+    effect on the ledger, the rho_R profile and its joint fits, and a summary. ``settings``: the run's
+    (vehicle, road and weights files, readings, rho_r_candidates)."""
+    from ..case import Case
+
+    base = Case.from_files(settings["vehicle"], settings["road"], settings["weights"],
+                           Readings.from_mapping(settings.get("readings"), "config"))
+    entries = set(" ".join(members["entries"].fillna("")).split())
+    _, excluded = alternatives([e for e in register if e["id"] in entries or "search" not in e], register_source, settings, base)
+    members = members.copy()
+    members["entries"] = members["entries"].fillna("")
+    ok = members[members.status == "ok"]
+    d = diagnose(verdicts, ok, document, len(excluded))
+    profile = rho_r_profile(verdicts, ok, document, systems, base.weights["slow_active"].rhoR)
+    joint = joint_rho_r(profile, calibration_groups(document))
+    rows = d.rows
+    validated = rows[rows.verdict != REPRODUCED]
+    summary = {"variants": len(members), "failed": int((members.status != "ok").sum()), "alternatives": int((members["size"] == 1).sum()),
+               "excluded": [a.label + f" ({a.why})" for a in excluded],
+               "validated": len(rows), "reproduced": int((rows["class"] == REPRODUCED).sum()),
+               "explained": int((rows["class"] == EXPLAINED).sum()), "unexplained": int((rows["class"] == UNEXPLAINED).sum()),
+               "failing": len(validated), "joint": dict(d.joint), "rho_in_use": float(base.weights["slow_active"].rhoR)}
+    return {"diagnosis": rows, "effects": d.effects, "profile": profile, "joint": joint, "variants": members,
+            "verdicts": verdicts, "summary": summary}
+
+
+NOT_DIAGNOSED = "not diagnosed"
+
+
+def matched_to_ledger(diagnosis: pd.DataFrame, ledger: pd.DataFrame) -> pd.DataFrame:
+    """The snapshot's diagnosis of today's ledger: one row per validated ledger row, in ledger order. A row that
+    is reproduced today is ``reproduced``; a failing row takes the snapshot's diagnosis when the snapshot judged
+    it the same way, and is ``not diagnosed`` otherwise (the snapshot predates the verdict: it is stale)."""
+    snap = diagnosis.set_index("id")
+    out = []
+    for r in ledger[ledger.basis == "validated"].itertuples(index=False):
+        base = {"id": r.id, "verdict": r.verdict, "margin": float(r.margin)}
+        if r.id in snap.index and snap.loc[r.id, "verdict"] == r.verdict:
+            out.append({**snap.loc[r.id].to_dict(), **base})
+        elif r.verdict == REPRODUCED:
+            out.append({**base, "class": REPRODUCED})
+        else:
+            out.append({**base, "class": NOT_DIAGNOSED})
+    import pandas as pd
+
+    return pd.DataFrame(out, columns=list(dict.fromkeys(["id", "verdict", "margin", "class", *diagnosis.columns])))
