@@ -29,25 +29,34 @@ report: "workflow/report/workflow.rst"
 
 
 from halfcar.glue.settings import check_run_settings
+from halfcar.params import InputError
 
-# Validates the config, every data file it names and the run name before any job runs (no model is solved here).
-check_run_settings(config, "workflow/schemas/config.schema.json")
+# Bad input (a data file, the config, the systems or figure table, a study file) ends in one message and exit
+# status 1, before any job: Snakemake would print the message with the traceback of the parse.
+try:
+    # Validates the config, every data file it names and the run name (no model is solved here).
+    check_run_settings(config, "workflow/schemas/config.schema.json")
 
+    include: "workflow/rules/common.smk"
+    include: "workflow/rules/passive.smk"
+    include: "workflow/rules/nominal.smk"
+    include: "workflow/rules/sweeps.smk"
+    include: "workflow/rules/simulate.smk"
+    include: "workflow/rules/evidence.smk"
+    include: "workflow/rules/beyond.smk"
+    include: "workflow/rules/figures.smk"
+    include: "workflow/rules/report.smk"
+    include: "workflow/rules/studies.smk"
 
-include: "workflow/rules/common.smk"
-include: "workflow/rules/passive.smk"
-include: "workflow/rules/nominal.smk"
-include: "workflow/rules/sweeps.smk"
-include: "workflow/rules/simulate.smk"
-include: "workflow/rules/evidence.smk"
-include: "workflow/rules/beyond.smk"
-include: "workflow/rules/figures.smk"
-include: "workflow/rules/report.smk"
-include: "workflow/rules/studies.smk"
+except InputError as _exc:
+    print(f"halfcar: {_exc}", file=sys.stderr)
+    sys.exit(1)
 
 
 rule all:
     default_target: True
+    message:
+        f"done: {LAYOUT.report}/report.md"
     input:
         PLAN.all_figures(),
         REPORT_TABLES.values(),

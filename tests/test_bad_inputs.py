@@ -46,6 +46,11 @@ def _text(kind: str) -> str:
     return (DATA / f"{kind}.yaml").read_text()
 
 
+def _line_of(kind: str, start: str) -> int:
+    """The line number (from 1) of the first line of ``kind``.yaml that starts with ``start``."""
+    return next(n for n, line in enumerate(_text(kind).splitlines(), 1) if line.startswith(start))
+
+
 def replaced(kind: str, old: str, new: str) -> str:
     text = _text(kind)
     assert old in text, f"{old!r} not in {kind}.yaml"
@@ -79,12 +84,15 @@ DATA_CASES = [
     Case("infinity", "kt1", math.inf, {"vehicle": replaced("vehicle", "kt1: 155900.0", "kt1: .inf")}, allowed="finite"),
     Case("boolean for a number", "m", True, {"vehicle": replaced("vehicle", "m: 505.1 ", "m: true ")}, allowed="a number"),
     Case("missing key", "kt2", MISSING, {"vehicle": replaced("vehicle", "kt2: 155900.0", "")}, allowed="required"),
-    Case("misspelt key", "kt_2", 155900.0, {"vehicle": replaced("vehicle", "kt2: 155900.0", "kt_2: 155900.0")}, allowed="unknown key"),
+    Case("misspelt key", "kt_2", 155900.0, {"vehicle": replaced("vehicle", "kt2: 155900.0", "kt_2: 155900.0")},
+         allowed="unknown key; did you mean 'kt2'?"),
     Case("key written twice", "m", f"<written twice, line {len(_text('vehicle').splitlines()) + 1}>",
          {"vehicle": _text("vehicle") + "m: 600.0\n"}, allowed="only once"),
     Case("file is a list", "<file>", [1, 2], {"vehicle": "- 1\n- 2\n"}, allowed="mapping"),
     Case("file is empty", "<file>", "<empty>", {"vehicle": ""}, allowed="mapping"),
-    Case("file is not YAML", "<file>", "unparsable", {"vehicle": "a: [1, 2\nb: 3\n"}, allowed="line 2"),
+    Case("file is not YAML", "<file>", "unparsable", {"vehicle": "a: [1, 2\nb: 3\n"}, allowed="line 1, column 4"),
+    Case("key without its colon", "<file>", "unparsable", {"vehicle": replaced("vehicle", "k1: 19960.0", "k1 19960.0")},
+         allowed=f"line {_line_of('vehicle', 'k1:')}, column 1"),  # YAML notices it on the next line
     Case("road constant zero", "alpha", 0.0, {"road": replaced("road", "alpha: 0.15", "alpha: 0.0")}, allowed="1/m"),
     Case("negative road variance", "sigma2", -9.0e-6, {"road": replaced("road", "sigma2: 9.0e-6", "sigma2: -9.0e-6")}, allowed="m^2"),
     Case("zero bump height", "h", 0.0, {"bump": replaced("bump", "h: 0.05", "h: 0.0")}, allowed="> 0"),
@@ -152,10 +160,12 @@ CONFIG_CASES = [
     Case("run name with a slash", "run", "my/car", config={"run": "my/car"}, allowed="letters, digits"),
     Case("run name with a space", "run", "my car", config={"run": "my car"}, allowed="letters, digits"),
     Case("unknown reading", "readings.foo", 1, config={"readings": {"foo": 1}}, allowed="unknown reading"),
+    Case("misspelt reading", "readings.driver_sid", "front", config={"readings": {"driver_sid": "front"}},
+         allowed="did you mean 'driver_side'?"),
     Case("bad reading value", "readings.driver_side", "left", config={"readings": {"driver_side": "left"}}, allowed="'rear'"),
     Case("bad Padé order", "readings.pade_order", 7, config={"readings": {"pade_order": 7}}, allowed="from 1 to 6"),
     Case("readings not a mapping", "readings", [1], config={"readings": [1]}, allowed="mapping"),
-    Case("misspelt config key", "sped", 20.0, config={"sped": 20.0}, allowed="unknown key"),
+    Case("misspelt config key", "sped", 20.0, config={"sped": 20.0}, allowed="did you mean 'speed'?"),
     Case("missing config key", "n_freq", MISSING, drop=("n_freq",), allowed="required"),
     Case("data file does not exist", "vehicle", "no_such_car.yaml", config={"vehicle": "no_such_car.yaml"}, allowed="existing file"),
 ]
@@ -337,10 +347,27 @@ PIPELINE_CASES = [
 @pytest.mark.parametrize("settings,message", PIPELINE_CASES, ids=[" ".join(c[0]) for c in PIPELINE_CASES])
 def test_pipeline_stops_before_any_job(scratch, settings, message):
     proc = snakemake(scratch, "-c1", "--config", *settings, check=False)
-    assert proc.returncode != 0
+    assert proc.returncode == 1
     text = proc.stdout + proc.stderr
     assert text.count(message) == 1, text[-3000:]
-    assert "InputError" in text
+    assert_one_message(text, message)
+    assert outputs(scratch) == []
+
+
+def assert_one_message(text: str, message: str) -> None:
+    """The message on a line of its own after ``halfcar: ``, and no traceback: no ``Traceback`` and no ``File "`` lines."""
+    assert "Traceback" not in text and 'File "' not in text, text[-3000:]
+    assert any(line.startswith("halfcar: ") and message in line for line in text.splitlines()), text[-3000:]
+
+
+@pytest.mark.workflow
+def test_a_bad_vehicle_file_through_the_pipeline_is_one_message(scratch):
+    """What a user sees: Snakemake's own lines and one message naming the file, the key and the value."""
+    proc = snakemake(scratch, "-c1", "--config", "vehicle=bad_vehicle.yaml", "run=mine", check=False)
+    assert proc.returncode == 1
+    text = proc.stdout + proc.stderr
+    assert_one_message(text, "bad_vehicle.yaml: m = -505.1: must be > 0 (sprung mass, kg)")
+    assert len([line for line in text.splitlines() if "bad_vehicle.yaml" in line]) == 1, text
     assert outputs(scratch) == []
 
 
@@ -353,6 +380,7 @@ def test_weights_with_no_riccati_solution_stop_at_the_preflight(scratch):
     assert proc.returncode != 0
     text = proc.stdout + proc.stderr
     assert "stiff.yaml: slow_active = " in text and "these weights give no usable LQR design" in text
+    assert "Traceback" not in text and 'File "' not in text, text[-3000:]  # bad input in a job: its message, no traceback
     log = "data/derived/runs/stiff/logs/passive.log"
     assert outputs(scratch) == [log], outputs(scratch)
     assert "these weights give no usable LQR design" in (scratch / log).read_text()
@@ -395,8 +423,9 @@ def test_a_bad_systems_row_stops_the_pipeline(tmp_path):
     table.write_text(table.read_text().replace("plant: fully_active, wheelbase: exact, look_ahead: true",
                                                "plant: fully_active, wheelbase: delayed, look_ahead: true", 1))
     proc = snakemake(project, "-c1", "-n", check=False)
-    assert proc.returncode != 0
-    assert "systems.yaml: row 13 (fa_ic_crx_la).wheelbase = 'delayed': must be one of ['none', 'pade', 'exact']" in proc.stdout + proc.stderr
+    assert proc.returncode == 1
+    assert_one_message(proc.stdout + proc.stderr,
+                       "systems.yaml: row 13 (fa_ic_crx_la).wheelbase = 'delayed': must be one of ['none', 'pade', 'exact']")
 
 
 # --- numerical guards ------------------------------------------------------------------------------
@@ -487,3 +516,61 @@ def test_tables_refuse_nan_and_leave_no_file(tmp_path):
             tmp.write_bytes(b"half a figure")
             raise RuntimeError("interrupted")
     assert listing(tmp_path) == set()
+
+
+# --- the job wrapper ---------------------------------------------------------------------------------
+
+class _Job:
+    """The part of Snakemake's ``snakemake`` object the job wrapper reads."""
+
+    def __init__(self, log: Path, rule: str = "demo", **wildcards):
+        self.log, self.rule, self.wildcards = [str(log)], rule, wildcards
+
+
+def test_a_job_with_bad_input_ends_in_one_message_and_exit_1(tmp_path, capsys, monkeypatch):
+    from halfcar.glue.job import job
+
+    monkeypatch.chdir(ROOT)  # the checkout guard compares with the working directory's src/halfcar
+
+    def body(sm, log):
+        raise InputError("my_car.yaml", "m", -1.0, "must be > 0")
+
+    with pytest.raises(SystemExit) as info:
+        job(_Job(tmp_path / "demo.log"), body)
+    assert info.value.code == 1 and info.value.__cause__ is None and info.value.__suppress_context__
+    err = capsys.readouterr().err
+    assert err.strip().splitlines() == ["halfcar: rule demo: my_car.yaml: m = -1.0: must be > 0"]
+    assert "my_car.yaml: m = -1.0" in (tmp_path / "demo.log").read_text()
+
+
+def test_a_job_with_a_bug_keeps_its_traceback(tmp_path, monkeypatch):
+    from halfcar.glue.job import job
+
+    monkeypatch.chdir(ROOT)
+
+    def body(sm, log):
+        raise ZeroDivisionError("a bug")
+
+    with pytest.raises(ZeroDivisionError):
+        job(_Job(tmp_path / "bug.log"), body)
+    assert "Traceback" in (tmp_path / "bug.log").read_text()
+
+
+def test_a_long_job_reports_progress_on_stderr_as_it_goes(tmp_path, capsys, monkeypatch):
+    from halfcar.glue.job import job, progress
+
+    monkeypatch.chdir(ROOT)
+    seen = []
+
+    def body(sm, log):
+        live = progress(log)
+        for i in (1, 2):
+            live.info("car %d of 2", i)
+            seen.append(capsys.readouterr().err)  # written at once, not at the end of the job
+        log.info("detail for the log file only")
+
+    job(_Job(tmp_path / "chunk.log", "study_chunk", study="smoke", chunk="3"), body)
+    assert seen == [f"halfcar [study_chunk study=smoke chunk=3]: car {i} of 2\n" for i in (1, 2)]
+    assert "detail" not in capsys.readouterr().err
+    text = (tmp_path / "chunk.log").read_text()
+    assert "car 2 of 2" in text and "detail for the log file only" in text

@@ -10,6 +10,7 @@ and a number YAML read as text (``1e-4``) is pointed out as such.
 
 from __future__ import annotations
 
+import difflib
 import json
 import math
 import numbers
@@ -28,6 +29,20 @@ class InputError(ValueError):
     def __init__(self, source: str, key: str, value: Any, allowed: str):
         self.source, self.key, self.value, self.allowed = str(source), key, value, allowed
         super().__init__(f"{source}: {key} = {value!r}: {allowed}")
+
+
+def did_you_mean(word: Any, choices: Iterable[Any]) -> str:
+    """`` did you mean 'kt2'?`` for the choice closest to a misspelt ``word`` (difflib), or ``""`` if none is close."""
+    names = {str(c): c for c in choices}
+    close = difflib.get_close_matches(str(word), list(names), n=1, cutoff=0.6)
+    return f" did you mean {names[close[0]]!r}?" if close else ""
+
+
+def unknown_key(key: Any, allowed: Iterable[Any], what: str = "key") -> str:
+    """The 'what is allowed' text for an unknown ``key``: the closest allowed key first, then all of them."""
+    allowed = sorted(allowed, key=str)
+    hint = did_you_mean(key, allowed)
+    return f"unknown {what};{hint} allowed {what}s are {allowed}" if hint else f"unknown {what}; allowed {what}s are {allowed}"
 
 
 @lru_cache(maxsize=None)
@@ -155,7 +170,7 @@ def validate(data: Any, kind: str | Mapping, source: str) -> None:
         allowed = set(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - allowed, key=str)
         key = ".".join(filter(None, [prefix, str(extra[0])]))
-        raise InputError(source, key, err.instance[extra[0]], f"unknown key; allowed keys are {sorted(allowed)}")
+        raise InputError(source, key, err.instance[extra[0]], unknown_key(extra[0], allowed))
     bad = _non_finite(data)
     if bad:
         raise InputError(source, _key(bad[0]) or "<file>", bad[1], "must be a finite number (not NaN or infinity)")
@@ -209,10 +224,31 @@ def read_yaml_document(path: str | Path, what: str) -> Any:
     except _DuplicateKey as dup:
         raise InputError(path, str(dup.key), f"<written twice, line {dup.line}>", "each key may appear only once") from None
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or exc.__class__.__name__
-        raise InputError(path, "<file>", "unparsable", f"is not valid YAML{where} ({problem})") from None
+        raise InputError(path, "<file>", "unparsable", f"is not valid YAML{yaml_error_place(exc)}") from None
+
+
+def yaml_error_place(exc: yaml.YAMLError) -> str:
+    """`` at line 2, column 1 (could not find expected ':', while scanning a simple key)`` for a YAML error.
+
+    YAML notices some errors only on a later line: a key without its colon
+    (``b 2``) or an unclosed ``[`` / ``{`` / quote is found when the next line
+    does not fit. The error then carries a *context* mark where the unfinished
+    key, quoted scalar or flow collection began, and that is the line to fix;
+    for the other errors (``while parsing a block mapping``, a tab in the
+    continuation of a plain scalar) the context is only where the enclosing
+    construct began, and the problem mark is the line.
+    """
+    problem_mark, context_mark = getattr(exc, "problem_mark", None), getattr(exc, "context_mark", None)
+    context = getattr(exc, "context", None) or ""
+    unfinished = any(what in context for what in ("simple key", "quoted scalar", "flow"))
+    mark = context_mark if context_mark is not None and unfinished else problem_mark
+    problem = getattr(exc, "problem", None) or exc.__class__.__name__
+    detail = f"{problem}, {context}" if context else problem
+    if mark is None:
+        return f" ({detail})"
+    noticed = (f"; noticed at line {problem_mark.line + 1}" if mark is context_mark and problem_mark is not None
+               and problem_mark.line != context_mark.line else "")
+    return f" at line {mark.line + 1}, column {mark.column + 1} ({detail}{noticed})"
 
 
 def read_yaml(path: str | Path, kind: str) -> dict:
@@ -277,7 +313,7 @@ def check_keys(entry: Mapping[str, Any], source: str, where: str, allowed: Itera
     prefix = f"{where}." if where else ""
     for key in entry:
         if key not in allowed:
-            raise InputError(source, f"{prefix}{key}", entry[key], f"unknown key; allowed keys are {sorted(allowed)}")
+            raise InputError(source, f"{prefix}{key}", entry[key], unknown_key(key, allowed))
     for key in sorted(required):
         if key not in entry:
             raise InputError(source, f"{prefix}{key}", "<missing>", "required key is missing")

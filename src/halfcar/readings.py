@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
-from .params import InputError
+from .params import InputError, unknown_key
 from .road import check_pade_order
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
@@ -63,7 +63,7 @@ class Readings:
         known = {f.name for f in fields(cls)}
         for key in data:
             if key not in known:
-                raise InputError(source, f"readings.{key}", data[key], f"unknown reading; known are {sorted(known)}")
+                raise InputError(source, f"readings.{key}", data[key], unknown_key(key, known, "reading"))
         return cls(**data)
 
     def replace(self, **changes) -> "Readings":

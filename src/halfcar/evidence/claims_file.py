@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Any, Mapping
 
 from ..criteria import CRITERIA
-from ..params import InputError
+from ..params import InputError, did_you_mean, unknown_key
 from ..systems import System
 from .wording import RULE_PARAMETERS, Rules
 
@@ -49,7 +49,7 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         raise InputError(source, "claims", "<missing>", "must hold a list of claims")
     for key in document:
         if key not in ("claims", "calibration"):
-            raise InputError(source, str(key), document[key], "unknown key; allowed keys are ['calibration', 'claims']")
+            raise InputError(source, str(key), document[key], unknown_key(key, ("calibration", "claims")))
     seen: set[str] = set()
     for i, claim in enumerate(document["claims"]):
         if not isinstance(claim, Mapping) or not isinstance(claim.get("id"), str):
@@ -69,7 +69,8 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         for key in claim:
             if key not in COMMON | required | optional:
                 raise InputError(source, f"{cid}.{key}", claim[key],
-                                 f"unknown key for kind {kind}; allowed keys are {sorted(COMMON | required | optional)}")
+                                 f"unknown key for kind {kind};{did_you_mean(key, COMMON | required | optional)} "
+                                 f"allowed keys are {sorted(COMMON | required | optional)}")
         for key in sorted(COMMON | required):
             if key not in claim:
                 raise InputError(source, f"{cid}.{key}", "<missing>", f"required key for kind {kind} is missing")
@@ -89,7 +90,7 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
     calibration = document.get("calibration", {})
     for key in calibration:
         if key not in CALIBRATION_KEYS:
-            raise InputError(source, f"calibration.{key}", calibration[key], f"unknown key; allowed keys are {sorted(CALIBRATION_KEYS)}")
+            raise InputError(source, f"calibration.{key}", calibration[key], unknown_key(key, CALIBRATION_KEYS))
     for key in ("fit", "held_out"):
         for cid in calibration.get(key, []):
             if cid not in seen:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from ..params import InputError, read_yaml_document
+from ..params import InputError, read_yaml_document, unknown_key
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
 VERDICTS = (REPRODUCED, PARTLY, NOT)
@@ -62,7 +62,7 @@ def load_rules(path: str | Path) -> Rules:
         raise InputError(source, "<file>", type(data).__name__, "must be a mapping with keys " + ", ".join(sorted(TOP_KEYS)))
     for key in data:
         if key not in TOP_KEYS:
-            raise InputError(source, str(key), data[key], f"unknown key; allowed keys are {sorted(TOP_KEYS)}")
+            raise InputError(source, str(key), data[key], unknown_key(key, TOP_KEYS))
     for key in sorted(TOP_KEYS):
         if key not in data:
             raise InputError(source, key, "<missing>", "required key is missing")
@@ -71,7 +71,7 @@ def load_rules(path: str | Path) -> Rules:
         raise InputError(source, "rules", rules, "must map rule names to their parameters")
     for name in rules:
         if name not in RULE_PARAMETERS:
-            raise InputError(source, f"rules.{name}", "<rule>", f"unknown rule; known rules are {sorted(RULE_PARAMETERS)}")
+            raise InputError(source, f"rules.{name}", "<rule>", unknown_key(name, RULE_PARAMETERS, "rule"))
     params = {}
     for name, allowed in RULE_PARAMETERS.items():
         if name not in rules:
@@ -81,7 +81,7 @@ def load_rules(path: str | Path) -> Rules:
             raise InputError(source, f"rules.{name}", entry, "must be a mapping of the rule's words, test, reason and parameters")
         for key, value in entry.items():
             if key not in allowed | COMMON_KEYS:
-                raise InputError(source, f"rules.{name}.{key}", value, f"unknown key; allowed keys are {sorted(allowed | COMMON_KEYS)}")
+                raise InputError(source, f"rules.{name}.{key}", value, unknown_key(key, allowed | COMMON_KEYS))
             if key in allowed and not (isinstance(value, (int, float)) and not isinstance(value, bool) and value > 0):
                 raise InputError(source, f"rules.{name}.{key}", value, "must be a number > 0")
         for key in sorted(allowed | {"reason"}):

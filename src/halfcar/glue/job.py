@@ -4,8 +4,10 @@ A rule script calls :func:`job` with the ``snakemake`` object and a function
 of it. The wrapper first checks that the job runs the checkout's own
 ``src/halfcar`` (another copy, say a non-editable install, would make an edit
 of the code rerun a job that then computes with the old code); the function's
-log lines and any exception go to the rule's log file, and the exception is
-re-raised so Snakemake removes the job's outputs.
+log lines and any exception go to the rule's log file, and the job fails so
+Snakemake removes its outputs: bad input with one message, a bug with its
+traceback. :func:`progress` gives a long job a logger whose lines are also
+shown live on stderr.
 """
 
 from __future__ import annotations
@@ -35,8 +37,33 @@ def check_checkout(root: str | Path | None = None) -> Path:
     return actual
 
 
+PROGRESS = "progress"
+
+
+def progress(log: logging.Logger) -> logging.Logger:
+    """The logger a long job reports its progress on: each line goes to the job's log file and, as it happens,
+    to stderr, which Snakemake shows between its own progress lines (``halfcar [study_chunk chunk=3]: car 7 of 50``).
+    Use it every few seconds, not per inner step; other ``log`` lines stay in the log file only."""
+    return log.getChild(PROGRESS)
+
+
+def _label(snakemake) -> str:
+    wildcards = getattr(snakemake, "wildcards", None)
+    items = dict(wildcards.items()) if wildcards is not None and hasattr(wildcards, "items") else {}
+    return " ".join([snakemake.rule] + [f"{k}={v}" for k, v in items.items()])
+
+
 def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
-    """Run ``body(snakemake, logger)`` with the checkout guard, a log file and timing."""
+    """Run ``body(snakemake, logger)`` with the checkout guard, a log file and timing.
+
+    Bad input (an :class:`halfcar.params.InputError`, say weights with no LQR
+    solution found by the preflight) is one message on stderr and exit status 1,
+    without a traceback: the message names the file, the key and the value.
+    Any other exception is a bug: its traceback is kept (in the log and on stderr).
+    Snakemake removes the outputs of a failed job either way.
+    """
+    from ..params import InputError
+
     log_path = Path(snakemake.log[0])
     log_path.parent.mkdir(parents=True, exist_ok=True)
     logger = logging.getLogger(f"halfcar.{snakemake.rule}")
@@ -45,17 +72,28 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
     handler.setFormatter(logging.Formatter("%(levelname)s %(message)s"))
     logger.addHandler(handler)
     logger.setLevel(logging.INFO)
+    live = progress(logger)
+    live.handlers.clear()
+    stderr = logging.StreamHandler(sys.stderr)
+    stderr.setFormatter(logging.Formatter(f"halfcar [{_label(snakemake)}]: %(message)s"))
+    live.addHandler(stderr)
+    live.setLevel(logging.INFO)
     start = time.perf_counter()
     try:
         check_checkout()
         body(snakemake, logger)
-    except Exception as exc:
+    except InputError as exc:
         logger.error("%s: %s", type(exc).__name__, exc)
+        print(f"halfcar: rule {snakemake.rule}: {exc}", file=sys.stderr)
+        raise SystemExit(1) from None
+    except Exception as exc:
+        logger.exception("%s: %s", type(exc).__name__, exc)
         print(f"halfcar: rule {snakemake.rule} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
         raise
     finally:
         logger.info("elapsed %.3f s", time.perf_counter() - start)
         handler.close()
+        live.removeHandler(stderr)
 
 
 def case_of(inputs, params, n_freq_key: str = "n_freq"):
