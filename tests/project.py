@@ -59,7 +59,9 @@ def snakemake(cwd: Path, *args: str, timeout: float = 900, check: bool = True, e
 
 
 def dry_run(cwd: Path, *args: str, **kwargs) -> tuple[set[str], str]:
-    """The rules a dry run schedules, and its text. The profiles keep rule details quiet; a dry run shows them."""
+    """The rules a dry run schedules (read from its job-stats table), and its text. Every rule has a `message:`,
+    which Snakemake prints instead of the job's input and output lists: ``Job 3: figure fig6_rsd_vs_speed``."""
     proc = snakemake(cwd, "-n", "--quiet=host", *args, **kwargs)
     text = proc.stdout + proc.stderr
-    return set(re.findall(r"^\s*(?:local)?rule (\w+):", text, flags=re.M)), text
+    stats = re.search(r"^job\s+count\n-+\s+-+\n(.*?)^total\s", text, flags=re.M | re.S)
+    return (set(re.findall(r"^(\w+)\s+\d+$", stats.group(1), flags=re.M)) if stats else set()), text

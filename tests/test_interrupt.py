@@ -106,5 +106,5 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     assert {"simulate", "figure"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
-    figures = set(re.findall(r"output: (figures/\S+)\.png", dry))
-    assert figures == {"figures/fig9_bump_response"}, figures
+    figures = set(re.findall(r"^Job \d+: figure (\S+)$", dry, flags=re.M))  # the figure rule's message
+    assert figures == {"fig9_bump_response"}, figures

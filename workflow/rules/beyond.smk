@@ -1,6 +1,8 @@
 rule monte_carlo:
     """Time-domain Monte Carlo of every system on a random exact-delay road: RMS with confidence intervals,
     and the actuators' power from the simulated signals."""
+    message:
+        "time-domain Monte Carlo"
     input:
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,

@@ -3,6 +3,8 @@ EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"]
 
 rule calibration:
     """Fit the slow-active rho_R to the calibration claims, and the held-out check (ambiguity A1)."""
+    message:
+        "rho_R calibration (ambiguity A1)"
     input:
         code=COMPUTE_CODE + EVIDENCE_CODE,
         preflight=PREFLIGHT,
@@ -28,6 +30,8 @@ rule calibration:
 rule evidence:
     """The claims ledger (our value and a computed verdict for every checkable statement of the paper) and the
     ambiguity register (generated effects, the HPA readings, the sensitivity runs)."""
+    message:
+        "claims ledger and ambiguity register"
     input:
         code=COMPUTE_CODE + EVIDENCE_CODE,
         preflight=PREFLIGHT,

@@ -7,6 +7,8 @@ FIGURE_FILES = [f.file for f in PLAN.figures]
 
 
 rule figure:
+    message:
+        "figure {wildcards.name}"
     input:
         code=PLOT_CODE,
         data=lambda wc: [p for key in PLAN.figure_by_file(wc.name).inputs for p in PLAN.data(key, PLAN.figure_by_file(wc.name))],

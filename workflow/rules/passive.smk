@@ -1,6 +1,8 @@
 rule passive:
     """The numerical preflight every design job waits for, Table 4 (modes by shape), Table 5 (passive RMS),
     the passive PSDs and the covariance cross-check: all cheap, all first."""
+    message:
+        "passive car: preflight, Tables 4-5, PSDs"
     input:
         code=COMPUTE_CODE + [f"{LIB}/glue/settings.py"] + EVIDENCE_CODE,  # the preflight checks the claims file too
         vehicle=DATA["vehicle"],

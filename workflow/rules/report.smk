@@ -5,6 +5,8 @@ STUDY_SNAPSHOT = "report/snapshots/study_table1_pm10"
 rule report:
     """The Markdown and LaTeX report, every number read from generated files, and the run's provenance: every
     data file with its SHA-256, the effective settings, the git commit and the versions."""
+    message:
+        "report (Markdown, LaTeX, provenance)"
     input:
         code=REPORT_CODE,
         **REPORT_TABLES,
@@ -38,6 +40,8 @@ rule report:
 
 rule pdf:
     """Compile the LaTeX report (needs pdflatex and latexmk)."""
+    message:
+        "report PDF (latexmk)"
     input:
         tex=f"{LAYOUT.report}/report.tex",
         figures=PLAN.all_figures(),

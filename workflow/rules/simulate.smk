@@ -1,5 +1,7 @@
 rule simulate:
     """RK4 response to the sine bump (section 4.2), checked against an exact discretisation on a finer grid."""
+    message:
+        f"sine bump at {config['bump_speed']:g} m/s (RK4)"
     input:
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,

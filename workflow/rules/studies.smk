@@ -8,6 +8,8 @@ STUDY_OUT = "report/studies"
 
 rule study_chunk:
     """One chunk of a study's cars: every car's ledger verdicts and headline improvements."""
+    message:
+        "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
@@ -41,6 +43,8 @@ for _name, _study in STUDIES.items():
     rule:
         name:
             f"study_{_name}"
+        message:
+            f"study {_name}: robustness table, figure and report"
         input:
             code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
             study=f"data/studies/{_name}.yaml",

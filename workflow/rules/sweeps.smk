@@ -6,6 +6,8 @@ if config["fanout"] == "per_system":
 
     rule speed_sweep:
         """RMS of one system against speed, three modes; one design per speed."""
+        message:
+            "speed sweep of {wildcards.system}"
         input:
             **SWEEP_INPUTS,
         output:
@@ -24,6 +26,8 @@ if config["fanout"] == "per_system":
 
     rule preview_sweep:
         """RMS of one look-ahead system against preview time, three modes; the gains do not depend on t_p."""
+        message:
+            "preview-time sweep of {wildcards.system}"
         input:
             **SWEEP_INPUTS,
         output:
@@ -44,6 +48,8 @@ else:
 
     rule speed_sweeps:
         """RMS of every swept system against speed, three modes; one design per system and speed."""
+        message:
+            "speed sweeps"
         input:
             **SWEEP_INPUTS,
         output:
@@ -60,6 +66,8 @@ else:
 
     rule preview_sweeps:
         """RMS of every look-ahead system against preview time, three modes."""
+        message:
+            "preview-time sweeps"
         input:
             **SWEEP_INPUTS,
         output:

@@ -19,7 +19,7 @@ def main(sm, log):
     study = load_study(i.study, i.vehicle, p.band_hz)
     verdicts = pd.concat([pd.read_csv(f) for f in i.verdicts], ignore_index=True)
     cars = pd.concat([pd.read_csv(f) for f in i.cars], ignore_index=True)
-    cars["reason"] = cars["reason"].fillna("")
+    cars["reason"] = cars["reason"].astype(object).fillna("")  # all empty: read as float NaN
     table = robustness(verdicts)
     write_csv(sm.output.robustness, table)
     write_csv(sm.output.cars, cars, allow_missing=True)

@@ -9,7 +9,7 @@ stop the others.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import pandas as pd
 
@@ -47,17 +47,24 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
     return ledger[["id", "rule", "verdict", "margin", "basis"]], {**extra, **headline}
 
 
-def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline)."""
+def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, progress: Callable[[int, int, str, str], None] | None = None,
+                  **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline).
+
+    ``progress(done, total, car, status)`` is called after each car (``status`` ``ok`` or ``failed``), for a
+    job to show how far it is; the other arguments go to :func:`evaluate_car`.
+    """
     verdicts, rows = [], []
-    for name, case in cars:
+    for done, (name, case) in enumerate(cars, 1):
         try:
             ledger, headline = evaluate_car(case, *args, **kwargs)
         except FAILURES as exc:
             rows.append({"car": name, "status": "failed", "reason": f"{type(exc).__name__}: {exc}".replace("\n", " ")})
-            continue
-        verdicts.append(ledger.assign(car=name))
-        rows.append({"car": name, "status": "ok", "reason": "", **headline})
+        else:
+            verdicts.append(ledger.assign(car=name))
+            rows.append({"car": name, "status": "ok", "reason": "", **headline})
+        if progress is not None:
+            progress(done, len(cars), name, rows[-1]["status"])
     columns = ["car", "id", "rule", "verdict", "margin", "basis"]
     long = pd.concat(verdicts, ignore_index=True) if verdicts else pd.DataFrame(columns=columns)
     return long[columns], pd.DataFrame(rows)

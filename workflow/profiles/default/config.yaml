@@ -5,6 +5,7 @@ cores: 2
 scheduler: greedy
 rerun-incomplete: true
 latency-wait: 5
-# Short output: progress by job count, and a failing job's log.
-quiet: [rules, host, reason]
+# Short output: "N of M steps (P%) done" after each job, one line per job (each rule's
+# `message:`, instead of its input and output lists), no host or reasons; a failing job's log.
+quiet: [host, reason]
 show-failed-logs: true
