@@ -39,6 +39,7 @@ try:
 
     include: "workflow/rules/common.smk"
     include: "workflow/rules/passive.smk"
+    include: "workflow/rules/road.smk"
     include: "workflow/rules/nominal.smk"
     include: "workflow/rules/sweeps.smk"
     include: "workflow/rules/simulate.smk"

@@ -95,6 +95,10 @@ DATA_CASES = [
          allowed=f"line {_line_of('vehicle', 'k1:')}, column 1"),  # YAML notices it on the next line
     Case("road constant zero", "alpha", 0.0, {"road": replaced("road", "alpha: 0.15", "alpha: 0.0")}, allowed="1/m"),
     Case("negative road variance", "sigma2", -9.0e-6, {"road": replaced("road", "sigma2: 9.0e-6", "sigma2: -9.0e-6")}, allowed="m^2"),
+    Case("road with sigma2 and an ISO class", "iso8608_class", "C", {"road": _text("road") + "iso8608_class: C\n"},
+         allowed="exactly one of sigma2, iso8608_class or Gd_n0"),
+    Case("road with no variance", "sigma2", MISSING, {"road": "alpha: 0.15\n"}, allowed="iso8608_class (A to H)"),
+    Case("unknown ISO 8608 class", "iso8608_class", "J", {"road": "alpha: 0.15\niso8608_class: J\n"}, allowed="'H'"),
     Case("zero bump height", "h", 0.0, {"bump": replaced("bump", "h: 0.05", "h: 0.0")}, allowed="> 0"),
     Case("negative bump distance", "Lb1", -1.0, {"bump": replaced("bump", "Lb1: 3.0", "Lb1: -1.0")}, allowed=">= 0"),
     Case("rho4 zero", "slow_active.rho4", 0.0, {"weights": replaced("weights", "rho4: 1.0e+3", "rho4: 0.0")}, allowed="> 0"),

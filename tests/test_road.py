@@ -76,3 +76,112 @@ def test_bump_white_noise_drives_the_shaping_filter_to_the_profile(road):
     _, y, _ = signal.lsim(sys, xi, t)
     assert np.max(np.abs(y - bump_profile(bump, speed, t))) < 1e-6 * bump.h
     assert bump_profile(bump, speed, np.array([0.3 + 0.125]))[0] == pytest.approx(bump.h)
+
+
+# --- ISO 8608 roads ---------------------------------------------------------------------------------
+
+def _road_file(tmp_path, text):
+    path = tmp_path / "road.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_iso8608_line_is_the_spatial_psd_seen_at_speed():
+    """Gd(n) in m^3 over n in cycles/m, at speed v: f = n v (Hz), omega = 2 pi f; the variance in a band of
+    spatial frequencies is the same whether integrated over n or over omega."""
+    from halfcar.road import iso8608_psd
+
+    Gd_n0, v, n0, (n1, n2) = 256e-6, 20.0, 0.1, (0.05, 2.0)
+    spatial, _ = integrate.quad(lambda n: Gd_n0 * (n / n0) ** -2.0, n1, n2)
+    temporal, _ = integrate.quad(lambda w: iso8608_psd(Gd_n0, v, w), 2 * np.pi * v * n1, 2 * np.pi * v * n2)
+    assert temporal == pytest.approx(spatial, rel=1e-10)
+
+
+@pytest.mark.parametrize("form,Gd_n0", [("iso8608_class: C", 256e-6), ("iso8608_class: D", 1024e-6), ("Gd_n0: 1.0e-4", 1e-4)])
+def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(tmp_path, form, Gd_n0):
+    from halfcar.params import load_road
+    from halfcar.road import road_psds
+
+    road = load_road(_road_file(tmp_path, f"alpha: 0.15\n{form}\n"))
+    assert road.sigma2 == pytest.approx(np.pi**2 * Gd_n0 * 0.1**2 / 0.15, rel=1e-12)
+    assert road.Gd_n0 == pytest.approx(Gd_n0, rel=1e-12) and "ISO 8608" in road.origin
+    v = 20.0
+    corner = road.alpha * v
+    omega = np.array([corner / 10, corner, 100 * corner, 1000 * corner])
+    psd = road_psds(road, v, omega)
+    ratio = psd["paper"] / psd["iso8608"]  # = omega^2 / (corner^2 + omega^2)
+    assert np.allclose(ratio, omega**2 / (corner**2 + omega**2), rtol=1e-12)
+    assert ratio[2] == pytest.approx(1.0, abs=1e-4) and ratio[0] < 0.01  # flat below the corner, ISO keeps rising
+
+
+def test_the_paper_road_is_about_iso_class_a(road):
+    from halfcar.params import iso8608_class_of
+
+    assert road.Gd_n0 == pytest.approx(road.sigma2 * road.alpha / (np.pi**2 * 0.01))
+    assert iso8608_class_of(road.Gd_n0) == "A" and road.origin.endswith("(the paper's form)")
+
+
+def test_the_iso8608_classes_are_geometric_means_a_factor_4_apart():
+    from halfcar.params import iso8608_class_of, iso8608_classes
+
+    classes = iso8608_classes()
+    assert list(classes) == list("ABCDEFGH")
+    means = np.array([c["geometric_mean"] for c in classes.values()])
+    assert means[0] == pytest.approx(16e-6) and np.allclose(means[1:] / means[:-1], 4.0)
+    for name, c in classes.items():
+        if c["lower"] is not None and c["upper"] is not None:
+            assert c["geometric_mean"] == pytest.approx(np.sqrt(c["lower"] * c["upper"]))
+        assert iso8608_class_of(c["geometric_mean"]) == name
+    assert classes["A"]["lower"] is None and classes["H"]["upper"] is None
+
+
+@pytest.mark.parametrize("text,key,value,allowed", [
+    ("alpha: 0.15\n", "sigma2", "<missing>", "exactly one of sigma2 (m^2, the paper's form), iso8608_class (A to H) or Gd_n0"),
+    ("alpha: 0.15\nsigma2: 9.0e-6\niso8608_class: C\n", "iso8608_class", "C", "this file also gives sigma2 = 9e-06"),
+    ("alpha: 0.15\niso8608_class: C\nGd_n0: 1.0e-4\n", "Gd_n0", 1e-4, "give exactly one of"),
+    ("alpha: 0.15\niso8608_class: Z\n", "iso8608_class", "Z", "must be one of ['A', 'B'"),
+    ("alpha: 0.15\nGd_n0: 0.0\n", "Gd_n0", 0.0, "must be > 0 (ISO 8608 displacement PSD at n0 = 0.1 cycles/m, m^3"),
+    ("iso8608_class: C\n", "alpha", "<missing>", "required key"),
+    ("alpha: 0.15\niso_class: C\n", "iso_class", "C", "did you mean 'iso8608_class'?"),
+])
+def test_a_bad_road_file_names_the_key_and_value(tmp_path, text, key, value, allowed):
+    from halfcar.params import load_road
+
+    path = _road_file(tmp_path, text)
+    with pytest.raises(InputError) as info:
+        load_road(path)
+    assert info.value.source == str(path) and info.value.key == key and info.value.value == value, str(info.value)
+    assert allowed in info.value.allowed, str(info.value)
+
+
+def test_road_tables_for_the_report(road):
+    from halfcar.case import frequency_grid
+    from halfcar.tables import road_psd_table, road_table
+
+    omega = frequency_grid((0.1, 30.0), 100)
+    psd = road_psd_table(road, 20.0, omega)
+    assert list(psd.columns) == ["f_hz", "omega_rad_s", "paper", "iso8608"]
+    assert np.allclose(psd.paper, road_psd(road, 20.0, omega))
+    table = road_table(road, 20.0).set_index("quantity").value
+    assert table["iso8608_class"] == "A" and table["corner_rad_s"] == pytest.approx(3.0)
+
+
+def test_the_road_figure_is_drawn_in_named_runs_only(road):
+    from halfcar.case import frequency_grid
+    from halfcar.glue.dag import Plan
+    from halfcar.presentation.figures import FIGURES
+    from halfcar.tables import road_psd_table, road_table
+
+    import yaml
+    from conftest import ROOT
+
+    config = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
+    figures = str(ROOT / "workflow/figures.yaml")
+    assert "fig_road_psd" not in [f.file for f in Plan(config, figures).figures]
+    named = Plan({**config, "run": "rough"}, figures)
+    row = named.figure_by_file("fig_road_psd")
+    assert named.data("road_psd", row) == ["data/derived/runs/rough/spectra/road_psd.csv"]
+    data = {"road_psd": road_psd_table(road, 20.0, frequency_grid((0.1, 30.0), 100)), "road": road_table(road, 20.0)}
+    fig = FIGURES[row.function](data, [], {**row.params, "speed": 20.0})
+    ax = fig.axes[0]
+    assert len(ax.get_lines()) == 3 and "class A" in ax.get_title()

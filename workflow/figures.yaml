@@ -10,6 +10,7 @@
 #   params    passed to the function; "{speed}" etc. in a title take the run settings;
 #             systems: all shows every system instead of the tagged ones
 #   section   where the report shows it
+#   runs      optional: named draws it in named runs only (report/runs/<run>/), all (the default) in every run
 
 - id: fig_passive_psd
   file: fig_passive_psd
@@ -17,6 +18,13 @@
   inputs: [passive_psd]
   section: table5
   params: {title: "Passive half car: output PSDs at {speed:g} m/s, exact wheelbase delay against independent front and rear inputs"}
+- id: road_psd
+  file: fig_road_psd
+  function: road_psd
+  inputs: [road_psd, road]
+  section: table5
+  runs: named
+  params: {title: "The road of this run at {speed:g} m/s: the paper's first-order filter against ISO 8608's straight line of the same Gd(n0)"}
 - id: fig4
   file: fig4_psd_passive_active
   function: psd_panels

@@ -14,7 +14,7 @@ import difflib
 import json
 import math
 import numbers
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -171,6 +171,19 @@ def validate(data: Any, kind: str | Mapping, source: str) -> None:
         extra = sorted(set(err.instance) - allowed, key=str)
         key = ".".join(filter(None, [prefix, str(extra[0])]))
         raise InputError(source, key, err.instance[extra[0]], unknown_key(extra[0], allowed))
+    for err in errors:
+        if err.validator == "oneOf" and not err.path:
+            # A choice of keys ({"required": [key], "description": ...} each): exactly one must be given.
+            alternatives = {a["required"][0]: a.get("description") for a in err.validator_value}
+            keys = list(alternatives)
+            given = [k for k in keys if k in err.instance]
+            names = ", ".join(keys[:-1]) + f" or {keys[-1]}"
+            if not given:
+                described = [f"{k} ({d})" if d else k for k, d in alternatives.items()]
+                raise InputError(source, keys[0], "<missing>",
+                                 f"required: exactly one of {', '.join(described[:-1])} or {described[-1]}")
+            raise InputError(source, given[1], err.instance[given[1]], f"give exactly one of {names}; "
+                             f"this file also gives {given[0]} = {err.instance[given[0]]!r}")
     bad = _non_finite(data)
     if bad:
         raise InputError(source, _key(bad[0]) or "<file>", bad[1], "must be a finite number (not NaN or infinity)")
@@ -319,9 +332,13 @@ def check_keys(entry: Mapping[str, Any], source: str, where: str, allowed: Itera
             raise InputError(source, f"{prefix}{key}", "<missing>", "required key is missing")
 
 
-def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", label: str = "row {n}"):
-    """The rows of a table file (a list of mappings with ``keys``, all required, and unique ids), checked, as
-    ``(where, row)`` pairs; ``where`` names the row (``label`` with ``n`` from 1, and its id) for later messages."""
+def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", label: str = "row {n}",
+               optional: Iterable[str] = ()):
+    """The rows of a table file (a list of mappings with ``keys``, all required, maybe ``optional`` keys, and unique
+    ids), checked, as ``(where, row)`` pairs; ``where`` names the row (``label`` with ``n`` from 1, and its id)
+    for later messages."""
+    keys = set(keys)
+    allowed = keys | set(optional)
     if not isinstance(rows, list):
         raise InputError(source, "<file>", type(rows).__name__, f"must be a list of {what}")
     seen = set()
@@ -329,7 +346,7 @@ def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", 
         where = label.format(n=i + 1, i=i) + (f" ({row.get('id')})" if isinstance(row, Mapping) and row.get("id") else "")
         if not isinstance(row, Mapping):
             raise InputError(source, where, row, "must be a mapping")
-        check_keys(row, source, where, keys, keys)
+        check_keys(row, source, where, allowed, keys)
         if row["id"] in seen:
             raise InputError(source, f"{where}.id", row["id"], "must be unique")
         seen.add(row["id"])
@@ -338,13 +355,57 @@ def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", 
 
 @dataclass(frozen=True)
 class Road:
-    """Random road of eq 38 (Table 2): alpha (1/m), sigma2 (m^2)."""
+    """Random road of eq 38 (Table 2), in the form the science uses.
+
+    alpha: road constant, 1/m (the shaping filter's corner is at ``alpha v`` rad/s);
+    sigma2: variance of the road's irregularities, m^2;
+    origin: how the road was given (text for the report, e.g. "ISO 8608 class C ..."; not compared:
+    two roads with the same alpha and sigma2 are equal). :func:`load_road` reads the three forms of a road file.
+    """
 
     alpha: float
     sigma2: float
+    origin: str = field(default="", compare=False)
 
     def __post_init__(self):
-        validate(asdict(self), "road", "Road(...)")
+        validate({"alpha": self.alpha, "sigma2": self.sigma2}, "road", "Road(...)")
+
+    @property
+    def Gd_n0(self) -> float:
+        """The ISO 8608 displacement PSD at n0 = 0.1 cycles/m (m^3) whose straight line the paper filter
+        approaches above its corner: ``alpha sigma2 / (pi^2 n0^2)`` (the inverse of :func:`sigma2_from_Gd_n0`)."""
+        return self.alpha * self.sigma2 / (math.pi**2 * ISO8608_N0**2)
+
+
+# ISO 8608 roads (``iso8608_class`` or ``Gd_n0`` in a road file). The standard's one-sided spatial PSD
+# Gd(n) = Gd(n0) (n / n0)^-2 (m^3, n in cycles/m, n0 = 0.1 cycles/m) seen at speed v (f = n v, omega = 2 pi f)
+# is the one-sided temporal PSD S(omega) = Gd(n) / (2 pi v) = 2 pi v Gd(n0) n0^2 / omega^2 (m^2 s/rad). The
+# paper's phi(omega) = 2 alpha v sigma2 / (pi (alpha^2 v^2 + omega^2)) tends to 2 alpha v sigma2 / (pi omega^2)
+# above its corner omega >> alpha v; the two agree there when sigma2 = pi^2 Gd(n0) n0^2 / alpha. Below the
+# corner the filter flattens to 2 sigma2 / (pi alpha v) while the ISO line keeps rising.
+ISO8608_N0 = 0.1  # cycles/m
+ISO8608_TABLE = Path(__file__).resolve().parents[2] / "data" / "standards" / "iso8608.yaml"
+ROAD_FORMS = ("sigma2", "iso8608_class", "Gd_n0")
+
+
+def sigma2_from_Gd_n0(Gd_n0: float, alpha: float) -> float:
+    """The paper's sigma2 (m^2) whose filter matches ISO 8608's ``Gd(n0)`` (m^3) above its corner: pi^2 Gd(n0) n0^2 / alpha."""
+    return math.pi**2 * Gd_n0 * ISO8608_N0**2 / alpha
+
+
+@lru_cache(maxsize=None)
+def iso8608_classes(path: str | Path = ISO8608_TABLE) -> dict[str, dict]:
+    """The ISO 8608 road classes ``{"A": {"lower", "geometric_mean", "upper"}, ...}`` (Gd(n0) in m^3; ``None``
+    where the standard gives no limit) of ``data/standards/iso8608.yaml``, checked."""
+    return read_yaml(path, "iso8608")["classes"]
+
+
+def iso8608_class_of(Gd_n0: float, path: str | Path = ISO8608_TABLE) -> str:
+    """The ISO 8608 class whose limits hold ``Gd_n0`` (m^3); a value on a limit belongs to the rougher class."""
+    for name, c in iso8608_classes(path).items():
+        if (c["lower"] is None or Gd_n0 >= c["lower"]) and (c["upper"] is None or Gd_n0 < c["upper"]):
+            return name
+    raise ValueError(f"Gd(n0) = {Gd_n0!r} m^3 is in no ISO 8608 class")  # pragma: no cover - the classes tile (0, inf)
 
 
 @dataclass(frozen=True)
@@ -390,8 +451,32 @@ def load_vehicle(path: str | Path) -> Vehicle:
 
 
 def load_road(path: str | Path) -> Road:
-    """The :class:`Road` of a Table 2 file (``alpha`` in 1/m, ``sigma2`` in m^2), checked."""
-    return Road(**read_yaml(path, "road"))
+    """The :class:`Road` of a road file, checked: ``alpha`` (1/m) and exactly one of
+
+    - ``sigma2`` (m^2): the paper's form (Table 2, ``data/paper/road.yaml``);
+    - ``iso8608_class`` (``A`` .. ``H``): an ISO 8608 class, standing for the geometric mean of its
+      ``Gd(n0)`` (``data/standards/iso8608.yaml``: A 16e-6, B 64e-6, C 256e-6, D 1024e-6 m^3, ... H 262144e-6);
+    - ``Gd_n0`` (m^3): ISO 8608's displacement PSD at n0 = 0.1 cycles/m (waviness 2).
+
+    An ISO road becomes the paper's filter with ``sigma2 = pi^2 Gd(n0) n0^2 / alpha``: the two PSDs agree
+    above the filter's corner (omega >> alpha v), where the filter falls as 1/omega^2 like ISO's line; below
+    it the filter flattens while the ISO line keeps rising (see :func:`halfcar.road.road_psds`). ``origin``
+    records the form and the mapping, for the report.
+    """
+    data = read_yaml(path, "road")
+    alpha = data["alpha"]
+    if "sigma2" in data:
+        return Road(alpha, data["sigma2"], f"alpha = {alpha:g} 1/m and sigma2 = {data['sigma2']:g} m^2 as given (the paper's form)")
+    if "iso8608_class" in data:
+        name = data["iso8608_class"]
+        Gd_n0 = iso8608_classes()[name]["geometric_mean"]
+        given = f"ISO 8608 class {name} (Gd(n0) = {Gd_n0:.6g} m^3, the class's geometric mean)"
+    else:
+        Gd_n0 = data["Gd_n0"]
+        given = f"ISO 8608 Gd(n0) = {Gd_n0:.6g} m^3 (class {iso8608_class_of(Gd_n0)})"
+    sigma2 = sigma2_from_Gd_n0(Gd_n0, alpha)
+    return Road(alpha, sigma2, f"{given} at n0 = {ISO8608_N0:g} cycles/m with alpha = {alpha:g} 1/m: "
+                               f"sigma2 = pi^2 Gd(n0) n0^2 / alpha = {sigma2:.4g} m^2")
 
 
 def load_bump(path: str | Path) -> Bump:

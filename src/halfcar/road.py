@@ -5,7 +5,9 @@ Conventions (README, "Conventions"): the road PSD is one-sided in rad/s,
 ``phi(w) = 2 alpha v sigma^2 / (pi (alpha^2 v^2 + w^2))``, whose integral over
 ``w`` in ``[0, inf)`` is ``sigma^2``; the white noise ``xi`` of the shaping
 filter ``xo' = -alpha v xo + xi`` (eq 39) has intensity ``2 alpha v sigma^2``
-(eq 40), i.e. the one-sided PSD ``S_Q = 2 alpha v sigma^2 / pi`` (eq 89).
+(eq 40), i.e. the one-sided PSD ``S_Q = 2 alpha v sigma^2 / pi`` (eq 89). A road given
+as an ISO 8608 class or ``Gd(n0)`` is mapped onto this filter by :func:`halfcar.params.load_road`;
+:func:`road_psds` gives both forms side by side.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import math
 import numpy as np
 
 from .linear import Lin, assemble
-from .params import Bump, InputError, Road, check_speed
+from .params import ISO8608_N0, Bump, InputError, Road, check_speed
 
 MAX_PADE_ORDER = 6
 # Evaluation modes (halfcar.evaluation.road_mode maps a system to its road in each).
@@ -38,6 +40,22 @@ def road_psd(road: Road, speed: float, omega: np.ndarray) -> np.ndarray:
     """Displacement PSD of eq 38 at temporal frequency ``omega`` (rad/s), m^2 s/rad."""
     speed = check_speed(speed)
     return white_noise_psd(road, speed) / ((road.alpha * speed) ** 2 + np.asarray(omega) ** 2)
+
+
+def iso8608_psd(Gd_n0: float, speed: float, omega: np.ndarray) -> np.ndarray:
+    """ISO 8608's straight line ``Gd(n) = Gd(n0) (n / n0)^-2`` (``Gd_n0`` in m^3, n0 = 0.1 cycles/m) seen at
+    ``speed`` (m/s), as a one-sided PSD in rad/s like :func:`road_psd` (m^2 s/rad): with ``n = omega / (2 pi v)``,
+    ``S(omega) = Gd(n) / (2 pi v) = 2 pi v Gd(n0) n0^2 / omega^2``."""
+    speed = check_speed(speed)
+    return 2.0 * np.pi * speed * Gd_n0 * ISO8608_N0**2 / np.asarray(omega, dtype=float) ** 2
+
+
+def road_psds(road: Road, speed: float, omega: np.ndarray) -> dict[str, np.ndarray]:
+    """Both forms of the road's displacement PSD on ``omega`` (rad/s), one-sided, m^2 s/rad:
+    ``paper`` (eq 38's first-order filter, :func:`road_psd`) and ``iso8608`` (ISO 8608's line of
+    ``road.Gd_n0``, :func:`iso8608_psd`). They agree above the filter's corner ``alpha v`` (rad/s), where the
+    filter falls as 1/omega^2; below it the filter flattens to ``2 sigma2 / (pi alpha v)`` while ISO's line rises."""
+    return {"paper": road_psd(road, speed, omega), "iso8608": iso8608_psd(road.Gd_n0, speed, omega)}
 
 
 def pade_denominator(order: int) -> np.ndarray:

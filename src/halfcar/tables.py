@@ -1,4 +1,4 @@
-"""Tables 4 and 5 of the paper and the comparison against its values."""
+"""Tables 4 and 5 of the paper and the comparison against its values; the road's PSD in both forms."""
 
 from __future__ import annotations
 
@@ -10,8 +10,9 @@ from .criteria import CRITERIA, unit
 from .linear import StateSpace
 from .modal import modes
 from .moments import covariance_rms
-from .params import Vehicle
+from .params import Road, Vehicle, iso8608_class_of
 from .psd import spectra
+from .road import road_psds
 
 TABLE5_ROAD = "exact"
 CROSS_CHECK_ROADS = ("exact", "pade", "independent")
@@ -72,3 +73,20 @@ def compare_table5(table: pd.DataFrame, reference: dict) -> pd.DataFrame:
         rows.append({"criterion": crit, "unit": ref["unit"], "paper": ref["value"], "ours": ours[crit],
                      "err_pct": 100 * (ours[crit] / ref["value"] - 1)})
     return pd.DataFrame(rows)
+
+
+def road_psd_table(road: Road, speed: float, omega: np.ndarray) -> pd.DataFrame:
+    """The road's displacement PSD at ``speed`` on ``omega`` (rad/s) in both forms (:func:`halfcar.road.road_psds`):
+    columns f_hz, omega_rad_s, paper, iso8608 (one-sided, m^2 s/rad)."""
+    psds = road_psds(road, speed, omega)
+    return pd.DataFrame({"f_hz": omega / (2.0 * np.pi), "omega_rad_s": omega, **psds})
+
+
+def road_table(road: Road, speed: float) -> pd.DataFrame:
+    """What the road is (columns quantity, value, unit): alpha, sigma2, the ISO 8608 Gd(n0) the filter
+    approaches and its class, the filter's corner at ``speed``, and how the road was given."""
+    corner = road.alpha * speed
+    rows = [("alpha", road.alpha, "1/m"), ("sigma2", road.sigma2, "m^2"), ("Gd_n0", road.Gd_n0, "m^3"),
+            ("iso8608_class", iso8608_class_of(road.Gd_n0), "-"), ("corner_rad_s", corner, "rad/s"),
+            ("corner_hz", corner / (2.0 * np.pi), "Hz"), ("origin", road.origin or "-", "-")]
+    return pd.DataFrame([{"quantity": q, "value": v, "unit": u} for q, v, u in rows])

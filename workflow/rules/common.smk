@@ -5,7 +5,7 @@ import shutil
 
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import git_state
-from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY
+from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 
 PLAN = Plan(config)
 LAYOUT = PLAN.layout
@@ -25,7 +25,9 @@ SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not
 # The code each wing runs, as rule inputs: editing the science reruns the computations,
 # editing the plotting reruns only the figures.
 LIB = "src/halfcar"
-SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json"))
+# The ISO 8608 road classes are the science's reference data (halfcar.params.load_road reads them).
+SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json")
+                      + ["data/standards/iso8608.yaml"])
 GLUE_CODE = sorted(glob.glob(f"{LIB}/glue/*.py"))
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
 # What every computing job runs of the glue: the job wrapper and the atomic writes.
@@ -57,6 +59,9 @@ REPORT_TABLES = {
     "monte_carlo": PLAN.table(f"monte_carlo_v{V}.csv"),
     "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
 }
+if config["run"] != PAPER_RUN:  # a named run's report may show what its road is (rule road)
+    REPORT_TABLES["road"] = PLAN.data("road")[0]
+ROAD_PSD_POINTS = 400  # the road PSD figure's grid over band_hz
 HAVE_PDFLATEX = shutil.which("pdflatex") is not None and shutil.which("latexmk") is not None
 REPORT_OUTPUTS = [f"{LAYOUT.report}/report.md", f"{LAYOUT.report}/report.tex", f"{LAYOUT.report}/provenance.json"]
 REPORT_OUTPUTS += [f"{LAYOUT.report}/report.pdf"] if HAVE_PDFLATEX else []

@@ -15,11 +15,13 @@ from typing import Any, Mapping
 from ..evidence.claims_file import PREVIEW_SYSTEM, SA_WHEELBASE
 from ..params import InputError, read_yaml_document, table_rows
 from ..systems import System, load_systems, with_tag
-from .settings import Layout, speed_tag
+from .settings import PAPER_RUN, Layout, speed_tag
 
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
+# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are).
+FIGURE_RUNS = ("all", "named")
 DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
-             "monte_carlo", "actuator_cost")
+             "monte_carlo", "actuator_cost", "road_psd", "road")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
 # The systems the claims read from the sweeps, whatever the figures show.
 CLAIM_SPEED_SYSTEMS = SA_WHEELBASE
@@ -34,6 +36,7 @@ class Figure:
     inputs: tuple[str, ...]
     section: str
     params: Mapping[str, Any] = field(default_factory=dict)
+    runs: str = "all"
 
 
 def load_figures(path: str | Path) -> list[Figure]:
@@ -41,13 +44,16 @@ def load_figures(path: str | Path) -> list[Figure]:
     source = str(path)
     rows = read_yaml_document(path, "figure table")
     out = []
-    for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows"):
+    for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows", optional=("runs",)):
         for key in r["inputs"]:
             if key not in DATA_KEYS:
                 raise InputError(source, f"{where}.inputs", key, f"must be one of {list(DATA_KEYS)}")
         if r["section"] not in SECTIONS:
             raise InputError(source, f"{where}.section", r["section"], f"must be one of {list(SECTIONS)}")
-        out.append(Figure(r["id"], r["file"], r["function"], tuple(r["inputs"]), r["section"], dict(r["params"] or {})))
+        if r.get("runs", "all") not in FIGURE_RUNS:
+            raise InputError(source, f"{where}.runs", r["runs"], f"must be one of {list(FIGURE_RUNS)}")
+        out.append(Figure(r["id"], r["file"], r["function"], tuple(r["inputs"]), r["section"], dict(r["params"] or {}),
+                          r.get("runs", "all")))
     return out
 
 
@@ -58,7 +64,8 @@ class Plan:
         self.layout = Layout.of(config["run"])
         self.v = speed_tag(config["speed"])
         self.systems: dict[str, System] = load_systems()
-        self.figures = load_figures(figures_path)
+        named = config["run"] != PAPER_RUN
+        self.figures = [f for f in load_figures(figures_path) if f.runs == "all" or named]
         self.figure_systems = {f.id: list(self.systems) if f.params.get("systems") == "all"
                                else [s.id for s in with_tag(f.id, self.systems)] for f in self.figures}
         speed, preview = list(CLAIM_SPEED_SYSTEMS), list(CLAIM_PREVIEW_SYSTEMS)
@@ -100,7 +107,9 @@ class Plan:
                  "bump_histories": self.derived("sim/bump_histories.csv"),
                  "pade_order": self.table(f"pade_order_v{self.v}.csv"),
                  "monte_carlo": self.table(f"monte_carlo_v{self.v}.csv"),
-                 "actuator_cost": self.table(f"actuator_cost_v{self.v}.csv")}[key]]
+                 "actuator_cost": self.table(f"actuator_cost_v{self.v}.csv"),
+                 "road_psd": self.derived("spectra/road_psd.csv"),
+                 "road": self.table("road.csv")}[key]]
 
     def figure_by_file(self, file: str) -> Figure:
         for f in self.figures:

@@ -145,6 +145,30 @@ def passive_psd(data, systems, params):
     return fig
 
 
+@figure("road_psd")
+def road_psd(data, systems, params):
+    """The road's displacement PSD at the run's speed: the paper's first-order filter (what every result uses)
+    and ISO 8608's straight line of the same Gd(n0), which it matches above its corner alpha v (dotted)."""
+    psd = data["road_psd"]
+    road = data["road"].set_index("quantity")["value"] if "road" in data else None
+    fig, axes = grid(1, 1, 3.6, params, bottom=0.75, left=0.12, right=0.96)
+    ax = axes[0, 0]
+    f = psd.f_hz.to_numpy()
+    ax.plot(*thin(f, psd.paper.to_numpy()), "-", color="black", label="paper filter, eq 38 (used by every result)")
+    ax.plot(*thin(f, psd.iso8608.to_numpy()), "--", color="tab:red", label="ISO 8608 line, Gd(n) = Gd(n0) (n/n0)^-2")
+    log_log(ax)
+    ax.set_xlim(f.min(), f.max())
+    if road is not None:
+        corner = float(road["corner_hz"])
+        ax.axvline(corner, ls=":", color="0.4", lw=0.9, label=f"filter corner alpha v = {corner:.3g} Hz")
+        ax.set_title(f"alpha = {float(road['alpha']):.3g} 1/m, sigma2 = {float(road['sigma2']):.3g} m^2, "
+                     f"Gd(n0) = {float(road['Gd_n0']):.3g} m^3 (ISO 8608 class {road['iso8608_class']})")
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel("road displacement PSD, m^2/(rad/s)")
+    legend_below(fig, ax, 3)
+    return fig
+
+
 @figure("improvement_bars")
 def improvement_bars(data, systems, params):
     """Fig 5: percentage improvement of each RMS over passive, one panel per mode."""
