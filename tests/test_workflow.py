@@ -198,3 +198,22 @@ def test_a_job_running_another_copy_of_the_package_refuses(tmp_path):
     message = str(info.value)
     assert str(tmp_path / "src" / "halfcar") in message and "pip uninstall halfcar" in message
     assert check_checkout(ROOT) == (ROOT / "src" / "halfcar").resolve()
+
+
+def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path):
+    """An ISO 8608 class C road (about 19 times the paper's road variance) through every computing rule up to the
+    claims ledger and the ambiguity register; the register says which readings cannot be computed on this road."""
+    root = copy_project(tmp_path / "rough")
+    (root / "class_c.yaml").write_text("alpha: 0.15\niso8608_class: C\n")
+    target = "report/runs/rough/tables/ambiguities.csv"
+    proc = snakemake(root, "-c2", target, "--config", "road=class_c.yaml", "run=rough")
+    assert "Traceback" not in proc.stdout + proc.stderr
+    register = pd.read_csv(root / target).set_index("id")
+    assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
+    claims = pd.read_csv(root / "report/runs/rough/tables/claims.csv")
+    assert len(claims) > 100 and set(claims.verdict) <= {"reproduced", "partly", "not reproduced"}
+    t5 = pd.read_csv(root / "report/runs/rough/tables/table5_passive_rms.csv").set_index("criterion").rms
+    paper = pd.read_csv(ROOT / "tests/test_golden/table5_passive_rms.csv").set_index("criterion").rms
+    ratio = np.sqrt(np.pi**2 * 256e-6 * 0.1**2 / 0.15 / 9.0e-6)  # RMS scale with the road's standard deviation
+    assert np.allclose(t5 / paper, ratio, rtol=1e-6), (t5 / paper).to_dict()
+    assert not (root / "report/tables").exists()  # the paper run's outputs: not built, not touched

@@ -137,12 +137,19 @@ def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     chosen = hpa[hpa.value == "rear seat, exact delay, eq 58 filter"].iloc[0]
     coherent = hpa[hpa.reading != "seat distance"]
     near = coherent.iloc[int(np.argmin(np.abs(coherent.err_pct)))]
-    seat = hpa[hpa.reading == "seat distance"].iloc[0]
+    seats = hpa[hpa.reading == "seat distance"]
+    # Another road, car or weights than the paper's may leave no seat distance (0-2 m) or pitch inertia
+    # (half to twice the car's) that matches the paper's values: hpa_readings leaves those rows out.
+    seat = (f"Only {seats.iloc[0].value} would match." if len(seats) else
+            "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run (its car, road or weights are not the "
+            "paper's), so that reading is not computed.")
+    if not (hpa.reading == "pitch inertia").any():
+        seat += " No pitch inertia from half to twice the car's gives Table 4's pitch mode, so that reading is not computed."
     within = hpa[(hpa.err_pct.abs() <= 2.0) & (hpa.other_criteria_change_pct <= 2.0)]
     others = ", ".join(f"{r.value}: {r.err_pct:+.1f} %" for r in hpa[~hpa.reading.isin(["seat and road", "seat distance"])].itertuples())
     return (f"Chosen reading {chosen.hpa_g:.5f} g ({chosen.err_pct:+.1f} % against {p['paper_value']:g} g). Of {len(coherent)} readings "
             f"tried the nearest is {near.value}: {near.hpa_g:.5f} g ({near.err_pct:+.1f} %). The readings added here: {others}. "
-            f"Only {seat.value} would match. {len(within)} reading(s) put HPA within 2 % with FTD-RSD kept within 2 %. "
+            f"{seat} {len(within)} reading(s) put HPA within 2 % with FTD-RSD kept within 2 %. "
             "Conclusion: no coherent reading of the paper's equations and Table 1 reproduces Table 5's HPA; the gap is reported, "
             "not tuned away.")
 

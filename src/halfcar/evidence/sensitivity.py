@@ -72,9 +72,10 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
             add("seat and road", f"{side} seat, {label}, eq 58 filter", passive_hpa(c, speed, road))
             add("seat and road", f"{side} seat, {label}, unfiltered a_d", passive_hpa(c, speed, road, None))
     I = matching_pitch_inertia(case, paper_pitch_wn)
-    inertia = case.replace(vehicle=case.vehicle.replace(I=I))
-    add("pitch inertia", f"I = {I:.0f} kg m^2 (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
-        f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia, speed, "exact").rms)
+    if np.isfinite(I):  # another car may have no such inertia in range: the row is left out (the register says so)
+        inertia = case.replace(vehicle=case.vehicle.replace(I=I))
+        add("pitch inertia", f"I = {I:.0f} kg m^2 (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
+            f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia, speed, "exact").rms)
     add("wheelbase in the delay", "L = 2.0 m in tau = L / v", passive_hpa(case, speed, tau=2.0 / speed))
     for step in (0.1, 0.25, 0.5):
         grid = 2.0 * np.pi * np.arange(case.band_hz[0], case.band_hz[1] + step / 2, step)
@@ -85,13 +86,15 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     hz = {"a21": k * k * HPA_FILTER["a21"], "a22": k * HPA_FILTER["a22"], "h1": k * k * HPA_FILTER["h1"], "h2": k * HPA_FILTER["h2"]}
     add("eq 58 filter", "filter coefficients read in Hz (s = j 2 pi f -> j f)", passive_hpa(case, speed, filt=hz))
     d = matching_seat_distance(case, speed, paper_value)
-    add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
-        passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
+    if np.isfinite(d):  # on another road or car no seat distance in range may match: the row is left out
+        add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
+            passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
     return pd.DataFrame(rows)
 
 
 def matching_pitch_inertia(case: Case, paper_wn: float) -> float:
-    """The pitch inertia (kg m^2) at which the passive body-pitch mode has natural frequency ``paper_wn`` (rad/s)."""
+    """The pitch inertia (kg m^2) at which the passive body-pitch mode has natural frequency ``paper_wn`` (rad/s),
+    searched from half to twice the car's (NaN if none in range)."""
     from scipy.optimize import brentq
 
     from ..modal import modes
@@ -101,7 +104,10 @@ def matching_pitch_inertia(case: Case, paper_wn: float) -> float:
         car = case.vehicle.replace(I=I)
         return next(m.wn_rad_s for m in modes(passive(car), car) if m.name == "body_pitch") - paper_wn
 
-    return float(brentq(err, 0.5 * case.vehicle.I, 2.0 * case.vehicle.I, xtol=1e-3))
+    low, high = 0.5 * case.vehicle.I, 2.0 * case.vehicle.I
+    if err(low) * err(high) > 0:
+        return float("nan")
+    return float(brentq(err, low, high, xtol=1e-3))
 
 
 def matching_seat_distance(case: Case, speed: float, paper_value: float, low: float = 0.0, high: float = 2.0) -> float:
