@@ -18,11 +18,19 @@ export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all help test test-slurm bench bench-snapshot repro study lock clean distclean check-python FORCE
+.PHONY: all help run test test-slurm bench bench-snapshot repro study lock clean clean-runs distclean check-python FORCE
 
 all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
 	@echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
+
+# A named run: your car (and road, weights, speed) into report/runs/<RUN>/, beside the paper's outputs.
+#   make run VEHICLE=my_car.yaml RUN=my_car [ROAD=rough.yaml] [WEIGHTS=w.yaml] [SPEED=15]
+# It is `.venv/bin/halfcar run` (Snakemake with workflow/profiles/default, target `all` before --config).
+run: $(STAMP) ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [WEIGHTS=f] [SPEED=v] -> report/runs/<RUN>/
+	@test -n "$(RUN)" || { echo "halfcar: make run needs RUN=<name> (letters, digits, - and _; the run builds into report/runs/<name>/), e.g. make run VEHICLE=my_car.yaml RUN=my_car" >&2; exit 1; }
+	@test -n "$(VEHICLE)" || { echo "halfcar: make run needs VEHICLE=<file> (same keys as data/paper/vehicle.yaml), e.g. make run VEHICLE=my_car.yaml RUN=$(RUN)" >&2; exit 1; }
+	@$(BIN)/halfcar run "$(VEHICLE)" --name "$(RUN)" --cores $(CORES) $(if $(ROAD),--road "$(ROAD)") $(if $(WEIGHTS),--weights "$(WEIGHTS)") $(if $(SPEED),--speed "$(SPEED)")
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-15s %s\n", $$1, $$2}'
@@ -82,9 +90,13 @@ lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yam
 	  /tmp/halfcar-lock/bin/pip freeze --exclude-editable | grep -v '^-e'; } > requirements.lock
 	$(PYTHON) -m halfcar.glue.condaenv requirements.lock > workflow/envs/halfcar.yaml
 
-clean: ## remove every generated output (keeps .venv, and the tracked snapshots in report/benchmarks and report/snapshots)
-	rm -rf data/derived .snakemake figures/*.png figures/*.pdf report/tables report/report.* report/provenance.json \
-	  report/snakemake-report.html report/build report/runs report/studies
+clean: ## remove the paper run's generated outputs (keeps .venv, your named runs and studies, and the tracked snapshots)
+	rm -rf $(filter-out data/derived/runs data/derived/studies,$(wildcard data/derived/*)) .snakemake figures/*.png figures/*.pdf report/tables \
+	  report/report.* report/provenance.json report/snakemake-report.html report/build
 
-distclean: clean ## also remove the environments
+clean-runs: ## remove the named runs and the studies (report/runs/, report/studies/ and their intermediates)
+	@echo "halfcar: removing every named run and study: report/runs/, report/studies/, data/derived/runs/, data/derived/studies/" >&2
+	rm -rf report/runs report/studies data/derived/runs data/derived/studies
+
+distclean: clean clean-runs ## also remove the named runs, the studies and the environments
 	rm -rf $(VENV) $(SLURM_VENV)

@@ -16,6 +16,10 @@ ALLOWED = {
     "glue": {"science", "evidence", "presentation", "glue"},
 }
 HEAVY_FOR_SCIENCE = {"matplotlib", "snakemake", "jinja2"}
+# `python -m halfcar` needs src/halfcar/__main__.py, which Python places at the top of the package (so it reads as
+# science); it only starts the command line, which is glue. No module imports it, so no science code depends on
+# the glue through it: this one entry point, and nothing else, may import halfcar.glue.cli.
+ENTRY_POINTS = {"halfcar.__main__": {"halfcar.glue.cli"}}
 
 
 def wing_of(module: str) -> str:
@@ -60,7 +64,7 @@ MODULES = dict(modules())
 def test_imports_point_one_way(module):
     wing = wing_of(module)
     for target in imported(module, MODULES[module]):
-        if target == "halfcar" or not target.startswith("halfcar."):
+        if target == "halfcar" or not target.startswith("halfcar.") or target in ENTRY_POINTS.get(module, ()):
             continue
         assert wing_of(target) in ALLOWED[wing], f"{module} ({wing}) imports {target} ({wing_of(target)})"
 
@@ -83,3 +87,9 @@ def test_the_test_sees_a_violation(tmp_path):
 def test_benchmark_driver_is_not_in_the_package():
     assert not (PACKAGE / "bench.py").exists()
     assert (PACKAGE.parents[1] / "tests" / "bench.py").exists()
+
+
+def test_nothing_imports_the_entry_point():
+    for module, path in MODULES.items():
+        assert "halfcar.__main__" not in imported(module, path), module
+    assert imported("halfcar.__main__", MODULES["halfcar.__main__"]) == {"halfcar.glue.cli"}

@@ -31,6 +31,17 @@ from .systems import System, get
 
 
 
+# What road each evaluation mode means (the module docstring says why there are three).
+MODE_MEANINGS = {
+    "paper": "each design on its own design road, as the paper's eqs 84-88: designs without wheelbase preview on "
+             "independent front and rear inputs, Padé (Cr) designs on the Padé road of their order, exact-delay (Crx) "
+             "designs on the exact road; the passive car on the paper's Padé road",
+    "pade": "every system, the passive car included, on one road whose rear input is the front input through the "
+            "paper's second-order Padé delay",
+    "exact": "every system on one road whose rear input is the front input delayed by exactly L / v",
+}
+
+
 def road_mode(system: System, evaluation: str, pade_order: int = 2) -> str:
     """The road (:data:`halfcar.road.ROAD_MODES`) ``system`` is evaluated on in ``evaluation``."""
     if evaluation == "exact":

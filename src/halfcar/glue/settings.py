@@ -242,19 +242,12 @@ def preflight(config: Mapping[str, Any]) -> dict:
     and so must the smallest and largest slow-active rho_R candidates.
     Returns what was checked (for the job's record).
     """
-    import numpy as np
-
     from ..case import Case
-    from ..models import passive
     from ..synthesis import SynthesisError, design
 
     readings = Readings.from_mapping(config["readings"], "config")
     vehicle, road, weights = load_vehicle(config["vehicle"]), load_road(config["road"]), load_weights(config["weights"])
-    worst = float(np.linalg.eigvals(passive(vehicle, readings.driver_side).A).real.max())
-    if not worst < 0:
-        raise InputError(config["vehicle"], "<file>", _compact(asdict(vehicle)),
-                         f"the passive car is not stable (largest real part of its eigenvalues {worst:.3g} 1/s); "
-                         "springs, tyres, masses and dampers must all be > 0")
+    worst = check_passive_stable(vehicle, config["vehicle"], readings)
     case = Case(vehicle, road, weights, readings)
     speeds = sorted({float(config["speed"]), float(config["bump_speed"]), float(min(config["speeds"])), float(max(config["speeds"]))})
     checked = []
@@ -276,6 +269,21 @@ def preflight(config: Mapping[str, Any]) -> dict:
             raise InputError("workflow/config.yaml", f"rho_r_candidates[{i}]", candidates[i],
                              f"gives no usable slow-active design ({exc})") from None
     return {"passive_max_real": worst, "designs": checked}
+
+
+def check_passive_stable(vehicle, source: str, readings: Readings = Readings()) -> float:
+    """The largest real part (1/s) of the passive car's eigenvalues, which must be < 0 (else its PSDs are
+    unbounded); an :class:`InputError` on ``source`` otherwise."""
+    import numpy as np
+
+    from ..models import passive
+
+    worst = float(np.linalg.eigvals(passive(vehicle, readings.driver_side).A).real.max())
+    if not worst < 0:
+        raise InputError(source, "<file>", _compact(asdict(vehicle)),
+                         f"the passive car is not stable (largest real part of its eigenvalues {worst:.3g} 1/s); "
+                         "springs, tyres, masses and dampers must all be > 0")
+    return worst
 
 
 def _compact(values: Mapping[str, float]) -> dict:

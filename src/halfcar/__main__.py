@@ -1,0 +1,5 @@
+"""``python -m halfcar``: the command line (:mod:`halfcar.glue.cli`)."""
+
+from halfcar.glue.cli import main
+
+main()

@@ -1,0 +1,314 @@
+"""The ``halfcar`` command line: look up the systems, criteria and evaluation modes, evaluate one system,
+check a data file, and build a named run of the pipeline.
+
+Installed as the console script ``halfcar`` (``.venv/bin/halfcar``) and as ``python -m halfcar``.
+Bad input (a data file, an option, a system id) ends in one message on stderr and exit status 1, without a
+traceback; numbers follow the project's units (SI, accelerations in g, frequencies in Hz or rad/s as named).
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+import click
+
+from ..params import InputError, did_you_mean, read_yaml_document
+
+# The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
+CHECKOUT = Path(__file__).resolve().parents[3]
+
+
+def project_folder() -> Path:
+    """The project the command works on: the current folder if it holds the pipeline (a Snakefile and
+    data/paper/), as when you follow the README, else the checkout this package belongs to."""
+    here = Path.cwd().resolve()
+    return here if (here / "Snakefile").is_file() and (here / "data" / "paper").is_dir() else CHECKOUT
+
+
+def paper_file(name: str):
+    """The default of a data file option: the project's ``data/paper/<name>`` (looked up when the command runs)."""
+    return lambda: str(project_folder() / "data" / "paper" / name)
+
+PROFILE = "workflow/profiles/default"
+# As the Makefile exports them: reproducible bytes, no GUI backend, one BLAS thread per job.
+RUN_ENV = {"SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1",
+           "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+KINDS = ("vehicle", "road", "weights", "bump", "study")
+
+
+class Group(click.Group):
+    """Every error a user can cause, a bad option as much as a bad file, is one line on stderr and exit status 1."""
+
+    def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, complete_var: str | None = None,
+             standalone_mode: bool = True, **extra: Any):
+        try:
+            code = super().main(args, prog_name or "halfcar", complete_var, standalone_mode=False, **extra)
+        except InputError as exc:
+            click.echo(f"halfcar: {exc}", err=True)
+            code = 1
+        except click.ClickException as exc:
+            where = exc.ctx.command_path if getattr(exc, "ctx", None) is not None else "halfcar"
+            hint = f" (see: {where} --help)" if isinstance(exc, click.UsageError) else ""
+            click.echo(f"{where}: {exc.format_message()}{hint}", err=True)
+            code = 1
+        except click.Abort:
+            click.echo("halfcar: aborted", err=True)
+            code = 1
+        code = code if isinstance(code, int) else 0
+        if standalone_mode:
+            sys.exit(code)
+        return code
+
+
+def _table(rows: list[dict], columns: Sequence[str]) -> str:
+    """A plain text table, columns padded to their widths (the last one unpadded)."""
+    cells = [[str(c) for c in columns]] + [[_cell(r[c]) for c in columns] for r in rows]
+    widths = [max(len(row[i]) for row in cells) for i in range(len(columns))]
+    lines = ["  ".join(v.ljust(w) for v, w in zip(row, widths)).rstrip() for row in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def _cell(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    return str(value)
+
+
+def _data_file():
+    return click.Path(exists=True, dir_okay=False, path_type=Path)
+
+
+@click.group(name="halfcar", cls=Group, context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
+@click.version_option(package_name="halfcar", prog_name="halfcar")
+def cli():
+    """halfcar: the half-car models, LQR preview designs and road PSDs of "Preview Control of Slow-active
+    Suspension Systems".
+
+    Units: SI (m, s, kg, N); RMS of tyre and suspension deflections in m, of the human perceived acceleration
+    (HPA) in g (9.81 m/s^2); speeds in m/s, preview times in s.
+
+    \b
+    Examples:
+      halfcar systems
+      halfcar evaluate sa_ic_cr_la --speed 20 --mode exact --preview 0.2
+      halfcar check my_car.yaml
+      halfcar run my_car.yaml --name my_car
+    """
+
+
+@cli.command(short_help="The systems: id, label, plant, wheelbase and look-ahead preview.")
+def systems():
+    """The systems table: id, label, plant, wheelbase preview (none, pade: the paper's Padé delay model, exact: the
+    exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel)."""
+    from ..systems import load_systems
+
+    rows = [{"id": s.id, "label": s.label, "plant": s.plant,
+             "wheelbase": s.wheelbase if s.pade_order is None else f"{s.wheelbase} (order {s.pade_order})",
+             "look-ahead": s.look_ahead} for s in load_systems().values()]
+    click.echo(_table(rows, ["id", "label", "plant", "wheelbase", "look-ahead"]))
+
+
+@cli.command(short_help="The criteria: name, meaning, unit.")
+def criteria():
+    """The performance criteria (paper section 3.1, Table 5): name, meaning and the unit of their RMS."""
+    from ..criteria import TABLE
+
+    click.echo(_table([{"name": c.name, "meaning": c.label, "unit": c.unit} for c in TABLE], ["name", "meaning", "unit"]))
+
+
+@cli.command(short_help="The evaluation modes paper, pade, exact and their roads.")
+def modes():
+    """The evaluation modes (paper, pade, exact) and the road each evaluates the systems on. The passive reference
+    of every mode is on a correlated road (that is what reproduces Table 5)."""
+    from ..evaluation import MODE_MEANINGS
+
+    import textwrap
+
+    width = max(map(len, MODE_MEANINGS)) + 2
+    click.echo("mode".ljust(width) + "road")
+    for mode, text in MODE_MEANINGS.items():
+        click.echo(textwrap.fill(text, 100, initial_indent=mode.ljust(width), subsequent_indent=" " * width))
+
+
+def _system(system_id: str):
+    from ..systems import load_systems
+
+    table = load_systems()
+    if system_id not in table:
+        raise InputError("SYSTEM", "system", system_id, f"unknown system;{did_you_mean(system_id, table)} "
+                         f"known are {list(table)} (halfcar systems lists them)")
+    return table[system_id]
+
+
+@cli.command(short_help="RMS of one system (m, g) and its improvement over passive (%).")
+@click.argument("system")
+@click.option("--speed", type=float, default=20.0, show_default=True, metavar="V", help="vehicle speed, m/s")
+@click.option("--mode", type=click.Choice(["paper", "pade", "exact"]), default="exact", show_default=True,
+              help="evaluation mode: the road the system and the passive reference are on (halfcar modes)")
+@click.option("--preview", type=float, default=0.2, show_default=True, metavar="T",
+              help="look-ahead preview time t_p, s (used by look-ahead systems only)")
+@click.option("--vehicle", type=_data_file(), default=paper_file("vehicle.yaml"), show_default="data/paper/vehicle.yaml",
+              help="vehicle file, data/paper/vehicle.yaml keys (SI units)")
+@click.option("--road", type=_data_file(), default=paper_file("road.yaml"), show_default="data/paper/road.yaml",
+              help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3)")
+@click.option("--weights", type=_data_file(), default=paper_file("weights.yaml"), show_default="data/paper/weights.yaml",
+              help="LQR weights file, data/paper/weights.yaml keys")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
+              help="also write the table to FILE (CSV)")
+def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
+    """RMS of SYSTEM (an id of `halfcar systems`) over 0.1-30 Hz at --speed on the road of --mode, and its
+    improvement over the passive car in the same mode (%, positive is better). Table: criterion, value, unit,
+    improvement_pct."""
+    from ..case import Case
+    from ..criteria import TABLE
+    from ..evaluation import evaluate as evaluate_system, improvement_pct
+    from ..params import check_preview_time, check_speed
+
+    from ..engine import SpectrumError
+    from ..synthesis import SynthesisError
+
+    sys_row = _system(system)
+    check_speed(speed, "--speed")
+    check_preview_time(preview, "--preview")
+    case = Case.from_files(vehicle, road, weights)
+    try:
+        rms = evaluate_system(sys_row, case, speed, preview, (mode,))[mode].rms
+        passive = evaluate_system("passive", case, speed, 0.0, (mode,))[mode].rms
+    except (SynthesisError, SpectrumError) as exc:  # a car or weights with no usable design: bad input, not a bug
+        raise click.ClickException(f"{exc} (vehicle {vehicle}, weights {weights})") from None
+    gain = improvement_pct(rms, passive)
+    rows = [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]} for c in TABLE]
+    tp = f", t_p = {preview:g} s" if sys_row.look_ahead else ""
+    click.echo(f"{sys_row.id} ({sys_row.label}) at {speed:g} m/s{tp}, {mode} mode; RMS over "
+               f"{case.band_hz[0]:g}-{case.band_hz[1]:g} Hz, improvement over passive in the same mode")
+    click.echo(_table([{**r, "improvement_pct": f"{r['improvement_pct']:+.1f}"} for r in rows],
+                      ["criterion", "value", "unit", "improvement_pct"]))
+    if csv_path is not None:
+        import pandas as pd
+
+        from .io import write_csv
+
+        table = pd.DataFrame(rows).assign(system=sys_row.id, mode=mode, speed_m_s=speed,
+                                          preview_s=preview if sys_row.look_ahead else 0.0)
+        write_csv(csv_path, table)
+        click.echo(f"halfcar: wrote {csv_path}", err=True)
+
+
+# Keys that tell a data file's kind when --kind is not given.
+KIND_KEYS = {
+    "vehicle": {"a", "b", "k1", "k2", "kt1", "kt2", "m", "I", "m1", "m2", "d", "c1", "c2", "omega_c_hz", "zeta_c"},
+    "road": {"alpha", "sigma2", "iso8608_class", "Gd_n0"},
+    "weights": {"slow_active", "fully_active"},
+    "bump": {"h", "Lb", "Lb1"},
+    "study": {"population", "rho_r", "chunk_size", "n_freq"},
+}
+KIND_WORDS = {"vehicle": ("vehicle", "car"), "road": ("road",), "weights": ("weight",), "bump": ("bump",), "study": ("stud",)}
+
+
+def guess_kind(path: Path, data: Any) -> str:
+    """The kind of a data file: the kind whose keys it shares most, else a word in its name (``my_road.yaml``)."""
+    if hasattr(data, "keys"):
+        shared = {kind: len(KIND_KEYS[kind] & set(map(str, data.keys()))) for kind in KINDS}
+        best = max(shared.values())
+        if best and list(shared.values()).count(best) == 1:
+            return max(shared, key=shared.get)
+    name = str(path).lower()
+    for kind in KINDS:
+        if any(word in name for word in KIND_WORDS[kind]):
+            return kind
+    raise InputError(path, "<file>", path.name, f"cannot tell what kind of data file this is: give --kind, one of {list(KINDS)}")
+
+
+def check_file(path: Path, kind: str | None = None) -> str:
+    """Check one data file as the pipeline would; return its kind and what it holds (one line)."""
+    from ..params import load_bump, load_road, load_vehicle, load_weights
+    from .settings import check_passive_stable
+
+    kind = kind or guess_kind(path, read_yaml_document(path, "data"))
+    if kind == "vehicle":
+        vehicle = load_vehicle(path)
+        check_passive_stable(vehicle, str(path))
+        return f"vehicle, m = {vehicle.m:g} kg, wheelbase {vehicle.wheelbase:g} m, passive car stable"
+    if kind == "road":
+        road = load_road(path)
+        return f"road: {road.origin}"
+    if kind == "weights":
+        load_weights(path)
+        return "weights of both families"
+    if kind == "bump":
+        bump = load_bump(path)
+        return f"bump, h = {bump.h:g} m, Lb = {bump.Lb:g} m"
+    from ..case import DEFAULT_BAND_HZ
+    from .studies import load_study
+
+    study = load_study(path, project_folder() / "data" / "paper" / "vehicle.yaml", DEFAULT_BAND_HZ)
+    return f"study of {len(study['cars'])} cars around the paper's car, {study['chunks']} chunk(s)"
+
+
+@cli.command(short_help="Check a data file: ok, or one message naming file, key and value.")
+@click.argument("file", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--kind", type=click.Choice(KINDS), help="what FILE is (default: guessed from its keys or its name)")
+def check(file, kind):
+    """Check a data file (vehicle, road, weights, bump or study) as the pipeline would: print "ok" and exit 0, or
+    print the one-line message naming the file, key and value and exit 1. Units as in data/paper/*.yaml."""
+    what = check_file(file, kind)
+    click.echo(f"ok: {file}: {what}")
+
+
+def _for_snakemake(path: Path, project: Path) -> str:
+    """A data file's path as the run sees it (Snakemake runs in the project folder): relative if inside it."""
+    absolute = path.resolve()
+    try:
+        return str(absolute.relative_to(project))
+    except ValueError:
+        return str(absolute)
+
+
+def run_command(project: Path, vehicle: Path, name: str, road: Path | None = None, weights: Path | None = None,
+                speed: float | None = None, cores: int = 2) -> list[str]:
+    """The Snakemake command line of a named run: the target ``all`` before ``--config`` (which takes every word after
+    it as key=value)."""
+    config = [f"vehicle={_for_snakemake(vehicle, project)}", f"run={name}"]
+    config += [f"road={_for_snakemake(road, project)}"] if road is not None else []
+    config += [f"weights={_for_snakemake(weights, project)}"] if weights is not None else []
+    config += [f"speed={speed:g}"] if speed is not None else []
+    return [sys.executable, "-m", "snakemake", f"-c{cores}", "--workflow-profile", PROFILE, "all", "--config", *config]
+
+
+@cli.command(short_help="Build a named run for your car into report/runs/NAME/.")
+@click.argument("vehicle", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--name", required=True, help="the run's name (letters, digits, - and _): it builds into report/runs/NAME/")
+@click.option("--road", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3) [default: the paper's]")
+@click.option("--weights", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="LQR weights file [default: the paper's]")
+@click.option("--speed", type=float, metavar="V", help="nominal speed, m/s (one of the sweep speeds of workflow/config.yaml)")
+@click.option("--cores", type=click.IntRange(1), default=2, show_default=True, help="cores Snakemake may use")
+def run(vehicle, name, road, weights, speed, cores):
+    """Build a named run of the pipeline for VEHICLE (a data/paper/vehicle.yaml-style file): its report, tables and
+    figures under report/runs/NAME/, beside the paper's, which it never touches. The same as
+    `make run VEHICLE=... RUN=...`; prints the report's path at the end."""
+    project = project_folder()
+    if not (project / "Snakefile").is_file():
+        raise click.ClickException(f"no Snakefile in {project}: run `halfcar run` in the project's folder")
+    command = run_command(project, vehicle, name, road, weights, speed, cores)
+    click.echo("halfcar: running " + " ".join(command[2:]), err=True)
+    code = subprocess.run(command, cwd=project, env={**RUN_ENV, **os.environ}).returncode
+    if code != 0:  # Snakemake has said why (bad input: one message)
+        click.get_current_context().exit(1)
+    report = Path("report/runs") / name / "report.md"
+    pdf = report.with_suffix(".pdf")
+    shown = f"{report}" + (f" and {pdf}" if (project / pdf).is_file() else "")
+    click.echo(f"halfcar: the report is {shown}" + ("" if Path.cwd().resolve() == project else f" (in {project})"))
+
+
+def main() -> None:
+    """The console script."""
+    cli(prog_name="halfcar")
