@@ -18,11 +18,13 @@ export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all help run test test-slurm bench bench-snapshot repro study lock clean clean-runs distclean check-python FORCE
+.PHONY: all help venv run test test-slurm bench bench-snapshot repro study lock clean clean-runs distclean check-python FORCE
 
 all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
 	@echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
+
+venv: $(STAMP) ## create .venv from requirements.lock (every other target does it first); .venv/bin/halfcar is the command line
 
 # A named run: your car (and road, weights, speed) into report/runs/<RUN>/, beside the paper's outputs.
 #   make run VEHICLE=my_car.yaml RUN=my_car [ROAD=rough.yaml] [WEIGHTS=w.yaml] [SPEED=15]

@@ -1,22 +1,22 @@
 """halfcar: a replication of "Preview Control of Slow-active Suspension Systems".
 
-The public API, in the order a study uses it::
+The main entry points (``import halfcar as hc``)::
 
-    import halfcar as hc
-
-    case = hc.Case.from_files("data/paper/vehicle.yaml",  # Table 1, SI units
-                              "data/paper/road.yaml",     # Table 2
-                              "data/paper/weights.yaml")  # Table 6, per family; grid 0.1-30 Hz
-    modes = hc.modes(hc.passive(case.vehicle), case.vehicle)   # named by mode shape (Table 4)
-
-    passive = hc.spectra(case, 20.0, "exact")   # the passive car on the exact-delay road
-    passive.rms                                 # {"FTD": m, "RTD": m, "FSD": m, "RSD": m, "HPA": g}
-
-    d = hc.design("sa_ic_cr_la", case, speed=20.0)                     # gains do not depend on t_p
+    case = hc.Case.from_files("data/paper/vehicle.yaml",   # Table 1, SI units
+                              "data/paper/road.yaml",      # Table 2 (or an ISO 8608 class)
+                              "data/paper/weights.yaml")   # Table 6; grid 0.1-30 Hz
+    passive = hc.spectra(case, 20.0, "exact")    # passive car, exact-delay road: Spectra
+    passive.rms                                  # {"FTD": m, "RTD": m, "FSD": m, "RSD": m, "HPA": g}
+    d = hc.design("sa_ic_cr_la", case, speed=20.0)                     # the LQR design: Design
     active = hc.evaluate("sa_ic_cr_la", case, 20.0, preview_time=0.2)  # {mode: Spectra}, paper/pade/exact
 
-Units: SI throughout (m, s, kg, N, rad); frequencies in rad/s unless a name
-says ``_hz``; accelerations reported in g.
+Every other public name (models, modes, systems, readings, loaders, criteria) resolves on first
+use: ``dir(halfcar)`` lists them, ``help(hc.Spectra)`` and the like document them. The command
+line is ``halfcar --help`` (``.venv/bin/halfcar``); the pipeline is ``make`` and
+``make run VEHICLE=my_car.yaml RUN=my_car`` (README).
+
+Units: SI throughout (m, s, kg, N, rad); frequencies in rad/s unless a name says ``_hz``;
+accelerations reported in g.
 """
 
 import importlib
@@ -36,7 +36,7 @@ _EXPORTS = {
     "models": ("fully_active", "passive", "plant", "slow_active"),
     "params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
     "readings": ("Readings",),
-    "road": ("ROAD_MODES",),
+    "road": ("ROAD_MODES", "road_psds"),
     "simulate": ("bump_response",),
     "psd": ("Spectra", "spectra", "system_loop"),
     "synthesis": ("Design", "SynthesisError", "design"),
@@ -62,4 +62,5 @@ try:  # the installed distribution's version (pyproject.toml), the one source of
 except _metadata.PackageNotFoundError:  # a checkout used without installing it
     __version__ = "unknown"
 
-__all__ = sorted(_WHERE)
+# What `help(halfcar)` documents and `from halfcar import *` gives: the main entry points (the rest resolve on use).
+__all__ = ["Case", "spectra", "design", "evaluate"]

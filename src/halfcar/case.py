@@ -29,8 +29,10 @@ def frequency_grid(band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int =
 class Case:
     """The car (Table 1), road (Table 2), weights (Table 6, both families), readings and frequency grid.
 
-    ``omega`` is the evaluation grid in rad/s; RMS values integrate over it, so
-    its ends are the band of section 4.1 (0.1-30 Hz by default).
+    vehicle: :class:`halfcar.Vehicle` (SI units). road: :class:`halfcar.Road` (alpha 1/m, sigma2 m^2).
+    weights: ``{"slow_active": Weights, "fully_active": Weights}``. readings: :class:`halfcar.Readings`,
+    the reading of each ambiguous passage. omega: (F,) evaluation grid, rad/s; RMS values integrate over
+    it, so its ends are the band of section 4.1 (0.1-30 Hz, F = 4000 log-spaced points, by default).
     """
 
     vehicle: Vehicle

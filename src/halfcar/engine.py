@@ -52,8 +52,14 @@ def _reciprocal(re: np.ndarray, re2: np.ndarray, im: np.ndarray) -> np.ndarray:
 class ClosedLoop:
     """A closed loop on its truth model; see the module docstring for the symbols.
 
-    ``windows[c]`` is the preview window (s) of channel ``c``, zero where the
-    channel is not previewed; ``K`` is the preview kernel matrix ``A_k``.
+    With n states, O outputs, two road channels (front, rear white noise, m/s) and k = n preview states
+    of the design (``None`` for the passive car, which has no preview):
+    A (n, n), 1/s: the closed-loop state matrix; D (n, 2): the road channels' input;
+    C (O, n): outputs in SI units (m, m/s^2) of the states; outputs: (O,) names.
+    K (k, k): the preview kernel ``A_k``; G (n, k): ``B K2``, how the preview vector r enters;
+    H (k, 2): ``P D_c`` of each previewed channel; Cr (O, k): the outputs' direct part from r.
+    windows: (2,) preview window of each channel, s (zero where the channel is not previewed).
+    :meth:`response` gives the (F, O, 2) responses to the two channels on a grid of F frequencies (rad/s).
     """
 
     A: np.ndarray

@@ -273,12 +273,13 @@ def read_yaml(path: str | Path, kind: str) -> dict:
 
 @dataclass(frozen=True)
 class Vehicle:
-    """Half-car parameters of Table 1 (SI units; ``omega_c_hz`` in Hz).
+    """Half-car parameters of Table 1 (SI units; ``omega_c_hz`` in Hz), all scalars, checked on construction.
 
     a, b: CG to front / rear axle (m); k1, k2: suspension springs (N/m);
     kt1, kt2: tyres (N/m); m (kg), I (kg m^2): sprung mass and pitch inertia;
     m1, m2: unsprung masses (kg); d: driver seat to CG (m); c1, c2: dampers
-    (N s/m); omega_c_hz, zeta_c: actuator low-pass filter of eq 16-17.
+    (N s/m); omega_c_hz (Hz), zeta_c (-): actuator low-pass filter of eq 16-17.
+    ``load_vehicle`` reads them from a file with these keys (``data/paper/vehicle.yaml``).
     """
 
     a: float
@@ -422,10 +423,12 @@ class Bump:
 
 @dataclass(frozen=True)
 class Weights:
-    """Weighting factors of eq 73-74 for one family (Table 6).
+    """Weighting factors of eq 73-74 for one family (Table 6), scalars >= 0 (rho4 and rhoR > 0).
 
-    rho1 on the driver acceleration, rho2 on tyre deflections, rho3 on
-    suspension deflections, rho4 on their integrals, rhoR on the inputs.
+    rho1 on the driver's acceleration (human-perceived under the default reading; per (m/s^2)^2), rho2 on
+    tyre deflections and rho3 on suspension deflections (per m^2), rho4 on their integrals (per (m s)^2),
+    rhoR on the inputs (per m^2 for the slow-active displacement demand, per N^2 for the fully active
+    force). :func:`load_weights` gives ``{"slow_active": Weights, "fully_active": Weights}``.
     """
 
     rho1: float

@@ -91,7 +91,15 @@ def convergence_error(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Spectra:
-    """PSDs (reporting units^2 per rad/s) and RMS (reporting units) of named outputs on one road."""
+    """PSDs and RMS of named outputs on one road.
+
+    omega: (F,) angular frequencies, rad/s (the case's grid, log-spaced over the band).
+    outputs: (O,) names of the outputs, e.g. ``("FTD", "RTD", "FSD", "RSD", "HPA")`` (:data:`halfcar.CRITERIA`).
+    psd: (F, O) one-sided PSDs in reporting units^2 per rad/s: ``psd[:, k]`` of ``outputs[k]`` at ``omega``
+        (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA).
+    rms: ``{output: RMS}`` in reporting units (m, g): ``sqrt`` of the PSD integrated over ``omega`` (Simpson).
+    road: the road mode (:data:`halfcar.ROAD_MODES`: ``exact``, ``pade2``, ``independent`` ...).
+    """
 
     omega: np.ndarray
     outputs: tuple[str, ...]

@@ -128,9 +128,17 @@ def lqr(A, B, Q, R, N, *, context: str = "design", residual_tol: float = 1e-8) -
 class Design:
     """A synthesised controller: ``u = -K1 x - K2 r`` (eq 78-80).
 
-    ``model`` is the design model (eq 59 or 71). The gains do not depend on
-    the preview time: look-ahead enters only through ``r`` (eq 83), which the
-    evaluation builds for the preview time it is given.
+    ``model`` is the design model (eq 59 or 71) with n states, m inputs (``model.states``, ``model.inputs``;
+    the slow-active input is a displacement demand in m, the fully active one a force in N). The gains do
+    not depend on the preview time: look-ahead enters only through ``r`` (eq 83), which the evaluation
+    builds for the preview time it is given.
+
+    system: the :class:`halfcar.System` designed; speed: m/s.
+    Q (n, n), R (m, m), N (n, m): the cost ``E[x'Qx + u'Ru + 2x'Nu]`` of eq 77, from ``weights``.
+    P (n, n): the stabilising Riccati solution. K1 (m, n): state feedback; K2 (m, n): the preview gain
+    ``R^-1 B'`` on the preview vector r (n,). Ac (n, n): the closed-loop matrix ``A - B K1`` (1/s).
+    checks: the synthesis checks (Riccati residual, largest closed-loop real part in 1/s, ...).
+    readings, weights: what it was designed under (an evaluation under other readings is refused).
     """
 
     system: System

@@ -28,13 +28,16 @@ ID_CHARACTERS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
 
 @dataclass(frozen=True)
 class System:
-    """One suspension system.
+    """One suspension system (one row of ``systems.yaml``; ``halfcar systems`` lists them).
 
+    ``id``: its name in tables and files (``sa_ic_cr_la``); ``label``: how figures and reports call it
+    (``SA+IC+Cr+LA``); ``plant``: ``passive``, ``slow_active`` or ``fully_active`` (:mod:`halfcar.models`).
     ``wheelbase``: ``none`` (designed for independent front and rear inputs),
     ``pade`` (the rear input modelled as the Padé-delayed front one, of order
     ``pade_order``; ``None`` means the reading in force) or ``exact`` (no delay
     model: the rear white noise is previewed over ``tau + t_p``).
-    ``look_ahead``: the road ahead of the front wheel is previewed over ``t_p``.
+    ``look_ahead``: the road ahead of the front wheel is previewed over ``t_p`` (s).
+    ``colour``, ``linestyle``, ``figures``: how and in which figures (tags of ``workflow/figures.yaml``) it is drawn.
     """
 
     id: str

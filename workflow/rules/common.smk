@@ -28,7 +28,8 @@ LIB = "src/halfcar"
 # The ISO 8608 road classes are the science's reference data (halfcar.params.load_road reads them).
 SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json")
                       + ["data/standards/iso8608.yaml"])
-GLUE_CODE = sorted(glob.glob(f"{LIB}/glue/*.py"))
+# (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
+GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/cli.py"))
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
 # What every computing job runs of the glue: the job wrapper and the atomic writes.
 COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]

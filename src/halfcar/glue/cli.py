@@ -272,14 +272,15 @@ def _for_snakemake(path: Path, project: Path) -> str:
 
 
 def run_command(project: Path, vehicle: Path, name: str, road: Path | None = None, weights: Path | None = None,
-                speed: float | None = None, cores: int = 2) -> list[str]:
+                speed: float | None = None, cores: int = 2, dry_run: bool = False) -> list[str]:
     """The Snakemake command line of a named run: the target ``all`` before ``--config`` (which takes every word after
     it as key=value)."""
     config = [f"vehicle={_for_snakemake(vehicle, project)}", f"run={name}"]
     config += [f"road={_for_snakemake(road, project)}"] if road is not None else []
     config += [f"weights={_for_snakemake(weights, project)}"] if weights is not None else []
     config += [f"speed={speed:g}"] if speed is not None else []
-    return [sys.executable, "-m", "snakemake", f"-c{cores}", "--workflow-profile", PROFILE, "all", "--config", *config]
+    return [sys.executable, "-m", "snakemake", f"-c{cores}", "--workflow-profile", PROFILE, *(["-n"] if dry_run else []),
+            "all", "--config", *config]
 
 
 @cli.command(short_help="Build a named run for your car into report/runs/NAME/.")
@@ -291,18 +292,21 @@ def run_command(project: Path, vehicle: Path, name: str, road: Path | None = Non
               help="LQR weights file [default: the paper's]")
 @click.option("--speed", type=float, metavar="V", help="nominal speed, m/s (one of the sweep speeds of workflow/config.yaml)")
 @click.option("--cores", type=click.IntRange(1), default=2, show_default=True, help="cores Snakemake may use")
-def run(vehicle, name, road, weights, speed, cores):
+@click.option("-n", "--dry-run", is_flag=True, help="only check the input and list the jobs the run would do")
+def run(vehicle, name, road, weights, speed, cores, dry_run):
     """Build a named run of the pipeline for VEHICLE (a data/paper/vehicle.yaml-style file): its report, tables and
     figures under report/runs/NAME/, beside the paper's, which it never touches. The same as
     `make run VEHICLE=... RUN=...`; prints the report's path at the end."""
     project = project_folder()
     if not (project / "Snakefile").is_file():
         raise click.ClickException(f"no Snakefile in {project}: run `halfcar run` in the project's folder")
-    command = run_command(project, vehicle, name, road, weights, speed, cores)
+    command = run_command(project, vehicle, name, road, weights, speed, cores, dry_run)
     click.echo("halfcar: running " + " ".join(command[2:]), err=True)
     code = subprocess.run(command, cwd=project, env={**RUN_ENV, **os.environ}).returncode
     if code != 0:  # Snakemake has said why (bad input: one message)
         click.get_current_context().exit(1)
+    if dry_run:
+        return
     report = Path("report/runs") / name / "report.md"
     pdf = report.with_suffix(".pdf")
     shown = f"{report}" + (f" and {pdf}" if (project / pdf).is_file() else "")
