@@ -97,6 +97,7 @@ def test_a_bad_study_stops_the_pipeline_before_any_job(tmp_path):
     proc = snakemake(project, "-c1", "study_smoke", check=False)
     assert proc.returncode != 0
     assert "data/studies/bad.yaml: chunk_size = 0" in proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr and proc.returncode == 1
     assert not (project / "data/derived").exists() and not (project / "report/studies").exists()
 
 

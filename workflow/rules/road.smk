@@ -5,6 +5,7 @@ rule road:
         "road PSD: paper filter and ISO 8608 line"
     input:
         code=COMPUTE_CODE,
+        preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         road=DATA["road"],
     output:
         psd=PLAN.data("road_psd")[0],
