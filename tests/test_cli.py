@@ -159,3 +159,28 @@ def test_run_with_a_bad_car_is_one_message_before_any_job(tmp_path):
     assert "halfcar: my_car.yaml: kt_2 = 155900.0: unknown key; did you mean 'kt2'?" in text
     assert "running snakemake -c2 --workflow-profile workflow/profiles/default all --config vehicle=my_car.yaml run=mine" in text
     assert not (project / "report/runs").exists() and not (project / "data/derived").exists()
+
+
+@pytest.mark.parametrize("args,message", [
+    ([], "make run needs RUN=<name>"),
+    (["RUN=my_car"], "make run needs VEHICLE=<file>"),
+])
+def test_make_run_needs_a_name_and_a_car(args, message):
+    proc = subprocess.run(["make", "--no-print-directory", "-C", str(ROOT), "run", *args], capture_output=True, text=True,
+                          timeout=60)
+    assert proc.returncode != 0
+    ours = [line for line in proc.stderr.splitlines() if line.startswith("halfcar: ")]
+    assert len(ours) == 1 and message in ours[0], proc.stderr
+
+
+def test_make_clean_keeps_the_named_runs_and_clean_runs_removes_them():
+    def planned(target):
+        return subprocess.run(["make", "--no-print-directory", "-n", "-C", str(ROOT), target], capture_output=True, text=True,
+                              timeout=60, check=True).stdout
+
+    clean = planned("clean")
+    assert "report/tables" in clean and "report/runs" not in clean and "report/studies" not in clean
+    assert "data/derived/runs" not in clean and "data/derived/studies" not in clean
+    runs = planned("clean-runs")
+    assert "rm -rf report/runs report/studies data/derived/runs data/derived/studies" in runs and "removing every named run" in runs
+    assert "make clean-runs" in subprocess.run(["make", "-s", "-C", str(ROOT), "help"], capture_output=True, text=True).stdout

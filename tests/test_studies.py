@@ -101,18 +101,21 @@ def test_a_bad_study_stops_the_pipeline_before_any_job(tmp_path):
     assert not (project / "data/derived").exists() and not (project / "report/studies").exists()
 
 
-def _evaluate(cases):
+def _evaluate(cases, progress=None):
     plan = Plan(CONFIG, str(ROOT / "workflow/figures.yaml"))
     settings = RunSettings.from_config(CONFIG)
     return evaluate_cars(cases, load_bump(DATA / "bump.yaml"), settings, plan.systems,
                          yaml.safe_load((DATA / "claims.yaml").read_text()), load_rules(DATA / "wording_rules.yaml"),
-                         CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, plan.bump_systems)
+                         CLAIM_SPEED_SYSTEMS, CLAIM_PREVIEW_SYSTEMS, plan.bump_systems, progress=progress)
 
 
 def test_a_failing_car_is_reported_and_the_others_go_on(case):
     unsolvable = case.with_weight("slow_active", rhoR=1e-30)  # no stabilising LQR solution (the preflight's case)
     cheap = case.replace(omega=frequency_grid(tuple(CONFIG["band_hz"]), 400))
-    verdicts, cars = _evaluate([("bad", unsolvable.replace(omega=cheap.omega)), ("paper", cheap)])
+    reported = []
+    verdicts, cars = _evaluate([("bad", unsolvable.replace(omega=cheap.omega)), ("paper", cheap)],
+                               progress=lambda *args: reported.append(args))
+    assert reported == [(1, 2, "bad", "failed"), (2, 2, "paper", "ok")]  # after each car, failed or not
     assert list(cars.car) == ["bad", "paper"] and list(cars.status) == ["failed", "ok"]
     assert cars.reason[0] and "Error" in cars.reason[0]
     assert set(verdicts.car) == {"paper"}

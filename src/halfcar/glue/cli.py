@@ -33,6 +33,7 @@ def paper_file(name: str):
     """The default of a data file option: the project's ``data/paper/<name>`` (looked up when the command runs)."""
     return lambda: str(project_folder() / "data" / "paper" / name)
 
+
 PROFILE = "workflow/profiles/default"
 # As the Makefile exports them: reproducible bytes, no GUI backend, one BLAS thread per job.
 RUN_ENV = {"SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1",
