@@ -9,6 +9,8 @@ STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "
 
 rule study_chunk:
     """One chunk of a study's members: every member's ledger verdicts and headline improvements."""
+    message:
+        "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
@@ -43,6 +45,8 @@ for _name, _study in STUDIES.items():
         rule:
             name:
                 f"study_{_name}"
+            message:
+                f"study {_name}: the diagnosis of every failing row, the rho_R profile, figure and report"
             input:
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",
@@ -79,6 +83,8 @@ for _name, _study in STUDIES.items():
         rule:
             name:
                 f"study_{_name}"
+            message:
+                f"study {_name}: robustness table, figure and report"
             input:
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",

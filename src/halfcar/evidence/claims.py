@@ -25,8 +25,10 @@ from ..systems import System
 from .claims_file import calibrations
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 
-CLAIM_COLUMNS = ["id", "claim", "paper_value", "reproduced_value", "unit", "tolerance", "verdict", "basis", "margin", "note",
-                 "rule", "cases", "verdict_earlier"]
+# unit: of reproduced_value (empty when the value's text carries its units); margin_unit: of the margin, the rule's own
+CLAIM_COLUMNS = ["id", "claim", "paper_value", "reproduced_value", "unit", "tolerance", "verdict", "basis", "margin", "margin_unit",
+                 "note", "rule", "cases", "verdict_earlier"]
+DIMENSIONLESS = "-"  # the claims file's word for a ratio without unit
 CALIBRATED, VALIDATED = "calibrated", "validated"
 
 
@@ -116,9 +118,12 @@ def band_mean_square(f: np.ndarray, S: np.ndarray, band: tuple[float, float]) ->
     return float(np.trapezoid(np.interp(grid, f, S), 2.0 * np.pi * grid))
 
 
-def row(claim: Mapping, suffix: str, j: Judgement, unit: str, note: str) -> dict:
+def row(claim: Mapping, suffix: str, j: Judgement, unit: str, note: str, value_unit: str | None = None) -> dict:
+    """One ledger row; ``unit`` is the margin's (the rule's own), ``value_unit`` the value's when it differs."""
+    value_unit = unit if value_unit is None else value_unit
     return {"id": claim["id"] + suffix, "claim": claim["claim"], "paper_value": j.paper, "reproduced_value": j.value,
-            "unit": unit, "tolerance": j.tolerance, "verdict": j.verdict, "basis": "", "margin": j.margin,
+            "unit": "" if value_unit == DIMENSIONLESS else value_unit, "tolerance": j.tolerance, "verdict": j.verdict, "basis": "",
+            "margin": j.margin, "margin_unit": "" if unit == DIMENSIONLESS else unit,
             "note": f"{claim.get('where', '')}. {note}".strip(), "rule": claim["rule"], "cases": j.holding,
             "verdict_earlier": j.earlier_verdict}
 
@@ -223,7 +228,7 @@ def check_psd_band(claim, T: Tables, rules: Rules, mode) -> dict:
     verdict, margin = combine(cases)
     j = Judgement(verdict, margin, f">= {100 * p['min_fraction']:.0f} % of band, edges within x{p['edge_factor']:g}",
                   f"{rel} {band[0]:g}-{band[1]:g} Hz", "; ".join(cs.text for cs in cases), cases)
-    return row(claim, suffix(mode), j, "% of band", "; ".join(cs.text + f" ({cs.verdict})" for cs in cases))
+    return row(claim, suffix(mode), j, "% of band", "; ".join(cs.text + f" ({cs.verdict})" for cs in cases), value_unit="")
 
 
 def check_band_rms(claim, T: Tables, rules: Rules, mode) -> dict:
@@ -278,7 +283,8 @@ def check_peak_count(claim, T: Tables, rules: Rules, mode) -> dict:
     verdict, margin = combine(cases)
     j = Judgement(verdict, margin, f"exactly {k} of >= {need:g} dB", f"{k} peak{'s' if k > 1 else ''}",
                   ", ".join(str(int(c.value)) for c in cases), cases)
-    return row(claim, suffix(mode), j, "dB", f"{band[0]:g}-{band[1]:g} Hz: " + "; ".join(c.text + f" ({c.verdict})" for c in cases))
+    return row(claim, suffix(mode), j, "dB", f"{band[0]:g}-{band[1]:g} Hz: " + "; ".join(c.text + f" ({c.verdict})" for c in cases),
+               value_unit="peaks")
 
 
 def check_rms_pairs(claim, T: Tables, rules: Rules, mode) -> dict:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any, Iterable, Mapping
 
 from ..criteria import CRITERIA
-from ..params import InputError
+from ..params import InputError, did_you_mean, unknown_key
 from ..systems import System
 from .wording import RULE_PARAMETERS, Rules
 
@@ -51,7 +51,7 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         raise InputError(source, "claims", "<missing>", "must hold a list of claims")
     for key in document:
         if key not in ("claims", "calibrations"):
-            raise InputError(source, str(key), document[key], "unknown key; allowed keys are ['calibrations', 'claims']")
+            raise InputError(source, str(key), document[key], unknown_key(key, ("calibrations", "claims")))
     seen: set[str] = set()
     for i, claim in enumerate(document["claims"]):
         if not isinstance(claim, Mapping) or not isinstance(claim.get("id"), str):
@@ -71,14 +71,15 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         for key in claim:
             if key not in COMMON | required | optional:
                 raise InputError(source, f"{cid}.{key}", claim[key],
-                                 f"unknown key for kind {kind}; allowed keys are {sorted(COMMON | required | optional)}")
+                                 f"unknown key for kind {kind};{did_you_mean(key, COMMON | required | optional)} "
+                                 f"allowed keys are {sorted(COMMON | required | optional)}")
         for key in sorted(COMMON | required):
             if key not in claim:
                 raise InputError(source, f"{cid}.{key}", "<missing>", f"required key for kind {kind} is missing")
         if kind == "speed_metric":
             metric = claim["metric"]
             if metric not in SPEED_METRICS:
-                raise InputError(source, f"{cid}.metric", metric, f"must be one of {sorted(SPEED_METRICS)}")
+                raise InputError(source, f"{cid}.metric", metric, f"must be one of {sorted(SPEED_METRICS)};{did_you_mean(metric, SPEED_METRICS)}")
             for key in sorted(SPEED_METRICS[metric]):
                 if key not in claim:
                     raise InputError(source, f"{cid}.{key}", "<missing>", f"the metric {metric} needs it")
@@ -103,7 +104,7 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
             raise InputError(source, where, cal, "must be a mapping with keys " + ", ".join(sorted(CALIBRATION_KEYS)))
         for key in cal:
             if key not in CALIBRATION_KEYS:
-                raise InputError(source, f"{where}.{key}", cal[key], f"unknown key; allowed keys are {sorted(CALIBRATION_KEYS)}")
+                raise InputError(source, f"{where}.{key}", cal[key], unknown_key(key, CALIBRATION_KEYS))
         for key in ("entry", "parameter", "how", "fit"):
             if key not in cal:
                 raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")

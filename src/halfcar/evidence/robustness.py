@@ -9,7 +9,7 @@ stop the others.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import pandas as pd
 
@@ -49,20 +49,24 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
     return ledger[["id", "rule", "verdict", "margin", "basis"]], {**extra, **headline}
 
 
-def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, progress=None, **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
+def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, progress: Callable[[int, int, str, str], None] | None = None,
+                  **kwargs) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Every car: the long verdict table (car, id, verdict, margin, basis) and one row per car (status, reason, headline).
-    ``progress``, if given, is called with a short text after each car."""
+
+    ``progress(done, total, car, status)`` is called after each car (``status`` ``ok`` or ``failed``), for a
+    job to show how far it is; the other arguments go to :func:`evaluate_car`.
+    """
     verdicts, rows = [], []
-    for k, (name, case) in enumerate(cars, 1):
-        if progress is not None and k > 1:
-            progress(f"{k - 1} of {len(cars)} done, next: {name}")
+    for done, (name, case) in enumerate(cars, 1):
         try:
             ledger, headline = evaluate_car(case, *args, **kwargs)
         except FAILURES as exc:
             rows.append({"car": name, "status": "failed", "reason": f"{type(exc).__name__}: {exc}".replace("\n", " ")})
-            continue
-        verdicts.append(ledger.assign(car=name))
-        rows.append({"car": name, "status": "ok", "reason": "", **headline})
+        else:
+            verdicts.append(ledger.assign(car=name))
+            rows.append({"car": name, "status": "ok", "reason": "", **headline})
+        if progress is not None:
+            progress(done, len(cars), name, rows[-1]["status"])
     columns = ["car", "id", "rule", "verdict", "margin", "basis"]
     long = pd.concat(verdicts, ignore_index=True) if verdicts else pd.DataFrame(columns=columns)
     return long[columns], pd.DataFrame(rows)

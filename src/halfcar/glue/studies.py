@@ -146,7 +146,9 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
     from ..replicate import RunSettings
     from ..systems import load_systems
     from .io import write_csv
+    from .job import progress
 
+    live = progress(log)
     config = {**params, **files}
     study = load_study(study_path, config)
     base = base_case(config).replace(omega=frequency_grid(tuple(params["band_hz"]), study["n_freq"]))
@@ -159,7 +161,7 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
     verdicts, rows = evaluate_cars(cases, load_bump(files["bump"]), RunSettings.from_config(params), load_systems(),
                                    read_yaml_document(files["claims"], "claims"), load_rules(files["wording_rules"]),
                                    rho_r=study["rho_r"], candidates=params["candidates"],
-                                   progress=lambda text: log.info("%s", text))
+                                   progress=lambda done, total, name, status: live.info("%d of %d (%s) %s", done, total, name, status))
     members = pd.DataFrame([{"car": name, **member} for name, member in chunk(study, index)])
     table = members.merge(pd.concat([rows, pd.DataFrame(invalid)], ignore_index=True)[
         [c for c in rows.columns if c not in members.columns or c == "car"]], on="car", how="left")
