@@ -217,7 +217,7 @@ def test_weights_in_use_are_the_calibration_s_best(built_project):
     table = search[search.subset == "fit"].set_index("rhoR").score
     assert set(by_hand) == set(table.index)
     for rho, score in by_hand.items():
-        assert table[rho] == pytest.approx(score, rel=1e-12)
+        assert table[rho] == pytest.approx(score, rel=1e-8)  # the CSV keeps 10 significant digits
     assert min(by_hand, key=lambda r: (by_hand[r], r)) == weights["slow_active"]["rhoR"] == best(search, "fit")
     check = pd.read_csv(built_project / "report/tables/calibration_check.csv")
     assert set(check.fitted_on) == {"fit", "held_out"} and set(check.role) == {"fitted", "predicted"}

@@ -49,11 +49,11 @@ def test_every_failing_row_gets_a_class_and_its_readings_are_counted():
     assert rows.loc["r3", "class"] == REPRODUCED
     # r1: fixed only by the pair of its two movers; 3 singles + 1 pair tried
     assert rows.loc["r1", "class"] == EXPLAINED and rows.loc["r1", "readings_tried"] == 4
-    assert rows.loc["r1", "explained_by"] == "A1 slow_active.rhoR = 1; A3 weighted_acceleration = a_d"
+    assert rows.loc["r1", "explained_by"] == "A1=slow_active.rhoR:1; A3=weighted_acceleration:a_d"
     assert rows.loc["r1", "verdict_under_best"] == REPRODUCED and rows.loc["r1", "margin_under_best"] == 0.1
     # r2: only A3 moves it, so no pair is tried for it; A3 explains it
     assert rows.loc["r2", "class"] == EXPLAINED and rows.loc["r2", "readings_tried"] == 3
-    assert rows.loc["r2", "explained_by"] == "A3 weighted_acceleration = a_d" and rows.loc["r2", "best_net_rows"] == 0
+    assert rows.loc["r2", "explained_by"] == "A3=weighted_acceleration:a_d" and rows.loc["r2", "best_net_rows"] == 0
     # r4: nothing moves it
     assert rows.loc["r4", "class"] == UNEXPLAINED and rows.loc["r4", "explained_by"] == "" and rows.loc["r4", "movers"] == 0
     assert rows.loc["r1", "depends_on"] == "" and rows.loc["r2", "depends_on"] == ""  # A1 alone changes no verdict
@@ -83,8 +83,9 @@ def test_the_register_lists_what_the_search_tries():
 
     tried, excluded = alternatives(REGISTER, "ambiguities.yaml", CONFIG, base_case(CONFIG))
     labels = {a.label for a in tried}
-    assert "A2 driver_side = front" in labels and "A2 driver_side = eq56_literal" not in labels
-    assert [a.label for a in excluded] == ["A2 driver_side = eq56_literal"]
+    assert "A2=driver_side:front" in labels and "A2=driver_side:eq56_literal" not in labels
+    assert [a.label for a in excluded] == ["A2=driver_side:eq56_literal"]
+    assert [a.text for a in excluded] == ["A2: eq 56 as printed (pitch plus d times heave)"]
     in_use = yaml.safe_load((DATA / "weights.yaml").read_text())["slow_active"]["rhoR"]
     rho = [a.value for a in tried if a.key == "slow_active.rhoR"]
     assert sorted(rho) == sorted(v for v in CONFIG["rho_r_candidates"] if v != in_use)

@@ -78,3 +78,24 @@ class Readings:
     def as_dict(self) -> dict[str, Any]:
         """The readings as a plain mapping (JSON-ready)."""
         return asdict(self)
+
+
+# How a report names each reading (the register's words, never the field's value; $...$ is mathematics).
+READING_TEXT = {
+    "driver_side": {"rear": "seat behind the CG", "front": "seat in front of the CG",
+                    "eq56_literal": "eq 56 as printed (pitch plus d times heave)"},
+    "weighted_acceleration": {"hpa": "$\\rho_1$ on the human-perceived acceleration",
+                              "a_d": "$\\rho_1$ on the raw driver acceleration (eq 73)"},
+    "integral_signal": {"suspension_deflection": "integrals of the suspension deflections",
+                        "actuator_stroke": "integrals of the actuator strokes"},
+    "preview_kernel": {"closed_loop_transpose": "preview kernel of eq 83", "as_printed": "preview kernel as printed in eqs 85 and 88"},
+}
+
+
+def reading_text(field: str, value: Any) -> str:
+    """The words for reading ``field`` = ``value`` (a report shows these, not the field's name)."""
+    if field == "pade_order":
+        return f"Padé delay model of order {value}"
+    if field == "settling_fraction":
+        return f"settled within {100 * float(value):g} % of the peak"
+    return READING_TEXT.get(field, {}).get(value, f"{field} {value}")

@@ -9,10 +9,12 @@ dependencies:
   - pip:
       - setuptools==80.9.0
       - wheel==0.45.1
+      - annotated-doc==0.0.7
       - annotated-types==0.8.0
       - argparse-dataclass==2.0.0
       - attrs==26.1.0
       - certifi==2026.10.19.post1
+      - chardet==7.7.0
       - charset-normalizer==3.5.3
       - click==8.5.1
       - conda-inject==1.3.2
@@ -25,25 +27,32 @@ dependencies:
       - dpath==2.2.0
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
+      - frictionless==5.21.0
       - gitdb==4.0.12
       - GitPython==3.2.1
       - greenlet==3.5.6
       - humanfriendly==10.1
+      - humanize==4.17.0
       - hypothesis==6.173.2
       - idna==3.22
       - immutables==0.21
       - iniconfig==2.3.1
+      - isodate==0.7.2
       - Jinja2==3.1.6
       - jsonschema==4.26.0
       - jsonschema-specifications==2025.9.1
       - jupyter_core==5.9.1
       - kiwisolver==1.5.1
+      - markdown-it-py==4.3.0
+      - marko==2.2.6
       - MarkupSafe==3.0.4
       - matplotlib==3.11.2
+      - mdurl==0.1.2
       - nbformat==5.11.1
       - numpy==2.4.6
       - packaging==25.0
       - pandas==3.1.2
+      - petl==1.8.2
       - pillow==13.0.0
       - platformdirs==4.14.10
       - pluggy==1.7.0
@@ -57,11 +66,16 @@ dependencies:
       - pytest-datadir==1.9.0
       - pytest-regressions==2.11.0
       - python-dateutil==4.0.0
+      - python-slugify==9.2.1
       - PyYAML==6.0.4
       - referencing==0.37.0
       - requests==2.34.2
+      - rfc3986==2.0.0
+      - rich==15.0.0
       - rpds-py==2026.9.1
       - scipy==1.17.1
+      - shellingham==1.5.4
+      - simpleeval==1.0.8
       - smart_open==7.7.1
       - smmap==5.0.3
       - snakemake==9.27.1
@@ -76,11 +90,14 @@ dependencies:
       - sqlmodel==0.0.37
       - tabulate==0.10.0
       - tenacity==9.2.1
+      - text-unidecode==1.3
       - throttler==1.2.3
       - traitlets==5.16.1
+      - typer==0.29.3
       - typing-inspection==0.4.5
       - typing_extensions==4.16.0
       - tzdata==2026.6
       - urllib3==2.8.0
+      - validators==0.36.0
       - wrapt==2.5.2
       - yte==1.9.4

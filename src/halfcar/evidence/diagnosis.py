@@ -56,9 +56,47 @@ class Alternative:
 
     @property
     def label(self) -> str:
-        """``A3 weighted_acceleration = a_d``, ``A1 slow_active.rhoR = 0.001``."""
+        """``A3=weighted_acceleration:a_d``, ``A1=slow_active.rhoR:0.001``: the entry and the reading, as the
+        diagnosis table lists them."""
         value = f"{self.value:g}" if isinstance(self.value, float) else str(self.value)
-        return f"{self.entry} {self.key} = {value}"
+        return f"{self.entry}={self.key}:{value}"
+
+    @property
+    def text(self) -> str:
+        """The reading in words, for a report: ``A3: rho_1 on the raw driver acceleration (eq 73)``."""
+        return f"{self.entry}: {alternative_text(self.target, self.value)}"
+
+
+# In the report's markup ($...$ is mathematics).
+WEIGHT_TEXT = {"rhoR": "$\\rho_R$", "rho1": "$\\rho_1$", "rho2": "$\\rho_2$", "rho3": "$\\rho_3$", "rho4": "$\\rho_4$"}
+WEIGHT_UNITS = {("slow_active", "rhoR"): " m$^{-2}$", ("fully_active", "rhoR"): " N$^{-2}$"}
+FAMILY_TEXT = {"slow_active": "slow-active", "fully_active": "fully active"}
+
+
+def alternative_text(target: str, value: Any) -> str:
+    """An alternative in words: ``seat in front of the CG``, ``slow-active rho_R = 0.01 m^-2``."""
+    from ..readings import reading_text
+
+    if target.startswith("readings."):
+        return reading_text(target.split(".", 1)[1], value)
+    _, family, key = target.split(".")
+    shown = f"{value:g}" if isinstance(value, (int, float)) else str(value)
+    return f"{FAMILY_TEXT.get(family, family)} {WEIGHT_TEXT.get(key, key)} = {shown}{WEIGHT_UNITS.get((family, key), '')}"
+
+
+def label_text(label: str) -> str:
+    """The words of a diagnosis label list (``A1=slow_active.rhoR:0.01; A2=driver_side:front``)."""
+    out = []
+    for part in filter(None, (p.strip() for p in str(label or "").split(";"))):
+        entry, _, rest = part.partition("=")
+        key, _, value = rest.rpartition(":")
+        target = f"weights.{key}" if key.count(".") == 1 and key.split(".")[0] in FAMILIES else f"readings.{key}"
+        try:
+            parsed: Any = float(value) if target.startswith("weights.") or key == "settling_fraction" else (int(value) if value.isdigit() else value)
+        except ValueError:
+            parsed = value
+        out.append(f"{entry}: {alternative_text(target, parsed)}")
+    return "; ".join(out)
 
 
 def _entry_alternatives(entry: Mapping[str, Any], source: str, settings: Mapping[str, Any]):
@@ -134,7 +172,7 @@ def variants(tried: Sequence[Alternative]) -> list[Variant]:
 
 
 def variant_name(variant: Variant) -> str:
-    return " + ".join(a.label for a in variant) if variant else BASE
+    return "; ".join(a.label for a in variant) if variant else BASE
 
 
 def apply(case: Case, variant: Variant) -> Case:
@@ -206,7 +244,7 @@ def diagnose(verdicts: pd.DataFrame, variant_rows: pd.DataFrame, document: Mappi
     validated = base[base.basis == "validated"].index
     singles = [n for n, e in entries.items() if len(e) == 1]
     pairs = [n for n, e in entries.items() if len(e) == 2]
-    single_parts = {n: set(n.split(" + ")) for n in pairs}
+    single_parts = {n: set(n.split("; ")) for n in pairs}
     effects = _effects(v, base, validated, entries)
     net = effects.set_index("variant")["net"]
     calibrated_entries = {c["entry"] for c in calibrations(document)}
@@ -227,7 +265,7 @@ def diagnose(verdicts: pd.DataFrame, variant_rows: pd.DataFrame, document: Mappi
             explaining = [(n, r) for n, r in under if r.verdict == REPRODUCED]
             if explaining:
                 name, best = max(explaining, key=lambda nr: (net[nr[0]], -len(entries[nr[0]]), nr[1].margin))
-                record.update({"class": EXPLAINED, "explained_by": "; ".join(name.split(" + "))})
+                record.update({"class": EXPLAINED, "explained_by": name})
             else:
                 name, best = max(under, key=lambda nr: (nr[1].margin, -len(entries[nr[0]])))
                 record.update({"class": UNEXPLAINED})
@@ -349,7 +387,7 @@ def search_results(verdicts: pd.DataFrame, members: pd.DataFrame, document: Mapp
     rows = d.rows
     validated = rows[rows.verdict != REPRODUCED]
     summary = {"variants": len(members), "failed": int((members.status != "ok").sum()), "alternatives": int((members["size"] == 1).sum()),
-               "excluded": [a.label + f" ({a.why})" for a in excluded],
+               "excluded": [f"{a.text} ({a.why})" for a in excluded],
                "validated": len(rows), "reproduced": int((rows["class"] == REPRODUCED).sum()),
                "explained": int((rows["class"] == EXPLAINED).sum()), "unexplained": int((rows["class"] == UNEXPLAINED).sum()),
                "failing": len(validated), "joint": dict(d.joint), "rho_in_use": float(base.weights["slow_active"].rhoR)}

@@ -3,7 +3,8 @@
 A report is a Jinja template (``report/templates/*.j2``) written in a small neutral markup, a subset of
 Markdown:
 
-* ``#``, ``##``, ``###`` headings (``{#anchor}`` at the end names a section for links);
+* ``#``, ``##``, ``###`` headings (``{#anchor}`` at the end names a section for links; template comments
+  are therefore ``{## ... ##}``);
 * paragraphs separated by blank lines, and ``- `` bullet lists;
 * inline ``**bold**``, ``*emphasis*``, ```code```, ``$math$`` (LaTeX math, which GitHub's Markdown
   renders too), links ``[text](#anchor)`` and ``[text](url)``;
@@ -133,7 +134,7 @@ class Blocks:
         return {"table": self.table, "figure": self.figure, "pagebreak": self.pagebreak}
 
 
-HEADING = re.compile(r"^(#{1,3})\s+(.*?)(?:\s+\{#([\w-]+)\})?\s*$")
+HEADING = re.compile(r"^(#{1,4})\s+(.*?)(?:\s+\{#([\w-]+)\})?\s*$")
 
 
 def parse(text: str, objects: Mapping[str, Block]) -> list[Block]:
@@ -164,7 +165,7 @@ def parse(text: str, objects: Mapping[str, Block]) -> list[Block]:
         elif HEADING.match(stripped) and stripped.startswith("#"):
             flush()
             m = HEADING.match(stripped)
-            blocks.append(Heading(len(m.group(1)), m.group(2).strip(), m.group(3) or ""))
+            blocks.append(Heading(max(1, len(m.group(1)) - 1), m.group(2).strip(), m.group(3) or ""))  # "#" is the title
         elif stripped.startswith("- "):
             flush()
             items = [stripped[2:]]
@@ -275,10 +276,18 @@ TEX_SECTIONS = {1: "section", 2: "subsection", 3: "subsubsection"}
 SIZES = {"tiny": r"\tiny", "scriptsize": r"\scriptsize", "footnotesize": r"\footnotesize", "small": r"\small", "normal": r"\normalsize"}
 
 
+VERDICT_WORDS = re.compile(r"\b(not reproduced|reproduced|partly)\b")
+
+
+def _cell_tex(text: str) -> str:
+    """A cell's markup as LaTeX, a verdict never hyphenated."""
+    return VERDICT_WORDS.sub(lambda m: r"\mbox{" + m.group(1) + "}", inline_tex(text))
+
+
 def _tex_table(t: Table) -> list[str]:
     cols = list(t.columns)
     spec = "".join(
-        (r">{\raggedright\arraybackslash\hyphenpenalty=10000}p{" + c.width + "}") if c.width else ("r" if _is_numeric(t, c) else "l")
+        (r">{\raggedright\arraybackslash}p{" + c.width + "}") if c.width else ("r" if _is_numeric(t, c) else "l")
         for c in cols)
     cells = t.cells()
     head = " & ".join(r"\textbf{" + inline_tex(c.header) + "}" for c in cols)
@@ -293,13 +302,13 @@ def _tex_table(t: Table) -> list[str]:
         parts = [cells[k * n:(k + 1) * n] for k in range(t.blocks)]
         for k, part in enumerate(parts):
             lines += [r"\begin{tabular}[t]{" + spec + "}", r"\toprule", head + r" \\", r"\midrule"]
-            lines += [" & ".join(inline_tex(x) for x in row) + r" \\" for row in part]
+            lines += [" & ".join(_cell_tex(x) for x in row) + r" \\" for row in part]
             lines += [r"\bottomrule", r"\end{tabular}" + (r"\hfill" if k < len(parts) - 1 else "")]
         lines += [r"\normalsize", r"\end{center}"]
         return [x for x in lines if x]
     lines += [r"\begin{longtable}{" + spec + "}", r"\toprule", head + r" \\", r"\midrule", r"\endhead",
               r"\bottomrule", r"\endfoot"]
-    lines += [" & ".join(inline_tex(x) for x in row) + r" \\" for row in cells]
+    lines += [" & ".join(_cell_tex(x) for x in row) + r" \\" for row in cells]
     lines += [r"\end{longtable}", r"\normalsize"]
     return [x for x in lines if x]
 
@@ -319,9 +328,11 @@ def to_latex(blocks: Sequence[Block], title: str, preamble: str, subtitle: str =
         elif isinstance(b, Table):
             out += _tex_table(b) + [""]
         elif isinstance(b, Figure):
-            out += [r"\begin{figure}[htbp]\centering\includegraphics[width=\textwidth]{" + b.pdf + "}",
-                    r"\caption*{\small " + inline_tex(b.caption) + "}" + (r"\label{" + b.anchor + "}" if b.anchor else ""),
-                    r"\end{figure}"]
+            # in place, not floating (a figure stays in its section), at most 45 % of the page high
+            out += [r"\par\begin{minipage}{\linewidth}\centering",
+                    r"\includegraphics[width=\linewidth,height=0.45\textheight,keepaspectratio]{" + b.pdf + "}",
+                    r"\captionof*{figure}{" + inline_tex(b.caption) + "}" + (r"\label{" + b.anchor + "}" if b.anchor else ""),
+                    r"\end{minipage}\par\medskip"]
         elif isinstance(b, PageBreak):
             out.append(r"\clearpage" + (r"\appendix" if b.appendix else ""))
     out.append(r"\end{document}")
@@ -369,8 +380,10 @@ def render(template_path, context: Mapping[str, Any], title: str) -> Document:
     import jinja2
 
     path = Path(template_path)
+    # Comments are {## ... ##}: the markup's "{#anchor}" after a heading must not open one.
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(path.parent)), trim_blocks=True, lstrip_blocks=True,
-                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+                             comment_start_string="{##", comment_end_string="##}")
     blocks = Blocks()
     env.globals.update(blocks.globals())
     text = env.get_template(path.name).render(**context)

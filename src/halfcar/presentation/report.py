@@ -1,34 +1,73 @@
-"""Render the replication report (Markdown and LaTeX) from one context of generated tables.
+"""The replication report and a named run's report: what each section shows, built from the generated tables.
 
-The templates live in ``report/templates``; every number they show comes from
-a table the pipeline wrote. The LaTeX template uses ``<< >>`` for values and
-``<% %>`` for blocks so that TeX braces need no escaping. Figures come from the
-figure table, section by section, each with its caption.
+The words live in the templates (``report/templates/*.j2``, the neutral markup of
+:mod:`halfcar.presentation.document`); this module prepares what they show: formatted values and
+:class:`~halfcar.presentation.document.Table` objects, every number read from a table the pipeline wrote,
+every system named by its label from the systems table. One
+:class:`~halfcar.presentation.document.Document` renders both ``report.md`` and ``report.tex``.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
-import jinja2
 import numpy as np
 import pandas as pd
 
-from ..criteria import CRITERIA
-from .tables import markdown_table, tex_escape, tex_table
+from ..criteria import BY_NAME, CRITERIA
+from .document import Column, Figure, Table
+
+VERDICT_SYMBOL = {"reproduced": "$\\checkmark$", "partly": "$\\sim$", "not reproduced": "$\\times$"}
+HOLDS_WORDS = {"reproduced": "holds", "partly": "holds partly", "not reproduced": "does not hold"}
+MODES = ("paper", "pade", "exact")
+MODE_WORDS = {"paper": "paper mode", "pade": "one Padé road", "exact": "exact-delay road"}
+ROBUST_FRACTION = 0.95  # a conclusion that holds for at least this share of the cars is called robust
+FRAGILE_FRACTION = 0.5  # and one that holds for fewer than this share, fragile
 
 
-def fmt(value, spec: str = ".4g") -> str:
-    if isinstance(value, str):
-        return value
-    if value is None or (isinstance(value, float) and not np.isfinite(value)):
-        return "-"
-    return format(float(value), spec)
+# --------------------------------------------------------------------------- formatting
+
+
+def sig(x: Any, digits: int = 3) -> str:
+    """``x`` to ``digits`` significant digits, without an exponent for everyday magnitudes (markup)."""
+    try:
+        x = float(x)
+    except (TypeError, ValueError):
+        return str(x)
+    if not np.isfinite(x):
+        return "–"
+    if x == 0:
+        return "0"
+    if 1e-4 <= abs(x) < 1e6:
+        decimals = max(0, digits - 1 - int(math.floor(math.log10(abs(x)))))
+        return f"{x:.{decimals}f}"
+    mantissa, exponent = f"{x:.{digits - 1}e}".split("e")
+    return f"${mantissa} \\times 10^{{{int(exponent)}}}$"
+
+
+def pct(x: Any, decimals: int = 1, sign: bool = True) -> str:
+    """``+12.3 %``."""
+    x = float(x)
+    if not np.isfinite(x):
+        return "–"
+    return f"{x:{'+' if sign else ''}.{decimals}f} %"
+
+
+def caption_text(path: str | Path) -> str:
+    """A caption file (``workflow/report/<figure>.rst``) as one line of markup."""
+    return " ".join(line.strip() for line in Path(path).read_text().splitlines() if line.strip())
+
+
+def unit_text(unit: Any) -> str:
+    """A unit in markup: ``m^-2`` becomes ``m$^{-2}$``; no unit is empty."""
+    unit = "" if unit is None or (isinstance(unit, float) and not np.isfinite(unit)) else str(unit)
+    return unit.replace("^-2", "$^{-2}$").replace("^2", "$^2$")
 
 
 def largest_mode_shift(rms: pd.DataFrame, label) -> dict:
-    """The system and criterion whose improvement over passive drops most from paper to exact mode."""
+    """The system and criterion whose improvement over passive drops most from paper mode to the exact road."""
     paper = rms[rms["mode"] == "paper"].set_index("system")
     exact = rms[rms["mode"] == "exact"].set_index("system")
     best = None
@@ -36,95 +75,374 @@ def largest_mode_shift(rms: pd.DataFrame, label) -> dict:
         for c in CRITERIA:
             drop = paper.loc[sid, f"{c}_impr_pct"] - exact.loc[sid, f"{c}_impr_pct"]
             if best is None or drop > best["drop"]:
-                best = {"system": label(sid), "criterion": c, "paper": paper.loc[sid, f"{c}_impr_pct"],
+                best = {"sid": sid, "system": label(sid), "criterion": c, "paper": paper.loc[sid, f"{c}_impr_pct"],
                         "exact": exact.loc[sid, f"{c}_impr_pct"], "drop": drop}
     return best
 
 
-ROBUST_FRACTION = 0.95  # a conclusion that holds for at least this share of the cars is called robust
-FRAGILE_FRACTION = 0.5  # and one that holds for fewer than this share, fragile
+# --------------------------------------------------------------------------- the ledger
+
+
+def ledger_claims(ledger: pd.DataFrame, document: Mapping[str, Any]) -> list[dict]:
+    """One record per claim of the claims file, in file order: sentence, rule, paper value, basis and its ledger
+    rows by mode (``single``: the row of a claim without a mode)."""
+    rows = ledger.set_index("id")
+    out = []
+    for claim in document["claims"]:
+        cid = claim["id"]
+        per_mode = {m: rows.loc[f"{cid}@{m}"] for m in MODES if f"{cid}@{m}" in rows.index}
+        single = rows.loc[cid] if cid in rows.index else None
+        if single is None and not per_mode:
+            continue
+        first = single if single is not None else next(iter(per_mode.values()))
+        out.append({"id": cid, "where": claim.get("where", ""), "claim": claim["claim"], "rule": claim["rule"],
+                    "basis": first.basis, "paper": str(first.paper_value), "modes": per_mode, "single": single})
+    return out
+
+
+def verdict_matrix(claims: Sequence[dict]) -> Table:
+    """Page 1: one row per claim and its verdict in each evaluation mode (a claim without a mode in the last column)."""
+    rows = []
+    for c in claims:
+        cells = {m: VERDICT_SYMBOL[c["modes"][m].verdict] if m in c["modes"] else "" for m in MODES}
+        if c["single"] is not None:
+            cells["exact"] = VERDICT_SYMBOL[c["single"].verdict]
+        rows.append({"claim": c["id"] + ("$^{c}$" if c["basis"] == "calibrated" else ""), **cells})
+    columns = (Column("claim", "claim", width="2.9cm"), Column("paper", "P", numeric=False), Column("pade", "Pd", numeric=False),
+               Column("exact", "E", numeric=False))
+    return Table(pd.DataFrame(rows), columns, size="scriptsize", blocks=3)
+
+
+def value_text(row) -> str:
+    """Our value with its unit."""
+    value, unit = str(row.reproduced_value), unit_text(row.unit)
+    return f"{value} {unit}".strip()
+
+
+def mode_cell(row) -> str:
+    margin_unit = unit_text(row.margin_unit)
+    return f"{value_text(row)}; {row.verdict}, {row.cases}; margin {sig(row.margin, 3)} {margin_unit}".rstrip()
+
+
+def ledger_table(claims: Sequence[dict]) -> Table:
+    """Appendix A: every claim once, with its value, verdict, cases and margin in each mode."""
+    rows = []
+    for c in claims:
+        cells = {f"m_{m}": mode_cell(c["modes"][m]) if m in c["modes"] else "" for m in MODES}
+        if c["single"] is not None:
+            cells["m_exact"] = mode_cell(c["single"]) + " (no road mode)"
+        basis = " *Calibrated*: not counted." if c["basis"] == "calibrated" else ""
+        rows.append({"claim": f"**{c['id']}** ({c['where']}; rule: {c['rule'].replace('_', ' ')}). {c['claim']}.{basis}",
+                     "paper_value": c["paper"], **cells})
+    columns = (Column("claim", "claim", width="5.1cm"), Column("paper_value", "paper", width="1.6cm"),
+               Column("m_paper", "paper mode", width="3.0cm"), Column("m_pade", "one Padé road", width="3.0cm"),
+               Column("m_exact", "exact-delay road", width="3.0cm"))
+    return Table(pd.DataFrame(rows), columns, size="scriptsize", anchor="ledger")
+
+
+def verdict_counts(ledger: pd.DataFrame, basis: str, column: str = "verdict") -> dict:
+    rows = ledger[ledger.basis == basis]
+    return {v: int((rows[column] == v).sum()) for v in VERDICT_SYMBOL}
+
+
+# --------------------------------------------------------------------------- tables of the body
+
+
+def table4(compare: pd.DataFrame) -> Table:
+    t = compare.copy()
+    t["mode"] = t.mode_by_shape.str.replace("_", " ")
+    columns = (Column("paper_label", "paper's row"), Column("mode", "mode by shape"),
+               Column("wn_paper", "$\\omega_n$ paper, rad/s", ".4g"), Column("wn_ours", "$\\omega_n$ ours, rad/s", ".4g"),
+               Column("wn_err_pct", "error, %", "+.2f"), Column("zeta_paper", "$\\zeta$ paper", ".3g"),
+               Column("zeta_ours", "$\\zeta$ ours", ".3g"), Column("zeta_err_pct", "error, %", "+.2f"))
+    return Table(t, columns, size="footnotesize")
+
+
+def table5(compare: pd.DataFrame) -> Table:
+    t = compare.copy()
+    t["name"] = t.criterion.map(lambda c: f"{BY_NAME[c].label} ({c}), {BY_NAME[c].unit}")
+    columns = (Column("name", "criterion"), Column("paper", "paper", ".4g"), Column("ours", "ours", ".4g"),
+               Column("err_pct", "error, %", "+.2f"))
+    return Table(t, columns, size="footnotesize")
+
+
+def improvements(rms: pd.DataFrame, systems: Sequence[str], label, modes: Sequence[str]) -> Table:
+    """Improvement over passive (%) of each criterion, one row per system and mode."""
+    rows = []
+    r = rms.set_index(["system", "mode"])
+    for sid in systems:
+        for m in modes:
+            rows.append({"system": label(sid), "mode": MODE_WORDS[m], **{c: r.loc[(sid, m), f"{c}_impr_pct"] for c in CRITERIA}})
+    columns = (Column("system", "system"), Column("mode", "road")) + tuple(Column(c, f"{c}, %", "+.1f") for c in CRITERIA)
+    return Table(pd.DataFrame(rows), columns, size="footnotesize")
+
+
+def rms_table(rms: pd.DataFrame, mode: str, label) -> Table:
+    """Appendix: every system's RMS in one mode, with its improvement over passive."""
+    t = rms[rms["mode"] == mode].copy()
+    t["label"] = t.system.map(label)
+    columns = (Column("label", "system"),) + tuple(Column(c, f"{c}, {BY_NAME[c].unit}", ".4g") for c in CRITERIA) + \
+        tuple(Column(f"{c}_impr_pct", f"{c}, %", "+.1f") for c in CRITERIA)
+    return Table(t, columns, size="scriptsize", caption=f"{MODE_WORDS[mode].capitalize()}: RMS and improvement over passive.")
+
+
+def bump_table(peaks: pd.DataFrame, label) -> Table:
+    t = peaks.copy()
+    t["label"] = t.system.map(label)
+    t["unit"] = t.signal.map(lambda c: BY_NAME[c].unit)
+    t["peak_text"] = [f"{sig(p, 3)} {u}" for p, u in zip(t.peak, t.unit)]
+    t["residual_text"] = [f"{sig(p, 3)} {u}" for p, u in zip(t.residual_rms, t.unit)]
+    t["settles"] = [f"{s:.2f}" + (" (censored)" if c else "") for s, c in zip(t.settle_time_s, t.censored.astype(bool))]
+    columns = (Column("label", "system"), Column("signal", "signal"), Column("peak_text", "peak", numeric=True),
+               Column("t_peak_s", "at, s", ".3g"), Column("settles", "settles, s", numeric=True),
+               Column("residual_text", "residual RMS", numeric=True))
+    return Table(t, columns, size="scriptsize")
+
+
+# --------------------------------------------------------------------------- the verdicts
+
+
+CLASS_WORDS = {"reproduced": "reproduced", "explained by a reading": "a reading", "unexplained": "unexplained",
+               "not diagnosed": "not diagnosed"}
+
+
+def diagnosis_table(diagnosis: pd.DataFrame, label_text) -> Table:
+    """Appendix: every validated row that is not reproduced, its class and the best reading tried."""
+    t = diagnosis[diagnosis["class"] != "reproduced"].copy()
+    t["v"] = t.verdict.map(VERDICT_SYMBOL)
+    t["what"] = t["class"].map(CLASS_WORDS)
+    best = t.explained_by.fillna("")
+    t["reading"] = [label_text(e) if e else "–" for e in best]
+    t["under"] = [VERDICT_SYMBOL.get(v, "–") for v in t.verdict_under_best.fillna("")]
+    t["net"] = [f"{int(n):+d}" if c == "explained by a reading" else "–" for n, c in zip(t.best_net_rows.fillna(0), t["class"])]
+    t["calibration"] = t.depends_on.fillna("").replace("", "–")
+    columns = (Column("id", "row", width="3.4cm"), Column("v", "now", numeric=False), Column("what", "explained by", width="1.6cm"),
+               Column("reading", "the best reading tried", width="6.4cm"), Column("under", "then", numeric=False),
+               Column("net", "net rows", numeric=True), Column("readings_tried", "tried", ".0f"),
+               Column("calibration", "moved by", width="1.1cm"))
+    return Table(t, columns, size="scriptsize")
+
+
+def explained_claims(diagnosis: pd.DataFrame, label_text) -> list[dict]:
+    """The claims some of whose rows a reading explains, each with its rows' best readings (modes with the same
+    reading together) and their net effect on the ledger."""
+    t = diagnosis[diagnosis["class"] == "explained by a reading"]
+    out = []
+    for cid, sub in t.groupby(t.id.str.split("@").str[0], sort=False):
+        parts = []
+        for reading, rows in sub.groupby("explained_by", sort=False):
+            modes = [i.split("@")[1] for i in rows.id if "@" in i]
+            net = int(rows.best_net_rows.iloc[0])
+            parts.append(f"{label_text(reading)} (net {net:+d} rows{'; ' + ', '.join(MODE_WORDS[m] for m in modes) if modes else ''})")
+        out.append({"id": cid, "readings": "; or ".join(parts)})
+    return out
+
+
+def joint_table(joint: pd.DataFrame) -> Table:
+    t = joint.copy()
+    t["mode"] = t["mode"].map(MODE_WORDS)
+    t["rho"] = t.rhoR_all_reproduced.fillna("").astype(str).replace("", "none")
+    columns = (Column("mode", "road"), Column("group", "claims"), Column("rows", "rows", ".0f"),
+               Column("rho", "$\\rho_R$ (m$^{-2}$) reproducing every row"))
+    return Table(t, columns, size="footnotesize")
+
+
+def rules_table(rules: Mapping[str, Any]) -> Table:
+    t = pd.DataFrame([{"rule": k.replace("_", " "), "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()])
+    return Table(t, (Column("rule", "rule", width="2.2cm"), Column("words", "the paper's words", width="5.8cm"),
+                     Column("test", "test", width="8.4cm")), size="scriptsize")
+
+
+# --------------------------------------------------------------------------- beyond the paper
+
+
+def exact_preview_table(ep: pd.DataFrame, label) -> Table:
+    t = ep[ep["mode"] == "exact"].copy()
+    t["label"] = t.system.map(label)
+    columns = (Column("label", "system"), Column("preview_s", "$t_p$, s", ".2g")) + \
+        tuple(Column(f"{c}_impr_pct", f"{c}, %", "+.1f") for c in CRITERIA)
+    return Table(t, columns, size="footnotesize", caption="Improvement over passive on the exact-delay road.")
+
+
+def monte_carlo_summary(mc: pd.DataFrame, coverage: pd.DataFrame | None) -> dict:
+    """What the report says of the time-domain Monte Carlo."""
+    inside = (mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)
+    half = 50.0 * (mc.ci_high - mc.ci_low) / mc.rms_time
+    out = {"n": len(mc), "inside": int(inside.sum()), "half_max": pct(half.max(), 2, False), "half_median": pct(half.median(), 2, False),
+           "eom_inside": None, "eom_gap": None, "seeds": None, "replicates": None, "duration": None, "dt": None, "coverage": None}
+    if "rms_eom" in mc:
+        eom = (mc.rms_frequency >= mc.eom_ci_low) & (mc.rms_frequency <= mc.eom_ci_high)
+        out.update(eom_inside=int(eom.sum()), eom_gap=pct(100 * (mc.rms_eom / mc.rms_time - 1).abs().max(), 2, False))
+    if "seed" in mc:
+        out["seeds"] = int(mc.seed.nunique())
+    if "replicates" in mc:
+        out["replicates"] = int(mc.replicates.min())
+    if "duration_s" in mc:
+        out["duration"] = sig(mc.duration_s.sum(), 3)
+    if "dt_s" in mc:
+        out["dt"] = sig(mc.dt_s.iloc[0], 3)
+    if coverage is not None and len(coverage):
+        rows = []
+        for r in coverage.itertuples(index=False):
+            rows.append({"route": str(r.route), "intervals": int(r.intervals), "inside": int(r.inside),
+                         "coverage": pct(100 * r.coverage, 1, False), "wilson": f"{100 * r.wilson_low:.1f}-{100 * r.wilson_high:.1f} %"})
+        out["coverage"] = Table(pd.DataFrame(rows), (Column("route", "route"), Column("intervals", "intervals", ".0f"),
+                                                     Column("inside", "holding the frequency value", ".0f"),
+                                                     Column("coverage", "coverage", numeric=True),
+                                                     Column("wilson", "Wilson 95 % interval", numeric=True)), size="footnotesize")
+    return out
+
+
+def actuator_summary(cost: pd.DataFrame, sa: str, fa: str, label) -> dict:
+    by = cost.groupby("system")
+    p_sa, p_fa = by.power_abs_mean_W.sum()[sa], by.power_abs_mean_W.sum()[fa]
+    return {"sa": label(sa), "fa": label(fa), "p_sa": sig(p_sa, 3), "p_fa": sig(p_fa, 3), "ratio": sig(p_sa / p_fa, 2),
+            "f_sa": sig(by.force_rms_N.max()[sa], 3), "f_fa": sig(by.force_rms_N.max()[fa], 3)}
 
 
 def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame, settings: Mapping[str, Any] | None) -> dict | None:
-    """The study's robustness table beside the paper car's verdicts: which of the paper car's reproduced
-    conclusions (claims judged by a rule other than ``printed_value``) hold for most cars, and which do not.
-    ``settings``: the study file's settings as its provenance records them (its description)."""
+    """The robustness study beside the paper car's verdicts: which of the paper car's reproduced conclusions (rows
+    judged by a rule other than ``printed_value``) hold for most cars, and which do not."""
     if study is None:
         return None
     table = study.merge(ledger[["id", "verdict"]].rename(columns={"verdict": "paper_car"}), on="id", how="left")
     conclusions = table[(table.rule != "printed_value") & (table.paper_car == "reproduced")]
-    return {"table": table, "cars": int(table.n.max()), "description": (settings or {}).get("description", ""), "conclusions": len(conclusions),
-            "robust": int((conclusions.fraction >= ROBUST_FRACTION).sum()), "robust_fraction": ROBUST_FRACTION,
-            "fragile": conclusions[conclusions.fraction < FRAGILE_FRACTION], "fragile_fraction": FRAGILE_FRACTION,
-            "values_median": float(table[table.rule == "printed_value"].fraction.median())}
+    fragile = conclusions[conclusions.fraction < FRAGILE_FRACTION]
+    t = table[table.rule != "printed_value"].copy()
+    t["share"] = [pct(100 * f, 1, False) for f in t.fraction]
+    has_ci = "ci_low" in t
+    t["interval"] = [f"{100 * lo:.1f}-{100 * hi:.1f} %" for lo, hi in zip(t.ci_low, t.ci_high)] if has_ci else "–"
+    columns = (Column("id", "row", width="3.4cm"), Column("paper_car", "paper car", width="2.0cm"), Column("n", "cars", ".0f"),
+               Column("holds", "holds", ".0f"), Column("share", "share", numeric=True), Column("interval", "Wilson 95 %", numeric=True))
+    return {"cars": int(table.n.max()), "description": (settings or {}).get("description", ""), "conclusions": len(conclusions),
+            "robust": int((conclusions.fraction >= ROBUST_FRACTION).sum()), "robust_pct": f"{100 * ROBUST_FRACTION:.0f} %",
+            "fragile": ", ".join(fragile.id), "fragile_n": len(fragile), "fragile_pct": f"{100 * FRAGILE_FRACTION:.0f} %",
+            "values_median": sig(table[table.rule == "printed_value"].fraction.median(), 2),
+            "table": Table(t, columns, size="scriptsize")}
 
 
-def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: Mapping[str, Any], labels: Mapping[str, str],
-            evidence: Mapping[str, Any], provenance: Mapping[str, Any], extras: Mapping[str, Any]) -> dict:
-    """Everything the templates show.
+def data_dictionary_table(package: Mapping[str, Any]) -> Table:
+    """Appendix: every table of ``report/tables/`` with its columns, units and meaning (the Data Package)."""
+    rows = []
+    for res in package["resources"]:
+        cols = "; ".join(f"`{f['name']}` ({unit_text(f.get('unit', '')) or 'dimensionless'}): {f.get('description', '')}"
+                         for f in res["schema"]["fields"])
+        rows.append({"file": f"`{res['path']}`", "what": res.get("description", ""), "columns": cols})
+    return Table(pd.DataFrame(rows), (Column("file", "file", width="3.2cm"), Column("what", "what it holds", width="3.6cm"),
+                                      Column("columns", "columns: unit, meaning", width="9.4cm")), size="scriptsize")
 
-    ``figures``: per figure its ``file``, ``section``, ``path`` (relative to the
-    report) and ``caption``; ``evidence``: the ledger's summary computed by
-    the evidence wing; ``extras``: benchmarks and the study summary, if any.
+
+def provenance_tables(record: Mapping[str, Any]) -> dict:
+    files = pd.DataFrame([{"key": k, "path": f"`{v['path']}`", "sha": f"`{v['sha256'][:16]}…`"} for k, v in record["data_files"].items()])
+    settings = "; ".join(f"`{k}` = {v}" for k, v in record["settings"].items() if k != "readings") + \
+        "; readings: " + (", ".join(f"`{k}` = {v}" for k, v in record["settings"].get("readings", {}).items()) or "the defaults")
+    versions = ", ".join(f"{k} {v}" for k, v in record["versions"].items())
+    return {"files": Table(files, (Column("key", "data file"), Column("path", "path"), Column("sha", "SHA-256 (first 16 hex digits)")),
+                           size="footnotesize"),
+            "settings": settings, "versions": versions, "commit": record["git"].get("commit") or "(not a git checkout)",
+            "dirty": bool(record["git"].get("dirty"))}
+
+
+def figure_blocks(figures: Sequence[Mapping[str, Any]]) -> dict[str, Figure]:
+    """The figures by figure-table id, with their captions; paths relative to the report."""
+    return {f["id"]: Figure(f["path"], f["path"][:-4] + ".pdf", f["caption"], anchor=f"fig-{f['id']}") for f in figures}
+
+
+# --------------------------------------------------------------------------- the paper replication's report
+
+
+def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, Any]], settings: Mapping[str, Any],
+            systems: Mapping[str, Any], evidence: Mapping[str, Any], record: Mapping[str, Any], extras: Mapping[str, Any],
+            document: Mapping[str, Any], rules: Mapping[str, Any], label_text=lambda s: s) -> dict:
+    """Everything the replication report's template shows.
+
+    ``tables``: the report's tables by key; ``figures``: per figure its ``id``, ``path`` (PNG, relative to the
+    report) and ``caption``; ``systems``: the systems table; ``evidence``: the ledger's summary from the evidence
+    wing; ``record``: the run's provenance; ``extras``: benchmarks, snapshots and the study summary;
+    ``document``, ``rules``: the claims and wording-rules files; ``label_text``: the words of a reading label.
     """
-    label = lambda s: labels.get(s, s)  # noqa: E731
-    t = {k: v.copy() for k, v in tables.items()}
-    for key in ("rms", "design_checks", "bump_peaks", "exact_preview", "actuator_cost", "pade_order"):
-        if key in t and "system" in t[key]:
-            t[key]["label"] = t[key].system.map(label)
-    rms = t["rms"]
-    t4, t5 = t["table4_compare"], t["table5_compare"]
-    mc = t["monte_carlo"]
-    mc_inside = (mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)
-    mc_width = 100.0 * (mc.ci_high - mc.ci_low) / mc.rms_time
+    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    t = tables
     ledger = t["claims"]
+    claims = ledger_claims(ledger, document)
+    t4, t5 = t["table4_compare"], t["table5_compare"]
+    hpa = t5[t5.criterion == "HPA"].iloc[0]
+    others = t5[t5.criterion != "HPA"]
+    rms = t["rms"]
+    shift = largest_mode_shift(rms, label)
+    fig5_systems = list(dict.fromkeys(s for c in document["claims"] if c["id"].startswith("F5-") for k in ("better", "than")
+                                      for s in c.get(k, [])))
+    ep = t["exact_preview"]
+    shifted = systems[shift["sid"]]
+    twin = next((s for s, v in systems.items() if v.plant == shifted.plant and v.look_ahead == shifted.look_ahead
+                 and v.wheelbase == "exact"), None)  # the same design with the exact delay instead of the Padé model
+    crx = ep[(ep["mode"] == "exact") & (ep.system == twin)] if twin else ep.iloc[:0]
+    best_crx = crx.loc[crx.preview_s.idxmax()] if len(crx) else None
+    diag = evidence.get("diagnosis")
+    joint = t.get("rho_r_joint")
+    joint_both = None
+    if joint is not None:
+        both = joint[joint.group.str.contains(" and ")]
+        met = both[both.rhoR_all_reproduced.fillna("").astype(str) != ""]
+        joint_both = {"modes": [MODE_WORDS[m] for m in met["mode"]], "rhos": list(met.rhoR_all_reproduced.astype(str)),
+                      "none": [MODE_WORDS[m] for m in both[both.rhoR_all_reproduced.fillna("").astype(str) == ""]["mode"]]}
+    mc = monte_carlo_summary(t["monte_carlo"], t.get("monte_carlo_coverage"))
+    checks = t["design_checks"]
+    integ = t["bump_integrator"]
+    snapshots = extras.get("snapshots", {})
+    readings_snapshot = snapshots.get("study_readings")
+    study = study_summary(extras.get("study"), ledger, extras.get("study_settings"))
+    sa_ic = next(s for s, v in systems.items() if v.plant == "slow_active" and v.wheelbase == "none" and not v.look_ahead)
+    fa_ic = next(s for s, v in systems.items() if v.plant == "fully_active" and v.wheelbase == "none" and not v.look_ahead)
     return {
-        "s": settings,
-        "t": t,
-        "label": label,
-        "figures": lambda section: [f for f in figures if f["section"] == section],
-        "ledger_for": lambda *prefixes: ledger[ledger.id.str.startswith(tuple(prefixes))],
-        "ev": evidence,
+        "run": record["run"], "speed": f"{settings['speed']:g}", "preview_time": f"{settings['preview_time']:g}",
+        "band": f"{settings['band_hz'][0]:g}-{settings['band_hz'][1]:g} Hz", "n_freq": str(settings["n_freq"]),
+        "bump_speed": f"{settings['bump_speed']:g}", "bump_preview": f"{settings['bump_preview_time']:g}",
+        "bump_duration": f"{settings['bump_duration']:g}",
+        "counts": evidence["validated"], "counts_earlier": evidence["validated_earlier"], "n_validated": evidence["n_validated"],
+        "calibrated": evidence["calibrated"], "n_calibrated": evidence["n_calibrated"], "calibrations": evidence["calibrations"],
+        "diagnosis": diag, "history": evidence["history"], "partly": evidence["partly"], "tie": sig(evidence["tie_pct"], 2),
+        "matrix": verdict_matrix(claims), "ledger": ledger_table(claims), "rules": rules_table(rules),
+        "table4": table4(t4), "table5": table5(t5),
         "modal_ok": int((t4[["wn_err_pct", "zeta_err_pct"]].abs() <= evidence["printed_tolerance_pct"]).all(axis=1).sum()),
-        "modes": len(t4),
-        "t5_max_err_non_hpa": float(t5[t5.criterion != "HPA"].err_pct.abs().max()),
-        "t5_hpa": t5[t5.criterion == "HPA"].iloc[0],
-        "rms_by_mode": {m: rms[rms["mode"] == m] for m in ("paper", "pade", "exact")},
-        "shift": largest_mode_shift(rms, label),
-        "max_residual": float(t["design_checks"].riccati_residual.max()),
-        "max_real": float(t["design_checks"].max_real_closed_loop.max()),
-        "integrator_max": float(t["bump_integrator"].max_abs_diff_rel.max()),
-        "integrator_dt": float(t["bump_integrator"].dt_s.iloc[0]),
-        "integrator_refine": float(t["bump_integrator"].dt_s.iloc[0] / t["bump_integrator"].reference_dt_s.iloc[0]),
-        "cross_max": float(t["cross_check"].wide_vs_covariance_rel.abs().max()),
-        "mc": {"inside": int(mc_inside.sum()), "n": len(mc), "width_max": float(mc_width.max()), "width_median": float(mc_width.median()),
-               "outside": mc[~mc_inside].assign(label=lambda d: d.system.map(label)),
-               "batches_min": int(mc.batches.min()), "batches_max": int(mc.batches.max()),
-               "duration_max": float(mc.duration_s.max()), "dt": float(mc.dt_s.iloc[0])},
-        "prov": provenance,
-        "extras": extras,
-        "study": study_summary(extras.get("study"), ledger, extras.get("study_settings")),
+        "modes_n": len(t4), "printed_tol": pct(evidence["printed_tolerance_pct"], 0, False),
+        "t5_others": pct(others.err_pct.abs().max(), 2, False), "t5_hpa": sig(hpa.ours, 4), "t5_hpa_paper": sig(hpa.paper, 4),
+        "t5_hpa_err": pct(hpa.err_pct, 1), "hpa_tried": len(t["hpa_readings"]),
+        "shift": {**shift, "paper": pct(shift["paper"]), "exact": pct(shift["exact"])},
+        "crx": None if best_crx is None else {"system": label(best_crx.system), "criterion": shift["criterion"],
+                                              "value": pct(best_crx[f"{shift['criterion']}_impr_pct"]), "HPA": pct(best_crx.HPA_impr_pct)},
+        "improvements": improvements(rms, fig5_systems, label, ("paper", "exact")),
+        "rms_tables": [rms_table(rms, m, label) for m in MODES],
+        "bump": bump_table(t["bump_peaks"], label),
+        "diagnosis_table": diagnosis_table(t["diagnosis"], label_text) if "diagnosis" in t else None,
+        "explained": explained_claims(t["diagnosis"], label_text) if "diagnosis" in t else [],
+        "readings_snapshot": readings_snapshot["text"] if readings_snapshot else "",
+        "joint": joint_table(joint) if joint is not None else None, "joint_both": joint_both,
+        "rho_in_use": sig(extras["rho_in_use"], 3) if extras.get("rho_in_use") is not None else "",
+        "exact_preview": exact_preview_table(ep, label),
+        "pade": pade_summary(t["pade_order"], label),
+        "mc": mc, "actuators": actuator_summary(t["actuator_cost"], sa_ic, fa_ic, label),
+        "study": study, "study_snapshot": snapshots.get("study_table1_pm10", {}).get("text", ""),
+        "checks": {"residual": sig(checks.riccati_residual.max(), 2), "max_real": sig(checks.max_real_closed_loop.max(), 3),
+                   "cross": sig(t["cross_check"].wide_vs_covariance_rel.abs().max(), 2), "rk4": sig(integ.max_abs_diff_rel.max(), 2),
+                   "rk4_dt": sig(integ.dt_s.iloc[0], 3), "refine": f"{integ.dt_s.iloc[0] / integ.reference_dt_s.iloc[0]:.0f}"},
+        "register": [{"id": r.id, "paper": r.paper_text, "reading": r.reading_chosen, "alternatives": r.alternatives, "effect": r.effect}
+                     for r in t["ambiguities"].itertuples(index=False)],
+        "figures": figure_blocks(figures),
+        "provenance": provenance_tables(record),
+        "bench": {name: b.get("summary", "") for name, b in extras.get("bench", {}).items()},
+        "dictionary": data_dictionary_table(extras["datapackage"]) if extras.get("datapackage") else None,
     }
 
 
-def environment(template_dir: str | Path, flavour: str) -> jinja2.Environment:
-    if flavour == "tex":
-        env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir)), block_start_string="<%",
-                                 block_end_string="%>", variable_start_string="<<", variable_end_string=">>",
-                                 comment_start_string="<#", comment_end_string="#>", trim_blocks=True, lstrip_blocks=True,
-                                 undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
-        env.filters["e"] = tex_escape
-        env.globals["table"] = tex_table
-    else:
-        env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir)), trim_blocks=True, lstrip_blocks=True,
-                                 undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
-        env.filters["e"] = lambda x: x
-        env.globals["table"] = markdown_table
-    env.filters["f"] = fmt
-    return env
-
-
-def render(template_path: str | Path, ctx: dict, flavour: str) -> str:
-    """The report text of one template (``md`` or ``tex``)."""
-    template_path = Path(template_path)
-    return environment(template_path.parent, flavour).get_template(template_path.name).render(**ctx)
+def pade_summary(po: pd.DataFrame, label) -> dict:
+    """Order 2 (the paper's) and the highest order against the exact-delay design, per plant: the largest RMS gap."""
+    out = []
+    for plant, sub in po.groupby("plant", sort=False):
+        exact = sub[sub.kind == "exact"].iloc[0]
+        pade = sub[sub.kind == "pade"].set_index("pade_order")
+        gap = lambda n: max(abs(pade.loc[n, c] / exact[c] - 1) for c in CRITERIA) * 100  # noqa: E731
+        top = int(pade.index.max())
+        out.append({"system": label(sub.system.iloc[0]), "exact": label(exact.design), "two": pct(gap(2), 1, False),
+                     "top": top, "top_gap": pct(gap(top), 2, False)})
+    return {"plants": out, "orders": f"{int(po[po.kind == 'pade'].pade_order.min())}-{int(po[po.kind == 'pade'].pade_order.max())}"}

@@ -1,0 +1,226 @@
+# The data dictionary of report/tables/: every table the pipeline writes there, what it holds, and each
+# column's type, unit and meaning. halfcar.glue.datapackage turns it into report/tables/datapackage.json
+# (a Frictionless Data Package); a test validates every table against it, and the report's appendix shows it.
+#
+# unit: the SI (or reporting) unit; "-" marks a dimensionless number or a word; "per row: <column>" says
+# the row's <column> gives the unit. Columns used by several tables are described once under "columns";
+# a table may describe a column again to say more. {c} in a name stands for each of the paper's criteria
+# FTD, RTD, FSD, RSD (m) and HPA (g).
+
+columns:
+  system: {type: string, unit: "-", description: "system id of the systems table (`src/halfcar/systems.yaml`)"}
+  mode: {type: string, unit: "-", description: "evaluation mode: paper (each design on its own design road), pade (one Padé road) or exact (the exact-delay road)"}
+  criterion: {type: string, unit: "-", description: "performance criterion: FTD, RTD, FSD, RSD or HPA"}
+  signal: {type: string, unit: "-", description: "criterion the row describes"}
+  unit: {type: string, unit: "-", description: "unit of the row's values"}
+  preview_s: {type: number, unit: s, description: "look-ahead preview time t_p"}
+  "{c}": {type: number, unit: "m (HPA: g)", description: "RMS of the criterion over the analysis band"}
+  "{c}_impr_pct": {type: number, unit: "%", description: "improvement of the RMS over the passive car in the same mode (positive is better)"}
+  id: {type: string, unit: "-", description: "ledger row: claim id of `data/paper/claims.yaml`, with @paper, @pade or @exact for the evaluation mode"}
+  claim: {type: string, unit: "-", description: "the paper's statement, shortened where marked ..."}
+  verdict: {type: string, unit: "-", description: "reproduced, partly or not reproduced, under the claim's wording rule"}
+  basis: {type: string, unit: "-", description: "validated, or calibrated (a choice of the replication was fitted to the row; not counted)"}
+  margin: {type: number, unit: "per row: margin_unit", description: "signed distance from our value to the nearest edge of the reproduced band (positive inside)"}
+  margin_unit: {type: string, unit: "-", description: "unit of the margin: the wording rule's own"}
+  rule: {type: string, unit: "-", description: "wording rule of `data/paper/wording_rules.yaml`"}
+  rhoR: {type: number, unit: "m^-2", description: "slow-active input weight rho_R"}
+  actuator: {type: string, unit: "-", description: "front or rear actuator"}
+  ci_low: {type: number, unit: "per row: criterion (m, HPA g)", description: "lower end of the confidence interval"}
+  ci_high: {type: number, unit: "per row: criterion (m, HPA g)", description: "upper end of the confidence interval"}
+  real: {type: number, unit: 1/s, description: "real part of the eigenvalue"}
+  imag: {type: number, unit: rad/s, description: "imaginary part of the eigenvalue"}
+  wn_rad_s: {type: number, unit: rad/s, description: "natural frequency"}
+  paper_value: {type: string, unit: "per row: unit", description: "the paper's value or words, as the rule reads them"}
+  reproduced_value: {type: string, unit: "per row: unit", description: "our value (one per case the statement covers)"}
+  tolerance: {type: string, unit: "per row: margin_unit", description: "the rule's reproduced band"}
+  note: {type: string, unit: "-", description: "where the statement is, and the cases behind the value"}
+  cases: {type: string, unit: "-", description: "k of n: cases of the statement that pass as stated"}
+  verdict_earlier: {type: string, unit: "-", description: "verdict under the definition of partly used before the rules were applied as written (for the before/after counts)"}
+  states: {type: integer, unit: "-", description: "states of the design model"}
+
+tables:
+  table4_passive_modes.csv:
+    description: "Table 4: the passive car's modes, named by mode shape"
+    columns:
+      mode: {type: string, unit: "-", description: "body_heave, body_pitch, front_wheel_hop or rear_wheel_hop, by the kinetic energy of each degree of freedom"}
+      zeta: {type: number, unit: "-", description: "damping ratio"}
+  table4_compare.csv:
+    description: "Table 4 beside the paper's values"
+    columns:
+      paper_label: {type: string, unit: "-", description: "the paper's row label"}
+      mode_by_shape: {type: string, unit: "-", description: "the mode the row is matched to by shape"}
+      wn_paper: {type: number, unit: rad/s, description: "the paper's natural frequency"}
+      wn_ours: {type: number, unit: rad/s, description: "our natural frequency"}
+      wn_err_pct: {type: number, unit: "%", description: "relative error of the natural frequency"}
+      zeta_paper: {type: number, unit: "-", description: "the paper's damping ratio"}
+      zeta_ours: {type: number, unit: "-", description: "our damping ratio"}
+      zeta_err_pct: {type: number, unit: "%", description: "relative error of the damping ratio"}
+  table4_mode_shapes.csv:
+    description: "kinetic-energy share of each degree of freedom in each passive mode (the evidence for the names)"
+    columns:
+      mode: {type: string, unit: "-", description: "the mode's name"}
+      share_body_heave: {type: number, unit: "-", description: "share of the kinetic energy in body heave"}
+      share_body_pitch: {type: number, unit: "-", description: "share in body pitch"}
+      share_front_wheel_hop: {type: number, unit: "-", description: "share in the front wheel"}
+      share_rear_wheel_hop: {type: number, unit: "-", description: "share in the rear wheel"}
+  table5_passive_rms.csv:
+    description: "Table 5: the passive car's RMS at the nominal speed on the exact-delay road"
+    columns:
+      rms: {type: number, unit: "per row: unit", description: "RMS over the analysis band"}
+  table5_compare.csv:
+    description: "Table 5 beside the paper's values"
+    columns:
+      paper: {type: number, unit: "per row: unit", description: "the paper's RMS"}
+      ours: {type: number, unit: "per row: unit", description: "our RMS"}
+      err_pct: {type: number, unit: "%", description: "relative error"}
+  passive_cross_check.csv:
+    description: "the passive car's band RMS, wide-band PSD integral and exact covariance RMS on three roads"
+    columns:
+      road: {type: string, unit: "-", description: "exact, pade or independent front and rear inputs"}
+      band_rms: {type: number, unit: "per row: unit", description: "RMS over the analysis band"}
+      wide_band_rms: {type: number, unit: "per row: unit", description: "RMS over a wide band (1e-4 to 1e4 Hz)"}
+      covariance_rms: {type: number, unit: "per row: unit", description: "full-band RMS from the stationary covariance"}
+      wide_vs_covariance_rel: {type: number, unit: "-", description: "wide-band RMS / covariance RMS - 1"}
+  rms_v20.csv:
+    description: "every system at the nominal speed in the three evaluation modes: RMS and improvement over passive"
+  exact_preview_v20.csv:
+    description: "wheelbase preview by the Padé model and by the exact delay, without and with look-ahead"
+  design_checks.csv:
+    description: "checks of every design at the nominal speed"
+    columns:
+      riccati_residual: {type: number, unit: "-", description: "relative residual of the Riccati equation"}
+      max_real_closed_loop: {type: number, unit: 1/s, description: "largest real part of the closed-loop eigenvalues"}
+      joint_weight_min_eig_ratio: {type: number, unit: "-", description: "smallest over largest eigenvalue of [Q N; N' R]"}
+      stabilisable: {type: boolean, unit: "-", description: "whether (A, B) is stabilisable"}
+      P_min_eig: {type: number, unit: "-", description: "smallest eigenvalue of the Riccati solution P (units of the cost per state squared)"}
+  closed_loop_eigenvalues.csv:
+    description: "closed-loop eigenvalues of every design at the nominal speed"
+    columns:
+      index: {type: integer, unit: "-", description: "eigenvalue number, by real part"}
+  pade_order_v20.csv:
+    description: "Padé designs of each order and the exact-delay design on the exact-delay road"
+    columns:
+      plant: {type: string, unit: "-", description: "slow_active or fully_active"}
+      kind: {type: string, unit: "-", description: "pade or exact"}
+      pade_order: {type: integer, unit: "-", description: "order of the delay model (0: the exact-delay design)"}
+      design: {type: string, unit: "-", description: "the design's id"}
+      lq_cost: {type: number, unit: "-", description: "the performance index of eq 74 on the exact road (the weights' units)"}
+  actuator_cost_v20.csv:
+    description: "what each actuator costs on the exact-delay road (stationary covariance, and the cross-spectrum route)"
+    columns:
+      force_rms_N: {type: number, unit: N, description: "RMS force pushing the actuator's ends apart"}
+      stroke_rms_m: {type: number, unit: m, description: "RMS extension"}
+      stroke_rate_rms_m_s: {type: number, unit: m/s, description: "RMS extension rate"}
+      power_mean_W: {type: number, unit: W, description: "mean delivered power (negative: the actuator absorbs)"}
+      power_rms_W: {type: number, unit: W, description: "RMS delivered power"}
+      power_abs_mean_W: {type: number, unit: W, description: "mean absolute power (an actuator that cannot regenerate)"}
+      power_mean_W_spectral: {type: number, unit: W, description: "mean power from the cross-spectra"}
+      power_rms_W_spectral: {type: number, unit: W, description: "RMS power from the cross-spectra"}
+      force_rms_N_spectral: {type: number, unit: N, description: "RMS force from the cross-spectra"}
+  bump_peaks.csv:
+    description: "the sine bump: peak, settling and residual of every signal of the bump systems"
+    columns:
+      peak: {type: number, unit: "per row: signal (m, HPA g)", description: "largest absolute value"}
+      t_peak_s: {type: number, unit: s, description: "time of the peak"}
+      peak_to_peak: {type: number, unit: "per row: signal (m, HPA g)", description: "largest minus smallest value"}
+      settle_time_s: {type: number, unit: s, description: "last time the signal exceeds the settling fraction of its peak"}
+      censored: {type: boolean, unit: "-", description: "the settling time falls in the last tenth of the run (the run ended first)"}
+      end_s: {type: number, unit: s, description: "length of the run"}
+      residual_rms: {type: number, unit: "per row: signal (m, HPA g)", description: "RMS after the bump has left the rear wheel"}
+      final_abs: {type: number, unit: "per row: signal (m, HPA g)", description: "absolute value at the end of the run"}
+  bump_integrator_check.csv:
+    description: "RK4 against an exact first-order-hold discretisation on a finer grid"
+    columns:
+      dt_s: {type: number, unit: s, description: "RK4 step"}
+      reference_dt_s: {type: number, unit: s, description: "step of the exact discretisation"}
+      max_abs_diff_rel: {type: number, unit: "-", description: "largest difference relative to the signal's largest value"}
+  rho_r_search.csv:
+    description: "the calibration of the slow-active rho_R: every candidate's score on the fit and held-out claims"
+    columns:
+      subset: {type: string, unit: "-", description: "fit or held_out claims"}
+      score: {type: number, unit: "-", description: "sum over the rows of -margin / half-width of the band (lower is better)"}
+      reproduced: {type: integer, unit: "-", description: "rows reproduced"}
+      rows: {type: integer, unit: "-", description: "rows scored"}
+  calibration_rows.csv:
+    description: "the calibration claims' ledger rows at every rho_R candidate"
+  calibration_check.csv:
+    description: "the held-out check: rho_R fitted on one subset, the other predicted"
+    columns:
+      fitted_on: {type: string, unit: "-", description: "the subset rho_R was fitted on"}
+      role: {type: string, unit: "-", description: "fitted or predicted"}
+  claims.csv:
+    description: "the claims ledger: every checkable statement of the paper, our value and its verdict"
+  ambiguities.csv:
+    description: "the ambiguity register: each unclear passage, the reading taken and the computed effect"
+    columns:
+      id: {type: string, unit: "-", description: "register entry A1, A2, ..."}
+      paper_text: {type: string, unit: "-", description: "what the paper says"}
+      reading_chosen: {type: string, unit: "-", description: "the reading this replication takes"}
+      alternatives: {type: string, unit: "-", description: "the other readings"}
+      effect: {type: string, unit: "-", description: "their effect, computed by the pipeline"}
+  hpa_readings.csv:
+    description: "the passive HPA under every reading tried for the Table 5 gap"
+    columns:
+      reading: {type: string, unit: "-", description: "what is varied"}
+      value: {type: string, unit: "-", description: "the reading"}
+      hpa_g: {type: number, unit: g, description: "passive HPA RMS"}
+      err_pct: {type: number, unit: "%", description: "relative to Table 5"}
+      other_criteria_change_pct: {type: number, unit: "%", description: "largest change of FTD-RSD"}
+  sensitivity.csv:
+    description: "the register's sensitivity runs: RMS under the chosen and the alternative reading, exact-delay road"
+    columns:
+      alternative: {type: string, unit: "-", description: "the alternative reading"}
+      "{c}_chosen": {type: number, unit: "m (HPA: g)", description: "RMS under the chosen reading"}
+      "{c}_alt": {type: number, unit: "m (HPA: g)", description: "RMS under the alternative"}
+      "{c}_change_pct": {type: number, unit: "%", description: "relative change"}
+  monte_carlo_v20.csv:
+    description: "the time-domain Monte Carlo against the frequency-domain RMS (exact-delay road)"
+    columns:
+      rms_frequency: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the frequency-domain PSD"}
+      rms_time: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the simulation"}
+      batches: {type: integer, unit: "-", description: "batches simulated"}
+      duration_s: {type: number, unit: s, description: "time simulated"}
+      dt_s: {type: number, unit: s, description: "time step"}
+  actuator_monte_carlo_v20.csv:
+    description: "the actuators' power from the simulated signals"
+    columns:
+      power_mean_W_mc: {type: number, unit: W, description: "mean delivered power from the simulation"}
+      power_rms_W_mc: {type: number, unit: W, description: "RMS delivered power from the simulation"}
+      ci_low: {type: number, unit: W, description: "lower end of the mean power's confidence interval"}
+      ci_high: {type: number, unit: W, description: "upper end of the mean power's confidence interval"}
+  diagnosis.csv:
+    description: "the reading search's diagnosis of every validated row (from the snapshot `report/snapshots/study_readings`)"
+    columns:
+      class: {type: string, unit: "-", description: "reproduced, explained by a reading, unexplained (or not diagnosed: the snapshot predates the verdict)"}
+      explained_by: {type: string, unit: "-", description: "entry=reading list of the best explaining variant"}
+      verdict_under_best: {type: string, unit: "-", description: "the row's verdict under the best variant tried"}
+      margin_under_best: {type: number, unit: "per ledger row: margin_unit", description: "its margin there"}
+      best_net_rows: {type: integer, unit: "-", description: "validated rows the explaining variant turns reproduced minus those it breaks"}
+      readings_tried: {type: integer, unit: "-", description: "variants the row's diagnosis looked at"}
+      movers: {type: integer, unit: "-", description: "single readings that move the row's margin"}
+      depends_on: {type: string, unit: "-", description: "calibrations whose other values change the row's verdict"}
+      best_reading: {type: string, unit: "-", description: "the best variant tried"}
+  diagnosis_readings.csv:
+    description: "each variant of the reading search: its effect on the whole ledger"
+    columns:
+      variant: {type: string, unit: "-", description: "entry=reading list (base: the readings in use)"}
+      entries: {type: string, unit: "-", description: "register entries changed"}
+      size: {type: integer, unit: "-", description: "number of readings changed"}
+      reproduced: {type: integer, unit: "-", description: "validated rows reproduced"}
+      partly: {type: integer, unit: "-", description: "validated rows partly"}
+      not_reproduced: {type: integer, unit: "-", description: "validated rows not reproduced"}
+      fixes_n: {type: integer, unit: "-", description: "rows it turns reproduced"}
+      breaks_n: {type: integer, unit: "-", description: "reproduced rows it breaks"}
+      net: {type: integer, unit: "-", description: "fixes minus breaks"}
+      fixes: {type: string, unit: "-", description: "the rows it turns reproduced"}
+      breaks: {type: string, unit: "-", description: "the rows it breaks"}
+  rho_r_profile.csv:
+    description: "every slow-active row's verdict and margin at each rho_R candidate"
+    columns:
+      claim: {type: string, unit: "-", description: "claim id"}
+  rho_r_joint.csv:
+    description: "the rho_R candidates at which every row of the Fig 6 and conclusion 1 claims is reproduced"
+    columns:
+      group: {type: string, unit: "-", description: "fit (Fig 6), held out (conclusion 1), or both"}
+      rows: {type: integer, unit: "-", description: "ledger rows of the group"}
+      rhoR_all_reproduced: {type: string, unit: "m^-2", description: "the candidates, space-separated"}
