@@ -83,3 +83,10 @@ def test_the_test_sees_a_violation(tmp_path):
 def test_benchmark_driver_is_not_in_the_package():
     assert not (PACKAGE / "bench.py").exists()
     assert (PACKAGE.parents[1] / "tests" / "bench.py").exists()
+
+
+def test_the_eom_route_shares_no_model_assembly_with_the_psd_chain():
+    """halfcar.eom writes the equations of motion itself: it imports none of the modules that assemble the PSD
+    chain's closed loop (design objects and parameters come in as values)."""
+    assembly = {"halfcar.linear", "halfcar.models", "halfcar.augment", "halfcar.engine", "halfcar.psd"}
+    assert not imported("halfcar.eom", MODULES["halfcar.eom"]) & assembly
