@@ -64,7 +64,7 @@ PLOTTING_CODE = "src/halfcar/presentation/figures.py"
 WORKFLOW_PROFILE = "workflow/profiles/default"
 # Goals (what the project promises), printed beside the measurements.
 GOALS = {"full_rebuild_s": 12.0, "noop_s": 1.0, "one_figure_s": 2.0, "study_1000_cars_s": 600.0, "snakemake_overhead": 0.25,
-         "loop_over_eig": 50.0, "control_over_eig": 5.0}
+         "loop_over_eig": 50.0, "control_over_eig": 5.0, "monte_carlo_body_s": 3.0}
 BLAS_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
@@ -217,7 +217,8 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
         "full_rebuild": {**summary(full), "jobs": jobs}, "noop": summary(noop), "one_figure": summary(figure),
         "rule_body_seconds": bodies, "rule_body_total_s": float(sum(bodies.values())),
         "goals": {"full_rebuild_s": goal("full_rebuild_s", full_s), "noop_s": goal("noop_s", noop_s),
-                  "one_figure_s": goal("one_figure_s", fig_s)},
+                  "one_figure_s": goal("one_figure_s", fig_s),
+                  "monte_carlo_body_s": goal("monte_carlo_body_s", bodies.get("monte_carlo", float("nan")))},
     }
 
 

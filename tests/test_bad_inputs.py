@@ -27,6 +27,7 @@ from halfcar.engine import ClosedLoop, SpectrumError
 from halfcar.evaluation import road_mode
 from halfcar.glue import io
 from halfcar.glue.settings import DATA_FILE_KEYS, check_run_settings, preflight
+from halfcar.montecarlo import MonteCarloSettings
 from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
 from halfcar.psd import spectra
 from halfcar.readings import Readings
@@ -119,6 +120,25 @@ DATA_CASES = [
          {"ambiguities": replaced("ambiguities", "kind: calibration,", "kind: calibrate,")}, allowed="calibration"),
 ]
 
+# Bad Monte Carlo settings: (what, the changed settings, the key named, a phrase of what is allowed); the start-up
+# check and halfcar.montecarlo.MonteCarloSettings refuse each with the same key, value and phrase.
+MONTE_CARLO_CASES = [
+    ("non-positive record length", {"record_s": 0.0}, "record_s", "> 0"),
+    ("record too short for the band's lower edge", {"record_s": 5.0}, "record_s", "1 / band_hz[0]"),
+    ("confidence level of 1", {"confidence": 1.0}, "confidence", "< 1"),
+    ("confidence level of 0", {"confidence": 0.0}, "confidence", "> 0"),
+    ("negative time step", {"dt": -0.001}, "dt", "> 0"),
+    ("time step too coarse for the band", {"dt": 0.02}, "dt", "Nyquist"),
+    ("fewer than eight replicates", {"replicates": 4}, "replicates", ">= 8"),
+    ("fractional replicate count", {"replicates": 8.5}, "replicates", "whole number"),
+    ("at most fewer replicates than at least", {"replicates": 12, "max_replicates": 10}, "max_replicates", "replicates"),
+    ("one path per replicate", {"paths": 1}, "paths", ">= 2"),
+    ("negative warm-up", {"warmup_s": -1.0}, "warmup_s", ">= 0"),
+    ("zero warm-up bias", {"warmup_bias": 0.0}, "warmup_bias", "> 0"),
+    ("zero target half-width", {"target_halfwidth": 0.0}, "target_halfwidth", "> 0"),
+    ("negative seed", {"seed": -1}, "seed", ">= 0"),
+]
+
 CONFIG_CASES = [
     Case("zero speed", "speed", 0.0, config={"speed": 0.0}, allowed="> 0"),
     Case("speed list containing 0", "speeds[0]", 0.0, config={"speeds": [0.0, 10.0, 20.0]}, allowed="> 0"),
@@ -140,13 +160,8 @@ CONFIG_CASES = [
     Case("zero rho_R candidate", "rho_r_candidates[0]", 0.0, config={"rho_r_candidates": [0.0, 1.0]}, allowed="> 0"),
     Case("Padé order below 1", "pade_orders[0]", 0, config={"pade_orders": [0, 2]}, allowed=">= 1"),
     Case("Padé order above the maximum", "pade_orders[1]", 9, config={"pade_orders": [2, 9]}, allowed="<= 6"),
-    Case("non-positive simulation length", "monte_carlo.batch_s", 0.0,
-         config={"monte_carlo": {**CONFIG["monte_carlo"], "batch_s": 0.0}}, allowed="> 0"),
-    Case("confidence level of 1", "monte_carlo.confidence", 1.0,
-         config={"monte_carlo": {**CONFIG["monte_carlo"], "confidence": 1.0}}, allowed="< 1"),
-    Case("confidence level of 0", "monte_carlo.confidence", 0.0,
-         config={"monte_carlo": {**CONFIG["monte_carlo"], "confidence": 0.0}}, allowed="> 0"),
-    Case("negative time step", "monte_carlo.dt", -0.001, config={"monte_carlo": {**CONFIG["monte_carlo"], "dt": -0.001}}, allowed="> 0"),
+    *[Case(what, f"monte_carlo.{key}", changes[key], config={"monte_carlo": {**CONFIG["monte_carlo"], **changes}}, allowed=allowed)
+      for what, changes, key, allowed in MONTE_CARLO_CASES],
     Case("no 7.5 m/s in the sweep", "speeds", [5.0, 10.0, 20.0], config={"speeds": [5.0, 10.0, 20.0]}, allowed="7.5"),
     Case("a claimed preview time missing", "preview_times", [0.0, 0.2, 0.4], config={"preview_times": [0.0, 0.2, 0.4]}, allowed="0.3"),
     Case("run name with a slash", "run", "my/car", config={"run": "my/car"}, allowed="letters, digits"),
@@ -209,6 +224,13 @@ def test_bad_input_is_refused_at_start_up(case, tmp_path):
         check_run_settings(config, SCHEMA, str(tmp_path / "config.yaml"))
     assert_names(info.value, source, case.key, case.value, case.allowed)
     assert listing(tmp_path) == before  # nothing written
+
+
+@pytest.mark.parametrize("what, changes, key, allowed", MONTE_CARLO_CASES, ids=lambda c: c if isinstance(c, str) else None)
+def test_bad_monte_carlo_settings_are_refused_by_the_library(what, changes, key, allowed):
+    with pytest.raises(InputError) as info:
+        MonteCarloSettings(**{**CONFIG["monte_carlo"], **changes}).check_band(tuple(CONFIG["band_hz"]))
+    assert_names(info.value, "monte_carlo", f"monte_carlo.{key}", changes[key], allowed)
 
 
 def test_the_good_settings_pass(tmp_path):

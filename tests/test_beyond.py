@@ -1,15 +1,23 @@
 """Beyond the paper: exact-delay preview, the Padé-order study, the Monte Carlo estimator and the actuators' cost."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
-from halfcar.criteria import CRITERIA
+from halfcar import eom
+from halfcar import montecarlo as mc
+from halfcar.augment import truth_model
+from halfcar.criteria import CRITERIA, scale
 from halfcar.engine import ClosedLoop
 from halfcar.evaluation import evaluate
+from halfcar.intervals import t_interval, wilson_interval
 from halfcar.moments import actuator_cost, lq_cost, spectral_actuator_cost
-from halfcar.montecarlo import MonteCarloSettings, random_road_run, run_loop
+from halfcar.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_table, halfwidth, replicate_seed, run_route,
+                                seed_label)
 from halfcar.psd import system_loop
 from halfcar.case import frequency_grid
+from halfcar.readings import Readings
+from halfcar.road import white_noise_intensity
 from halfcar.synthesis import design
 from halfcar.wheelbase import pade_order_table
 
@@ -59,46 +67,6 @@ def test_pade_designs_converge_to_the_exact_delay_design(case, systems):
             assert pade[c].iloc[-1] == pytest.approx(exact[c], rel=0.02), (base, c)
 
 
-def test_monte_carlo_estimator_on_a_process_of_known_variance():
-    """An Ornstein-Uhlenbeck process x' = -a x + xi: its band-limited variance is known in closed form."""
-    a, W, band = 6.0, 0.3, (0.1, 30.0)
-    loop = ClosedLoop(np.array([[-a]]), np.array([[1.0, 0.0]]), np.array([[1.0]]), ("x",))
-    settings = MonteCarloSettings(min_batches=20, max_batches=400, target_halfwidth=0.01, seed=7)
-    r = run_loop(loop, 0.1, W, (1.0,), (), settings, band)
-    w1, w2 = 2 * np.pi * band[0], 2 * np.pi * band[1]
-    exact = np.sqrt(W / (np.pi * a) * (np.arctan(w2 / a) - np.arctan(w1 / a)))
-    low, high = r.ci["x"]
-    assert low <= exact <= high
-    assert (high - low) / r.rms["x"] <= 0.021
-    assert r.rms["x"] == pytest.approx(exact, rel=0.01)
-
-
-def test_monte_carlo_interval_shrinks_with_more_batches(case, designs):
-    d = designs["sa_ic"]
-    short = random_road_run(case, SPEED, d, 0.0, ("RSD",), settings=MonteCarloSettings(min_batches=4, max_batches=4))
-    long = random_road_run(case, SPEED, d, 0.0, ("RSD",), settings=MonteCarloSettings(min_batches=16, max_batches=16))
-    width = lambda r: r.ci["RSD"][1] - r.ci["RSD"][0]  # noqa: E731
-    assert width(long) < 0.7 * width(short)
-
-
-@pytest.mark.parametrize("sid", ["sa_ic", "fa_ic_cr_la", "fa_ic_crx_la"])
-def test_actuator_cost_three_routes_agree(case, designs, systems, sid):
-    """Covariance (time domain, exact), the frequency engine's cross-spectra (a wide grid) and the simulation."""
-    tp = 0.2 if systems[sid].look_ahead else 0.0
-    cov = actuator_cost(case, SPEED, designs[sid], tp)
-    spec = spectral_actuator_cost(case.replace(omega=frequency_grid((1e-4, 1e4), 30000)), SPEED, designs[sid], tp)
-    pairs = (("act_force1", "act_rate1"), ("act_force2", "act_rate2"))
-    outputs = ("act_force1", "act_rate1", "act_force2", "act_rate2")
-    mc = random_road_run(case, SPEED, designs[sid], tp, outputs, pairs, MonteCarloSettings(min_batches=12, max_batches=12))
-    for row_c, row_s, pair in zip(cov, spec, pairs):
-        for key in ("force_rms_N", "stroke_rate_rms_m_s", "power_rms_W"):
-            assert row_s[key] == pytest.approx(row_c[key], rel=1e-4), key
-        assert row_s["power_mean_W"] == pytest.approx(row_c["power_mean_W"], rel=1e-4, abs=1e-5 * row_c["power_rms_W"])
-        low, high = mc.product_ci[pair]
-        assert low - 0.02 * row_c["power_rms_W"] <= row_c["power_mean_W"] <= high + 0.02 * row_c["power_rms_W"]
-        assert np.sqrt(mc.product_square[pair][0]) == pytest.approx(row_c["power_rms_W"], rel=0.08)
-
-
 def test_slow_active_actuators_draw_less_than_fully_active_ones(case, designs):
     sa = sum(r["power_abs_mean_W"] for r in actuator_cost(case, SPEED, designs["sa_ic"]))
     fa = sum(r["power_abs_mean_W"] for r in actuator_cost(case, SPEED, designs["fa_ic"]))
@@ -110,3 +78,216 @@ def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs)
     cr = evaluate("fa_ic_cr_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_cr_la"])["exact"].rms
     crx = evaluate("fa_ic_crx_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
     assert crx["RTD"] < 0.7 * cr["RTD"] and crx["HPA"] < cr["HPA"]
+
+
+# ----------------------------------------------------------------------------- the time-domain Monte Carlo
+
+def _exact_rms(case, designs, systems, sid, tp=0.2):
+    """The frequency-domain RMS on the exact-delay road (the PSD chain)."""
+    return evaluate(systems[sid], case, SPEED, tp, ("exact",), designs.get(sid))["exact"].rms
+
+
+def _routes(case, designs, systems, sid, tp=0.2, outputs=CRITERIA):
+    """The main route's loop (the PSD chain's) and the EOM route's loop of one system."""
+    s, d = systems[sid], designs.get(sid)
+    return {"main": system_loop(case, SPEED, d, tp, outputs),
+            "eom": eom.system_loop(s if s.controlled else None, d, case.vehicle, case.road, SPEED, tp, case.readings)}
+
+
+TEST_SEED = 1  # a root of the tests' own: they do not replay the build's paths
+
+
+def _seeds(systems, sid, route):
+    i, k = list(systems).index(sid), ROUTES.index(route)
+    return lambda r: replicate_seed(TEST_SEED, i, k, r)
+
+
+def _run(case, loop, settings, seed_of, pairs=()):
+    return run_route(loop, case.vehicle.delay(SPEED), white_noise_intensity(case.road, SPEED), case.band_hz, settings, seed_of,
+                     CRITERIA if loop.outputs[:len(CRITERIA)] == CRITERIA else None, pairs)
+
+
+def test_monte_carlo_estimator_on_a_process_of_known_variance():
+    """An Ornstein-Uhlenbeck process x' = -a x + xi: its band-limited variance is known in closed form."""
+    a, W, band = 6.0, 0.3, (0.1, 30.0)
+    loop = ClosedLoop(np.array([[-a]]), np.array([[1.0, 0.0]]), np.array([[1.0]]), ("x",))
+    settings = MonteCarloSettings(target_halfwidth=0.005)
+    r = run_route(loop, 0.1, W, band, settings, lambda k: np.random.SeedSequence(7, spawn_key=(k,)))
+    w1, w2 = 2 * np.pi * band[0], 2 * np.pi * band[1]
+    exact = np.sqrt(W / (np.pi * a) * (np.arctan(w2 / a) - np.arctan(w1 / a)))
+    rms, low, high = r.pooled(settings.confidence)["x"]
+    assert low <= exact <= high
+    assert halfwidth((rms, low, high)) <= settings.target_halfwidth
+    inside = [lo <= exact <= hi for k in range(r.replicates) for _, lo, hi in r.replicate(k, settings.confidence).values()]
+    assert 0.85 <= np.mean(inside) <= 1.0, (np.mean(inside), r.replicates)  # every replicate's own 95 % interval too
+
+
+def test_monte_carlo_interval_shrinks_with_more_replicates(case, designs, systems):
+    loop = _routes(case, designs, systems, "sa_ic")["main"]
+    short, long = (_run(case, loop, MonteCarloSettings(replicates=n, max_replicates=n), _seeds(systems, "sa_ic", "main"))
+                   for n in (8, 32))
+    assert (short.replicates, long.replicates) == (8, 32)
+    ratio = halfwidth(long.pooled(0.95)["RSD"]) / halfwidth(short.pooled(0.95)["RSD"])
+    assert 0.35 < ratio < 0.7, ratio  # one over the root of the paths: 0.5, give or take the variance estimates
+
+
+def test_seeds_are_one_spawn_tree_distinct_per_system_route_and_replicate():
+    root = MonteCarloSettings().seed
+    tree = np.random.SeedSequence(root).spawn(13)[3].spawn(2)[1].spawn(6)[5]
+    assert replicate_seed(root, 3, 1, 5).generate_state(4).tolist() == tree.generate_state(4).tolist()
+    states = {tuple(replicate_seed(root, i, k, r).generate_state(4)) for i in range(13) for k in range(2) for r in range(8)}
+    assert len(states) == 13 * 2 * 8
+    assert seed_label(root, 3) == f"{root}/3"
+
+
+def test_replicates_are_independent():
+    """Neighbouring replicates' noise streams are uncorrelated (|r| within four standard errors of zero)."""
+    root, n = MonteCarloSettings().seed, 20000
+    streams = np.array([np.random.Generator(np.random.PCG64(replicate_seed(root, 0, 0, r))).standard_normal(n) for r in range(8)])
+    corr = np.corrcoef(streams)[np.triu_indices(8, 1)]
+    assert np.max(np.abs(corr)) < 4 / np.sqrt(n)
+
+
+def test_monte_carlo_is_deterministic(case, designs, systems):
+    loop = _routes(case, designs, systems, "fa_ic_crx_la")["eom"]
+    a, b = (_run(case, loop, MonteCarloSettings(replicates=8, max_replicates=8), _seeds(systems, "fa_ic_crx_la", "eom"))
+            for _ in range(2))
+    assert np.array_equal(a.mean_squares, b.mean_squares)
+
+
+@pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx"])
+def test_eom_closed_loop_equals_the_psd_chains_after_reordering_the_states_by_name(case, designs, systems, sid):
+    """Each plant, each wheelbase kind, with and without look-ahead: the equations of motion written out give the
+    PSD chain's matrices."""
+    s, d = systems[sid], designs.get(sid)
+    loops = _routes(case, designs, systems, sid)
+    chain, mine = loops["main"], loops["eom"]
+    names = truth_model(s if s.controlled else None, case.vehicle, case.road, SPEED, case.readings).states
+    order = [mine.states.index(n) for n in names]
+    assert sorted(mine.states) == sorted(names) and list(mine.states) != list(names)  # the same states, in its own order
+    close = lambda a, b: np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))  # noqa: E731
+    assert close(mine.A[np.ix_(order, order)], chain.A) and close(mine.D[order], chain.D) and close(mine.C[:, order], chain.C)
+    assert mine.has_preview == chain.has_preview
+    if chain.has_preview:
+        assert close(mine.G[order], chain.G) and close(mine.Cr, chain.Cr) and close(mine.K, chain.K) and close(mine.H, chain.H)
+        assert np.array_equal(mine.windows, chain.windows)
+
+
+def test_eom_follows_the_readings(case, systems):
+    """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's matrices."""
+    other = case.replace(readings=Readings(driver_side="front", integral_signal="actuator_stroke", pade_order=3))
+    d = design(systems["sa_ic_cr_la"], other, SPEED)
+    chain = system_loop(other, SPEED, d, 0.2)
+    mine = eom.system_loop(systems["sa_ic_cr_la"], d, other.vehicle, other.road, SPEED, 0.2, other.readings)
+    order = [mine.states.index(n) for n in d.model.states]
+    assert np.max(np.abs(mine.A[np.ix_(order, order)] - chain.A)) <= 1e-10 * np.max(np.abs(chain.A))
+    assert np.max(np.abs(mine.G[order] - chain.G)) <= 1e-10 * np.max(np.abs(chain.G))
+
+
+def _expected_band_rms(loop, case, settings=MonteCarloSettings()):
+    """What the estimator tends to: the recursion's response to one noise sample, squared and summed over the band."""
+    d = mc.discretise(loop, case.vehicle.delay(SPEED), settings.dt, len(CRITERIA))
+    steps = 8192 * mc.LIFT
+    rows, base = mc._noise_rows(d, steps)
+    impulse = np.zeros((rows, 1))
+    impulse[base + 100, 0] = 1.0
+    y = mc._simulate(d, mc._signals(d, impulse, steps, base, 1.0), 0)[:len(CRITERIA), :, 0]
+    H = np.fft.rfft(y, axis=1)
+    weights = mc.band_weights(steps, d.dt, case.band_hz) * steps**2 / 2  # |H|^2 weighted as a PSD of unit white noise
+    W = white_noise_intensity(case.road, SPEED)
+    ms = 2 * W / (steps * d.dt) * (np.abs(H) ** 2 @ weights)
+    return dict(zip(CRITERIA, np.sqrt(ms) * np.array([scale(c) for c in CRITERIA])))
+
+
+@pytest.mark.parametrize("sid", ["passive", "fa_ic_la", "sa_ic_crx_la", "fa_ic_cr_la"])
+def test_the_simulation_tends_to_the_frequency_domain_rms(case, designs, systems, sid):
+    """No noise: the recursion's impulse response through the estimator (held noise, quadratic preview, step
+    averages) against the PSD chain. Measured at dt = 7 ms: the tyre deflections low by up to 0.07 % (aliasing
+    the step average leaves), the others within 0.01 %."""
+    truth = _exact_rms(case, designs, systems, sid)
+    for route, loop in _routes(case, designs, systems, sid).items():
+        expected = _expected_band_rms(loop, case)
+        for c in CRITERIA:
+            tol = 1.0e-3 if c in ("FTD", "RTD") else 1.5e-4
+            assert expected[c] == pytest.approx(truth[c], rel=tol), (route, c, expected[c] / truth[c] - 1)
+
+
+@pytest.mark.parametrize("sid", ["sa_ic_crx_la", "fa_ic_cr"])
+def test_pooled_intervals_hold_the_frequency_value(case, designs, systems, sid):
+    """Both routes at the build's settings: every pooled interval within the target, and (at 99.9 %, so that
+    twenty intervals do not fail by chance) holding the frequency-domain RMS."""
+    truth = _exact_rms(case, designs, systems, sid)
+    settings = MonteCarloSettings()
+    for route, loop in _routes(case, designs, systems, sid).items():
+        r = _run(case, loop, settings, _seeds(systems, sid, route))
+        assert r.replicates >= settings.replicates
+        assert r.worst_halfwidth(settings.confidence) <= settings.target_halfwidth
+        for c, (rms, low, high) in r.pooled(0.999).items():
+            assert low <= truth[c] <= high, (route, c, rms / truth[c] - 1)
+
+
+@pytest.mark.slow
+def test_no_bias_at_a_tenth_of_a_percent(case, designs, systems):
+    """Many more paths (half-width 0.4 %): each route agrees with the PSD chain within its 99.9 % interval widened by
+    the discretisation's known 0.1 % (test_the_simulation_tends_to_the_frequency_domain_rms)."""
+    sid = "fa_ic_crx_la"
+    truth = _exact_rms(case, designs, systems, sid)
+    settings = MonteCarloSettings(target_halfwidth=0.004)
+    for route, loop in _routes(case, designs, systems, sid).items():
+        r = _run(case, loop, settings, _seeds(systems, sid, route))
+        for c, (rms, low, high) in r.pooled(0.999).items():
+            assert low * (1 - 1e-3) <= truth[c] <= high * (1 + 1e-3), (route, c, rms / truth[c] - 1)
+
+
+def test_progress_is_reported_while_a_route_runs(case, designs, systems):
+    texts = []
+    loop = _routes(case, designs, systems, "sa_ic")["main"]
+    settings = MonteCarloSettings(replicates=40, max_replicates=40)
+    run_route(loop, case.vehicle.delay(SPEED), white_noise_intensity(case.road, SPEED), case.band_hz, settings,
+              _seeds(systems, "sa_ic", "main"), CRITERIA, progress=Throttled(texts.append, interval=0.0), label="sa_ic main")
+    assert len(texts) >= 40 // (mc.MAX_PATHS // settings.paths) and texts[-1] == "sa_ic main: 40 replicates so far"
+    calls = []
+    throttled = Throttled(calls.append, interval=3600.0)
+    throttled("not yet")
+    throttled("now", force=True)
+    assert calls == ["now"]
+
+
+def test_wilson_interval_by_hand():
+    """8 of 10 at 95 %: z = 1.959964, centre (0.8 + z^2/20) / (1 + z^2/10) = 0.7167402, half-width
+    z sqrt(0.016 + z^2/400) / (1 + z^2/10) = 0.2265777: (0.4901625, 0.9433179)."""
+    low, high = wilson_interval(8, 10, 0.95)
+    assert low == pytest.approx(0.4901625, abs=1e-7) and high == pytest.approx(0.9433179, abs=1e-7)
+    assert wilson_interval(0, 20)[0] == 0.0 and wilson_interval(20, 20)[1] == 1.0
+    assert t_interval([1.0, 2.0, 3.0], 0.95) == pytest.approx((2.0, 2.0 - 4.302653 / np.sqrt(3), 2.0 + 4.302653 / np.sqrt(3)))
+
+
+def test_coverage_table_counts_the_replicate_intervals():
+    rows = [{"route": route, "inside": k < hits} for route, hits in (("main", 19), ("eom", 17)) for k in range(20)]
+    table = coverage_table(pd.DataFrame(rows), 0.95).set_index("route")
+    assert table.loc["main", "inside"] == 19 and table.loc["eom", "coverage"] == pytest.approx(0.85)
+    assert (table.loc["eom", "wilson_low"], table.loc["eom", "wilson_high"]) == pytest.approx(wilson_interval(17, 20))
+
+
+@pytest.mark.parametrize("sid", ["sa_ic", "fa_ic_cr_la", "fa_ic_crx_la"])
+def test_actuator_cost_three_routes_agree(case, designs, systems, sid):
+    """Covariance (time domain, exact), the frequency engine's cross-spectra (a wide grid) and the simulation's
+    point samples (full band, 64 paths). Measured over 6 x 1024 paths of FA+IC+Crx+LA at dt = 7 ms, the simulated
+    mean power of the front actuator sits 0.07 % of the RMS power above the covariance's (the held noise's own high
+    frequencies), so the check is the 99.9 % interval widened by 0.1 % of the RMS power; the RMS power (a fourth
+    moment: its paths scatter widely) by its own 99.9 % interval widened by 0.1 %."""
+    tp = 0.2 if systems[sid].look_ahead else 0.0
+    cov = actuator_cost(case, SPEED, designs[sid], tp)
+    spec = spectral_actuator_cost(case.replace(omega=frequency_grid((1e-4, 1e4), 30000)), SPEED, designs[sid], tp)
+    pairs = tuple(pair for _, pair in mc.ACTUATORS)
+    loop = system_loop(case, SPEED, designs[sid], tp, CRITERIA + mc.ACTUATOR_SIGNALS)
+    sim = _run(case, loop, MonteCarloSettings(replicates=16, max_replicates=16), _seeds(systems, sid, "main"), pairs)
+    power = {row["actuator"]: row for row in mc._power_rows(sid, sim, 0.999)}
+    for row_c, row_s in zip(cov, spec):
+        for key in ("force_rms_N", "stroke_rate_rms_m_s", "power_rms_W"):
+            assert row_s[key] == pytest.approx(row_c[key], rel=1e-4), key
+        assert row_s["power_mean_W"] == pytest.approx(row_c["power_mean_W"], rel=1e-4, abs=1e-5 * row_c["power_rms_W"])
+        p = power[row_c["actuator"]]
+        allowance = 0.001 * row_c["power_rms_W"]
+        assert p["ci_low"] - allowance <= row_c["power_mean_W"] <= p["ci_high"] + allowance, (p, row_c)
+        assert p["rms_ci_low"] * (1 - 1e-3) <= row_c["power_rms_W"] <= p["rms_ci_high"] * (1 + 1e-3), (p, row_c)

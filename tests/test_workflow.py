@@ -46,6 +46,10 @@ def test_full_build_produces_every_output(built_project):
     assert {"sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"} <= set(ep.system)
     mc = pd.read_csv(t / "monte_carlo_v20.csv")
     assert list(mc.columns[:6]) == ["system", "criterion", "rms_frequency", "rms_time", "ci_low", "ci_high"]
+    assert {"seed", "replicates", "duration_s", "dt_s", "rms_eom", "eom_ci_low", "eom_ci_high"} <= set(mc.columns)
+    assert list(pd.read_csv(t / "monte_carlo_replicates_v20.csv").columns) == \
+        ["system", "criterion", "route", "replicate", "seed", "rms", "ci_low", "ci_high", "inside"]
+    assert set(pd.read_csv(t / "monte_carlo_coverage_v20.csv").route) == {"main", "eom"}
     ac = pd.read_csv(t / "actuator_cost_v20.csv")
     assert set(ac.system) == {s for s, v in plan.systems.items() if v.controlled}
     assert {"force_rms_N", "stroke_rms_m", "stroke_rate_rms_m_s", "power_mean_W", "power_rms_W"} <= set(ac.columns)
@@ -54,10 +58,22 @@ def test_full_build_produces_every_output(built_project):
 
 
 def test_monte_carlo_intervals_hold_the_frequency_values(built_project):
+    """Both routes: every pooled half-width within the target; every frequency value within 1.8 pooled half-widths
+    (about a 99.9 % interval for 32 paths: 130 intervals at 95 % leave some outside by chance, the table says how many); the
+    replicates' coverage consistent with the nominal level (its Wilson interval, which takes the five criteria of a
+    replicate as independent and so is a little too narrow, within a percentage point of it); seeds one per system."""
     mc = pd.read_csv(built_project / "report/tables/monte_carlo_v20.csv")
-    width = (mc.ci_high - mc.ci_low) / mc.rms_time
-    assert ((mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)).all(), mc
-    assert width.max() <= 0.025
+    settings = yaml.safe_load((built_project / "workflow/config.yaml").read_text())["monte_carlo"]
+    for est, low, high in (("rms_time", "ci_low", "ci_high"), ("rms_eom", "eom_ci_low", "eom_ci_high")):
+        half = (mc[high] - mc[low]) / 2
+        assert (half / mc[est]).max() <= settings["target_halfwidth"]
+        assert ((mc.rms_frequency - mc[est]).abs() <= 1.8 * half).all(), mc
+    coverage = pd.read_csv(built_project / "report/tables/monte_carlo_coverage_v20.csv")
+    assert ((coverage.wilson_low - 0.01 <= coverage.confidence) & (coverage.confidence <= coverage.wilson_high + 0.01)).all(), coverage
+    replicates = pd.read_csv(built_project / "report/tables/monte_carlo_replicates_v20.csv")
+    assert replicates.groupby(["system", "route"]).replicate.nunique().min() >= settings["replicates"]
+    seeds = mc.groupby("system").seed.first()
+    assert seeds.nunique() == len(seeds) and all(s.startswith(f"{settings['seed']}/") for s in seeds)
 
 
 def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):

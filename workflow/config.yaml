@@ -34,16 +34,17 @@ search_n_freq: 600
 
 # Beyond the paper: the Padé-order study and the time-domain Monte Carlo.
 pade_orders: [1, 2, 3, 4, 5, 6]
-monte_carlo:
-  dt: 0.0025                # s, step; the rear noise is the front one delayed by an exact number of steps
-  batch_s: 80.0             # s per batch (batch means)
-  min_batches: 12
-  max_batches: 200          # the longer, more accurate variant: raise this and lower target_halfwidth
-  target_halfwidth: 0.01    # batches are added until every 95 % interval is within +-1 % of its RMS
-  confidence: 0.95
-  warmup_s: 10.0
-  segment_s: 25.0           # Welch segment length
-  seed: 20261214
+monte_carlo:                # halfcar.montecarlo: two simulation routes per system (main and EOM), replicates of each
+  seed: 20261214            # root of numpy.random.SeedSequence: system i (table order), route k, replicate r use spawn key (i, k, r)
+  replicates: 8             # independent replicates at least, per system and route (the coverage table counts them)
+  max_replicates: 400       # replicates are added until every pooled interval meets target_halfwidth, up to this many
+  paths: 4                  # independent paths per replicate, each one batch
+  record_s: 20.0            # s recorded per path after its warm-up
+  warmup_s: 0.5             # s discarded at least at the start of each path (it starts at rest) ...
+  warmup_bias: 1.0e-4       # ... and long enough that the start biases a mean square by less than this (relative)
+  dt: 0.007                 # s, largest step; the step is tau / ceil(tau / dt), so the rear noise is whole steps behind
+  confidence: 0.95          # of every interval, pooled and per replicate
+  target_halfwidth: 0.02    # every pooled interval within +-2 % of its RMS (the longer variant: lower this)
 
 # How the sweeps fan out: one job per system (a cluster), or the systems of a
 # sweep together in one job (2 cores: fewer job start-ups). The outputs are the same files.

@@ -1,286 +1,605 @@
-"""Time-domain Monte Carlo on a random road: a route to the RMS values that shares nothing with the PSD chain.
+"""Time-domain Monte Carlo on a random road: the band RMS of every system by two simulation routes.
 
-The road is realised in time (eqs 39-47): a white noise ``xi_f`` of intensity
-``W = 2 alpha v sigma^2`` (eq 40), held constant over each step ``dt`` (samples
-of variance ``W / dt``, pre-emphasised so that their spectrum is flat over the
-band), drives the front shaping filter; the rear white noise
-is the same sequence delayed by exactly ``tau = L / v`` (``dt`` divides
-``tau``). Every system runs in closed loop on its truth model, its preview
-vector (eq 83) computed from the known future road as a finite sum over the
-window of exact kernel integrals. The state recursion is the exact
-discretisation of the closed loop (zero-order hold for the noise, first-order
-hold for the preview vector), run in the loop's modal coordinates.
+What the routes share, and what they do not:
 
-Estimator: the run is cut into batches after a warm-up; in each batch the
-band-limited mean square of every output is the Welch PSD (Hann window,
-segments of ``segment_s``, half overlap) integrated over the band
-(trapezoid, band edges interpolated). The batches are independent to a very
-good approximation (each is many times longer than the slowest closed-loop
-time constant), so the batch means give a t-interval for the mean square,
-mapped to the RMS by the square root. Batches are added until every
-interval's half-width is at most ``target_halfwidth`` of its RMS, or
-``max_batches`` are reached. Full-band second moments of chosen output
-pairs (actuator force times stroke rate: the power) are estimated the same
-way from time averages of the sampled products.
+* **main route**: the closed loop of :func:`halfcar.psd.system_loop`, i.e. the
+  same :class:`halfcar.engine.ClosedLoop` (truth model of
+  :mod:`halfcar.augment`, plant of :mod:`halfcar.models`) whose PSDs give the
+  frequency-domain RMS. It checks the PSD integration, the preview's closed
+  form (eqs 84-88) and the road's delay weighting, not the model assembly.
+* **EOM route**: the closed loop of :func:`halfcar.eom.system_loop`, written
+  out from the forces of the paper's section 2 with the gains applied by
+  state name; it shares no model assembly with the PSD chain (a unit test
+  checks its matrices equal the chain's after reordering the states by name).
+* Both share the design (gains, Riccati solution, closed loop ``A_c``), the
+  vehicle, road and readings, and this module: the road realisation, the
+  exact-in-step recursion below and the estimator. Each route draws its own
+  independent seeds.
+
+Road: the front white noise of intensity ``W = 2 alpha v sigma^2`` (eq 40) is
+held constant over each step ``dt`` (samples of variance ``W / dt``) and
+pre-emphasised by a five-tap filter, so that the held noise's spectrum is
+flat to sixth order in ``w dt`` over the band; the rear noise is the same
+sequence exactly ``tau / dt`` steps earlier (``dt = tau / ceil(tau / dt_max)``).
+The preview vector of eq 83, ``r(t) = sum_c int_0^{T_c} e^{A_k s} H_c xi_c(t + s) ds``,
+enters the loop only through the two control inputs, ``v = K2 r``: the
+simulation evaluates ``v`` exactly for the held noise (window integrals as an
+FIR, by FFT convolution) at the start, middle and end of every step, and
+feeds the loop the quadratic through them.
+
+Recursion: the state is advanced exactly over each step for those inputs
+(one block matrix exponential), eight steps at a time (the recursion lifted
+to blocks, which computes the same numbers with an eighth of the Python
+loop), for many independent paths side by side. A path starts at rest and
+discards a warm-up: at least ``warmup_s``, and long enough that the slowest
+closed-loop mode's missing variance biases the record's mean square by less
+than ``warmup_bias`` (the passive car's slowest mode decays at 0.64 1/s, the
+controlled cars' at 3 1/s, the road's own pole).
+
+Estimator: the band criteria are recorded as step averages (the exact
+integral of the output over each step: an anti-alias filter whose known
+response ``sinc^2(f dt)`` the estimator divides out), each path's band mean
+square is its periodogram (no taper) summed over the band, edge bins by
+their overlap. Every path is an independent batch: a replicate is
+``paths`` paths from its own seed and gives a t-interval; the pooled estimate
+is the t-interval over all paths of all replicates, mapped to the RMS by the
+square root. Replicates are added until every pooled interval is within
+``target_halfwidth`` of its RMS (or ``max_replicates``). The actuators' power
+(force times stroke rate, full band) comes from point samples of the same paths.
+
+Seeds: system ``i`` of the systems table, route ``k`` (0 main, 1 EOM),
+replicate ``r`` uses ``numpy.random.SeedSequence(seed, spawn_key=(i, k, r))``,
+which is ``SeedSequence(seed).spawn(n)[i].spawn(2)[k].spawn(r + 1)[r]``.
 """
 
 from __future__ import annotations
 
+import math
+import time
 from dataclasses import dataclass
+from typing import Callable, Mapping
 
 import numpy as np
-import scipy.fft as fft
-from scipy import signal, stats
+import pandas as pd
+import scipy.fft as sfft
+import scipy.linalg as sla
+from scipy.linalg.blas import dgemm
 
+from . import eom
 from .case import Case
 from .criteria import CRITERIA, scale
-from .engine import ClosedLoop
-from .params import InputError
+from .intervals import t_interval, wilson_interval
+from .params import InputError, is_number
 from .psd import system_loop
 from .road import white_noise_intensity
 from .synthesis import Design
+from .systems import System
+
+# Taps (c2, c1, c0, c1, c2) of the pre-emphasis: |P(w dt)| sinc(w dt / 2) = 1 + O((w dt)^6), from the series of
+# (x/2) / sin(x/2). The three-tap (-1/24, 13/12, -1/24) is flat to fourth order only: at dt = 7 ms it leaves the
+# tyre deflections 0.2 % low, these taps 0.07 % (the rest is the aliasing the step average leaves).
+PRE_EMPHASIS = (3.0 / 640.0, -29.0 / 480.0, 1067.0 / 960.0, -29.0 / 480.0, 3.0 / 640.0)
+LIFT = 8  # steps per block of the lifted recursion: fewer Python iterations, and the output products stay small
+MAX_PATHS = 16  # paths side by side: enough to amortise the Python loop, few enough for the arrays to stay in cache
+PROGRESS_INTERVAL_S = 1.0  # progress reports at most this often (a chunk of paths takes well under a second)
+ROUTES = ("main", "eom")
+ACTUATOR_SIGNALS = tuple(f"act_{kind}{i}" for i in ("1", "2") for kind in ("force", "rate"))
+ACTUATORS = (("front", ("act_force1", "act_rate1")), ("rear", ("act_force2", "act_rate2")))
 
 
 @dataclass(frozen=True)
 class MonteCarloSettings:
-    """Run settings (s unless stated). ``confidence`` in (0, 1); ``target_halfwidth`` relative to the RMS."""
+    """Run settings: ``seed`` (root of the seed tree), ``replicates`` at least and ``max_replicates`` at most per
+    system and route, ``paths`` per replicate, ``record_s`` (s) recorded per path after a warm-up of at least
+    ``warmup_s`` (s) that leaves a relative bias below ``warmup_bias`` (:func:`warmup_length`), the largest
+    step ``dt`` (s), the ``confidence`` of every interval, and ``target_halfwidth`` (relative to the RMS)."""
 
-    dt: float = 0.0025
-    batch_s: float = 80.0
-    min_batches: int = 12
-    max_batches: int = 200
-    target_halfwidth: float = 0.01
-    confidence: float = 0.95
-    warmup_s: float = 10.0
-    segment_s: float = 25.0
     seed: int = 20261214
+    replicates: int = 8
+    max_replicates: int = 400
+    paths: int = 4
+    record_s: float = 20.0
+    warmup_s: float = 0.5
+    warmup_bias: float = 1.0e-4
+    dt: float = 0.007
+    confidence: float = 0.95
+    target_halfwidth: float = 0.02
 
     def __post_init__(self):
+        real = lambda key: is_number(getattr(self, key)) and math.isfinite(getattr(self, key))  # noqa: E731
         checks = {
-            "dt": (self.dt > 0, "must be > 0 s"),
-            "batch_s": (self.batch_s > 0, "must be > 0 s (a non-positive simulation length)"),
-            "min_batches": (self.min_batches >= 2, "must be >= 2 (a confidence interval needs two batches)"),
-            "max_batches": (self.max_batches >= self.min_batches, "must be >= min_batches"),
-            "target_halfwidth": (self.target_halfwidth > 0, "must be > 0"),
-            "confidence": (0 < self.confidence < 1, "must lie in (0, 1)"),
-            "warmup_s": (self.warmup_s >= 0, "must be >= 0 s"),
-            "segment_s": (0 < self.segment_s <= self.batch_s, "must be > 0 s and at most batch_s"),
+            "seed": (_whole(self.seed) and self.seed >= 0, "must be a whole number >= 0"),
+            "replicates": (_whole(self.replicates) and self.replicates >= 8,
+                           "must be a whole number >= 8 (the coverage check needs independent replicates)"),
+            "max_replicates": (_whole(self.max_replicates) and self.max_replicates >= self.replicates,
+                               f"must be a whole number >= replicates ({self.replicates})"),
+            "paths": (_whole(self.paths) and self.paths >= 2, "must be a whole number >= 2 (a replicate's interval needs two)"),
+            "record_s": (real("record_s") and self.record_s > 0, "must be > 0 s"),
+            "warmup_s": (real("warmup_s") and self.warmup_s >= 0, "must be >= 0 s"),
+            "warmup_bias": (real("warmup_bias") and 0 < self.warmup_bias < 1, "must be > 0 and < 1 (a relative bias)"),
+            "dt": (real("dt") and self.dt > 0, "must be > 0 s"),
+            "confidence": (real("confidence") and 0 < self.confidence < 1, "must be > 0 and < 1"),
+            "target_halfwidth": (real("target_halfwidth") and self.target_halfwidth > 0, "must be > 0 (relative to the RMS)"),
         }
         for key, (ok, allowed) in checks.items():
             if not ok:
                 raise InputError("monte_carlo", f"monte_carlo.{key}", getattr(self, key), allowed)
 
+    def check_band(self, band_hz: tuple[float, float]) -> None:
+        """The record must resolve the band's lower edge and the step must sample its upper one."""
+        if self.record_s * band_hz[0] < 1.0:
+            raise InputError("monte_carlo", "monte_carlo.record_s", self.record_s,
+                             f"must be >= 1 / band_hz[0] = {1.0 / band_hz[0]:g} s (a bin no wider than the band's lower edge)")
+        if 2.0 * self.dt * band_hz[1] >= 1.0:
+            raise InputError("monte_carlo", "monte_carlo.dt", self.dt,
+                             f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
+
+
+def _whole(value) -> bool:
+    return isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+
+
+def replicate_seed(root: int, system_index: int, route: int, replicate: int) -> np.random.SeedSequence:
+    """The seed of one replicate, addressed without spawning its siblings: the same as
+    ``SeedSequence(root).spawn(n)[system_index].spawn(2)[route].spawn(replicate + 1)[replicate]``."""
+    return np.random.SeedSequence(root, spawn_key=(system_index, route, replicate))
+
+
+def seed_label(root: int, *keys: int) -> str:
+    """``root/i`` (a system), ``root/i/k/r`` (a replicate): the root seed and the spawn key."""
+    return "/".join(str(k) for k in (root, *keys))
+
+
+# ----------------------------------------------------------------------------- discretisation
 
 @dataclass(frozen=True)
-class MonteCarloResult:
-    """Per output: RMS estimate and its interval (reporting units); per product pair: mean and interval (SI)."""
+class Discrete:
+    """The lifted recursion of one loop: ``X_{b+1} = PhiB X_b + GB S_b`` over blocks of :data:`LIFT` steps and
+    outputs ``Y_b = Ox X_b + Os S_b``; ``S`` holds per step the front and rear noise and the preview inputs
+    (``v`` at the start, middle and end of the step, ``q`` components each)."""
 
-    rms: dict
-    ci: dict
-    products: dict
-    product_ci: dict
-    product_square: dict
-    batches: int
-    duration_s: float
     dt: float
+    shift: int  # steps between the front and the rear noise
+    n: int
+    outputs: int
+    q: int
+    PhiB: np.ndarray
+    GB: np.ndarray
+    Ox: np.ndarray
+    Os: np.ndarray
+    taps_first: int  # offset (steps) of the first preview tap
+    taps: np.ndarray | None  # (3 evaluation points, q, width)
+    decay: float  # slowest closed-loop decay rate, 1/s
+
+    @property
+    def signals(self) -> int:
+        return 2 + 3 * self.q
 
 
-def _modal(loop: ClosedLoop, dt: float):
-    """Eigen-decomposition of the closed loop with the exact one-step factors of each mode."""
-    lam, V = loop.eigensystem("A")
-    Vinv = np.linalg.inv(V)
-    a = np.exp(lam * dt)
-    zoh = dt * np.ones_like(lam)  # (e^{lam dt} - 1) / lam, with its limit dt at lam = 0
-    nz = np.abs(lam * dt) > 1e-12
-    zoh[nz] = np.expm1(lam[nz] * dt) / lam[nz]
-    # first-order hold: x+ = a x + g0 f[k] + g1 f[k+1] for f linear over the step
-    g1 = (zoh - dt) / (lam * dt)  # the closed loop is stable: no eigenvalue is zero
-    g0 = zoh - g1
-    upper = lam.imag > 0
-    real = lam.imag == 0
-    return lam, V, Vinv, a, zoh, g0, g1, upper | real, upper
-
-
-def _preview_taps(loop: ClosedLoop, dt: float) -> list[tuple[int, np.ndarray]]:
-    """Per previewed channel: ``(channel, taps[j])`` with ``r_k += taps[j] xi_c[k + j]``, the exact integral of
-    ``e^{A_k s} H_c`` over the part of step ``j`` inside the window."""
-    out = []
+def _preview_factors(loop) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """``[G; Cr] = [LG; LC] Rt``: the preview acts through the rank of the control inputs (``G = B K2``)."""
     if not loop.has_preview:
+        return None
+    n = loop.G.shape[0]
+    U, s, Rt = np.linalg.svd(np.vstack([loop.G, loop.Cr]), full_matrices=False)
+    q = int(np.sum(s > 1e-10 * s[0]))
+    L = U[:, :q] * s[:q]
+    return L[:n], L[n:], Rt[:q]
+
+
+def window_taps(K: np.ndarray, h: np.ndarray, Rt: np.ndarray, window: float, dt: float, theta: float) -> dict[int, np.ndarray]:
+    """``taps[j]`` with ``Rt r(t_k + theta) = sum_j taps[j] xi[k + j]`` for a noise held over each step:
+    ``Rt int e^{K s} ds h`` over the part of ``[0, window]`` (s) that step ``k + j`` covers."""
+    nk = K.shape[0]
+    block = np.zeros((2 * nk, 2 * nk))
+    block[:nk, :nk], block[:nk, nk:] = K, np.eye(nk)
+
+    def integral(length: float) -> np.ndarray:  # int_0^length e^{K s} ds h
+        return sla.expm(block * length)[:nk, nk:] @ h
+
+    # Step j covers s in [j dt - theta, (j + 1) dt - theta]: Rt e^{K lo} int_0^{hi - lo}, e^{K lo} advanced by e^{K dt}.
+    step = sla.expm(K * dt)
+    full = integral(dt)
+    taps, j, lo = {}, 0, 0.0
+    left = Rt @ np.eye(nk)  # Rt e^{K lo}
+    if theta > 0:
+        taps[0] = left @ integral(min(window, dt - theta))
+        left, lo, j = left @ sla.expm(K * (dt - theta)), dt - theta, 1
+    while lo < window - 1e-12 * dt:
+        taps[j] = left @ (full if lo + dt <= window + 1e-12 * dt else integral(window - lo))
+        left, lo, j = left @ step, lo + dt, j + 1
+    return taps
+
+
+def _quadratic_inputs(A: np.ndarray, Bu: np.ndarray, dt: float):
+    """Exact one-step maps for ``x' = A x + Bu u`` with ``u(s) = u0 + u1 s/dt + u2 (s/dt)^2`` on ``[0, dt]``:
+    ``x(dt) = Phi x0 + sum_i G[i] u_i`` and the step average ``Pbar x0 + sum_i Gbar[i] u_i`` (one block exponential)."""
+    n, m = A.shape[0], Bu.shape[1]
+    size = 2 * n + 3 * m
+    F = np.zeros((size, size))  # states [w; x; ua; ub; uc]: w' = x, ua' = ub / dt, ub' = 2 uc / dt
+    F[:n, n:2 * n] = np.eye(n)
+    F[n:2 * n, n:2 * n], F[n:2 * n, 2 * n:2 * n + m] = A, Bu
+    F[2 * n:2 * n + m, 2 * n + m:2 * n + 2 * m] = np.eye(m) / dt
+    F[2 * n + m:2 * n + 2 * m, 2 * n + 2 * m:] = 2.0 * np.eye(m) / dt
+    E = sla.expm(F * dt)
+    cols = [slice(2 * n + i * m, 2 * n + (i + 1) * m) for i in range(3)]
+    return E[n:2 * n, n:2 * n], [E[n:2 * n, c] for c in cols], E[:n, n:2 * n] / dt, [E[:n, c] / dt for c in cols]
+
+
+# u0, u1, u2 of the quadratic through v at the start, middle and end of a step, and Simpson's mean of v.
+QUADRATIC = np.array([[1.0, 0.0, 0.0], [-3.0, 4.0, -1.0], [2.0, -4.0, 2.0]])
+SIMPSON = np.array([1.0, 4.0, 1.0]) / 6.0
+
+
+def discretise(loop, tau: float, dt_max: float, banded: int) -> Discrete:
+    """The lifted recursion of ``loop`` whose rear noise is its front one delayed by ``tau`` (s), step at most
+    ``dt_max`` (s); the first ``banded`` outputs are step averages, the others point samples."""
+    shift = max(1, math.ceil(tau / dt_max - 1e-9))
+    dt = tau / shift
+    A, C = loop.A, loop.C
+    n, o = A.shape[0], C.shape[0]
+    decay = -float(np.linalg.eigvals(A).real.max())
+    if not decay > 0:
+        raise ValueError(f"the closed loop is not stable (slowest decay rate {decay:.3g} 1/s)")
+    factors = _preview_factors(loop)
+    q = 0 if factors is None else factors[2].shape[0]
+    Bu = loop.D if factors is None else np.hstack([loop.D, -factors[0]])
+    Phi, G, Pbar, Gbar = _quadratic_inputs(A, Bu, dt)
+    n_sig = 2 + 3 * q
+
+    def per_signal(g):  # columns: xi_f, xi_r, then v at the start, middle and end of the step
+        out = np.zeros((n, n_sig))
+        out[:, :2] = g[0][:, :2]
+        for p in range(3 if q else 0):
+            out[:, 2 + p * q:2 + (p + 1) * q] = sum(QUADRATIC[i, p] * g[i][:, 2:] for i in range(3))
         return out
-    mu, W = loop.eigensystem("K")
-    Winv = np.linalg.inv(W)
-    for c in loop.previewed():
-        T = float(loop.windows[c])
-        steps = int(np.ceil(T / dt - 1e-9))
-        lo = np.arange(steps) * dt
-        hi = np.minimum(lo + dt, T)
-        ints = (np.exp(np.outer(hi, mu)) - np.exp(np.outer(lo, mu))) / mu[None, :]  # (steps, k)
-        taps = (ints * (Winv @ loop.H[:, c])[None, :]) @ W.T  # (steps, kernel states)
-        out.append((c, np.real_if_close(taps, tol=1e6).real))
-    return out
+
+    GS, GSbar = per_signal(G), per_signal(Gbar)
+    Cx = np.vstack([C[:banded] @ Pbar, C[banded:]])
+    DS = np.vstack([C[:banded] @ GSbar, np.zeros((o - banded, n_sig))])
+    taps_first, taps = 0, None
+    if q:
+        LC = factors[1]
+        for p in range(3):
+            DS[:banded, 2 + p * q:2 + (p + 1) * q] -= SIMPSON[p] * LC[:banded]
+        DS[banded:, 2:2 + q] -= LC[banded:]
+        taps_first, taps = _preview_taps(loop, factors[2], dt, shift)
+    powers = [np.eye(n)]
+    for _ in range(LIFT):
+        powers.append(Phi @ powers[-1])
+    GB = np.hstack([powers[LIFT - 1 - j] @ GS for j in range(LIFT)])
+    Ox = np.vstack([Cx @ powers[i] for i in range(LIFT)])
+    Os = np.zeros((LIFT * o, LIFT * n_sig))
+    for i in range(LIFT):
+        for j in range(i):
+            Os[i * o:(i + 1) * o, j * n_sig:(j + 1) * n_sig] = Cx @ powers[i - 1 - j] @ GS
+        Os[i * o:(i + 1) * o, i * n_sig:(i + 1) * n_sig] = DS
+    return Discrete(dt, shift, n, o, q, powers[LIFT], GB, Ox, Os, taps_first, taps, decay)
 
 
-# The held samples' spectrum falls as sinc^2(w dt / 2); a three-tap pre-emphasis
-# (13/12, -1/24 on each neighbour) makes it flat to fourth order in w dt, so the
-# simulated road has the white noise's spectrum over the band (-0.2 % on the tyre
-# deflections without it at dt = 2.5 ms).
-PRE_EMPHASIS = (-1.0 / 24.0, 13.0 / 12.0, -1.0 / 24.0)
+def _preview_taps(loop, Rt: np.ndarray, dt: float, shift: int) -> tuple[int, np.ndarray]:
+    """Taps on the front noise of ``v`` at the start and the middle of a step (the end is the next step's start);
+    the rear channel's noise is the front one ``shift`` steps earlier. Returns the first tap's offset and the taps
+    ``(2, q, width)``."""
+    per_point = []
+    for theta in (0.0, 0.5 * dt):
+        taps: dict[int, np.ndarray] = {}
+        for c in loop.previewed():
+            lag = 0 if c == 0 else shift
+            for j, tap in window_taps(loop.K, loop.H[:, c], Rt, float(loop.windows[c]), dt, theta).items():
+                taps[j - lag] = taps.get(j - lag, 0.0) + tap
+        per_point.append(taps)
+    first = min(min(t) for t in per_point)
+    last = max(max(t) for t in per_point)
+    out = np.zeros((len(per_point), Rt.shape[0], last - first + 1))
+    for p, taps in enumerate(per_point):
+        for j, tap in taps.items():
+            out[p, :, j - first] = tap
+    return first, out
 
 
-class _Noise:
-    """The front white-noise samples, block by block from a seeded generator (zero before the start), pre-emphasised."""
+# ----------------------------------------------------------------------------- simulation
 
-    def __init__(self, seed: int, block: int, std: float):
-        self.seed, self.block, self.std = seed, block, std
-        self.cache: dict[int, np.ndarray] = {}
-
-    def _block(self, b: int) -> np.ndarray:
-        if b < 0:
-            return np.zeros(self.block)
-        if b not in self.cache:
-            if len(self.cache) > 4:
-                self.cache.pop(min(self.cache))
-            self.cache[b] = self.std * np.random.default_rng([self.seed, b]).standard_normal(self.block)
-        return self.cache[b]
-
-    def raw(self, lo: int, hi: int) -> np.ndarray:
-        first, last = lo // self.block, (hi - 1) // self.block
-        data = np.concatenate([self._block(b) for b in range(first, last + 1)])
-        return data[lo - first * self.block: hi - first * self.block]
-
-    def get(self, lo: int, hi: int) -> np.ndarray:
-        eta = self.raw(lo - 1, hi + 1)
-        a, b, c = PRE_EMPHASIS
-        return a * eta[:-2] + b * eta[1:-1] + c * eta[2:]
+def _noise_rows(d: Discrete, steps: int) -> tuple[int, int]:
+    """Samples of raw noise a path of ``steps`` steps needs, and the sample of step 0."""
+    half = len(PRE_EMPHASIS) // 2
+    first = -d.shift - half
+    last = steps + half
+    if d.q:
+        first = min(first, d.taps_first - half)
+        last = max(last, steps + d.taps_first + d.taps.shape[2] + half)
+    return last - first + 1, -first
 
 
-def _band_mean_square(y: np.ndarray, fs: float, nperseg: int, band_hz: tuple[float, float]) -> np.ndarray:
-    """Welch PSD of each row of ``y`` integrated over ``band_hz`` (edges interpolated, trapezoid)."""
-    f, S = signal.welch(y, fs=fs, window="hann", nperseg=nperseg, noverlap=nperseg // 2, axis=-1)
-    f1, f2 = band_hz
-    inside = (f > f1) & (f < f2)
-    grid = np.concatenate([[f1], f[inside], [f2]])
-    out = np.empty(y.shape[0])
-    for i in range(y.shape[0]):
-        out[i] = np.trapezoid(np.interp(grid, f, S[i]), grid)
-    return out
+def _signals(d: Discrete, eta: np.ndarray, steps: int, base: int, std: float) -> np.ndarray:
+    """``(signals, steps, paths)``: front and rear road noise (held, pre-emphasised) and the preview inputs at the
+    start, middle and end of every step, from the raw noise ``eta`` (samples, paths)."""
+    width = len(PRE_EMPHASIS)
+    e = std * sum(c * eta[i:eta.shape[0] - width + 1 + i] for i, c in enumerate(PRE_EMPHASIS))
+    b = base - width // 2  # sample of step 0 in e
+    S = np.empty((d.signals, steps, eta.shape[1]))
+    S[0] = e[b:b + steps]
+    S[1] = e[b - d.shift:b - d.shift + steps]
+    if d.q:
+        w = d.taps.shape[2]
+        seg = e[b + d.taps_first:b + d.taps_first + steps + w]
+        nfft = sfft.next_fast_len(seg.shape[0], real=True)
+        X = sfft.rfft(seg, nfft, axis=0)
+        for i in range(d.q):
+            start = sfft.irfft(X * sfft.rfft(d.taps[0, i, ::-1], nfft)[:, None], nfft, axis=0)[w - 1:w + steps]
+            S[2 + i], S[2 + 2 * d.q + i] = start[:-1], start[1:]
+            S[2 + d.q + i] = sfft.irfft(X * sfft.rfft(d.taps[1, i, ::-1], nfft)[:, None], nfft, axis=0)[w - 1:w - 1 + steps]
+    return S
 
 
-def _interval(samples: np.ndarray, confidence: float) -> tuple[float, float, float]:
-    """Mean and t-interval of batch means."""
-    n = samples.size
-    mean = float(samples.mean())
-    half = float(stats.t.ppf(0.5 + confidence / 2, n - 1) * samples.std(ddof=1) / np.sqrt(n))
-    return mean, mean - half, mean + half
+def _simulate(d: Discrete, S: np.ndarray, skip_blocks: int) -> np.ndarray:
+    """Outputs ``(outputs, steps - skip, paths)`` from rest, the first ``skip_blocks`` blocks not recorded.
 
-
-def random_road_run(case: Case, speed: float, design: Design | None = None, preview_time: float = 0.0,
-                    outputs: tuple[str, ...] = CRITERIA, products: tuple[tuple[str, str], ...] = (),
-                    settings: MonteCarloSettings = MonteCarloSettings(),
-                    band_hz: tuple[float, float] | None = None, stop_on: tuple[str, ...] | None = None) -> MonteCarloResult:
-    """Simulate the system on an exact-delay random road and estimate the band RMS of ``outputs``.
-
-    ``products`` are pairs of ``outputs`` whose full-band mean product (and
-    mean squared product) is also estimated, in SI units (e.g. actuator force
-    times stroke rate: the mean and mean square of the delivered power).
-    ``stop_on``: the outputs whose intervals decide when to stop (default all).
+    The signals go signal-major, ``(step in block, signal) x (block, path)``, so that the forcing and the outputs
+    are each one large matrix product; only the block-to-block recursion loops, in place (BLAS ``dgemm`` adds
+    ``PhiB X_k`` to the block's forcing, which becomes ``X_{k+1}``).
     """
-    loop = system_loop(case, speed, design, preview_time, outputs)
-    factors = tuple(scale(o) for o in outputs)
-    return run_loop(loop, case.vehicle.delay(speed), white_noise_intensity(case.road, speed), factors, products, settings,
-                    band_hz or case.band_hz, stop_on)
+    n_sig, steps, paths = S.shape
+    blocks = steps // LIFT
+    S2 = S.reshape(n_sig, blocks, LIFT, paths).transpose(2, 0, 1, 3).reshape(LIFT * n_sig, blocks * paths)
+    X = np.zeros((blocks + 1, d.n, paths))  # X[0]: the path starts at rest
+    X[1:] = (d.GB @ S2).reshape(d.n, blocks, paths).transpose(1, 0, 2)  # each block's forcing, to which PhiB X_k is added
+    PhiT = np.asfortranarray(d.PhiB.T)
+    for k in range(1, blocks):
+        dgemm(1.0, X[k].T, PhiT, 1.0, X[k + 1].T, overwrite_c=True)  # C-ordered (n, paths) is Fortran (paths, n)
+    recorded = X[skip_blocks:blocks].transpose(1, 0, 2).reshape(d.n, -1)
+    Y = d.Ox @ recorded
+    Y += d.Os @ S2[:, skip_blocks * paths:]  # (step in block, output) x (block, path)
+    return Y.reshape(LIFT, d.outputs, blocks - skip_blocks, paths).transpose(1, 2, 0, 3).reshape(d.outputs, -1, paths)
 
 
-def run_loop(loop: ClosedLoop, tau: float, W: float, factors: tuple[float, ...], products: tuple[tuple[str, str], ...],
-             settings: MonteCarloSettings, band_hz: tuple[float, float], stop_on: tuple[str, ...] | None = None) -> MonteCarloResult:
-    """The Monte Carlo of a closed loop whose rear channel is its front one delayed by ``tau`` (s), white-noise
-    intensity ``W`` (m^2/s); ``factors`` scale each output's RMS to its reporting unit."""
-    outputs = loop.outputs
-    index = {o: i for i, o in enumerate(outputs)}
-    shift = max(1, int(round(tau / settings.dt)))
-    dt = tau / shift  # the rear noise is the front one exactly `shift` steps earlier
-    shifts = (0, shift)
-    lam, V, Vinv, a, zoh, g0, g1, keep, upper = _modal(loop, dt)
-    modes = np.nonzero(keep)[0]
-    weight = np.where(upper[modes], 2.0, 1.0)  # conjugate modes counted once, twice their real part
-    CV = (loop.C @ V)[:, modes] * weight[None, :]
+def band_weights(n: int, dt: float, band_hz: tuple[float, float]) -> np.ndarray:
+    """Weights of the rFFT bins of an ``n``-step record: ``sum_b w_b |X_b|^2`` is the band mean square.
 
-    # Each mode's input is an FIR of the front noise: the ZOH noise input of both channels, and the
-    # preview vector through G (first-order hold: r_k and r_{k+1}); the outputs see -C_r r_k directly.
-    ptaps = _preview_taps(loop, dt)
-    lo = -max(shifts)
-    hi = 1 + max([len(t) - 1 - shifts[c] for c, t in ptaps] + [0])
-    width = hi - lo + 1
-    b = np.zeros((modes.size, width), dtype=complex)
-    out_fir = np.zeros((len(outputs), width))
-    VD = Vinv @ loop.D
-    for c in range(loop.D.shape[1]):
-        b[:, -shifts[c] - lo] += zoh[modes] * VD[modes, c]
-    if ptaps:
-        VG = (Vinv @ loop.G)[modes]
-        for c, taps in ptaps:
-            for j in range(taps.shape[0]):
-                k = j - shifts[c] - lo
-                g = VG @ taps[j]
-                b[:, k] -= g0[modes] * g
-                b[:, k + 1] -= g1[modes] * g
-                out_fir[:, k] -= loop.Cr @ taps[j]
+    A bin stands for the frequencies within half a spacing of it; an edge bin counts by its overlap with the
+    band. The factor ``1 / sinc^2(f dt)`` undoes the step average's response.
+    """
+    f = np.fft.rfftfreq(n, dt)
+    spacing = 1.0 / (n * dt)
+    overlap = np.clip(np.minimum(f + spacing / 2, band_hz[1]) - np.maximum(f - spacing / 2, band_hz[0]), 0.0, None) / spacing
+    return overlap * (2.0 / n**2) / np.sinc(f * dt) ** 2
 
-    # batches a little shorter than asked so that each batch's FFTs have a power-of-two length
-    nfft = int(2 ** np.ceil(np.log2(settings.batch_s / dt)))
-    n_batch = nfft - width
-    warm = int(np.ceil(settings.warmup_s / (n_batch * dt)))  # whole batches discarded first
-    nperseg = int(round(settings.segment_s / dt))
-    noise = _Noise(settings.seed, n_batch, np.sqrt(W / dt))
-    taps = np.nonzero(np.any(b != 0, axis=0))[0]
-    direct = taps.size <= 8  # without preview the inputs are two delayed copies of the noise: no FFT needed
-    B = fft.fft(b[:, ::-1], nfft, axis=1)
-    O = fft.rfft(out_fir[:, ::-1], nfft, axis=1)
-    zi = np.zeros((modes.size, 1), dtype=complex)
-    factors = np.asarray(factors)
-    # band RMS for the outputs that decide when to stop (the criteria); the others only enter products
-    banded = [index[o] for o in (stop_on or outputs)]
-    ms, prods, prods2 = [], [], []
-    start, batches, n = 0, 0, n_batch  # the car starts at rest on a flat road: no noise before sample 0
+
+@dataclass(frozen=True)
+class RouteResult:
+    """One route of one system: per replicate and path the band mean squares of ``outputs`` (reporting units^2)
+    and the mean and mean square of each product pair (SI)."""
+
+    outputs: tuple[str, ...]
+    mean_squares: np.ndarray  # (replicates, paths, outputs)
+    pairs: tuple[tuple[str, str], ...]
+    product_means: np.ndarray  # (replicates, paths, pairs)
+    product_squares: np.ndarray
+    dt: float
+    record_s: float
+    warmup_s: float
+
+    @property
+    def replicates(self) -> int:
+        return self.mean_squares.shape[0]
+
+    @property
+    def paths(self) -> int:
+        return self.mean_squares.shape[1]
+
+    @property
+    def recorded_s(self) -> float:
+        return self.replicates * self.paths * self.record_s
+
+    @property
+    def duration_s(self) -> float:
+        """Simulated time, warm-ups included, s."""
+        return self.replicates * self.paths * (self.record_s + self.warmup_s)
+
+    def pooled(self, confidence: float) -> dict[str, tuple[float, float, float]]:
+        """RMS and interval of each output from all paths (each an independent batch)."""
+        return {o: _rms_interval(self.mean_squares[:, :, i], confidence) for i, o in enumerate(self.outputs)}
+
+    def replicate(self, r: int, confidence: float) -> dict[str, tuple[float, float, float]]:
+        """RMS and interval of each output from the paths of replicate ``r``."""
+        return {o: _rms_interval(self.mean_squares[r, :, i], confidence) for i, o in enumerate(self.outputs)}
+
+    def worst_halfwidth(self, confidence: float) -> float:
+        return max(halfwidth(v) for v in self.pooled(confidence).values())
+
+
+def _rms_interval(mean_squares: np.ndarray, confidence: float) -> tuple[float, float, float]:
+    mean, low, high = t_interval(mean_squares, confidence)
+    return math.sqrt(mean), math.sqrt(max(low, 0.0)), math.sqrt(high)
+
+
+def halfwidth(interval: tuple[float, float, float]) -> float:
+    """Half the width of an RMS interval relative to its estimate."""
+    rms, low, high = interval
+    return (high - low) / (2.0 * rms)
+
+
+def warmup_length(decay: float, settings: MonteCarloSettings) -> float:
+    """Warm-up (s) of a path for a loop whose slowest mode decays at ``decay`` (1/s).
+
+    A path from rest lacks ``exp(-2 decay t)`` of that mode's stationary variance at time ``t``; over a record
+    of ``record_s`` after a warm-up ``w`` the mean square lacks at most ``exp(-2 decay w) / (2 decay record_s)``
+    of it, which ``warmup_bias`` bounds.
+    """
+    rate = 2.0 * decay
+    return max(settings.warmup_s, math.log(1.0 / (settings.warmup_bias * rate * settings.record_s)) / rate)
+
+
+def _warmup_blocks(d: Discrete, settings: MonteCarloSettings) -> int:
+    return math.ceil(warmup_length(d.decay, settings) / (LIFT * d.dt))
+
+
+def _run_replicates(d: Discrete, seeds: list[np.random.SeedSequence], settings: MonteCarloSettings, W: float,
+                    band_hz, factors: np.ndarray, banded: int, pair_rows: list[tuple[int, int]]):
+    """Band mean squares and products of the paths of ``seeds`` (one replicate each), side by side."""
+    warm = _warmup_blocks(d, settings)
+    n_rec = sfft.next_fast_len(math.ceil(settings.record_s / d.dt), real=True)
+    steps = (warm + math.ceil(n_rec / LIFT)) * LIFT
+    rows, base = _noise_rows(d, steps)
+    eta = np.hstack([np.random.Generator(np.random.PCG64(s)).standard_normal((rows, settings.paths)) for s in seeds])
+    Y = _simulate(d, _signals(d, eta, steps, base, math.sqrt(W / d.dt)), warm)[:, :n_rec]
+    spectrum = sfft.rfft(Y[:banded], axis=1)
+    power = spectrum.real**2 + spectrum.imag**2
+    ms = np.tensordot(band_weights(n_rec, d.dt, band_hz), power, axes=(0, 1)) * (factors**2)[:, None]  # (outputs, paths)
+    products = np.array([Y[i] * Y[j] for i, j in pair_rows]).reshape(len(pair_rows), n_rec, eta.shape[1])
+    shape = (len(seeds), settings.paths)
+    means, squares = products.mean(axis=1).T, (products**2).mean(axis=1).T
+    return (ms.T.reshape(*shape, banded), means.reshape(*shape, len(pair_rows)), squares.reshape(*shape, len(pair_rows)),
+            n_rec * d.dt, warm * LIFT * d.dt)
+
+
+def run_route(loop, tau: float, W: float, band_hz: tuple[float, float], settings: MonteCarloSettings,
+              seed_of: Callable[[int], np.random.SeedSequence], banded: tuple[str, ...] | None = None,
+              pairs: tuple[tuple[str, str], ...] = (), progress: Callable[[str], None] | None = None,
+              label: str = "") -> RouteResult:
+    """Simulate ``loop`` (rear noise = front noise delayed by ``tau`` s, intensity ``W`` m^2/s) until every pooled
+    interval of the ``banded`` outputs (default: all) is within the target, replicate ``r`` from ``seed_of(r)``.
+
+    ``pairs`` name outputs whose full-band products are averaged (point samples); ``progress`` gets a short
+    text after a chunk of paths when :data:`PROGRESS_INTERVAL_S` seconds have passed since the last one.
+    """
+    settings.check_band(band_hz)
+    banded = tuple(banded or loop.outputs)
+    order = list(banded) + [o for o in loop.outputs if o not in banded]
+    rows = [loop.outputs.index(o) for o in order]
+    view = _Reordered(loop, rows)
+    d = discretise(view, tau, settings.dt, len(banded))
+    factors = np.array([scale(o) for o in banded])
+    pair_rows = [(order.index(a), order.index(b)) for a, b in pairs]
+    per_chunk = max(1, MAX_PATHS // settings.paths)
+    report = progress if isinstance(progress, Throttled) else Throttled(progress)
+    parts, total, done = [], settings.replicates, 0
     while True:
-        seg = noise.get(start + lo, start + n + hi)
-        if direct:
-            U = sum(b[:, i, None] * seg[None, i:i + n] for i in taps)
-        else:
-            U = fft.ifft(fft.fft(seg, nfft)[None, :] * B, axis=1)[:, width - 1: width - 1 + n]
-        Z = np.empty_like(U)
-        for m in range(modes.size):
-            Z[m], zi[m] = signal.lfilter([0.0, 1.0], [1.0, -a[modes[m]]], U[m], zi=zi[m])
-        Y = (CV @ Z).real
-        if ptaps:
-            Y += fft.irfft(fft.rfft(seg, nfft)[None, :] * O, nfft, axis=1)[:, width - 1: width - 1 + n]
-        start += n
-        if warm:
-            warm -= 1
-            continue
-        ms.append(_band_mean_square(Y[banded], 1.0 / dt, nperseg, band_hz) * factors[banded]**2)
-        prods.append([np.mean(Y[index[p]] * Y[index[q]]) for p, q in products])
-        prods2.append([np.mean((Y[index[p]] * Y[index[q]]) ** 2) for p, q in products])
-        batches += 1
-        if batches >= settings.min_batches:
-            arr = np.array(ms)
-            worst = 0.0
-            for i in range(len(banded)):
-                mean, low, high = _interval(arr[:, i], settings.confidence)
-                worst = max(worst, (np.sqrt(high) - np.sqrt(max(low, 0.0))) / (2 * np.sqrt(mean)))
-            if worst <= settings.target_halfwidth or batches >= settings.max_batches:
-                break
-    arr = np.array(ms)
-    rms, ci = {}, {}
-    for i, o in enumerate(outputs[k] for k in banded):
-        mean, low, high = _interval(arr[:, i], settings.confidence)
-        rms[o] = float(np.sqrt(mean))
-        ci[o] = (float(np.sqrt(max(low, 0.0))), float(np.sqrt(high)))
-    pr, pr_ci, pr2 = {}, {}, {}
-    if products:
-        P, P2 = np.array(prods), np.array(prods2)
-        for j, pair in enumerate(products):
-            mean, low, high = _interval(P[:, j], settings.confidence)
-            pr[pair], pr_ci[pair] = mean, (low, high)
-            pr2[pair] = _interval(P2[:, j], settings.confidence)
-    return MonteCarloResult(rms, ci, pr, pr_ci, pr2, batches, batches * n_batch * dt, dt)
+        while done < total:
+            chunk = list(range(done, min(total, done + per_chunk)))
+            parts.append(_run_replicates(d, [seed_of(r) for r in chunk], settings, W, band_hz, factors, len(banded), pair_rows))
+            done = chunk[-1] + 1
+            report(f"{label}: {done} replicates so far")
+        result = RouteResult(banded, np.concatenate([p[0] for p in parts]), tuple(pairs), np.concatenate([p[1] for p in parts]),
+                             np.concatenate([p[2] for p in parts]), d.dt, parts[0][3], parts[0][4])
+        worst = result.worst_halfwidth(settings.confidence)
+        if worst <= settings.target_halfwidth or total >= settings.max_replicates:
+            return result
+        # The half-width falls as one over the root of the paths: ask what that predicts, no margin (a noisy
+        # variance estimate overshoots as often as it falls short, and falling short costs one more round, not more paths).
+        total = min(settings.max_replicates, max(total + 1, math.ceil(total * (worst / settings.target_halfwidth) ** 2)))
+
+
+class Throttled:
+    """``progress`` called with a text at most every ``interval`` seconds (always when ``force``): cheap to call often."""
+
+    def __init__(self, progress: Callable[[str], None] | None, interval: float = PROGRESS_INTERVAL_S):
+        self.progress, self.interval, self.last = progress, interval, time.monotonic()
+
+    def __call__(self, text: str, force: bool = False) -> None:
+        if self.progress is not None and (force or time.monotonic() - self.last >= self.interval):
+            self.progress(text)
+            self.last = time.monotonic()
+
+
+class _Reordered:
+    """``loop`` with its outputs in the order ``rows`` (the step-averaged ones first)."""
+
+    def __init__(self, loop, rows):
+        self.A, self.D, self.C = loop.A, loop.D, loop.C[rows]
+        self.K, self.G, self.H, self.windows = loop.K, loop.G, loop.H, loop.windows
+        self.Cr = None if loop.Cr is None else loop.Cr[rows]
+        self.has_preview = loop.has_preview
+        self.previewed = loop.previewed
+
+
+# ----------------------------------------------------------------------------- tables
+
+def monte_carlo_tables(case: Case, systems: Mapping[str, System], designs: Mapping[str, Design],
+                       frequency: Mapping[str, Mapping[str, float]], speed: float, preview_time: float,
+                       settings: MonteCarloSettings, progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
+    """Both routes for every system of ``systems`` (the systems table, in its order: it fixes the seeds).
+
+    ``frequency[system][criterion]`` is the frequency-domain RMS on the exact road. Returns the tables
+    ``table`` (pooled RMS of both routes), ``replicates`` (every replicate's interval), ``coverage`` (how often
+    a replicate interval holds the frequency value, per route, with its Wilson interval) and ``actuators``
+    (the power from the main route's paths).
+    """
+    settings.check_band(case.band_hz)
+    report = Throttled(progress)
+    start = time.monotonic()
+    tau = case.vehicle.delay(speed)
+    W = white_noise_intensity(case.road, speed)
+    rows, replicate_rows, power = [], [], []
+    for i, s in enumerate(systems.values()):
+        d = designs.get(s.id) if s.controlled else None
+        outputs = CRITERIA + (ACTUATOR_SIGNALS if s.controlled else ())
+        pairs = tuple(pair for _, pair in ACTUATORS) if s.controlled else ()
+        loops = {"main": system_loop(case, speed, d, preview_time, outputs),
+                 "eom": eom.system_loop(s if s.controlled else None, d, case.vehicle, case.road, speed, preview_time,
+                                        case.readings)}
+        results = {}
+        for k, route in enumerate(ROUTES):
+            results[route] = run_route(loops[route], tau, W, case.band_hz, settings,
+                                       lambda r, k=k: replicate_seed(settings.seed, i, k, r), CRITERIA,
+                                       pairs if route == "main" else (), report, f"{s.id} {route}")
+            res = results[route]
+            report(f"{s.id} {route}: {res.replicates} replicates, {res.duration_s:.0f} s simulated, pooled half-width "
+                   f"at most {100 * res.worst_halfwidth(settings.confidence):.2f} %")
+        rows += _table_rows(s.id, seed_label(settings.seed, i), results, frequency[s.id], settings.confidence)
+        for k, route in enumerate(ROUTES):
+            res = results[route]
+            for r in range(res.replicates):
+                for c, (rms, low, high) in res.replicate(r, settings.confidence).items():
+                    replicate_rows.append({"system": s.id, "criterion": c, "route": route, "replicate": r,
+                                           "seed": seed_label(settings.seed, i, k, r), "rms": rms, "ci_low": low, "ci_high": high,
+                                           "inside": bool(low <= frequency[s.id][c] <= high)})
+        power += _power_rows(s.id, results["main"], settings.confidence)
+    replicates = pd.DataFrame(replicate_rows)
+    count = len(replicates) // len(CRITERIA)
+    report(f"{len(systems)} systems, two routes, {count} replicates in {time.monotonic() - start:.1f} s", force=True)
+    return {"table": pd.DataFrame(rows), "replicates": replicates, "coverage": coverage_table(replicates, settings.confidence),
+            "actuators": pd.DataFrame(power, columns=POWER_COLUMNS)}
+
+
+def _table_rows(system: str, seed: str, results: Mapping[str, RouteResult], frequency: Mapping[str, float],
+                confidence: float) -> list[dict]:
+    main, other = results["main"], results["eom"]
+    pooled, pooled_eom = main.pooled(confidence), other.pooled(confidence)
+    rows = []
+    for c in CRITERIA:
+        rows.append({"system": system, "criterion": c, "rms_frequency": float(frequency[c]), "rms_time": pooled[c][0],
+                     "ci_low": pooled[c][1], "ci_high": pooled[c][2], "seed": seed, "replicates": main.replicates,
+                     "paths": main.replicates * main.paths, "duration_s": main.duration_s, "recorded_s": main.recorded_s,
+                     "dt_s": main.dt, "halfwidth_pct": 100 * halfwidth(pooled[c]),
+                     "rms_eom": pooled_eom[c][0], "eom_ci_low": pooled_eom[c][1], "eom_ci_high": pooled_eom[c][2],
+                     "eom_replicates": other.replicates, "eom_duration_s": other.duration_s,
+                     "eom_halfwidth_pct": 100 * halfwidth(pooled_eom[c])})
+    return rows
+
+
+POWER_COLUMNS = ["system", "actuator", "power_mean_W_mc", "ci_low", "ci_high", "power_rms_W_mc", "rms_ci_low", "rms_ci_high"]
+
+
+def _power_rows(system: str, result: RouteResult, confidence: float) -> list[dict]:
+    """Mean power and RMS power of each actuator with their t-intervals over the paths, W."""
+    rows = []
+    for j, (where, _) in enumerate(ACTUATORS[:len(result.pairs)]):
+        mean, low, high = t_interval(result.product_means[:, :, j], confidence)
+        rms = _rms_interval(result.product_squares[:, :, j], confidence)
+        rows.append(dict(zip(POWER_COLUMNS, (system, where, mean, low, high, *rms))))
+    return rows
+
+
+def coverage_table(replicates: pd.DataFrame, confidence: float) -> pd.DataFrame:
+    """Per route: how many replicate intervals hold the frequency-domain RMS, with the Wilson interval (at 95 %) of
+    that proportion and the intervals' nominal ``confidence``. The five criteria of one replicate share its paths,
+    so their hits are not independent: the Wilson interval, which assumes they are, is somewhat too narrow."""
+    rows = []
+    for route in ROUTES:
+        sub = replicates[replicates.route == route]
+        inside, n = int(sub.inside.sum()), len(sub)
+        low, high = wilson_interval(inside, n, 0.95)
+        rows.append({"route": route, "intervals": n, "inside": inside, "coverage": inside / n, "wilson_low": low,
+                     "wilson_high": high, "confidence": confidence})
+    return pd.DataFrame(rows)

@@ -1,6 +1,7 @@
 rule monte_carlo:
-    """Time-domain Monte Carlo of every system on a random exact-delay road: RMS with confidence intervals,
-    and the actuators' power from the simulated signals."""
+    """Time-domain Monte Carlo of every system on a random exact-delay road by two routes (the PSD chain's closed
+    loop and the equations of motion written out), replicates from seeds of one root: pooled RMS with confidence
+    intervals, every replicate's interval and their coverage, and the actuators' power from the simulated signals."""
     input:
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
@@ -10,6 +11,8 @@ rule monte_carlo:
         rms=REPORT_TABLES["rms"],
     output:
         table=report(REPORT_TABLES["monte_carlo"], caption="../report/monte_carlo.rst", category="Beyond the paper"),
+        replicates=REPORT_TABLES["monte_carlo_replicates"],
+        coverage=REPORT_TABLES["monte_carlo_coverage"],
         actuators=REPORT_TABLES["actuator_mc"],
     params:
         **CASE,

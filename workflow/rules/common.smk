@@ -55,6 +55,8 @@ REPORT_TABLES = {
     "pade_order": PLAN.table(f"pade_order_v{V}.csv"),
     "actuator_cost": PLAN.table(f"actuator_cost_v{V}.csv"),
     "monte_carlo": PLAN.table(f"monte_carlo_v{V}.csv"),
+    "monte_carlo_replicates": PLAN.table(f"monte_carlo_replicates_v{V}.csv"),
+    "monte_carlo_coverage": PLAN.table(f"monte_carlo_coverage_v{V}.csv"),
     "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
 }
 HAVE_PDFLATEX = shutil.which("pdflatex") is not None and shutil.which("latexmk") is not None

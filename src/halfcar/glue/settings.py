@@ -185,11 +185,7 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
             raise InputError(source, key, values, "must not repeat a value")
     if config["speed"] not in config["speeds"]:
         raise InputError(source, "speed", config["speed"], f"must be one of the sweep speeds {list(config['speeds'])} so the sweep and the tables agree")
-    mc = config["monte_carlo"]
-    if mc["max_batches"] < mc["min_batches"]:
-        raise InputError(source, "monte_carlo.max_batches", mc["max_batches"], f"must be >= monte_carlo.min_batches = {mc['min_batches']}")
-    if mc["segment_s"] > mc["batch_s"]:
-        raise InputError(source, "monte_carlo.segment_s", mc["segment_s"], f"must be <= monte_carlo.batch_s = {mc['batch_s']:g} s")
+    _check_monte_carlo(config["monte_carlo"], config["band_hz"], source)
     for key in DATA_FILE_KEYS:
         path = Path(config[key])
         if not path.is_file():
@@ -218,6 +214,20 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
         raise InputError(source, "bump_duration", config["bump_duration"],
                          f"must let the rear wheel pass the bump: >= (Lb1 + Lb + L) / bump_speed = {needed_s:.4g} s")
     return readings
+
+
+def _check_monte_carlo(mc: Mapping[str, Any], band_hz, source: str) -> None:
+    """The relations among the Monte Carlo settings and with the band (``halfcar.montecarlo.MonteCarloSettings``
+    checks the same when it runs; this module does not import the simulation at start-up)."""
+    if mc["max_replicates"] < mc["replicates"]:
+        raise InputError(source, "monte_carlo.max_replicates", mc["max_replicates"],
+                         f"must be >= monte_carlo.replicates = {mc['replicates']}")
+    if mc["record_s"] * band_hz[0] < 1.0:
+        raise InputError(source, "monte_carlo.record_s", mc["record_s"],
+                         f"must be >= 1 / band_hz[0] = {1.0 / band_hz[0]:g} s (a bin no wider than the band's lower edge)")
+    if 2.0 * mc["dt"] * band_hz[1] >= 1.0:
+        raise InputError(source, "monte_carlo.dt", mc["dt"],
+                         f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
 
 
 def _readings(data: Any, source: str) -> Readings:
