@@ -76,7 +76,7 @@
   function: monte_carlo
   inputs: [monte_carlo]
   section: beyond
-  params: {systems: all, title: "Beyond the paper: time-domain Monte Carlo RMS against the frequency-domain RMS (exact road, {speed:g} m/s), {confidence} intervals"}
+  params: {systems: all, title: "Beyond the paper: time-domain Monte Carlo RMS of two simulation routes against the frequency-domain RMS (exact road, {speed:g} m/s), pooled intervals at confidence {confidence}"}
 - id: actuators
   file: fig_actuator_cost
   function: actuator_cost

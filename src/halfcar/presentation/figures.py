@@ -291,24 +291,40 @@ def pade_order(data, systems, params):
     return fig
 
 
+# The two Monte Carlo routes (halfcar.montecarlo): pooled estimate and interval columns, and how each is drawn.
+MC_ROUTES = (("rms_time", "ci_low", "ci_high", "main route (the PSD chain's closed loop)", "o", "#000000"),
+             ("rms_eom", "eom_ci_low", "eom_ci_high", "EOM route (equations of motion written out)", "s", "#d62728"))
+
+
 @figure("monte_carlo")
 def monte_carlo(data, systems, params):
-    """Time-domain Monte Carlo RMS with its confidence interval, relative to the frequency-domain RMS."""
+    """Time-domain Monte Carlo RMS of both routes with their pooled intervals, relative to the frequency-domain RMS."""
     t = data["monte_carlo"]
-    fig, axes = grid(1, len(CRITERIA), 3.4, params, bottom=0.55, wspace=0.15, left=0.14)
+    fig, axes = grid(1, len(CRITERIA), 4.2, params, bottom=0.8, wspace=0.12, left=0.14)
     order = [s.id for s in systems]
     y = np.arange(len(order))
+    # One symmetric scale for all panels, ticks well inside it so that neighbouring panels' labels do not meet.
+    reach = max(float((100.0 * (t[col] / t.rms_frequency - 1.0)).abs().max())
+                for _, low, high, *_ in MC_ROUTES for col in (low, high))
+    limit = 1.15 * reach
+    step = 1.0 if limit < 2.5 else 2.0
+    ticks = np.arange(-np.floor(0.8 * limit / step), np.floor(0.8 * limit / step) + 1) * step
     for ax, c in zip(axes[0], CRITERIA):
         sub = t[t.criterion == c].set_index("system").loc[order]
-        rel = 100.0 * (sub.rms_time / sub.rms_frequency - 1.0)
-        lo = 100.0 * (sub.ci_low / sub.rms_frequency - 1.0)
-        hi = 100.0 * (sub.ci_high / sub.rms_frequency - 1.0)
-        ax.errorbar(rel, y, xerr=[rel - lo, hi - rel], fmt="o", ms=2.5, color="black", elinewidth=0.8, capsize=1.5)
-        ax.axvline(0, color="#d62728", lw=0.8)
-        ax.set_title(c)
+        ax.set_xlim(-limit, limit)
+        ax.set_xticks(ticks)
+        for k, (est, low, high, label, marker, colour) in enumerate(MC_ROUTES):
+            rel = 100.0 * (sub[est] / sub.rms_frequency - 1.0)
+            lo = 100.0 * (sub[low] / sub.rms_frequency - 1.0)
+            hi = 100.0 * (sub[high] / sub.rms_frequency - 1.0)
+            ax.errorbar(rel, y + 0.36 * (k - 0.5), xerr=[rel - lo, hi - rel], fmt=marker, ms=2.5, color=colour,
+                        elinewidth=0.8, capsize=1.5, label=label)
+        ax.axvline(0, color="#7f7f7f", lw=0.8)
+        ax.set_title(BY_NAME[c].short)
         ax.set_yticks(y, [s.label for s in systems] if c == CRITERIA[0] else [])
-        ax.invert_yaxis()
-    fig.supxlabel("time-domain RMS / frequency-domain RMS - 1, %", y=0.1 / fig.get_figheight(), va="bottom")
+        ax.set_ylim(len(order) - 0.5, -0.5)
+    fig.supxlabel("time-domain RMS / frequency-domain RMS - 1, %", y=0.36 / fig.get_figheight(), va="bottom")
+    legend_below(fig, axes[0, 0], 2)
     return fig
 
 

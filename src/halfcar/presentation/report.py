@@ -76,7 +76,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
     t4, t5 = t["table4_compare"], t["table5_compare"]
     mc = t["monte_carlo"]
     mc_inside = (mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)
-    mc_width = 100.0 * (mc.ci_high - mc.ci_low) / mc.rms_time
+    eom_inside = (mc.rms_frequency >= mc.eom_ci_low) & (mc.rms_frequency <= mc.eom_ci_high)
+    coverage = t["monte_carlo_coverage"].set_index("route")
     ledger = t["claims"]
     return {
         "s": settings,
@@ -97,10 +98,14 @@ def context(tables: Mapping[str, pd.DataFrame], figures: list[dict], settings: M
         "integrator_dt": float(t["bump_integrator"].dt_s.iloc[0]),
         "integrator_refine": float(t["bump_integrator"].dt_s.iloc[0] / t["bump_integrator"].reference_dt_s.iloc[0]),
         "cross_max": float(t["cross_check"].wide_vs_covariance_rel.abs().max()),
-        "mc": {"inside": int(mc_inside.sum()), "n": len(mc), "width_max": float(mc_width.max()), "width_median": float(mc_width.median()),
+        "mc": {"inside": int(mc_inside.sum()), "eom_inside": int(eom_inside.sum()), "n": len(mc),
+               "halfwidth_max": float(max(mc.halfwidth_pct.max(), mc.eom_halfwidth_pct.max())),
+               "halfwidth_median": float(mc.halfwidth_pct.median()),
                "outside": mc[~mc_inside].assign(label=lambda d: d.system.map(label)),
-               "batches_min": int(mc.batches.min()), "batches_max": int(mc.batches.max()),
-               "duration_max": float(mc.duration_s.max()), "dt": float(mc.dt_s.iloc[0])},
+               "replicates_min": int(min(mc.replicates.min(), mc.eom_replicates.min())),
+               "replicates_max": int(max(mc.replicates.max(), mc.eom_replicates.max())),
+               "duration_max": float(max(mc.duration_s.max(), mc.eom_duration_s.max())), "dt": float(mc.dt_s.iloc[0]),
+               "coverage": {route: row.to_dict() for route, row in coverage.iterrows()}},
         "prov": provenance,
         "extras": extras,
         "study": study_summary(extras.get("study"), ledger, extras.get("study_settings")),
