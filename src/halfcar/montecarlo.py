@@ -22,10 +22,11 @@ pre-emphasised by a five-tap filter, so that the held noise's spectrum is
 flat to sixth order in ``w dt`` over the band; the rear noise is the same
 sequence exactly ``tau / dt`` steps earlier (``dt = tau / ceil(tau / dt_max)``).
 The preview vector of eq 83, ``r(t) = sum_c int_0^{T_c} e^{A_k s} H_c xi_c(t + s) ds``,
-enters the loop only through the two control inputs, ``v = K2 r``: the
-simulation evaluates ``v`` exactly for the held noise (window integrals as an
-FIR, by FFT convolution) at the start, middle and end of every step, and
-feeds the loop the quadratic through them.
+enters the loop only through the two control inputs (``G = B K2``,
+``C_r = C_u K2``: the simulation factors ``[G; C_r]`` by its rank, two), so it
+evaluates those two signals ``v = K2 r`` exactly for the held noise (window
+integrals as an FIR, by FFT convolution) at the start, middle and end of
+every step, and feeds the loop the quadratic through them.
 
 Recursion: the state is advanced exactly over each step for those inputs
 (one block matrix exponential), eight steps at a time (the recursion lifted
@@ -38,7 +39,7 @@ controlled cars' at 3 1/s, the road's own pole).
 
 Estimator: the band criteria are recorded as step averages (the exact
 integral of the output over each step: an anti-alias filter whose known
-response ``sinc^2(f dt)`` the estimator divides out), each path's band mean
+response ``(sin(pi f dt) / (pi f dt))^2`` the estimator divides out), each path's band mean
 square is its periodogram (no taper) summed over the band, edge bins by
 their overlap. Every path is an independent batch: a replicate is
 ``paths`` paths from its own seed and gives a t-interval; the pooled estimate
@@ -46,6 +47,9 @@ is the t-interval over all paths of all replicates, mapped to the RMS by the
 square root. Replicates are added until every pooled interval is within
 ``target_halfwidth`` of its RMS (or ``max_replicates``). The actuators' power
 (force times stroke rate, full band) comes from point samples of the same paths.
+No control variate: the road's own band mean square (known in closed form) is
+too weakly correlated with the criteria's (it would cut the variance of the
+one that sets the passive car's path count, FSD, by 4 %, of any by at most 28 %).
 
 Seeds: system ``i`` of the systems table, route ``k`` (0 main, 1 EOM),
 replicate ``r`` uses ``numpy.random.SeedSequence(seed, spawn_key=(i, k, r))``,
@@ -434,23 +438,33 @@ def _warmup_blocks(d: Discrete, settings: MonteCarloSettings) -> int:
     return math.ceil(warmup_length(d.decay, settings) / (LIFT * d.dt))
 
 
-def _run_replicates(d: Discrete, seeds: list[np.random.SeedSequence], settings: MonteCarloSettings, W: float,
-                    band_hz, factors: np.ndarray, banded: int, pair_rows: list[tuple[int, int]]):
-    """Band mean squares and products of the paths of ``seeds`` (one replicate each), side by side."""
+def _record(d: Discrete, seeds: list[np.random.SeedSequence], settings: MonteCarloSettings, W: float) -> np.ndarray:
+    """The recorded outputs ``(outputs, steps, paths)`` of ``settings.paths`` paths per seed, side by side; a record
+    has an FFT-friendly number of steps, at least ``record_s`` long."""
     warm = _warmup_blocks(d, settings)
     n_rec = sfft.next_fast_len(math.ceil(settings.record_s / d.dt), real=True)
     steps = (warm + math.ceil(n_rec / LIFT)) * LIFT
     rows, base = _noise_rows(d, steps)
     eta = np.hstack([np.random.Generator(np.random.PCG64(s)).standard_normal((rows, settings.paths)) for s in seeds])
-    Y = _simulate(d, _signals(d, eta, steps, base, math.sqrt(W / d.dt)), warm)[:, :n_rec]
-    spectrum = sfft.rfft(Y[:banded], axis=1)
-    power = spectrum.real**2 + spectrum.imag**2
-    ms = np.tensordot(band_weights(n_rec, d.dt, band_hz), power, axes=(0, 1)) * (factors**2)[:, None]  # (outputs, paths)
-    products = np.array([Y[i] * Y[j] for i, j in pair_rows]).reshape(len(pair_rows), n_rec, eta.shape[1])
+    return _simulate(d, _signals(d, eta, steps, base, math.sqrt(W / d.dt)), warm)[:, :n_rec]
+
+
+def band_mean_squares(Y: np.ndarray, dt: float, band_hz: tuple[float, float]) -> np.ndarray:
+    """Band mean square ``(outputs, paths)`` of each record in ``Y`` (outputs, steps, paths) of step averages."""
+    spectrum = sfft.rfft(Y, axis=1)
+    return np.tensordot(band_weights(Y.shape[1], dt, band_hz), spectrum.real**2 + spectrum.imag**2, axes=(0, 1))
+
+
+def _run_replicates(d: Discrete, seeds: list[np.random.SeedSequence], settings: MonteCarloSettings, W: float,
+                    band_hz, factors: np.ndarray, banded: int, pair_rows: list[tuple[int, int]]):
+    """Per replicate and path: the band mean squares (reporting units^2) and the products' mean and mean square."""
+    Y = _record(d, seeds, settings, W)
     shape = (len(seeds), settings.paths)
+    ms = band_mean_squares(Y[:banded], d.dt, band_hz) * (factors**2)[:, None]
+    products = np.array([Y[i] * Y[j] for i, j in pair_rows]).reshape(len(pair_rows), *Y.shape[1:])
     means, squares = products.mean(axis=1).T, (products**2).mean(axis=1).T
     return (ms.T.reshape(*shape, banded), means.reshape(*shape, len(pair_rows)), squares.reshape(*shape, len(pair_rows)),
-            n_rec * d.dt, warm * LIFT * d.dt)
+            Y.shape[1] * d.dt, _warmup_blocks(d, settings) * LIFT * d.dt)
 
 
 def run_route(loop, tau: float, W: float, band_hz: tuple[float, float], settings: MonteCarloSettings,
