@@ -274,8 +274,9 @@ def test_actuator_cost_three_routes_agree(case, designs, systems, sid):
     """Covariance (time domain, exact), the frequency engine's cross-spectra (a wide grid) and the simulation's
     point samples (full band, 64 paths). Measured over 6 x 1024 paths of FA+IC+Crx+LA at dt = 7 ms, the simulated
     mean power of the front actuator sits 0.07 % of the RMS power above the covariance's (the held noise's own high
-    frequencies), so the check is the 99.9 % interval widened by 0.1 % of the RMS power; the RMS power (a fourth
-    moment: its paths scatter widely) by its own 99.9 % interval widened by 0.1 %."""
+    frequencies), so the check is the 99.9 % interval (six checks at 95 % would fail by chance one run in four)
+    widened by 0.1 % of the RMS power; the RMS power (a fourth moment: its paths scatter widely) by its own 99.9 %
+    interval widened by 0.1 %. The earlier check (95 % interval widened by 2 %, RMS power within 8 %) was looser."""
     tp = 0.2 if systems[sid].look_ahead else 0.0
     cov = actuator_cost(case, SPEED, designs[sid], tp)
     spec = spectral_actuator_cost(case.replace(omega=frequency_grid((1e-4, 1e4), 30000)), SPEED, designs[sid], tp)
