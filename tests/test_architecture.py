@@ -93,3 +93,10 @@ def test_nothing_imports_the_entry_point():
     for module, path in MODULES.items():
         assert "halfcar.__main__" not in imported(module, path), module
     assert imported("halfcar.__main__", MODULES["halfcar.__main__"]) == {"halfcar.glue.cli"}
+
+
+def test_the_eom_route_shares_no_model_assembly_with_the_psd_chain():
+    """halfcar.eom writes the equations of motion itself: it imports none of the modules that assemble the PSD
+    chain's closed loop (design objects and parameters come in as values)."""
+    assembly = {"halfcar.linear", "halfcar.models", "halfcar.augment", "halfcar.engine", "halfcar.psd"}
+    assert not imported("halfcar.eom", MODULES["halfcar.eom"]) & assembly
