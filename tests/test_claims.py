@@ -150,7 +150,10 @@ def test_report_headline_counts_validated_rows_only(built_project, ledger):
     text = (built_project / "report/report.md").read_text()
     counts = verdict_counts(ledger, "validated")
     n = int((ledger.basis == "validated").sum())
-    assert f"{n} validated rows:\n{counts['reproduced']} reproduced, {counts['partly']} partly,\n{counts['not reproduced']} not reproduced" in text
+    earlier = verdict_counts(ledger.assign(verdict=ledger.verdict_earlier), "validated")
+    assert f"Of the paper's {n} validated ledger rows, **{counts['reproduced']} are reproduced**" in text
+    assert (f"the rows are {counts['reproduced']} reproduced, {counts['partly']} partly and {counts['not reproduced']} not reproduced "
+            f"({earlier['reproduced']} / {earlier['partly']} / {earlier['not reproduced']} under the looser definition") in text
 
 
 @pytest.mark.workflow

@@ -137,4 +137,4 @@ def test_the_study_commands_work_as_written(fresh_clone):
         out = shell(fresh_clone, dry(line))
         assert "study smoke: chunk 0" in out, out[-2000:]  # the chunk rule's message
     assert "`make study`" in README
-    assert "study_table1_pm10" in shell(fresh_clone, "make -n study")
+    assert "halfcar.glue.snapshots table1_pm10" in shell(fresh_clone, "make -n study")  # from a clean tree, into the snapshot

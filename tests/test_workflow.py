@@ -159,7 +159,7 @@ def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_proje
     car = vehicle.replace(m=700.0, I=820.0, m1=35.0, m2=48.0, a=1.2, b=1.35, k1=24000.0, c1=520.0, d=0.25)
     (root / "my_car.yaml").write_text(yaml.safe_dump(asdict(car)))
     proc = snakemake(root, "-c2", "--config", "vehicle=my_car.yaml", "run=my_car", "--", "report/runs/my_car/tables/table4_passive_modes.csv",
-                     "report/runs/my_car/tables/table5_passive_rms.csv", "report/runs/my_car/provenance.json")
+                     "report/runs/my_car/tables/table5_passive_rms.csv", "report/runs/my_car/report.md")
     assert "1 of" in proc.stdout + proc.stderr and (root / "data/derived/runs/my_car/logs/passive.log").exists()
     assert outputs(root) == before  # the paper run's figures, tables and report: byte for byte
     run = root / "report/runs/my_car"
@@ -173,6 +173,14 @@ def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_proje
         assert t5.loc[c, "rms"] == pytest.approx(value, rel=1e-6), c
     prov = json.loads((run / "provenance.json").read_text())
     assert prov["run"] == "my_car" and prov["data_files"]["vehicle"] == {"path": "my_car.yaml", "sha256": sha256(root / "my_car.yaml")}
+    # its report speaks of this car: its own title, what differs, the paper car beside it, conclusions that hold or not
+    text = (run / "report.md").read_text()
+    assert text.startswith("# halfcar-preview run my_car: my_car.yaml") and "Replication report" not in text
+    assert "| vehicle (`my_car.yaml`) | `m` | 505.1 | 700.0 |" in text
+    assert "does not hold" in text and "reproduced" not in text.split("## Do the paper's conclusions hold")[1].split("## Provenance")[0]
+    paper_t5 = pd.read_csv(run / "tables/paper_car_table5.csv").set_index("criterion")
+    ours_t5 = pd.read_csv(built_project / "report/tables/table5_passive_rms.csv").set_index("criterion")
+    assert np.allclose(paper_t5.rms, ours_t5.rms, rtol=1e-12)  # the paper car beside it is the replication's own
     # and the paper run is still up to date: nothing of it reruns
     dry = snakemake(root, "-c2", "-n")
     assert "Nothing to be done" in dry.stdout + dry.stderr

@@ -24,7 +24,7 @@
   inputs: [road_psd, road]
   section: table5
   runs: named
-  params: {title: "The road of this run at {speed:g} m/s: the paper's first-order filter against ISO 8608's straight line of the same Gd(n0)"}
+  params: {title: "The road of this run at {speed:g} m/s: the paper's first-order filter against ISO 8608's straight line of the same $G_d(n_0)$"}
 - id: fig4
   file: fig4_psd_passive_active
   function: psd_panels
@@ -48,7 +48,7 @@
   function: psd_panels
   inputs: [psd_nominal]
   section: fig78
-  params: {criteria: [RTD, RSD, HPA], title: "Fig 7: slow-active with preview at {speed:g} m/s, t_p = {preview_time:g} s (rows: evaluation modes)"}
+  params: {criteria: [RTD, RSD, HPA], title: "Fig 7: slow-active with preview at {speed:g} m/s, $t_p$ = {preview_time:g} s (rows: evaluation modes)"}
 - id: fig8
   file: fig8_improvement_vs_preview_time
   function: improvement_vs_preview
@@ -60,7 +60,7 @@
   function: bump_histories
   inputs: [bump_histories]
   section: fig9
-  params: {t_max: 3.0, title: "Fig 9: sine bump at {bump_speed:g} m/s, preview time {bump_preview_time:g} s (first 3 s of the run)"}
+  params: {t_max: 3.0, title: "Fig 9: sine bump at {bump_speed:g} m/s, $t_p$ = {bump_preview_time:g} s (first 3 s of the run)"}
 - id: exact_speed
   file: fig_exact_preview_speed
   function: improvement_vs_speed

@@ -4,8 +4,8 @@
 #
 # unit: the SI (or reporting) unit; "-" marks a dimensionless number or a word; "per row: <column>" says
 # the row's <column> gives the unit. Columns used by several tables are described once under "columns";
-# a table may describe a column again to say more. {c} in a name stands for each of the paper's criteria
-# FTD, RTD, FSD, RSD (m) and HPA (g).
+# a table may describe a column again to say more. {c} in a column name stands for each of the paper's
+# criteria FTD, RTD, FSD, RSD (m) and HPA (g); {v} in a file name for the run's nominal speed (rms_v20.csv).
 
 columns:
   system: {type: string, unit: "-", description: "system id of the systems table (`src/halfcar/systems.yaml`)"}
@@ -81,9 +81,9 @@ tables:
       wide_band_rms: {type: number, unit: "per row: unit", description: "RMS over a wide band (1e-4 to 1e4 Hz)"}
       covariance_rms: {type: number, unit: "per row: unit", description: "full-band RMS from the stationary covariance"}
       wide_vs_covariance_rel: {type: number, unit: "-", description: "wide-band RMS / covariance RMS - 1"}
-  rms_v20.csv:
+  rms_v{v}.csv:
     description: "every system at the nominal speed in the three evaluation modes: RMS and improvement over passive"
-  exact_preview_v20.csv:
+  exact_preview_v{v}.csv:
     description: "wheelbase preview by the Padé model and by the exact delay, without and with look-ahead"
   design_checks.csv:
     description: "checks of every design at the nominal speed"
@@ -97,7 +97,7 @@ tables:
     description: "closed-loop eigenvalues of every design at the nominal speed"
     columns:
       index: {type: integer, unit: "-", description: "eigenvalue number, by real part"}
-  pade_order_v20.csv:
+  pade_order_v{v}.csv:
     description: "Padé designs of each order and the exact-delay design on the exact-delay road"
     columns:
       plant: {type: string, unit: "-", description: "slow_active or fully_active"}
@@ -105,7 +105,7 @@ tables:
       pade_order: {type: integer, unit: "-", description: "order of the delay model (0: the exact-delay design)"}
       design: {type: string, unit: "-", description: "the design's id"}
       lq_cost: {type: number, unit: "-", description: "the performance index of eq 74 on the exact road (the weights' units)"}
-  actuator_cost_v20.csv:
+  actuator_cost_v{v}.csv:
     description: "what each actuator costs on the exact-delay road (stationary covariance, and the cross-spectrum route)"
     columns:
       force_rms_N: {type: number, unit: N, description: "RMS force pushing the actuator's ends apart"}
@@ -173,21 +173,53 @@ tables:
       "{c}_chosen": {type: number, unit: "m (HPA: g)", description: "RMS under the chosen reading"}
       "{c}_alt": {type: number, unit: "m (HPA: g)", description: "RMS under the alternative"}
       "{c}_change_pct": {type: number, unit: "%", description: "relative change"}
-  monte_carlo_v20.csv:
-    description: "the time-domain Monte Carlo against the frequency-domain RMS (exact-delay road)"
+  monte_carlo_v{v}.csv:
+    description: "the time-domain Monte Carlo by two routes against the frequency-domain RMS (exact-delay road), pooled over the replicates"
     columns:
       rms_frequency: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the frequency-domain PSD"}
-      rms_time: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the simulation"}
-      batches: {type: integer, unit: "-", description: "batches simulated"}
-      duration_s: {type: number, unit: s, description: "time simulated"}
+      rms_time: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the simulation through the PSD chain's closed loop"}
+      ci_low: {type: number, unit: "per row: criterion (m, HPA g)", description: "lower end of its pooled confidence interval"}
+      ci_high: {type: number, unit: "per row: criterion (m, HPA g)", description: "upper end of its pooled confidence interval"}
+      seed: {type: string, unit: "-", description: "root seed / the system's spawn index (numpy SeedSequence)"}
+      replicates: {type: integer, unit: "-", description: "independent replicates of the first route"}
+      paths: {type: integer, unit: "-", description: "independent paths simulated in all"}
+      duration_s: {type: number, unit: s, description: "time simulated, warm-up included"}
+      recorded_s: {type: number, unit: s, description: "time recorded after the warm-ups"}
       dt_s: {type: number, unit: s, description: "time step"}
-  actuator_monte_carlo_v20.csv:
+      halfwidth_pct: {type: number, unit: "%", description: "half-width of the pooled interval relative to the RMS"}
+      rms_eom: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the second route: the equations of motion written out, gains by state name"}
+      eom_ci_low: {type: number, unit: "per row: criterion (m, HPA g)", description: "lower end of its pooled interval"}
+      eom_ci_high: {type: number, unit: "per row: criterion (m, HPA g)", description: "upper end of its pooled interval"}
+      eom_replicates: {type: integer, unit: "-", description: "replicates of the second route"}
+      eom_duration_s: {type: number, unit: s, description: "time simulated by the second route"}
+      eom_halfwidth_pct: {type: number, unit: "%", description: "half-width of its pooled interval relative to the RMS"}
+  monte_carlo_replicates_v{v}.csv:
+    description: "every replicate's RMS and confidence interval, by route"
+    columns:
+      route: {type: string, unit: "-", description: "loop (the PSD chain's closed loop) or eom (the equations of motion)"}
+      replicate: {type: integer, unit: "-", description: "replicate number"}
+      seed: {type: string, unit: "-", description: "root seed / spawn key of the replicate"}
+      rms: {type: number, unit: "per row: criterion (m, HPA g)", description: "the replicate's RMS"}
+      inside: {type: boolean, unit: "-", description: "whether its interval holds the frequency-domain RMS"}
+  monte_carlo_coverage_v{v}.csv:
+    description: "how often the replicates' intervals hold the frequency-domain RMS, with a Wilson interval"
+    columns:
+      route: {type: string, unit: "-", description: "loop or eom"}
+      intervals: {type: integer, unit: "-", description: "replicate intervals"}
+      inside: {type: integer, unit: "-", description: "intervals holding the frequency-domain value"}
+      coverage: {type: number, unit: "-", description: "inside / intervals"}
+      wilson_low: {type: number, unit: "-", description: "lower end of the coverage's Wilson interval"}
+      wilson_high: {type: number, unit: "-", description: "upper end"}
+      confidence: {type: number, unit: "-", description: "nominal confidence of each interval (and of the Wilson interval)"}
+  actuator_monte_carlo_v{v}.csv:
     description: "the actuators' power from the simulated signals"
     columns:
       power_mean_W_mc: {type: number, unit: W, description: "mean delivered power from the simulation"}
       power_rms_W_mc: {type: number, unit: W, description: "RMS delivered power from the simulation"}
       ci_low: {type: number, unit: W, description: "lower end of the mean power's confidence interval"}
       ci_high: {type: number, unit: W, description: "upper end of the mean power's confidence interval"}
+      rms_ci_low: {type: number, unit: W, description: "lower end of the RMS power's confidence interval"}
+      rms_ci_high: {type: number, unit: W, description: "upper end of the RMS power's confidence interval"}
   diagnosis.csv:
     description: "the reading search's diagnosis of every validated row (from the snapshot `report/snapshots/study_readings`)"
     columns:
@@ -224,3 +256,19 @@ tables:
       group: {type: string, unit: "-", description: "fit (Fig 6), held out (conclusion 1), or both"}
       rows: {type: integer, unit: "-", description: "ledger rows of the group"}
       rhoR_all_reproduced: {type: string, unit: "m^-2", description: "the candidates, space-separated"}
+  road.csv:
+    description: "what the road of a named run is: alpha, sigma2, the ISO 8608 Gd(n0) and class, the filter's corner"
+    columns:
+      quantity: {type: string, unit: "-", description: "alpha, sigma2, Gd_n0, iso8608_class, corner_rad_s, corner_hz or origin"}
+      value: {type: string, unit: "per row: unit", description: "its value"}
+  paper_car_table4.csv:
+    description: "Table 4 of the paper's car at this run's settings (named runs)"
+    columns:
+      mode: {type: string, unit: "-", description: "the mode's name, by shape"}
+      zeta: {type: number, unit: "-", description: "damping ratio"}
+  paper_car_table5.csv:
+    description: "Table 5 of the paper's car at this run's settings (named runs)"
+    columns:
+      rms: {type: number, unit: "per row: unit", description: "RMS over the analysis band"}
+  paper_car_rms_v{v}.csv:
+    description: "the RMS table of the paper's car at this run's settings (named runs)"

@@ -90,3 +90,13 @@ def road_table(road: Road, speed: float) -> pd.DataFrame:
             ("iso8608_class", iso8608_class_of(road.Gd_n0), "-"), ("corner_rad_s", corner, "rad/s"),
             ("corner_hz", corner / (2.0 * np.pi), "Hz"), ("origin", road.origin or "-", "-")]
     return pd.DataFrame([{"quantity": q, "value": v, "unit": u} for q, v, u in rows])
+
+
+def paper_car_tables(case: Case, speed: float, preview_time: float) -> dict[str, pd.DataFrame]:
+    """Table 4, Table 5 and the RMS table (every system, every mode) of ``case``: what a named run compares its car with."""
+    from .evaluation import nominal_results
+    from .models import passive
+    from .systems import load_systems
+
+    rms, _ = nominal_results(load_systems().values(), case, speed, preview_time)
+    return {"table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle), "table5": table5(case, speed), "rms": rms}

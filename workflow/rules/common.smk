@@ -6,6 +6,7 @@ import shutil
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import git_state
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
+from halfcar.params import read_yaml_document
 
 PLAN = Plan(config)
 LAYOUT = PLAN.layout
@@ -62,6 +63,8 @@ REPORT_TABLES = {
     "monte_carlo_coverage": PLAN.table(f"monte_carlo_coverage_v{V}.csv"),
     "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
 }
+# The paper replication's settings and data files (workflow/config.yaml as written), which a named run compares with.
+PAPER_CONFIG = read_yaml_document("workflow/config.yaml", "config")
 if config["run"] != PAPER_RUN:  # a named run's report may show what its road is (rule road)
     REPORT_TABLES["road"] = PLAN.data("road")[0]
 ROAD_PSD_POINTS = 400  # the road PSD figure's grid over band_hz

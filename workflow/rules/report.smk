@@ -13,6 +13,7 @@ rule report:
         data=list(DATA.values()),
         figures=PLAN.all_figures(),
         template="report/templates/report.j2",
+        run_template="report/templates/run.j2",
         dictionary="workflow/tables.yaml",
         captions=[f"workflow/report/{f.file}.rst" for f in PLAN.figures],
         bench=ancient(glob.glob("report/benchmarks/*.json")),

@@ -19,3 +19,32 @@ rule road:
         CONDA_ENV
     script:
         "../scripts/road.py"
+
+
+# A named run compares its car with the paper's: the paper's data files at this run's settings.
+PAPER_FILES = {key: PAPER_CONFIG[key] for key in ("vehicle", "road", "weights")}
+if config["run"] != PAPER_RUN:
+    REPORT_TABLES.update(paper_table4=PLAN.table("paper_car_table4.csv"), paper_table5=PLAN.table("paper_car_table5.csv"),
+                         paper_rms=PLAN.table(f"paper_car_rms_v{V}.csv"))
+
+    rule paper_car:
+        """The paper's car at this run's settings (Tables 4-5 and the RMS table), for the named run's report."""
+        message:
+            "the paper's car at this run's settings, for comparison"
+        input:
+            code=COMPUTE_CODE,
+            preflight=PREFLIGHT,
+            **PAPER_FILES,
+        output:
+            table4=REPORT_TABLES["paper_table4"],
+            table5=REPORT_TABLES["paper_table5"],
+            rms=REPORT_TABLES["paper_rms"],
+        params:
+            **CASE,
+            **NOMINAL,
+        log:
+            f"{LOGS}/paper_car.log",
+        conda:
+            CONDA_ENV
+        script:
+            "../scripts/paper_car.py"

@@ -52,6 +52,7 @@ for _name, _study in STUDIES.items():
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
                 cars=study_chunks(_name, "cars"),
+                template="report/templates/diagnosis.j2",
                 **DATA,
             output:
                 diagnosis=f"{STUDY_OUT}/{_name}/diagnosis.csv",
@@ -90,6 +91,7 @@ for _name, _study in STUDIES.items():
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
                 cars=study_chunks(_name, "cars"),
+                template="report/templates/study.j2",
                 **DATA,
             output:
                 robustness=report(f"{STUDY_OUT}/{_name}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
@@ -98,6 +100,8 @@ for _name, _study in STUDIES.items():
                 convergence=f"{STUDY_OUT}/{_name}/convergence.csv",
                 png=f"{STUDY_OUT}/{_name}/fractions.png",
                 pdf=f"{STUDY_OUT}/{_name}/fractions.pdf",
+                dist_png=f"{STUDY_OUT}/{_name}/distributions.png",
+                dist_pdf=f"{STUDY_OUT}/{_name}/distributions.pdf",
                 md=f"{STUDY_OUT}/{_name}/report.md",
                 provenance=f"{STUDY_OUT}/{_name}/provenance.json",
             params:
@@ -105,9 +109,9 @@ for _name, _study in STUDIES.items():
                 **NOMINAL,
                 **settings("rho_r_candidates"),
                 name=_name,
+                data_keys=list(DATA),
                 git=GIT,
                 settings=SETTINGS,
-                shown=PLAN.figure_systems["fig5"],
             log:
                 f"{LOGS}/study_{_name}.log",
             conda:

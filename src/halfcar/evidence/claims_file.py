@@ -159,3 +159,8 @@ def required_sweep_points(document: Mapping[str, Any]) -> dict[str, set[float]]:
         if "at_speed" in claim:
             speeds.add(float(claim["at_speed"]))
     return {"preview_times": times, "speeds": speeds}
+
+
+def compared_systems(document: Mapping[str, Any]) -> list[str]:
+    """The systems the claims compare at the nominal speed (``rms_pairs``), in file order: a study's headline."""
+    return list(dict.fromkeys(sid for c in _claims_of(document, ("rms_pairs",)) for key in ("better", "than") for sid in _names(c[key])))

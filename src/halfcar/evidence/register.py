@@ -16,7 +16,9 @@ import numpy as np
 from ..case import Case
 from ..criteria import CRITERIA
 from ..params import Bump, InputError, table_rows
+from ..readings import reading_text
 from ..systems import System
+from .diagnosis import alternative_text
 
 REGISTER_COLUMNS = ["id", "paper_text", "reading_chosen", "alternatives", "effect"]
 ENTRY_KEYS = {"id", "paper_text", "reading", "alternatives", "effect"}
@@ -80,18 +82,18 @@ def _calibration(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     fit = search[search.subset == "fit"].set_index("rhoR")
     chosen = ctx.case.weights["slow_active"].rhoR
     literal = float(fit.index[np.argmin(np.abs(np.log(fit.index / p["table6_value"])))])
-    parts = [f"Fitted on the Fig 6 claims over {len(fit)} candidates: best score {fit.score.min():.2f} at rho_R = "
-             f"{fit.score.idxmin():g} m^-2 (in use: {chosen:g}); Table 6's {p['table6_value']:g} scores {fit.score.loc[literal]:.2f}."]
+    parts = [f"Fitted on the Fig 6 claims over {len(fit)} candidates: best score {fit.score.min():.2f} at $\\rho_R$ = "
+             f"{fit.score.idxmin():g} m$^{{-2}}$ (in use: {chosen:g}); Table 6's {p['table6_value']:g} scores {fit.score.loc[literal]:.2f}."]
     for fitted in ("fit", "held_out"):
         sub = held[held.fitted_on == fitted]
         pred = sub[sub.role == "predicted"]
         name = "Fig 6" if fitted == "fit" else "conclusion 1"
         other = "conclusion-1" if fitted == "fit" else "Fig 6"
-        parts.append(f"Fitted on {name}: rho_R = {sub.rhoR.iloc[0]:g}, which reproduces {int((pred.verdict == 'reproduced').sum())} "
+        parts.append(f"Fitted on {name}: $\\rho_R$ = {sub.rhoR.iloc[0]:g}, which reproduces {int((pred.verdict == 'reproduced').sum())} "
                      f"of the {len(pred)} {other} rows it predicts.")
     alt = ctx.case.with_weight("slow_active", rhoR=literal)
     df = ctx.run(eid, f"slow-active rho_R = {literal:g}", alt, p["systems"])
-    parts.append(f"With rho_R = {literal:g} at {ctx.speed:g} m/s, exact road: " + changes(ctx, df))
+    parts.append(f"With $\\rho_R$ = {literal:g} at {ctx.speed:g} m/s, exact road: " + changes(ctx, df))
     return " ".join(parts)
 
 
@@ -108,10 +110,12 @@ def _reading(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
         extra = ""
         if name == "driver_side":
             hpa = ctx.tables["hpa_readings"]
-            row = hpa[hpa.value == f"{alt} seat, exact delay, eq 58 filter"].iloc[0]
+            from .sensitivity import HPA_ROADS, seat_road_text
+
+            row = hpa[hpa.value == seat_road_text(alt, HPA_ROADS["exact"], True)].iloc[0]
             extra = f" passive HPA {row.hpa_g:.5f} g ({row.err_pct:+.1f} % vs Table 5);"
-        texts.append(f"{name} = {alt}:{extra} " + changes(ctx, df))
-    return f"Chosen {name} = {chosen}. " + " | ".join(texts)
+        texts.append(f"with {reading_text(name, alt)}:{extra} " + changes(ctx, df))
+    return f"Chosen: {reading_text(name, chosen)}. " + " ".join(f"{t[0].upper()}{t[1:]}." for t in texts)
 
 
 @effect("weights")
@@ -121,13 +125,14 @@ def _weights(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     value = getattr(ctx.case.weights[src_family], src_key)
     alt = ctx.case.with_weight(family, **{key: value})
     df = ctx.run(eid, f"{family}.{key} = {value:g}", alt, p["systems"])
-    return f"{family}.{key} = {value:g} instead of {getattr(ctx.case.weights[family], key):g}: " + changes(ctx, df)
+    return (f"{alternative_text(f'weights.{family}.{key}', value)} instead of {getattr(ctx.case.weights[family], key):g}: "
+            + changes(ctx, df))
 
 
 @effect("mode_shapes")
 def _mode_shapes(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     sh = ctx.tables["shapes"].set_index("mode")
-    return "; ".join(f"{m} at {sh.loc[m, 'wn_rad_s']:.2f} rad/s carries {100 * sh.loc[m, f'share_{m}']:.1f} % of its kinetic energy "
+    return "; ".join(f"the {m.replace('_', ' ')} mode at {sh.loc[m, 'wn_rad_s']:.2f} rad/s carries {100 * sh.loc[m, f'share_{m}']:.1f} % of its kinetic energy "
                      f"in {'the ' + m.replace('_wheel_hop', ' wheel') if 'wheel' in m else m.replace('_', ' ')}"
                      for m in ("rear_wheel_hop", "front_wheel_hop"))
 
@@ -135,7 +140,9 @@ def _mode_shapes(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 @effect("hpa_gap")
 def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     hpa = ctx.tables["hpa_readings"]
-    chosen = hpa[hpa.value == "rear seat, exact delay, eq 58 filter"].iloc[0]
+    from .sensitivity import HPA_ROADS, seat_road_text
+
+    chosen = hpa[hpa.value == seat_road_text(ctx.case.readings.driver_side, HPA_ROADS["exact"], True)].iloc[0]
     coherent = hpa[hpa.reading != "seat distance"]
     near = coherent.iloc[int(np.argmin(np.abs(coherent.err_pct)))]
     seats = hpa[hpa.reading == "seat distance"]

@@ -16,6 +16,7 @@ import pandas as pd
 from ..case import Case
 from ..criteria import CRITERIA
 from ..engine import SpectrumError
+from ..intervals import wilson_interval
 from ..params import Bump, InputError
 from ..replicate import RunSettings, ledger_tables
 from ..simulate import StepError
@@ -23,7 +24,7 @@ from ..synthesis import SynthesisError
 from ..systems import System
 from .calibration import FIT, best, search
 from .claims import VALIDATED, Tables, check_claims
-from .claims_file import swept_systems
+from .claims_file import compared_systems, swept_systems
 from .wording import REPRODUCED, Rules
 
 FAILURES = (SynthesisError, SpectrumError, StepError, InputError, ValueError, ArithmeticError)
@@ -44,8 +45,9 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
     tables = Tables.from_frames(systems, t["table4"], t["table5"], t["rms"], t["psd"], t["speed"], t["preview"], t["bump"])
     ledger = check_claims(document, tables, rules)
     rms = t["rms"][t["rms"]["mode"] == HEADLINE_MODE]
+    shown = set(compared_systems(document))
     headline = {f"{r.system}__{c}_impr_pct": float(getattr(r, f"{c}_impr_pct"))
-                for r in rms.itertuples(index=False) if "fig5" in systems[r.system].figures for c in CRITERIA}
+                for r in rms.itertuples(index=False) if r.system in shown for c in CRITERIA}
     return ledger[["id", "rule", "verdict", "margin", "basis"]], {**extra, **headline}
 
 
@@ -72,11 +74,12 @@ def evaluate_cars(cars: Sequence[tuple[str, Case]], *args, progress: Callable[[i
     return long[columns], pd.DataFrame(rows)
 
 
-def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED) -> pd.DataFrame:
+def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED, confidence: float = 0.95) -> pd.DataFrame:
     """For each ledger row of ``basis``: ``id, n, holds, fraction`` (fraction of cars for which it is reproduced),
     in ledger order, with the wording rule that judged it (``printed_value`` rows compare a car's own number
     with the paper's, so they measure how far the car is from the paper's, not whether a conclusion holds)
-    and the median margin."""
+    and the median margin. ``ci_low``, ``ci_high``: the fraction's Wilson interval at ``confidence`` (the cars are
+    independent draws of the population, so the count of cars for which a row holds is binomial)."""
     sub = verdicts[verdicts.basis == basis]
     order = list(dict.fromkeys(sub.id))
     grouped = sub.groupby("id", sort=False)
@@ -85,6 +88,9 @@ def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED) -> pd.DataFrame:
     out["n"] = [int(grouped.get_group(i).shape[0]) for i in order]
     out["holds"] = [int((grouped.get_group(i).verdict == REPRODUCED).sum()) for i in order]
     out["fraction"] = out.holds / out.n
+    intervals = [wilson_interval(h, n, confidence) for h, n in zip(out.holds, out.n)]
+    out["ci_low"] = [lo for lo, _ in intervals]
+    out["ci_high"] = [hi for _, hi in intervals]
     out["median_margin"] = [float(grouped.get_group(i).margin.median()) for i in order]
     return out
 

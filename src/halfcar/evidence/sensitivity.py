@@ -13,6 +13,7 @@ from ..criteria import CRITERIA, GRAVITY
 from ..evaluation import evaluate
 from ..psd import loop_response, psd_from_response, rms_from_psd, spectra, system_loop
 from ..road import channel_weights, white_noise_psd
+from ..readings import reading_text
 from ..systems import System
 
 HPA_ROADS = {"exact": "exact delay", "pade2": "second-order Padé", "pade1": "first-order Padé (eq 62 as printed)",
@@ -69,8 +70,8 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     for side in SIDES:
         c = case.replace(readings=case.readings.replace(driver_side=side))
         for road, label in HPA_ROADS.items():
-            add("seat and road", f"{side} seat, {label}, eq 58 filter", passive_hpa(c, speed, road))
-            add("seat and road", f"{side} seat, {label}, unfiltered a_d", passive_hpa(c, speed, road, None))
+            add("seat and road", seat_road_text(side, label, True), passive_hpa(c, speed, road))
+            add("seat and road", seat_road_text(side, label, False), passive_hpa(c, speed, road, None))
     I = matching_pitch_inertia(case, paper_pitch_wn)
     if np.isfinite(I):  # another car may have no such inertia in range: the row is left out (the register says so)
         inertia = case.replace(vehicle=case.vehicle.replace(I=I))
@@ -90,6 +91,11 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
         add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
             passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
     return pd.DataFrame(rows)
+
+
+def seat_road_text(side: str, road: str, filtered: bool) -> str:
+    """The words of one seat-and-road reading of the HPA gap (the register looks rows up by them)."""
+    return f"{reading_text('driver_side', side)}, {road}, {'eq 58 filter' if filtered else 'unfiltered a_d'}"
 
 
 def matching_pitch_inertia(case: Case, paper_wn: float) -> float:

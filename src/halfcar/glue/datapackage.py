@@ -58,9 +58,10 @@ def descriptor(folder: str | Path, dictionary: str | Path, name: str = "halfcar-
     resources = []
     for csv_path in sorted(folder.glob("*.csv")):
         file = csv_path.name
-        if file not in tables:
+        name = next((n for n in tables if re.fullmatch(re.escape(n).replace(r"\{v\}", r"[0-9.]+"), file)), None)
+        if name is None:
             raise InputError(str(dictionary), f"tables.{file}", "<missing>", f"{folder / file} is not described in the data dictionary")
-        table = tables[file]
+        table = tables[name]
         fields = []
         for column in header(csv_path):
             spec = table["columns"].get(column) or shared.get(column)

@@ -59,6 +59,25 @@ def figure_records(figures: list[Mapping[str, str]], report_folder: str) -> list
              "caption": caption_text(Path("workflow/report") / f"{f['file']}.rst")} for f in figures]
 
 
+def setting_differences(data: Mapping[str, str], settings: Mapping[str, Any], paper_config_path: str = "workflow/config.yaml") -> list[dict]:
+    """What a run changes from the paper replication: every key of its vehicle, road and weights files and every
+    setting whose value differs, as ``what, key, paper, yours``."""
+    paper = read_yaml_document(paper_config_path, "config")
+    rows = []
+    for kind in ("vehicle", "road", "weights", "bump"):
+        mine, theirs = read_yaml_document(data[kind], kind), read_yaml_document(paper[kind], kind)
+        flat = lambda d, pre="": {f"{pre}{k}": v for k, v in d.items() if not isinstance(v, dict)} | {  # noqa: E731
+            f"{pre}{k}.{k2}": v2 for k, v in d.items() if isinstance(v, dict) and k != "source" for k2, v2 in v.items() if k2 != "source"}
+        a, b = flat(theirs), flat(mine)
+        for key in sorted(set(a) | set(b)):
+            if a.get(key) != b.get(key) and key != "source":
+                rows.append({"what": f"{kind} (`{data[kind]}`)", "key": f"`{key}`", "paper": str(a.get(key, "–")), "yours": str(b.get(key, "–"))})
+    for key, value in settings.items():
+        if key in paper and paper[key] != value:
+            rows.append({"what": "setting", "key": f"`{key}`", "paper": str(paper[key]), "yours": str(value)})
+    return rows
+
+
 def write_report(inputs, params, outputs, log) -> None:
     """The report of the run: ``report.md``, ``report.tex``, ``provenance.json`` and ``tables/datapackage.json``."""
     tables = {key: pd.read_csv(inputs[key]) for key in params.tables}
@@ -79,6 +98,17 @@ def write_report(inputs, params, outputs, log) -> None:
         "datapackage": package,
     }
     figures = figure_records(params.figures, params.layout["report"])
+    if params.run != "paper":
+        from ..presentation.report import run_context
+
+        verdicts = Path("report/snapshots/study_readings/verdicts.csv")
+        base = pd.read_csv(verdicts).query("variant == 'base'") if verdicts.is_file() else None
+        ctx = run_context(tables, figures, params.settings, load_systems(), record, setting_differences(params.data, params.settings),
+                          document, base)
+        doc = render(Path(inputs.template).with_name("run.j2"), ctx, f"halfcar-preview run {params.run}: {Path(params.data['vehicle']).name}")
+        write_text(outputs.md, doc.markdown())
+        write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, "your car beside the paper's, by the same code and the same rules"))
+        return
     if inputs.get("snap_figure"):  # the reading search's rho_R profile, from its snapshot
         figures.append({"id": "rho_r_profile", "path": os.path.relpath(inputs.snap_figure, params.layout["report"]),
                         "caption": caption_text(Path("workflow/report") / "fig_rho_r_profile.rst")})
@@ -88,3 +118,75 @@ def write_report(inputs, params, outputs, log) -> None:
     write_text(outputs.md, doc.markdown())
     write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, f"run `{params.run}`: every number is read from a file the pipeline wrote"))
     log.info("validated %s, calibrated %s", evidence["validated"], evidence["calibrated"])
+
+
+def study_record(name: str, inputs, params, study: Mapping[str, Any]) -> dict:
+    """A study's provenance: the study file and every data file of the run, with their SHA-256 (so a snapshot of
+    it can be checked against today's files), the settings and the study's own, the commit."""
+    files = {"study": inputs.study, **{key: inputs[key] for key in params.data_keys}}
+    return provenance(f"study {name}", files, {**params.settings, "study": {k: v for k, v in study.items() if k != "cars"}}, params.git)
+
+
+def write_study_report(inputs, params, outputs, log) -> None:
+    """A population of cars: the robustness table, the distributions, the grid check, the figures and the report."""
+    from ..evaluation import grid_convergence
+    from ..evidence.claims_file import compared_systems
+    from ..evidence.robustness import robustness
+    from ..presentation.figures import FIGURES
+    from ..presentation.studies import study_context
+    from .io import save_figure, write_csv
+    from .job import case_of
+    from .studies import load_study
+
+    study = load_study(inputs.study, {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}})
+    verdicts = pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True)
+    cars = pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True)
+    cars["reason"] = cars["reason"].astype(object).where(cars["reason"].notna(), "")
+    table = robustness(verdicts)
+    write_csv(outputs.robustness, table)
+    write_csv(outputs.cars, cars, allow_missing=True)
+    headline = [c for c in cars.columns if c.endswith("_impr_pct")]
+    dist = cars[cars.status == "ok"][["car", *headline]]
+    write_csv(outputs.distributions, dist)
+    systems = load_systems()
+    title = f"Study {params.name}: {study.get('description', '')}"
+    save_figure(FIGURES["study_fractions"]({"claims_robustness": table}, [], {"title": title}), [outputs.png, outputs.pdf])
+    shown = dist[["car", *[c for c in headline if c.endswith(("RSD_impr_pct", "HPA_impr_pct"))]]]
+    save_figure(FIGURES["study_distributions"]({"distributions": shown}, [], {"title": title, "_table": systems}),
+                [outputs.dist_png, outputs.dist_pdf])
+    record = study_record(params.name, inputs, params, study)
+    write_json(outputs.provenance, record)
+    document = read_yaml_document(inputs.claims, "claims")
+    # The study's grid against the pipeline's, on the paper's car (the study's base car).
+    convergence = grid_convergence(compared_systems(document), case_of(inputs, params), params.speed, params.preview_time,
+                                   study["n_freq"], params.n_freq, tuple(params.band_hz))
+    write_csv(outputs.convergence, convergence)
+    ctx = study_context(params.name, study, table, cars, dist, convergence, record, systems, params.n_freq)
+    doc = render(inputs.template, ctx, f"halfcar-preview study {params.name}")
+    write_text(outputs.md, doc.markdown())
+    log.info("\n%s", table.to_string())
+
+
+def write_diagnosis_report(inputs, params, outputs, log) -> None:
+    """The reading search: the diagnosis, each reading's effect, the rho_R profile, its figure and its report."""
+    from ..evidence.diagnosis import search_results
+    from ..presentation.figures import FIGURES
+    from ..presentation.studies import diagnosis_context
+    from .io import save_figure, write_csv
+    from .studies import load_study
+
+    verdicts = pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True).rename(columns={"car": "variant"})
+    members = pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True).drop(columns="car")
+    settings = {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}}
+    results = search_results(verdicts, members, read_yaml_document(inputs.claims, "claims"),
+                             read_yaml_document(inputs.ambiguities, "ambiguity register"), inputs.ambiguities, settings, load_systems())
+    for key in ("diagnosis", "effects", "profile", "joint", "variants", "verdicts"):
+        write_csv(outputs[key], results[key], allow_missing=True)
+    title = f"Reading search ({params.name}): the verdict of each slow-active claim against the slow-active rho_R"
+    save_figure(FIGURES["rho_r_profile"]({"rho_r_profile": results["profile"]}, [], {"title": title, "rho_in_use": results["summary"]["rho_in_use"]}),
+                [outputs.png, outputs.pdf])
+    record = study_record(params.name, inputs, params, load_study(inputs.study, settings))
+    write_json(outputs.provenance, record)
+    doc = render(inputs.template, diagnosis_context(params.name, results, record, label_text), f"halfcar-preview reading search {params.name}")
+    write_text(outputs.md, doc.markdown())
+    log.info("%s", results["summary"])

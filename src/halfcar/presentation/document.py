@@ -328,9 +328,9 @@ def to_latex(blocks: Sequence[Block], title: str, preamble: str, subtitle: str =
         elif isinstance(b, Table):
             out += _tex_table(b) + [""]
         elif isinstance(b, Figure):
-            # in place, not floating (a figure stays in its section), at most 45 % of the page high
+            # in place, not floating (a figure stays in its section), at most 41 % of the page high
             out += [r"\par\begin{minipage}{\linewidth}\centering",
-                    r"\includegraphics[width=\linewidth,height=0.45\textheight,keepaspectratio]{" + b.pdf + "}",
+                    r"\includegraphics[width=\linewidth,height=0.40\textheight,keepaspectratio]{" + b.pdf + "}",
                     r"\captionof*{figure}{" + inline_tex(b.caption) + "}" + (r"\label{" + b.anchor + "}" if b.anchor else ""),
                     r"\end{minipage}\par\medskip"]
         elif isinstance(b, PageBreak):

@@ -155,14 +155,14 @@ def road_psd(data, systems, params):
     ax = axes[0, 0]
     f = psd.f_hz.to_numpy()
     ax.plot(*thin(f, psd.paper.to_numpy()), "-", color="black", label="paper filter, eq 38 (used by every result)")
-    ax.plot(*thin(f, psd.iso8608.to_numpy()), "--", color="tab:red", label="ISO 8608 line, Gd(n) = Gd(n0) (n/n0)^-2")
+    ax.plot(*thin(f, psd.iso8608.to_numpy()), "--", color="tab:red", label="ISO 8608 line, $G_d(n) = G_d(n_0)\\,(n/n_0)^{-2}$")
     log_log(ax)
     ax.set_xlim(f.min(), f.max())
     if road is not None:
         corner = float(road["corner_hz"])
-        ax.axvline(corner, ls=":", color="0.4", lw=0.9, label=f"filter corner alpha v = {corner:.3g} Hz")
-        ax.set_title(f"alpha = {float(road['alpha']):.3g} 1/m, sigma2 = {float(road['sigma2']):.3g} m^2, "
-                     f"Gd(n0) = {float(road['Gd_n0']):.3g} m^3 (ISO 8608 class {road['iso8608_class']})")
+        ax.axvline(corner, ls=":", color="0.4", lw=0.9, label=f"filter corner $\\alpha v$ = {corner:.3g} Hz")
+        ax.set_title(f"$\\alpha$ = {float(road['alpha']):.3g} 1/m, $\\sigma^2$ = {float(road['sigma2']):.3g} m$^2$, "
+                     f"$G_d(n_0)$ = {float(road['Gd_n0']):.3g} m$^3$ (ISO 8608 class {road['iso8608_class']})")
     ax.set_xlabel("frequency, Hz")
     ax.set_ylabel("road displacement PSD, m^2/(rad/s)")
     legend_below(fig, ax, 3)
@@ -375,29 +375,54 @@ def actuator_cost(data, systems, params):
 
 @figure("study_fractions")
 def study_fractions(data, systems, params):
-    """Fraction of cars for which each validated claim holds (a study), and the spread of headline improvements."""
+    """The share of cars for which each validated conclusion holds (a study), with its Wilson interval: one line
+    per claim, a marker per evaluation mode, the claims in two panels so no axis carries more than about 30
+    labels. Rows judged by a printed value (a car's own number against the paper's) are left out."""
     rob = data["claims_robustness"]
+    rob = rob[rob.rule != "printed_value"].copy()
+    rob["claim"] = rob.id.str.split("@").str[0]
+    rob["mode"] = rob.id.str.split("@").str[1].fillna("")
+    claims = list(dict.fromkeys(rob.claim))
+    halves = [claims[: (len(claims) + 1) // 2], claims[(len(claims) + 1) // 2:]]
+    fig, axes = grid(1, 2, 0.13 * len(halves[0]) + 1.6, params, bottom=0.75, wspace=0.75, left=0.17)
+    marks = {"paper": ("o", "#1f77b4"), "pade": ("s", "#ff7f0e"), "exact": ("D", "#2ca02c"), "": ("o", "black")}
+    offsets = {"paper": -0.22, "pade": 0.0, "exact": 0.22, "": 0.0}
+    for ax, shown in zip(axes[0], halves):
+        y = {c: k for k, c in enumerate(shown)}
+        for mode, (marker, colour) in marks.items():
+            sub = rob[(rob["mode"] == mode) & rob.claim.isin(shown)]
+            if not len(sub):
+                continue
+            yy = sub.claim.map(y) + offsets[mode]
+            f = 100.0 * sub.fraction
+            err = [f - 100.0 * sub.ci_low, 100.0 * sub.ci_high - f] if "ci_low" in sub else None
+            ax.errorbar(f, yy, xerr=err, fmt=marker, ms=2.6, color=colour, elinewidth=0.7, capsize=1.2, lw=0,
+                        label=MODE_TITLES.get(mode, "no road mode"))
+        ax.set_yticks(range(len(shown)), shown, fontsize=6)
+        ax.set_ylim(len(shown) - 0.5, -0.5)
+        ax.set_xlim(-2, 102)
+        ax.set_xlabel("cars for which it holds, %")
+    legend_below(fig, axes[0, 0], 4)
+    return fig
+
+
+@figure("study_distributions")
+def study_distributions(data, systems, params):
+    """The spread over the study's cars of the headline improvements over passive (exact-delay road)."""
     dist = data["distributions"]
-    fig, axes = grid(1, 2, max(3.0, 0.11 * len(rob) + 1.0), params, bottom=0.6, wspace=0.6, left=0.22)
-    ax = axes[0, 0]
-    y = np.arange(len(rob))
-    ax.barh(y, 100.0 * rob.fraction, color="#1f77b4")
-    ax.set_yticks(y, rob.id, fontsize=5)
-    ax.invert_yaxis()
-    ax.set_xlim(0, 100)
-    ax.set_xlabel("cars for which it holds, %")
-    ax = axes[0, 1]
     cols = [c for c in dist.columns if c.endswith("_impr_pct")]
+    fig, axes = grid(1, 1, 0.16 * len(cols) + 1.4, params, bottom=0.6, left=0.25)
+    ax = axes[0, 0]
     ax.boxplot([dist[c].to_numpy() for c in cols], vert=False, whis=(2.5, 97.5), showfliers=False)
     table = params.get("_table", {})
 
     def name(col):
         sid, crit = col.removesuffix("_impr_pct").split("__")
-        return f"{table[sid].label if sid in table else sid} {crit}"
+        return f"{table[sid].label if sid in table else sid}, {crit}"
 
     ax.set_yticks(np.arange(1, len(cols) + 1), [name(c) for c in cols], fontsize=6)
     ax.invert_yaxis()
-    ax.set_xlabel("improvement over passive, %\n(whiskers: 2.5 and 97.5 % of the cars)")
+    ax.set_xlabel("improvement over passive, % (boxes: quartiles; whiskers: 2.5 and 97.5 % of the cars)")
     return fig
 
 
@@ -436,7 +461,7 @@ def rho_r_profile(data, systems, params):
             if row == 0:
                 ax.set_title(MODE_TITLES[mode])
             if row == 1:
-                ax.set_xlabel("slow-active rho_R, m^-2")
+                ax.set_xlabel("slow-active $\\rho_R$, m$^{-2}$")
             if params.get("rho_in_use") in rhos:
                 k = rhos.index(params["rho_in_use"])
                 ax.add_patch(Rectangle((k - 0.5, -0.5), 1, len(shown), fill=False, lw=1.2, ec="black"))

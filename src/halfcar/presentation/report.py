@@ -284,7 +284,7 @@ def monte_carlo_summary(mc: pd.DataFrame, coverage: pd.DataFrame | None) -> dict
     if coverage is not None and len(coverage):
         rows = []
         for r in coverage.itertuples(index=False):
-            rows.append({"route": str(r.route), "intervals": int(r.intervals), "inside": int(r.inside),
+            rows.append({"route": {"main": "the PSD chain's closed loop", "eom": "the equations of motion"}.get(str(r.route), str(r.route)), "intervals": int(r.intervals), "inside": int(r.inside),
                          "coverage": pct(100 * r.coverage, 1, False), "wilson": f"{100 * r.wilson_low:.1f}-{100 * r.wilson_high:.1f} %"})
         out["coverage"] = Table(pd.DataFrame(rows), (Column("route", "route"), Column("intervals", "intervals", ".0f"),
                                                      Column("inside", "holding the frequency value", ".0f"),
@@ -446,3 +446,65 @@ def pade_summary(po: pd.DataFrame, label) -> dict:
         out.append({"system": label(sub.system.iloc[0]), "exact": label(exact.design), "two": pct(gap(2), 1, False),
                      "top": top, "top_gap": pct(gap(top), 2, False)})
     return {"plants": out, "orders": f"{int(po[po.kind == 'pade'].pade_order.min())}-{int(po[po.kind == 'pade'].pade_order.max())}"}
+
+
+# --------------------------------------------------------------------------- a named run: your car
+
+
+def differences_table(rows: Sequence[Mapping[str, Any]]) -> Table:
+    t = pd.DataFrame(rows, columns=["what", "key", "paper", "yours"])
+    return Table(t, (Column("what", "what"), Column("key", "key"), Column("paper", "paper's", numeric=True),
+                     Column("yours", "yours", numeric=True)), size="footnotesize")
+
+
+def beside(paper: float, yours: float) -> str:
+    return f"{sig(yours, 4)} ({pct(100 * (yours / paper - 1))})" if paper else sig(yours, 4)
+
+
+def run_context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, Any]], settings: Mapping[str, Any],
+                systems: Mapping[str, Any], record: Mapping[str, Any], differences: Sequence[Mapping[str, Any]],
+                document: Mapping[str, Any], paper_verdicts: pd.DataFrame | None) -> dict:
+    """Everything a named run's report shows: what differs from the paper's settings, this car's numbers beside the
+    paper car's, and which of the paper's conclusions hold for this car (the same rules, never "reproduced")."""
+    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    t = tables
+    t4 = t["table4"].merge(t["paper_table4"], on="mode", suffixes=("", "_paper"))
+    t4["mode_name"] = t4["mode"].str.replace("_", " ")
+    t4["wn"] = [beside(p, y) for p, y in zip(t4.wn_rad_s_paper, t4.wn_rad_s)]
+    t4["z"] = [beside(p, y) for p, y in zip(t4.zeta_paper, t4.zeta)]
+    table4 = Table(t4, (Column("mode_name", "mode"), Column("wn_rad_s_paper", "paper car $\\omega_n$, rad/s", ".4g"),
+                        Column("wn", "yours (change)", numeric=True), Column("zeta_paper", "paper car $\\zeta$", ".3g"),
+                        Column("z", "yours (change)", numeric=True)), size="footnotesize")
+    t5 = t["table5"].merge(t["paper_table5"], on=["criterion", "unit"], suffixes=("", "_paper"))
+    t5["name"] = t5.criterion.map(lambda c: f"{BY_NAME[c].label} ({c}), {BY_NAME[c].unit}")
+    t5["yours"] = [beside(p, y) for p, y in zip(t5.rms_paper, t5.rms)]
+    table5 = Table(t5, (Column("name", "criterion"), Column("rms_paper", "paper car", ".4g"), Column("yours", "yours (change)", numeric=True)),
+                   size="footnotesize")
+    rms = t["rms"][t["rms"]["mode"] == "exact"].set_index("system")
+    ref = t["paper_rms"][t["paper_rms"]["mode"] == "exact"].set_index("system")
+    rows = [{"system": label(s), **{c: beside(ref.loc[s, c], rms.loc[s, c]) for c in CRITERIA}} for s in rms.index if s in ref.index]
+    rms_table = Table(pd.DataFrame(rows), (Column("system", "system"),) +
+                      tuple(Column(c, f"{c}, {BY_NAME[c].unit}", numeric=True) for c in CRITERIA), size="scriptsize",
+                      caption="RMS on the exact-delay road: yours, and in brackets the change against the paper's car.")
+    ledger = t["claims"]
+    base = None if paper_verdicts is None else dict(zip(paper_verdicts.id, paper_verdicts.verdict))
+    conclusions = []
+    for c in ledger_claims(ledger, document):
+        if c["rule"] == "printed_value":
+            continue  # a printed value is the paper car's own number: compared above, not a conclusion
+        cells = {m: HOLDS_WORDS[c["modes"][m].verdict] if m in c["modes"] else "" for m in MODES}
+        if c["single"] is not None:
+            cells["exact"] = HOLDS_WORDS[c["single"].verdict]
+        rid = f"{c['id']}@exact" if c["single"] is None else c["id"]
+        conclusions.append({"claim": f"**{c['id']}** ({c['where']}). {c['claim']}.", **cells,
+                            "paper_car": HOLDS_WORDS.get(base.get(rid, ""), "–") if base else "–"})
+    conc = Table(pd.DataFrame(conclusions), (Column("claim", "the paper's statement", width="8.0cm"),
+                                             Column("paper", "paper mode", width="1.7cm"), Column("pade", "one Padé road", width="1.7cm"),
+                                             Column("exact", "exact-delay road", width="1.7cm"),
+                                             Column("paper_car", "paper's car (exact)", width="1.7cm")), size="scriptsize")
+    holds = pd.Series([r[m] for r in conclusions for m in MODES if r[m]])
+    return {"run": record["run"], "speed": f"{settings['speed']:g}", "differences": differences_table(differences),
+            "n_differences": len(differences), "table4": table4, "table5": table5, "rms": rms_table, "conclusions": conc,
+            "holds": int((holds == "holds").sum()), "partly": int((holds == "holds partly").sum()),
+            "fails": int((holds == "does not hold").sum()), "road": t.get("road"),
+            "figures": figure_blocks(figures), "provenance": provenance_tables(record)}

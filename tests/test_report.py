@@ -1,0 +1,95 @@
+"""The report a reader finishes: one document model for both formats, a summary on page 1, a short body, tables
+that fit the page, units and labels, a data dictionary that validates."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+
+import pandas as pd
+import pytest
+
+from halfcar.presentation.document import Blocks, Column, Table, outline, parse, to_latex, to_markdown
+
+BODY_PAGES = 12
+
+
+def test_one_body_renders_both_formats_with_the_same_content():
+    blocks = Blocks()
+    table = Table(pd.DataFrame({"a": ["$\\rho_R$", "x_1"], "b": [1.5, 2.0]}), (Column("a", "name"), Column("b", "value, m")))
+    text = ("## First {#first}\n\nA *word*, `code/path_x`, $\\alpha v$ and [a link](#first).\n\n- one\n- two\n\n"
+            + blocks.table(table) + "\n$$\nJ = E[x^2]\n$$\n")
+    doc = parse(text, blocks.objects)
+    md, tex = to_markdown(doc, "T"), to_latex(doc, "T", "\\documentclass{article}")
+    assert "## First" in md and "\\section{First}\\label{first}" in tex
+    assert "\\emph{word}" in tex and "$\\alpha v$" in tex and "\\hyperref[first]{a link}" in tex
+    assert "x\\_1" in tex and "| x_1 | 2 |" in md
+    kinds = [k for k, _ in outline(doc)]
+    assert kinds == ["heading", "text", "item", "item", "table"]
+
+
+def headings_md(text):
+    return [re.sub(r"\s+", " ", line.lstrip("#").strip()) for line in text.splitlines() if re.match(r"^#{2,4} ", line)]
+
+
+def headings_tex(text):
+    out = []
+    for m in re.finditer(r"\\(?:sub){0,2}section\{(.*?)\}(?:\\label\{[^}]*\})?\n", text):
+        out.append(m.group(1).replace("\\'e", "é").replace("\\_", "_").replace("\\%", "%"))
+    return out
+
+
+@pytest.mark.workflow
+def test_markdown_and_latex_carry_the_same_sections(built_project):
+    md = (built_project / "report/report.md").read_text()
+    tex = (built_project / "report/report.tex").read_text()
+    plain = lambda h: re.sub(r"\$\\?([A-Za-z_]+)\$", r"\1", h).replace("$", "")  # noqa: E731  math as its letters
+    assert [plain(h) for h in headings_md(md)] == [plain(h) for h in headings_tex(tex)]
+    assert len(headings_md(md)) >= 15
+    assert md.count("| ") > 100 and tex.count("\\toprule") >= 15
+
+
+@pytest.mark.workflow
+def test_the_pdf_has_a_summary_page_a_short_body_and_no_overfull_lines(built_project):
+    pdf = built_project / "report/report.pdf"
+    if not pdf.exists() or shutil.which("pdftotext") is None:
+        pytest.skip("no pdflatex or poppler on this machine")
+    log = (built_project / "report/build/report.log").read_text(errors="ignore")
+    assert "Overfull \\hbox" not in log, [line for line in log.splitlines() if "Overfull" in line][:5]
+    pages = []
+    for k in range(1, 200):
+        proc = subprocess.run(["pdftotext", "-f", str(k), "-l", str(k), str(pdf), "-"], capture_output=True, text=True)
+        if proc.returncode != 0 or (not proc.stdout.strip() and k > 1 and not pages[-1].strip()):
+            break
+        pages.append(proc.stdout)
+    first = pages[0]
+    assert "Headline." in first and "Verdicts by evaluation road" in first and "T5-HPA" in first and "F4a-SA-attenuates" in first
+    appendix = next(k for k, text in enumerate(pages, 1) if re.search(r"^A\s+The claims ledger", text, flags=re.M))
+    assert appendix - 1 <= BODY_PAGES, f"the body runs to page {appendix - 1}"
+
+
+@pytest.mark.workflow
+def test_no_internal_id_in_the_prose(built_project):
+    """System ids, reading values and column names stay in the tables' data, never in sentences or table cells."""
+    md = (built_project / "report/report.md").read_text()
+    prose = "\n".join(line for line in md.splitlines() if not line.startswith(("<a id", "![")))
+    prose = re.sub(r"`[^`]*`", "", prose)  # file names and settings in code spans are named as such
+    for pattern in (r"\b(?:sa|fa)_ic\w*", r"eq56_literal", r"_impr_pct", r"closed_loop_transpose", r"weighted_acceleration",
+                    r"driver_side", r"slow_active\.", r"\bnan\b"):
+        hits = re.findall(pattern, prose)
+        assert not hits, (pattern, hits[:5])
+
+
+@pytest.mark.workflow
+def test_the_data_dictionary_describes_and_validates_every_table(built_project):
+    frictionless = pytest.importorskip("frictionless")
+    folder = built_project / "report/tables"
+    package = frictionless.Package(str(folder / "datapackage.json"))
+    described = {r.path for r in package.resources}
+    assert described == {p.name for p in folder.glob("*.csv")}
+    for resource in package.resources:
+        for field in resource.schema.fields:
+            assert field.to_descriptor().get("unit"), (resource.path, field.name)  # a unit, or "-" for dimensionless
+    report = frictionless.validate(str(folder / "datapackage.json"))
+    assert report.valid, report.flatten(["rowNumber", "fieldName", "type", "note"])[:10]
