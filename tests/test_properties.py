@@ -7,8 +7,11 @@ actuator filter), and the invariants below must hold for every such car:
 * the passive car is asymptotically stable;
 * the Riccati solution of every design is symmetric positive semidefinite and
   its closed loop is stable;
-* RMS values are positive and finite (on the pipeline's grid, so the spectra
-  guards, including the convergence check, pass too);
+* the band RMS of every system in every evaluation mode agree with the
+  hand-typed models of ``tests/independent.py`` (their own LQR, preview vector
+  and closed-loop PSD, through ``tests/support/handmade.py``) on the same car,
+  speed, preview time and grid, to a measured tolerance; on the pipeline's grid
+  the spectra guards, the convergence check included, pass;
 * on its own design model (the "paper" evaluation road of
   :func:`halfcar.evaluation.road_mode`), look-ahead preview never increases
   the cost ``J = E[x'Qx + u'Ru + 2x'Nu]`` the controller minimises. ``J``
@@ -19,6 +22,8 @@ actuator filter), and the invariants below must hold for every such car:
 
 from __future__ import annotations
 
+from dataclasses import asdict
+
 import numpy as np
 import pytest
 import yaml
@@ -26,14 +31,16 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import DATA
+from halfcar.case import frequency_grid
 from halfcar.criteria import CRITERIA
 from halfcar.evaluation import evaluate, road_mode
 from halfcar.models import passive
 from halfcar.moments import lq_cost
 from halfcar.params import Vehicle
 from halfcar.road import white_noise_intensity
-import independent as ind
 from halfcar.synthesis import design
+import independent as ind
+from support import handmade
 
 NOMINAL = yaml.safe_load((DATA / "vehicle.yaml").read_text())
 SETTINGS = settings(max_examples=20, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow,
@@ -73,13 +80,38 @@ def test_riccati_solution_is_symmetric_positive_semidefinite(case, car, speed, s
     assert np.linalg.eigvals(d.model.A - d.model.B @ d.K1).real.max() < 0
 
 
-@SETTINGS
-@given(car=vehicles, speed=speeds, sid=st.sampled_from(["passive", "sa_ic", "sa_ic_cr_la", "fa_ic", "fa_ic_cr_la", "sa_ic_crx_la"]))
-def test_rms_values_are_positive_and_finite(case, car, speed, sid):
-    for mode, s in evaluate(sid, case_of(car, case), speed, 0.2).items():
-        values = np.array([s.rms[c] for c in CRITERIA])
-        assert np.all(np.isfinite(values)) and np.all(values > 0), mode
-        assert np.all(np.isfinite(s.psd)) and np.all(s.psd >= 0), mode
+# Every system the hand-typed models of tests/independent.py cover (the whole systems table at the default
+# readings: Padé order 2, HPA weighted), listed here rather than read from the package.
+HAND_MADE = ["passive", "sa_ic", "sa_ic_la", "sa_ic_cr", "sa_ic_cr_la", "sa_ic_crx", "sa_ic_crx_la",
+             "fa_ic", "fa_ic_la", "fa_ic_cr", "fa_ic_cr_la", "fa_ic_crx", "fa_ic_crx_la"]
+# The independent preview vector is one expm per frequency, so the band RMS are compared on a coarser grid than the
+# pipeline's (same band); the package's convergence guard passes on it for every car measured (650 random cars).
+COARSE_N = 500
+# Worst relative disagreement of a band RMS, measured over 400 random cars, speeds, preview times, systems and modes
+# drawn like the strategies below: 1.3e-12; over 250 corner cases (every factor 0.6 or 1.4, v = 5 or 30 m/s,
+# t_p = 0.01 or 0.5 s): 1.0e-11 (Padé designs at 30 m/s, whose delay states are fast). Bound: 5 times the corner value.
+RMS_TOLERANCE = 5e-11
+
+
+@pytest.mark.parametrize("sid", HAND_MADE)
+@settings(SETTINGS, max_examples=4)  # 4 per system, 52 in all: about 9 s
+@given(car=vehicles, speed=speeds, preview_time=st.floats(0.01, 0.5), mode=st.sampled_from(["paper", "pade", "exact"]))
+def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_time, sid, mode):
+    """Band RMS (0.1-30 Hz) of ``evaluate`` against tests/independent.py on the same car, speed and grid: the
+    hand-typed models, independent.py's LQR, its preview vector (expm per frequency) and closed-loop PSD on the
+    road of the evaluation mode (tests/support/handmade.py). On the pipeline's grid the spectra guards, the
+    convergence check included, must pass too."""
+    c = case_of(car, case)
+    evaluate(sid, c, speed, preview_time, (mode,))  # guards on the pipeline's grid
+    coarse = c.replace(omega=frequency_grid(c.band_hz, COARSE_N))
+    ours = evaluate(sid, coarse, speed, preview_time, (mode,))[mode].rms
+    s = handmade.spec(sid)
+    loop = handmade.independent_loop(sid, asdict(car), c.weights[s.plant] if s.controlled else None, c.road.alpha, speed)
+    f_hz = coarse.omega / (2.0 * np.pi)
+    theirs = ind.rms(f_hz, handmade.psd(loop, handmade.road_of(s, mode), preview_time, c.road.alpha, c.road.sigma2,
+                                        speed, f_hz))
+    for crit in CRITERIA:
+        assert ours[crit] == pytest.approx(theirs[crit], rel=RMS_TOLERANCE, abs=0), (sid, mode, crit)
 
 
 @SETTINGS

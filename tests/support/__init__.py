@@ -1,0 +1,1 @@
+"""Helpers shared by the tests (independent references built on tests/independent.py)."""
