@@ -15,9 +15,13 @@ actuator filter), and the invariants below must hold for every such car:
 * on its own design model (the "paper" evaluation road of
   :func:`halfcar.evaluation.road_mode`), look-ahead preview never increases
   the cost ``J = E[x'Qx + u'Ru + 2x'Nu]`` the controller minimises. ``J``
-  comes from the exact covariance (:mod:`halfcar.covariance`), and ``J(0)`` is
-  checked against its closed form ``W tr(D' P D)`` so that the monotonicity is
-  not tested on a wrong ``J``.
+  comes from the exact covariance (:mod:`halfcar.covariance`); ``J(0)`` is
+  checked against its closed form ``W tr(D' P D)`` and ``J(t_p)`` against the
+  closed form of LQ preview on the hand-typed design, itself checked at the
+  paper's car against independent.py's wide-band PSD route, so that the
+  monotonicity is not tested on a wrong ``J``. The slow-active window stops at
+  0.2 s: beyond it the covariance route loses accuracy (a strict xfail records
+  it).
 """
 
 from __future__ import annotations
@@ -114,20 +118,74 @@ def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_ti
         assert ours[crit] == pytest.approx(theirs[crit], rel=RMS_TOLERANCE, abs=0), (sid, mode, crit)
 
 
+# J(t_p) of the package (its covariance route) against the closed form of tests/support/handmade.preview_cost on
+# independent.py's design. Worst relative disagreement measured over 600 random cars, speeds and windows drawn like the
+# strategies, and over 300 corner cases (every factor 0.6 or 1.4, v = 5 or 30 m/s, t_p at the ends of its range):
+#   fa_ic_la, t_p <= 0.6 s: 6.7e-12 random, 2.8e-11 corners; bound 1e-10;
+#   sa_ic_la, t_p <= 0.2 s: 1.2e-8 random, 4.3e-7 corners; bound 2e-6.
+# The slow-active disagreement is the package's: halfcar.covariance carries the preview window with e^{-A_c' s}, whose
+# rounding grows like e^{|lambda_min(A_c)| t_p} (about e^{32 t_p} at the paper's car). Past t_p = 0.2 s it grows fast
+# (6e-5 at 0.25 s on corner cars, J negative on some cars at 0.6 s), so the slow-active window stops at 0.2 s here and
+# test_slow_active_design_cost_over_a_long_window records the failure.
+COST_CASES = [("sa_ic_la", 0.2, 2e-6), ("fa_ic_la", 0.6, 1e-10)]
+
+
+@pytest.mark.parametrize("sid,longest,tolerance", COST_CASES)
 @SETTINGS
-@given(car=vehicles, speed=speeds, preview_time=st.floats(0.01, 0.6), sid=st.sampled_from(["sa_ic_la", "fa_ic_la"]))
-def test_preview_never_increases_the_design_cost(case, car, speed, preview_time, sid):
-    """On its own design road, look-ahead preview never raises the cost J of eq 74 the controller minimises
-    (J from the exact covariance; J(0) checked against its closed form W tr(D' P D))."""
+@given(car=vehicles, speed=speeds, data=st.data())
+def test_preview_never_increases_the_design_cost(case, car, speed, data, sid, longest, tolerance):
+    """On its own design road, look-ahead preview never raises the cost J of eq 74 the controller minimises.
+    J(0) is checked against its closed form W tr(D' P D) with the package's P, J(t_p) against the closed form of
+    LQ preview of white noise on independent.py's design (handmade.preview_cost), so that the monotonicity is not
+    tested on a wrong J."""
+    preview_time = data.draw(st.floats(0.01, longest), label="preview_time")
     c = case_of(car, case)
     d = design(sid, c, speed)
     road = road_mode(d.system, "paper")
+    assert road == "independent"  # the design road of a look-ahead design without wheelbase preview
+    intensity = white_noise_intensity(c.road, speed)
     j0 = lq_cost(c, speed, road, d, 0.0)
-    closed_form = white_noise_intensity(c.road, speed) * float(np.trace(d.model.D.T @ d.P @ d.model.D))
+    closed_form = intensity * float(np.trace(d.model.D.T @ d.P @ d.model.D))
     assert j0 == pytest.approx(closed_form, rel=1e-8)
     jp = lq_cost(c, speed, road, d, preview_time)
-    assert np.isfinite(jp) and jp > 0
+    loop = handmade.independent_loop(sid, asdict(car), c.weights[d.system.plant], c.road.alpha, speed)
+    assert jp == pytest.approx(handmade.preview_cost(loop, preview_time, intensity), rel=tolerance, abs=0)
     assert jp <= j0 * (1 + 1e-9)
+
+
+# At the paper's car, v = 20 m/s, t_p = 0.2 s, the package's J and the closed form of handmade.preview_cost against
+# independent.lq_cost of the hand-typed loop's PSDs on 2000 log-spaced points over 1e-6 to 1e4 Hz (plus the 1/w^2 tail):
+# measured 6.2e-9 (sa_ic_la) and 4.2e-9 (fa_ic_la), the grid's error (1000 points: 2e-7); bound 3e-8.
+WIDE_F_HZ = np.geomspace(1e-6, 1e4, 2000)
+WIDE_TOLERANCE = 3e-8
+
+
+@pytest.mark.parametrize("sid", ["sa_ic_la", "fa_ic_la"])
+def test_design_cost_with_preview_agrees_with_the_wide_band_psd(case, sid):
+    """J(t_p) of eq 74 with 0.2 s of preview: the package's covariance route, and the closed form used above, against
+    the frequency-domain route of tests/independent.py (closed_loop_psd of the weighted signals and both inputs with
+    the preview vector by expm per frequency, integrated by lq_cost over a wide band), on independent.py's design."""
+    speed, tp = 20.0, 0.2
+    d = design(sid, case, speed)
+    w = case.weights[d.system.plant]
+    loop = handmade.independent_loop(sid, asdict(case.vehicle), w, case.road.alpha, speed)
+    theirs = handmade.wide_band_lq_cost(loop, "independent", tp, case.road.alpha, case.road.sigma2, speed, w, WIDE_F_HZ)
+    assert lq_cost(case, speed, "independent", d, tp) == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
+    closed = handmade.preview_cost(loop, tp, white_noise_intensity(case.road, speed))
+    assert closed == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
+
+
+@pytest.mark.xfail(strict=True, reason="halfcar.covariance loses accuracy over long preview windows of the slow-active "
+                   "design (its window kernel e^{-A_c' s} grows like e^{32 t_p} at the paper's car): measured 5.8e-3 "
+                   "off at t_p = 0.6 s, and J < 0 at t_p = 1 s")
+def test_slow_active_design_cost_over_a_long_window(case):
+    """The known failure behind the 0.2 s limit of COST_CASES: sa_ic_la at the paper's car, v = 20 m/s, t_p = 0.6 s.
+    When halfcar.covariance is fixed this passes (strict xfail: the mark must go, and COST_CASES widen)."""
+    speed, tp = 20.0, 0.6
+    d = design("sa_ic_la", case, speed)
+    loop = handmade.independent_loop("sa_ic_la", asdict(case.vehicle), case.weights["slow_active"], case.road.alpha, speed)
+    closed = handmade.preview_cost(loop, tp, white_noise_intensity(case.road, speed))
+    assert lq_cost(case, speed, "independent", d, tp) == pytest.approx(closed, rel=COST_CASES[0][2], abs=0)
 
 
 def test_nominal_preview_cost_drops_measurably(case):

@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as sla
 
 import independent as ind
 
@@ -117,10 +118,10 @@ class HandLoop:
         D = self.design[2]
         tp = float(preview_time) if self.spec.look_ahead else 0.0
         terms = []
-        if tp > 0:
+        if tp > 0 and self.spec.wheelbase == "none":  # both noises over the same window: one expm per frequency
+            terms.append((self.P @ D, tp, (0, 1)))
+        elif tp > 0:
             terms.append((self.P @ D[:, 0], tp, 0))
-            if self.spec.wheelbase == "none":
-                terms.append((self.P @ D[:, 1], tp, 1))
         if self.spec.wheelbase == "exact":
             terms.append((self.P @ D[:, 1], tp + self.tau, 1))
         return terms
@@ -208,8 +209,10 @@ def response(loop: HandLoop, preview_time: float, omega, outputs=CRITERIA) -> np
     Acl, Ccl = A - B @ K1, C - Cu @ K1
     terms = loop.preview(preview_time)
     R = np.zeros((omega.size, n, nch), dtype=complex)
-    for H, T, c in terms:
-        R[:, :, c] += ind.preview_vector(loop.Ac_design, H, T, omega)[:, :, 0]
+    for H, T, channels in terms:
+        r = ind.preview_vector(loop.Ac_design, H, T, omega)
+        for j, c in enumerate(np.atleast_1d(channels)):
+            R[:, :, c] += r[:, :, j]
     Y = np.empty((omega.size, len(outputs), nch), dtype=complex)
     for i, w in enumerate(omega):
         rhs = D.astype(complex)
@@ -231,3 +234,37 @@ def slow_active_ad_row(p: dict) -> tuple[np.ndarray, np.ndarray]:
     cx[:16] = As[ind.XD] - d * As[ind.THD]
     cx[ind.XO1:ind.XO2 + 1] = Ds[ind.XD] - d * Ds[ind.THD]
     return cx, Bs[ind.XD] - d * Bs[ind.THD]
+
+
+LQ_OUTPUTS = ("FTD", "RTD", "FSD", "RSD", "HPA", "p1", "p2", "u1", "u2")
+
+
+def wide_band_lq_cost(loop: HandLoop, road: str, preview_time: float, alpha: float, sigma2: float, v: float, w,
+                      f_hz) -> float:
+    """independent.lq_cost of the loop's PSDs on the wide grid ``f_hz`` (Hz), plus the tail beyond it.
+
+    Above the grid every weighted signal falls off at least like 1/w^2 (the road filter's xo ~ 1/w reaches the
+    tyre deflections and, through K1, the inputs), so the tail of each PSD is taken as ``S(w_max) w_max``."""
+    S = psd(loop, road, preview_time, alpha, sigma2, v, f_hz, outputs=LQ_OUTPUTS)
+    w_max = 2.0 * np.pi * float(np.asarray(f_hz)[-1])
+    flat = {k: np.full(3, s[-1] * w_max) for k, s in S.items()}  # integrates to s[-1] w_max over [0, 1] rad/s
+    return ind.lq_cost(f_hz, S, weights_dict(w)) + ind.lq_cost(np.array([0.0, 0.5, 1.0]) / (2.0 * np.pi), flat,
+                                                               weights_dict(w))
+
+
+def preview_cost(loop: HandLoop, preview_time: float, intensity: float) -> float:
+    """The cost of eq 74 of look-ahead preview over t_p on the design road, in closed form.
+
+    For the design model driven by white noise of intensity W (no cross weight in u, R = rho_R I) and the preview law
+    of eq 78-83, the cost is the no-preview one less what the preview recovers:
+    ``J(t_p) = W tr(D'PD) - W tr(D'P X(t_p) P D)``, ``X(t_p) = int_0^t_p e^{A_c s} B R^-1 B' e^{A_c' s} ds``
+    (the standard result of LQ preview of white noise; e.g. Hac, Vehicle System Dynamics 21, 1992), with
+    ``X(t_p) = X_inf - e^{A_c t_p} X_inf e^{A_c' t_p}`` and ``A_c X_inf + X_inf A_c' + B R^-1 B' = 0`` (only decaying
+    exponentials). P, A_c, B, D from the loop (independent.py's design model)."""
+    _, B, D, _ = loop.design
+    Ac, P = loop.Ac_design, loop.P
+    M = B @ B.T / loop.rhoR
+    X_inf = sla.solve_continuous_lyapunov(Ac, -M)
+    E = sla.expm(Ac * float(preview_time))
+    X = X_inf - E @ X_inf @ E.T
+    return float(intensity * (np.trace(D.T @ P @ D) - np.trace(D.T @ P @ X @ P @ D)))
