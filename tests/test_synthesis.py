@@ -1,11 +1,14 @@
 """LQR synthesis: Riccati residuals, stability, weights, independent routes."""
 
+from dataclasses import asdict
+
 import numpy as np
 import pytest
 import scipy.linalg as sla
 
 from halfcar.readings import Readings
 import independent as ind
+from support import handmade
 from halfcar.synthesis import SynthesisError, design, designs_over_speeds, lqr
 from halfcar.systems import load_systems
 
@@ -94,10 +97,40 @@ def test_unstabilisable_problem_is_refused():
         lqr(A, B, np.eye(2), np.eye(1), np.zeros((2, 1)), context="toy")
 
 
-def test_readings_change_the_gains(case):
-    a = design("sa_ic", case, 20.0)
-    b = design("sa_ic", case.replace(readings=Readings(weighted_acceleration="a_d")), 20.0)
-    assert not np.allclose(a.K1, b.K1)
+# Worst disagreement of a gain column (max over both inputs, relative to the column's largest entry; the HPA filter
+# columns q1, q2 left out, see below): measured 6.5e-13 (sa_ic) and 6.4e-12 (sa_ic_cr) at the paper's car, at most
+# 3.9e-11 over 200 random cars (factors 0.6-1.4, 5-30 m/s). Bound 5e-11. The q columns are rounding: at most 3.7e-14 of
+# the largest gain measured; bound 1e-12.
+GAIN_TOLERANCE = 5e-11
+VANISHING_GAIN = 1e-12
+
+
+@pytest.mark.parametrize("sid", ["sa_ic", "sa_ic_cr"])
+def test_weighting_raw_a_d_gives_the_hand_typed_a_d_design(case, sid):
+    """Readings(weighted_acceleration="a_d"): the gains equal independent.py's LQR on its hand-typed slow-active model
+    with rho1 on the raw a_d = x'' - d theta'' (the heave and pitch rows of eqs 12-13; no direct u term for this car)
+    instead of the HPA, K1's columns moved onto independent.py's state order by name. The HPA filter then enters
+    neither the cost nor the plant, so its gains vanish; and the HPA design differs from the a_d one by far more than
+    the tolerance, so the comparison tells the readings apart."""
+    c = case.replace(readings=Readings(weighted_acceleration="a_d"))
+    ours = design(sid, c, 20.0)
+    p, w = asdict(c.vehicle), handmade.weights_dict(c.weights["slow_active"])
+    loop = handmade.models(sid, p, c.road.alpha, 20.0)
+    A, B, _, rows = loop.design
+    cx, cu = handmade.slow_active_ad_row(p)
+    assert not np.any(cu)
+    rows_ad = dict(rows, HPA=np.concatenate([cx, np.zeros(len(rows["HPA"]) - cx.size)]))  # rho1 weights this row
+    theirs, _ = ind.lqr_design(A, B, rows_ad, w)
+    hpa, _ = ind.lqr_design(A, B, rows, w)
+    K1 = ours.K1[:, handmade.reorder(ours.model.states, loop.names)]
+    q = np.isin(loop.names, ["q1", "q2"])
+
+    def column_error(a, b):
+        return (np.abs(a - b).max(axis=0) / np.abs(b).max(axis=0))[~q].max()
+
+    assert column_error(K1, theirs) < GAIN_TOLERANCE
+    assert np.abs(K1[:, q]).max() < VANISHING_GAIN * np.abs(theirs).max()
+    assert column_error(hpa, theirs) > 1e6 * GAIN_TOLERANCE
 
 
 def test_exact_delay_design_is_the_ic_design(designs):
