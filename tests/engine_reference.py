@@ -2,10 +2,21 @@
 
 ``naive_response`` evaluates eq 83 literally, one frequency at a time (solve and
 ``expm`` on the shifted matrix per channel window); ``control_response``
-assembles the same from python-control frequency responses.
+assembles the same from python-control frequency responses. Both take the
+package's own loop matrices (``halfcar.psd.system_loop``: ``A``, ``D``, ``C``, the
+kernel, ``H``, ``G``, ``C_r``), so they check the frequency arithmetic only.
+
+``handmade_response`` does not: it assembles the closed loop from
+``tests/independent.py``'s hand-typed models (through ``tests/support/handmade.py``)
+with only the package design's ``K1`` and ``P`` taken over, reordered onto the
+hand-typed state order by name, so it checks the closed-loop assembly too
+(``A - B K1``, ``C - C_u K1``, the kernel ``(A_d - B_d K1)'``, ``H = P D_c``,
+``G = B K2``, ``C_r = C_u K2``, the preview windows, the truth model's channels).
 """
 
 from __future__ import annotations
+
+from dataclasses import asdict
 
 import numpy as np
 import scipy.linalg as sla
@@ -56,6 +67,21 @@ def control_response(loop, omega: np.ndarray) -> np.ndarray:
             FH = np.exp(1j * omega * T) * fresp(-K, E @ H, np.eye(nk), np.zeros((nk, 1))) - fresp(-K, H, np.eye(nk), np.zeros((nk, 1)))
             Y[:, c:c + 1] -= np.matmul(TG.transpose(2, 0, 1), FH.transpose(2, 0, 1)).transpose(1, 2, 0)
     return np.ascontiguousarray(Y.transpose(2, 0, 1))
+
+
+def handmade_response(system_id: str, case, speed: float, design, preview_time: float, omega: np.ndarray,
+                      outputs: tuple[str, ...]) -> np.ndarray:
+    """``Y[f, output, channel]`` of ``system_id`` (``design``: the package's, ``None`` for the passive car) per unit
+    white noise on (xi_f, xi_r), from the hand-typed models with the design's ``K1`` and ``P`` moved on by state name
+    (:func:`support.handmade.response`; SI units, HPA in m/s^2)."""
+    from support import handmade  # here, not at the top: the benchmarks import this module and need none of it
+
+    p = asdict(case.vehicle)
+    if design is None:
+        loop = handmade.models(system_id, p, case.road.alpha, speed)
+    else:
+        loop = handmade.package_loop(system_id, p, case.road.alpha, speed, design)
+    return handmade.response(loop, preview_time, omega, outputs)
 
 
 def max_relative_difference(Y: np.ndarray, reference: np.ndarray) -> float:

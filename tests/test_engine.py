@@ -1,10 +1,25 @@
-"""The frequency engine (halfcar.frequency.ClosedLoop.response).
+"""The frequency engine (halfcar.engine.ClosedLoop.response) and the closed loop it is given.
 
-Three independent checks of eq 83 in closed form: the eigendecomposition path
-against the Hessenberg-solve path on the whole grid, both against eq 83
-evaluated literally at single frequencies (solve + expm, the reference of the
-benchmark in halfcar.bench), and the closed-form preview term against
-numerical quadrature of its integral.
+What each check covers:
+
+* ``test_engine_matches_the_hand_assembled_loop``: the closed-loop assembly
+  (``halfcar.psd.system_loop`` / ``halfcar.engine.closed_loop``: truth model,
+  ``A - B K1``, output rows, preview kernel, ``H = P D_c``, ``G = B K2``,
+  ``C_r``, windows) and the engine together, against the loop rebuilt from
+  ``tests/independent.py``'s hand-typed models with only the design's ``K1``
+  and ``P`` taken over by state name (``engine_reference.handmade_response``),
+  for every system of both plant families and every preview kind, outputs
+  including the integrals and the inputs;
+* ``test_eig_path_matches_hessenberg_solve``: the engine's two routes against
+  each other on the whole grid;
+* ``test_engine_matches_eq83_per_frequency`` and ``..._other_preview_times``:
+  the engine against eq 83 evaluated literally at single frequencies (solve +
+  expm, the reference of the benchmark in tests/bench.py) on the package's own
+  loop matrices, so the frequency arithmetic only;
+* ``test_closed_form_preview_matches_quadrature``: the closed-form preview term
+  against numerical quadrature of its integral;
+* ``test_engine_matches_python_control``: the same arithmetic through
+  python-control's frequency responses.
 """
 
 from __future__ import annotations
@@ -14,7 +29,7 @@ import pytest
 import scipy.linalg as sla
 from scipy.integrate import simpson
 
-from engine_reference import control_response, max_relative_difference, naive_response
+from engine_reference import control_response, handmade_response, max_relative_difference, naive_response
 from halfcar.psd import system_loop
 from halfcar.synthesis import design
 from halfcar.systems import load_systems
@@ -26,6 +41,13 @@ QUADRATURE_TOLERANCE = 1e-8  # the quadrature's own error is far smaller
 SYSTEMS = load_systems()
 # Every system with a previewed channel: look-ahead, or the exact-delay wheelbase preview (listed, not derived from the code under test).
 PREVIEWING = ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la", "sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"]
+HAND_MADE = ["passive", "sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"] + PREVIEWING  # every system tests/independent.py models
+# Worst per-output disagreement with the hand-assembled loop (max over frequencies and channels of |Y - Y_hand|,
+# relative to the output's largest |Y_hand|), either engine route, on the 16 frequencies of the test: measured 3.9e-12
+# at the paper's car (sa_ic_crx; 6e-13 to 3e-12 for the others). Bound 2e-11, 5 times that. (Over 60 random cars,
+# factors 0.6-1.4, 5-30 m/s, t_p 0.01-0.8 s, it reaches 4.6e-11: the bound is for the paper's car.)
+HAND_TOLERANCE = 2e-11
+HAND_OUTPUTS = ("FTD", "RTD", "FSD", "RSD", "HPA", "p1", "p2", "u1", "u2")  # the integrals and inputs test C - C_u K1, C_r
 
 
 def make_loop(system_id, case, speed=SPEED, preview_time=PREVIEW_TIME):
@@ -54,6 +76,25 @@ def test_every_previewing_loop_has_its_windows(loops, case):
         if s.wheelbase == "exact":
             assert loop.windows[1] == pytest.approx(tau + (PREVIEW_TIME if s.look_ahead else 0.0))
         assert np.all(np.linalg.eigvals(loop.A).real < 0), f"{sid}: closed loop not stable"
+
+
+def per_output_difference(Y: np.ndarray, reference: np.ndarray) -> float:
+    """``max_o max |Y_o - reference_o| / max |reference_o|`` over frequencies and channels: each output on its own scale."""
+    return float(np.max(np.abs(Y - reference).max(axis=(0, 2)) / np.abs(reference).max(axis=(0, 2))))
+
+
+@pytest.mark.parametrize("system_id", HAND_MADE)
+def test_engine_matches_the_hand_assembled_loop(case, omega, system_id):
+    """The package's loop (system_loop) and response against the loop assembled from the hand-typed models."""
+    system = SYSTEMS[system_id]
+    d = design(system, case, SPEED) if system.controlled else None
+    outputs = HAND_OUTPUTS if system.controlled else HAND_OUTPUTS[:5]
+    loop = system_loop(case, SPEED, d, PREVIEW_TIME, outputs)
+    freqs = omega[::250]
+    reference = handmade_response(system_id, case, SPEED, d, PREVIEW_TIME, freqs, outputs)
+    assert np.abs(reference).max(axis=(0, 2)).min() > 0
+    for method in ("eig", "solve"):
+        assert per_output_difference(loop.response(freqs, method), reference) <= HAND_TOLERANCE, method
 
 
 @pytest.mark.parametrize("system_id", list(SYSTEMS))
