@@ -61,7 +61,10 @@ def test_monte_carlo_intervals_hold_the_frequency_values(built_project):
 
 
 def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):
-    """exact_preview_v20.csv, fully active family, against tests/independent.py's exact-preview law: within 1 %."""
+    """exact_preview_v20.csv, fully active family (exact road), against tests/independent.py's exact-preview law
+    (its own design and preview, 2000 points over 0.1-30 Hz against the pipeline's 4000): each RMS to 1e-6 relative.
+    Measured: about 1e-10 between the computations (halfcar.evaluation.evaluate against independent.exact_preview_rms)
+    and at most 4e-10 from the table, whose 10 significant digits (FLOAT_FORMAT) round by up to 5e-10."""
     root = built_project
     car = yaml.safe_load((root / "data/paper/vehicle.yaml").read_text())
     road = yaml.safe_load((root / "data/paper/road.yaml").read_text())
