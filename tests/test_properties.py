@@ -98,7 +98,7 @@ RMS_TOLERANCE = 5e-11
 
 
 @pytest.mark.parametrize("sid", HAND_MADE)
-@settings(SETTINGS, max_examples=4)  # 4 per system, 52 in all: about 9 s
+@settings(SETTINGS, max_examples=4)  # 4 per system, 52 in all: about 6 s
 @given(car=vehicles, speed=speeds, preview_time=st.floats(0.01, 0.5), mode=st.sampled_from(["paper", "pade", "exact"]))
 def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_time, sid, mode):
     """Band RMS (0.1-30 Hz) of ``evaluate`` against tests/independent.py on the same car, speed and grid: the

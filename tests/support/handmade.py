@@ -3,7 +3,7 @@
 Nothing here imports halfcar: the models are independent.py's hand-typed
 matrices, the system ids are parsed here (``passive``, ``{sa,fa}_ic[_cr|_crx][_la]``),
 and the package's state names of independent.py's state order are typed here
-too (``STATE_NAMES``), so a package design's gains can be moved onto the
+too (:func:`state_names`), so a package design's gains can be moved onto the
 hand-typed model by name (:func:`package_loop`) and a swapped or misnamed state
 shows up as a disagreement.
 
@@ -19,7 +19,10 @@ Two ways to get the gains of a loop:
 Either loop gives PSDs through ``independent.closed_loop_psd`` (:func:`psd`) or
 the complex response per unit noise on each channel (:func:`response`), with
 the preview vector of eq 83 from ``independent.preview_vector`` (Van Loan
-``expm`` per frequency).
+``expm`` per frequency). Also here: the raw a_d row of the slow-active car
+(:func:`slow_active_ad_row`), and the cost of eq 74 with look-ahead preview,
+from the wide-band PSDs (:func:`wide_band_lq_cost`) and in closed form
+(:func:`preview_cost`).
 """
 
 from __future__ import annotations
