@@ -67,17 +67,38 @@ def test_pade_designs_converge_to_the_exact_delay_design(case, systems):
             assert pade[c].iloc[-1] == pytest.approx(exact[c], rel=0.02), (base, c)
 
 
-def test_slow_active_actuators_draw_less_than_fully_active_ones(case, designs):
-    sa = sum(r["power_abs_mean_W"] for r in actuator_cost(case, SPEED, designs["sa_ic"]))
-    fa = sum(r["power_abs_mean_W"] for r in actuator_cost(case, SPEED, designs["fa_ic"]))
-    assert 0 < sa < fa
+def test_the_actuators_power_ratio_by_a_second_route(case, designs):
+    """The report's slow-active against fully active power ratio (mean |P|, both actuators), from the covariance,
+    equals the cross-spectrum route's (the same closed loop integrated on a wide grid): measured 2e-7 apart."""
+    wide = case.replace(omega=frequency_grid((1e-4, 1e4), 30000))
+    ratio = {}
+    for route, fn, c in (("covariance", actuator_cost, case), ("spectra", spectral_actuator_cost, wide)):
+        sa = sum(r["power_abs_mean_W"] for r in fn(c, SPEED, designs["sa_ic"]))
+        fa = sum(r["power_abs_mean_W"] for r in fn(c, SPEED, designs["fa_ic"]))
+        ratio[route] = sa / fa
+    assert ratio["covariance"] == pytest.approx(ratio["spectra"], rel=1e-5)
 
 
 def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs):
-    """The replication's finding, reversed by the exact delay: FA+IC+Cr+LA loses RTD on the exact road, Crx+LA does not."""
+    """The replication's finding, reversed by the exact delay: FA+IC+Cr+LA loses RTD on the exact road, Crx+LA does
+    not. Both RMS against the hand-typed implementation (tests/independent.py: its exact-preview law, and its Padé
+    design on the exact road), so the finding rests on two codes."""
+    from dataclasses import asdict
+
+    import independent as ind
+    from support import handmade
+
     cr = evaluate("fa_ic_cr_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_cr_la"])["exact"].rms
     crx = evaluate("fa_ic_crx_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
-    assert crx["RTD"] < 0.7 * cr["RTD"] and crx["HPA"] < cr["HPA"]
+    car, w = asdict(case.vehicle), case.weights["fully_active"]
+    theirs_crx = ind.exact_preview_rms(car, asdict(w), case.road.alpha, case.road.sigma2, SPEED, 0.2)
+    loop = handmade.independent_loop("fa_ic_cr_la", car, w, case.road.alpha, SPEED)
+    f = np.geomspace(0.1, 30.0, 4000)
+    theirs_cr = ind.rms(f, handmade.psd(loop, "exact", 0.2, case.road.alpha, case.road.sigma2, SPEED, f))
+    for c in ("RTD", "HPA"):
+        assert crx[c] == pytest.approx(theirs_crx[c], rel=1e-6) and cr[c] == pytest.approx(theirs_cr[c], rel=1e-6), c
+    passive = evaluate("passive", case, SPEED, modes=("exact",))["exact"].rms
+    assert cr["RTD"] > passive["RTD"] > crx["RTD"]  # the Padé model makes the rear tyre worse than passive; the exact delay better
 
 
 # ----------------------------------------------------------------------------- the time-domain Monte Carlo

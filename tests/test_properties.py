@@ -19,9 +19,9 @@ actuator filter), and the invariants below must hold for every such car:
   checked against its closed form ``W tr(D' P D)`` and ``J(t_p)`` against the
   closed form of LQ preview on the hand-typed design, itself checked at the
   paper's car against independent.py's wide-band PSD route, so that the
-  monotonicity is not tested on a wrong ``J``. The slow-active window stops at
-  0.2 s: beyond it the covariance route loses accuracy (a strict xfail records
-  it).
+  monotonicity is not tested on a wrong ``J``. Windows up to 0.6 s (the
+  slow-active one found the covariance route's old loss of accuracy over long
+  windows).
 """
 
 from __future__ import annotations
@@ -127,7 +127,10 @@ def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_ti
 # rounding grows like e^{|lambda_min(A_c)| t_p} (about e^{32 t_p} at the paper's car). Past t_p = 0.2 s it grows fast
 # (6e-5 at 0.25 s on corner cars, J negative on some cars at 0.6 s), so the slow-active window stops at 0.2 s here and
 # test_slow_active_design_cost_over_a_long_window records the failure.
-COST_CASES = [("sa_ic_la", 0.2, 2e-6), ("fa_ic_la", 0.6, 1e-10)]
+# Measured worst disagreement (cars within +-30 %, 10 and 25 m/s, t_p 0.2 and 0.6 s): sa 5e-12, fa 1e-12. The
+# covariance route integrates each preview window with decaying exponentials only; before, the slow-active one
+# lost 5.8e-3 at t_p = 0.6 s.
+COST_CASES = [("sa_ic_la", 0.6, 5e-11), ("fa_ic_la", 0.6, 5e-11)]
 
 
 @pytest.mark.parametrize("sid,longest,tolerance", COST_CASES)
@@ -175,13 +178,15 @@ def test_design_cost_with_preview_agrees_with_the_wide_band_psd(case, sid):
     assert closed == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
 
 
-@pytest.mark.xfail(strict=True, reason="halfcar.covariance loses accuracy over long preview windows of the slow-active "
-                   "design (its window kernel e^{-A_c' s} grows like e^{32 t_p} at the paper's car): measured 5.8e-3 "
-                   "off at t_p = 0.6 s, and J < 0 at t_p = 1 s")
 def test_slow_active_design_cost_over_a_long_window(case):
-    """The known failure behind the 0.2 s limit of COST_CASES: sa_ic_la at the paper's car, v = 20 m/s, t_p = 0.6 s.
-    When halfcar.covariance is fixed this passes (strict xfail: the mark must go, and COST_CASES widen)."""
-    speed, tp = 20.0, 0.6
+    """The case that found the covariance route's loss of accuracy over long windows (5.8e-3 off, and J < 0 at
+    t_p = 1 s): sa_ic_la at the paper's car, v = 20 m/s, t_p = 0.6 and 1.0 s, against the closed form."""
+    for tp in (0.6, 1.0):
+        check_long_window(case, tp)
+
+
+def check_long_window(case, tp):
+    speed = 20.0
     d = design("sa_ic_la", case, speed)
     loop = handmade.independent_loop("sa_ic_la", asdict(case.vehicle), case.weights["slow_active"], case.road.alpha, speed)
     closed = handmade.preview_cost(loop, tp, white_noise_intensity(case.road, speed))

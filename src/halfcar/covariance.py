@@ -65,45 +65,68 @@ def gramian(M: np.ndarray, v: np.ndarray, length: float) -> np.ndarray:
     return 0.5 * (gram + gram.T)
 
 
+def cross_gramian(K: np.ndarray, g: np.ndarray, A: np.ndarray, y: np.ndarray, length: float) -> np.ndarray:
+    """``int_0^length e^{A s} y g' e^{K' (length - s)} ds``: the cross term of a decaying forward and a decaying backward
+    exponential, from Van Loan's block ``expm([[K, g y'], [0, A']] length)`` (both blocks stable, nothing grows)."""
+    nk, n = K.shape[0], A.shape[0]
+    big = np.zeros((nk + n, nk + n))
+    big[:nk, :nk] = K
+    big[:nk, nk:] = np.outer(g, y)
+    big[nk:, nk:] = A.T
+    return sla.expm(big * length)[:nk, nk:].T
+
+
 def source_covariance(A: np.ndarray, G: np.ndarray | None, K: np.ndarray | None,
                       pieces: list[Piece]) -> np.ndarray:
-    """``int k k'`` of one white-noise source feeding ``pieces``, as the covariance of ``z = [x; r]``."""
+    """``int k k'`` of one white-noise source feeding ``pieces``, as the covariance of ``z = [x; r]``.
+
+    Between two breakpoints (a window opening, an arrival) the kernel is, with ``X`` solving ``A X + X K = G``
+    (``A`` stable and ``-K`` anti-stable, so it exists),
+
+        x(s) = X w(s) + e^{A (s - a)} y,    r(s) = w(s),    w(s) = sum_j e^{K (shift_j - s)} h_j
+
+    over the open windows: ``w`` decays backwards from each arrival and the rest forwards from the interval's start,
+    so only decaying exponentials are ever evaluated. (Carrying ``r`` forwards as ``e^{-K s}`` instead amplifies
+    the rounding of its fast components like ``e^{|lambda| T}`` over a window of ``T`` seconds.)
+    """
     n = A.shape[0]
     nk = 0 if K is None else K.shape[0]
     dim = n + nk
-    window = np.zeros((dim, dim))
-    window[:n, :n] = A
-    if nk:
-        window[:n, n:] = -G
-        window[n:, n:] = -K
-    after = np.zeros((dim, dim))
-    after[:n, :n] = A
-    starts = sorted({p.shift - p.T for p in pieces if p.T > 0} | {p.shift for p in pieces})
-    state = [np.zeros(dim) for _ in pieces]
-    phase = ["off"] * len(pieces)
+    X = sla.solve_sylvester(A, K, G) if nk else np.zeros((n, 0))
+    lift_x = np.vstack([np.eye(n), np.zeros((nk, n))])  # x-part of z
+    lift_w = np.vstack([X, np.eye(nk)]) if nk else np.zeros((dim, 0))  # (x, r) driven by w
+    points: list[float] = []
+    for t in sorted([p.shift - p.T for p in pieces if p.T > 0] + [p.shift for p in pieces]):
+        if not points or not np.isclose(t, points[-1]):  # tau - (t_p + tau) and -t_p are one instant
+            points.append(t)
+    x = np.zeros(n)
+    open_windows: list[Piece] = []
     total = np.zeros((dim, dim))
-    for i, sigma in enumerate(starts):
-        for j, p in enumerate(pieces):
-            if p.T > 0 and np.isclose(sigma, p.shift - p.T):
-                state[j][n:] = sla.expm(K * p.T) @ p.h
-                phase[j] = "window"
-            if np.isclose(sigma, p.shift):
-                state[j][:n] += p.d
-                state[j][n:] = 0.0
-                phase[j] = "after"
-        if i == len(starts) - 1:
+    for i, a in enumerate(points):
+        for p in pieces:
+            if p.T > 0 and np.isclose(a, p.shift - p.T):
+                open_windows.append(p)
+            if np.isclose(a, p.shift):
+                open_windows = [q for q in open_windows if q is not p]
+                x = x + p.d
+        if i == len(points) - 1:
             break
-        length = starts[i + 1] - sigma
-        active = [j for j in range(len(pieces)) if phase[j] != "off"]
-        M = sla.block_diag(*[window if phase[j] == "window" else after for j in active])
-        v = np.concatenate([state[j] for j in active])
-        S = np.hstack([np.eye(dim)] * len(active))  # z is the sum over the pieces
-        total += S @ gramian(M, v, length) @ S.T
-        v = sla.expm(M * length) @ v
-        for k, j in enumerate(active):
-            state[j] = v[k * dim:(k + 1) * dim]
-    x_last = sum(s[:n] for s in state)
-    total[:n, :n] += sla.solve_continuous_lyapunov(A, -np.outer(x_last, x_last))
+        b = points[i + 1]
+        length = b - a
+        if open_windows:
+            w_a = sum(sla.expm(K * (p.shift - a)) @ p.h for p in open_windows)
+            g = sum(sla.expm(K * (p.shift - b)) @ p.h for p in open_windows)
+            y = x - X @ w_a
+            forward = gramian(A, y, length)
+            backward = gramian(K, g, length)
+            cross = cross_gramian(K, g, A, y, length)  # int e^{A s} y g' e^{K'(L - s)} ds
+            total += lift_x @ forward @ lift_x.T + lift_w @ backward @ lift_w.T
+            total += lift_x @ cross @ lift_w.T + lift_w @ cross.T @ lift_x.T
+            x = X @ g + sla.expm(A * length) @ y
+        else:
+            total += lift_x @ gramian(A, x, length) @ lift_x.T
+            x = sla.expm(A * length) @ x
+    total[:n, :n] += sla.solve_continuous_lyapunov(A, -np.outer(x, x))
     return 0.5 * (total + total.T)
 
 
