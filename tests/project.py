@@ -12,6 +12,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 # What a pipeline run needs: the workflow, the data, the templates, the code the rules list as inputs.
 PROJECT_ENTRIES = ("Snakefile", "workflow", "data/paper", "data/standards", "data/studies", "report/templates", "report/benchmarks",
+                   "report/snapshots",
                    "figures/.gitkeep", "pyproject.toml", "src")
 OUTPUTS = ("data/derived", ".snakemake", "report/tables", "report/report.md", "report/report.tex", "report/report.pdf",
            "report/provenance.json", "report/build", "report/runs", "report/studies")
