@@ -395,7 +395,8 @@ def study_fractions(data, systems, params):
                 continue
             yy = sub.claim.map(y) + offsets[mode]
             f = 100.0 * sub.fraction
-            err = [f - 100.0 * sub.ci_low, 100.0 * sub.ci_high - f] if "ci_low" in sub else None
+            # the interval holds the share; clipped at zero where rounding puts an end a hair inside it
+            err = [np.maximum(f - 100.0 * sub.ci_low, 0.0), np.maximum(100.0 * sub.ci_high - f, 0.0)] if "ci_low" in sub else None
             ax.errorbar(f, yy, xerr=err, fmt=marker, ms=2.6, color=colour, elinewidth=0.7, capsize=1.2, lw=0,
                         label=MODE_TITLES.get(mode, "no road mode"))
         ax.set_yticks(range(len(shown)), shown, fontsize=6)
