@@ -56,7 +56,9 @@ class Context:
 def changes(ctx: Context, df) -> str:
     """'SA+IC: HPA +2.1 %, RSD -0.3 %; ...' for the criteria that move by 0.05 % or more."""
     def change(c, pct):
-        return f"{c} x{1 + pct / 100:.3g}" if pct >= 1000 else f"{c} {pct:+.1f} %"  # a factor reads better past +1000 %
+        factor = f"{1 + pct / 100:.3g}".replace("e+0", "e+").split("e+")  # a factor reads better past +1000 %
+        shown = factor[0] + (f" \\times 10^{{{factor[1]}}}" if len(factor) > 1 else "")
+        return f"{c} $\\times {shown}$" if pct >= 1000 else f"{c} {pct:+.1f} %"
 
     parts = []
     for r in df.itertuples(index=False):
@@ -176,7 +178,7 @@ def _evaluation_roads(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 
 @effect("bump_start")
 def _bump_start(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
-    return (f"t_b1 = L_b1 / v = {ctx.bump.Lb1 / ctx.bump_speed:.3g} s against t_p = {ctx.bump_preview_time:g} s; "
+    return (f"$t_{{b1}} = L_{{b1}}/v$ = {ctx.bump.Lb1 / ctx.bump_speed:.3g} s against $t_p$ = {ctx.bump_preview_time:g} s; "
             f"the rear wheel meets the bump {ctx.case.vehicle.delay(ctx.bump_speed):.3g} s after the front.")
 
 

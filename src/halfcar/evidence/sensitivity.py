@@ -57,7 +57,7 @@ def passive_hpa(case: Case, speed: float, road: str = "exact", filt: Mapping[str
 
 
 def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: float) -> pd.DataFrame:
-    """Passive HPA (g) under every reading tried for the Table 5 gap (``paper_value``, g), with the largest error
+    """Passive HPA (g) under every reading tried for the Table 5 gap (the readings in the report's markup, $...$ mathematics) (``paper_value``, g), with the largest error
     of the other criteria; ``paper_pitch_wn`` (rad/s, Table 4) sets the pitch inertia tried."""
     rows = []
     base_others = spectra(case, speed, "exact").rms
@@ -75,27 +75,27 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     I = matching_pitch_inertia(case, paper_pitch_wn)
     if np.isfinite(I):  # another car may have no such inertia in range: the row is left out (the register says so)
         inertia = case.replace(vehicle=case.vehicle.replace(I=I))
-        add("pitch inertia", f"I = {I:.0f} kg m^2 (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
+        add("pitch inertia", f"$I$ = {I:.0f} kg m$^2$ (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
             f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia, speed, "exact").rms)
-    add("wheelbase in the delay", "L = 2.0 m in tau = L / v", passive_hpa(case, speed, tau=2.0 / speed))
+    add("wheelbase in the delay", "$L$ = 2.0 m in $\\tau = L/v$", passive_hpa(case, speed, tau=2.0 / speed))
     for step in (0.1, 0.25, 0.5):
         grid = 2.0 * np.pi * np.arange(case.band_hz[0], case.band_hz[1] + step / 2, step)
         add("integration grid", f"linear grid, {step:g} Hz steps, trapezoid", passive_hpa(case, speed, linear_grid=grid))
     swapped = dict(HPA_FILTER, h1=HPA_FILTER["h2"], h2=HPA_FILTER["h1"])
-    add("eq 58 filter", "h_q entries swapped (50, 500)", passive_hpa(case, speed, filt=swapped))
+    add("eq 58 filter", "$h_q$ entries swapped (50, 500)", passive_hpa(case, speed, filt=swapped))
     k = 2.0 * np.pi
     hz = {"a21": k * k * HPA_FILTER["a21"], "a22": k * HPA_FILTER["a22"], "h1": k * k * HPA_FILTER["h1"], "h2": k * HPA_FILTER["h2"]}
-    add("eq 58 filter", "filter coefficients read in Hz (s = j 2 pi f -> j f)", passive_hpa(case, speed, filt=hz))
+    add("eq 58 filter", "filter coefficients read in Hz ($s = 2\\pi j f$ read as $j f$)", passive_hpa(case, speed, filt=hz))
     d = matching_seat_distance(case, speed, paper_value)
     if np.isfinite(d):  # on another road or car no seat distance in range may match: the row is left out
-        add("seat distance", f"d = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
+        add("seat distance", f"$d$ = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
             passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
     return pd.DataFrame(rows)
 
 
 def seat_road_text(side: str, road: str, filtered: bool) -> str:
     """The words of one seat-and-road reading of the HPA gap (the register looks rows up by them)."""
-    return f"{reading_text('driver_side', side)}, {road}, {'eq 58 filter' if filtered else 'unfiltered a_d'}"
+    return f"{reading_text('driver_side', side)}, {road}, {'eq 58 filter' if filtered else 'unfiltered $a_d$'}"
 
 
 def matching_pitch_inertia(case: Case, paper_wn: float) -> float:

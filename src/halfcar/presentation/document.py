@@ -200,8 +200,13 @@ def plain(text: str) -> str:
     return INLINE.sub(strip, text)
 
 
+QUOTED = re.compile(r'"([^"]*)"')
+
+
 def inline_tex(text: str) -> str:
-    """Inline markup as LaTeX: math kept, code in typewriter, emphasis and bold, links to labels or URLs."""
+    """Inline markup as LaTeX: math kept, code in typewriter, emphasis and bold, links to labels or URLs, "quotes"
+    as LaTeX quotes."""
+    text = QUOTED.sub(lambda m: "\u201c" + m.group(1) + "\u201d", text)
     out, pos = [], 0
     for m in INLINE.finditer(text):
         out.append(tex_escape(text[pos:m.start()]))

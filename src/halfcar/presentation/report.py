@@ -52,7 +52,7 @@ def pct(x: Any, decimals: int = 1, sign: bool = True) -> str:
     x = float(x)
     if not np.isfinite(x):
         return "–"
-    return f"{x:{'+' if sign else ''}.{decimals}f} %"
+    return f"{x:{'+' if sign else ''}.{decimals}f}\u00a0%"  # a no-break space: the number keeps its unit
 
 
 def caption_text(path: str | Path) -> str:
@@ -418,7 +418,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
         "explained": explained_claims(t["diagnosis"], label_text) if "diagnosis" in t else [],
         "readings_snapshot": readings_snapshot["text"] if readings_snapshot else "",
         "joint": joint_table(joint) if joint is not None else None, "joint_both": joint_both,
-        "rho_in_use": sig(extras["rho_in_use"], 3) if extras.get("rho_in_use") is not None else "",
+        "rho_in_use": f"{extras['rho_in_use']:g}" if extras.get("rho_in_use") is not None else "",
+        "unexplained": [{**u, "modes": ", ".join(MODE_WORDS[m] for m in u["modes"].split())} for u in (diag or {}).get("unexplained", [])],
         "exact_preview": exact_preview_table(ep, label),
         "pade": pade_summary(t["pade_order"], label),
         "mc": mc, "actuators": actuator_summary(t["actuator_cost"], sa_ic, fa_ic, label),

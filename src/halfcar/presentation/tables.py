@@ -10,7 +10,7 @@ import pandas as pd
 
 TEX_ESCAPES = {"&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{", "}": r"\}",
                "~": r"\textasciitilde{}", "^": r"\textasciicircum{}", "\\": r"\textbackslash{}", "<": r"\textless{}",
-               ">": r"\textgreater{}"}
+               ">": r"\textgreater{}", "\u00a0": "~", "\u201c": "``", "\u201d": "''"}
 TEX_RE = re.compile("|".join(re.escape(k) for k in sorted(TEX_ESCAPES, key=len, reverse=True)))
 
 
