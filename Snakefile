@@ -57,7 +57,7 @@ except InputError as _exc:
 rule all:
     default_target: True
     message:
-        f"done: {LAYOUT.report}/report.md"
+        f"done: {PLAN.path('report_md')}"
     input:
         PLAN.all_figures(),
         REPORT_TABLES.values(),

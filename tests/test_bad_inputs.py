@@ -34,6 +34,7 @@ from halfcar.readings import Readings
 from halfcar.simulate import StepError, bump_response, check_step
 from halfcar.synthesis import SynthesisError, design, lqr
 from halfcar.systems import parse_table
+from halfcar.presentation.styles import UNSTYLED, Style, parse_styles, style
 
 from conftest import DATA, ROOT, copy_project, snakemake
 
@@ -430,7 +431,7 @@ SYSTEM_ROWS = yaml.safe_load((ROOT / "src/halfcar/systems.yaml").read_text())
     ({"wheelbase": "sinc"}, "row 2 (sa_ic).wheelbase", "sinc"),
     ({"id": "passive"}, "row 2 (passive).id", "passive"),
     ({"look_ahead": "yes"}, "row 2 (sa_ic).look_ahead", "yes"),
-    ({"colour": "blue"}, "row 2 (sa_ic).colour", "blue"),
+    ({"colour": "#1f77b4"}, "row 2 (sa_ic).colour", "#1f77b4"),  # how a system looks is not the science's
     ({"pade_order": 3}, "row 2 (sa_ic).pade_order", 3),
     ({"preview": True}, "row 2 (sa_ic).preview", True),
 ])
@@ -440,6 +441,27 @@ def test_a_bad_systems_row_names_the_file_the_row_and_the_key(change, key, value
     with pytest.raises(InputError) as info:
         parse_table(rows, "systems.yaml")
     assert info.value.source == "systems.yaml" and info.value.key == key and info.value.value == value
+
+
+STYLE_ROWS = yaml.safe_load((ROOT / "src/halfcar/presentation/styles.yaml").read_text())
+
+
+@pytest.mark.parametrize("change,key,value", [
+    ({"colour": "blue"}, "row 2 (sa_ic).colour", "blue"),
+    ({"linestyle": "~"}, "row 2 (sa_ic).linestyle", "~"),
+    ({"width": 2}, "row 2 (sa_ic).width", 2),
+])
+def test_a_bad_style_row_names_the_file_the_row_and_the_key(change, key, value):
+    rows = copy.deepcopy(STYLE_ROWS)
+    rows[1].update(change)
+    with pytest.raises(InputError) as info:
+        parse_styles(rows, "styles.yaml")
+    assert info.value.source == "styles.yaml" and info.value.key == key and info.value.value == value
+
+
+def test_a_system_without_a_style_is_drawn_grey_and_dashed():
+    assert style("no_such_system") == UNSTYLED == Style("#7f7f7f", "--")
+    assert style("sa_ic") == Style("#1f77b4", "--")
 
 
 @pytest.mark.workflow

@@ -162,7 +162,8 @@ def test_fig5_statements_are_tested_over_every_pair(built_project, ledger, cid, 
     """Recompute over every SA/FA pair of Fig 5 (matched by preview configuration) from rms_v20.csv."""
     rms = pd.read_csv(built_project / "report/tables/rms_v20.csv").set_index(["system", "mode"])
     systems = load_systems()
-    fig5 = [s for s in systems.values() if "fig5" in s.figures]
+    rows = yaml.safe_load((built_project / "workflow/figures.yaml").read_text())
+    fig5 = [systems[sid] for sid in next(r for r in rows if r["id"] == "fig5")["systems"]]
     pairs = [(sa.id, fa.id) for sa in fig5 if sa.plant == "slow_active" for fa in fig5
              if fa.plant == "fully_active" and (fa.wheelbase, fa.look_ahead) == (sa.wheelbase, sa.look_ahead)]
     assert len(pairs) == 3

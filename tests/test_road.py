@@ -180,7 +180,7 @@ def test_the_road_figure_is_drawn_in_named_runs_only(road):
     assert "fig_road_psd" not in [f.file for f in Plan(config, figures).figures]
     named = Plan({**config, "run": "rough"}, figures)
     row = named.figure_by_file("fig_road_psd")
-    assert named.data("road_psd", row) == ["data/derived/runs/rough/spectra/road_psd.csv"]
+    assert named.figure_inputs("fig_road_psd")["road_psd"] == ["data/derived/runs/rough/spectra/road_psd.csv"]
     data = {"road_psd": road_psd_table(road, 20.0, frequency_grid((0.1, 30.0), 100)), "road": road_table(road, 20.0)}
     fig = FIGURES[row.function](data, [], {**row.params, "speed": 20.0})
     ax = fig.axes[0]

@@ -17,8 +17,11 @@ import yaml
 import independent as ind
 from conftest import ROOT, copy_project, snakemake
 from project import dry_run
+from halfcar.evidence.claims import Tables, check_claims
+from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import sha256
+from halfcar.systems import parse_table
 
 pytestmark = pytest.mark.workflow
 CONFIG = yaml.safe_load(Path("workflow/config.yaml").read_text()) if Path("workflow/config.yaml").exists() else None
@@ -141,18 +144,81 @@ def test_one_figure_needs_only_its_inputs(tmp_path):
     assert jobs == {"passive", "speed_sweeps", "figure"}, jobs
 
 
-def test_a_new_system_row_appears_in_the_rms_table_and_fig5(tmp_path):
-    """A new variant is one row of the systems table."""
+def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built_project, tmp_path):
+    """A new variant is one row of the systems table: it is designed and evaluated like the others, it is drawn
+    in no figure until a figure row names it, and the paper's claims, which name their systems, stay as they are."""
     root = copy_project(tmp_path / "newrow")
     table = root / "src/halfcar/systems.yaml"
-    table.write_text(table.read_text() + '- {id: sa_ic_cr_copy, label: SA+IC+Cr (copy), plant: slow_active, wheelbase: pade, '
-                     'look_ahead: false, colour: "#bcbd22", linestyle: "-", figures: [fig5]}\n')
-    snakemake(root, "report/tables/rms_v20.csv", "figures/fig5_rms_improvements.png", "-c2")
+    table.write_text(table.read_text() + "- {id: sa_ic_cr_copy, label: SA+IC+Cr (copy), plant: slow_active, wheelbase: pade, "
+                     "look_ahead: false}\n")
+    jobs, _ = dry_run(root, "figures/fig5_rms_improvements.png", "-c2")
+    assert jobs == {"passive", "nominal", "figure"}
+    snakemake(root, "report/tables/rms_v20.csv", "-c2")
     rms = pd.read_csv(root / "report/tables/rms_v20.csv").set_index(["system", "mode"])
     for mode in ("paper", "pade", "exact"):
         assert np.allclose(rms.loc[("sa_ic_cr_copy", mode)].to_numpy(float), rms.loc[("sa_ic_cr", mode)].to_numpy(float))
-    log = (root / "data/derived/logs/figure_fig5_rms_improvements.log").read_text()
-    assert "wrote" in log
+    # the ledger of the paper's claims on the new RMS table: the same rows, values and verdicts as the built one
+    systems = parse_table(yaml.safe_load(table.read_text()), str(table))
+    built = built_project / "report/tables"
+    sweeps = {kind: sorted(str(p) for p in (built_project / "data/derived/sweeps").glob(f"{kind}_*.csv")) for kind in ("speed", "preview")}
+    tables = Tables.from_files(systems, built / "table4_passive_modes.csv", built / "table5_passive_rms.csv",
+                               root / "report/tables/rms_v20.csv", built_project / "data/derived/spectra/psd_v20.csv",
+                               sweeps["speed"], sweeps["preview"], built / "bump_peaks.csv")
+    ledger = check_claims(yaml.safe_load((ROOT / "data/paper/claims.yaml").read_text()), tables,
+                          load_rules(ROOT / "data/paper/wording_rules.yaml"))
+    before = pd.read_csv(built / "claims.csv")
+    assert list(ledger.id) == list(before.id) and "sa_ic_cr_copy" not in " ".join(ledger.note.astype(str))
+    assert list(ledger.verdict) == list(before.verdict) and list(ledger.reproduced_value.astype(str)) == list(before.reproduced_value.astype(str))
+
+
+def test_a_colour_edit_reruns_only_the_figures_and_the_report(built_project, tmp_path):
+    root = tmp_path / "colour"
+    shutil.copytree(built_project, root, symlinks=True)
+    styles = root / "src/halfcar/presentation/styles.yaml"
+    styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
+    jobs, text = dry_run(root, "-c2")
+    assert jobs == {"figure", "report", "pdf", "all"} or jobs == {"figure", "report", "all"}, jobs
+
+
+POLE_MAP = '''
+
+@figure("pole_map")
+def pole_map(data, systems, params):
+    """Closed-loop poles of the systems shown, in the complex plane."""
+    eigs = data["eigenvalues"]
+    fig, axes = grid(1, 1, 3.0, params)
+    for s in systems:
+        sub = eigs[(eigs.system == s.id)]
+        axes[0, 0].plot(sub.real, sub.imag, "x", color=style(s.id).colour, label=s.label)
+    axes[0, 0].set_xlabel("real part, 1/s")
+    axes[0, 0].set_ylabel("imaginary part, rad/s")
+    legend_below(fig, axes[0, 0], len(systems))
+    return fig
+'''
+
+
+def test_a_new_figure_of_an_existing_table_is_three_files(built_project, tmp_path):
+    """A pole map of closed_loop_eigenvalues.csv: a figure-table row, a plotting function and a caption."""
+    root = tmp_path / "poles"
+    shutil.copytree(built_project, root, symlinks=True)
+    before = {p.relative_to(root): p.read_bytes() for p in root.rglob("*") if p.is_file() and "data/derived" not in str(p)}
+    (root / "workflow/figures.yaml").open("a").write(
+        "- id: poles\n  file: fig_pole_map\n  function: pole_map\n  inputs: [eigenvalues]\n  section: beyond\n"
+        "  systems: [sa_ic, fa_ic]\n  params: {title: \"Closed-loop poles at {speed:g} m/s\"}\n")
+    (root / "src/halfcar/presentation/figures.py").open("a").write(POLE_MAP)
+    (root / "workflow/report/fig_pole_map.rst").write_text("Closed-loop poles of SA+IC and FA+IC.\n")
+    changed = {p.relative_to(root) for p in root.rglob("*") if p.is_file() and "data/derived" not in str(p)
+               and before.get(p.relative_to(root)) != p.read_bytes()}
+    assert changed == {Path("workflow/figures.yaml"), Path("src/halfcar/presentation/figures.py"),
+                       Path("workflow/report/fig_pole_map.rst")}
+    jobs, _ = dry_run(root, "figures/fig_pole_map.png", "-c2")
+    assert jobs == {"figure"}, jobs  # its table is there: nothing is computed again
+    snakemake(root, "figures/fig_pole_map.png", "-c2")
+    assert (root / "figures/fig_pole_map.png").stat().st_size > 0 and (root / "figures/fig_pole_map.pdf").stat().st_size > 0
+    # the report takes it up with the rest, in its section
+    jobs, _ = dry_run(root, "report/report.md", "-c2")
+    assert "report" in jobs
+    assert "fig_pole_map" in [f.file for f in Plan(CONFIG, str(root / "workflow/figures.yaml")).figures if f.section == "beyond"]
 
 
 def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_project, tmp_path, vehicle, road):

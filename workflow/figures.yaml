@@ -3,12 +3,13 @@
 # its caption (workflow/report/<file>.rst); it then appears in snakemake
 # --report and in both report formats, in its section.
 #
-#   id        the tag systems list in src/halfcar/systems.yaml to appear in it
-#   file      figures/<file>.png and .pdf
+#   id        the figure's name
+#   file      figures/<file>.png and .pdf (paths figure_png, figure_pdf of workflow/paths.yaml)
 #   function  a name registered in halfcar.presentation.figures.FIGURES
-#   inputs    data keys (halfcar.glue.dag.DATA_KEYS); sweeps are read for the figure's own systems
-#   params    passed to the function; "{speed}" etc. in a title take the run settings;
-#             systems: all shows every system instead of the tagged ones
+#   inputs    table keys of workflow/paths.yaml; sweeps are read for the figure's own systems
+#   systems   optional: the systems it shows (ids of src/halfcar/systems.yaml, drawn in that table's
+#             order), or all; none by default. Colours and line styles: src/halfcar/presentation/styles.yaml
+#   params    passed to the function; "{speed}" etc. in a title take the run settings
 #   section   where the report shows it
 #   runs      optional: named draws it in named runs only (report/runs/<run>/), all (the default) in every run
 
@@ -30,48 +31,56 @@
   function: psd_panels
   inputs: [psd_nominal]
   section: fig45
+  systems: [passive, sa_ic, fa_ic]
   params: {criteria: [FTD, FSD, HPA], title: "Fig 4: passive, slow-active and fully active PSDs at {speed:g} m/s (rows: evaluation modes)"}
 - id: fig5
   file: fig5_rms_improvements
   function: improvement_bars
   inputs: [rms]
   section: fig45
+  systems: [sa_ic, sa_ic_cr, sa_ic_cr_la, fa_ic, fa_ic_cr, fa_ic_cr_la]
   params: {title: "Fig 5: RMS improvement of active systems over passive, {band}, at {speed:g} m/s"}
 - id: fig6
   file: fig6_rsd_vs_speed
   function: improvement_vs_speed
   inputs: [speed_sweeps]
   section: fig6
+  systems: [passive, sa_ic, sa_ic_cr, fa_ic, fa_ic_cr]
   params: {criterion: RSD, shade: [[7, 10]], marks: [17], title: "Fig 6: rear suspension deflection against speed, wheelbase preview (shaded 7-10 m/s, dotted 17 m/s)"}
 - id: fig7
   file: fig7_psd_preview
   function: psd_panels
   inputs: [psd_nominal]
   section: fig78
+  systems: [passive, sa_ic, sa_ic_cr, sa_ic_la, sa_ic_cr_la]
   params: {criteria: [RTD, RSD, HPA], title: "Fig 7: slow-active with preview at {speed:g} m/s, $t_p$ = {preview_time:g} s (rows: evaluation modes)"}
 - id: fig8
   file: fig8_improvement_vs_preview_time
   function: improvement_vs_preview
   inputs: [preview_sweeps, rms]
   section: fig78
+  systems: [sa_ic_cr_la]
   params: {title: "Fig 8: SA+IC+Cr+LA against preview time at {speed:g} m/s (solid: paper, dashed: Padé road, dotted: exact delay)"}
 - id: fig9
   file: fig9_bump_response
   function: bump_histories
   inputs: [bump_histories]
   section: fig9
+  systems: [passive, sa_ic_cr_la, fa_ic_cr_la]
   params: {t_max: 3.0, title: "Fig 9: sine bump at {bump_speed:g} m/s, $t_p$ = {bump_preview_time:g} s (first 3 s of the run)"}
 - id: exact_speed
   file: fig_exact_preview_speed
   function: improvement_vs_speed
   inputs: [speed_sweeps]
   section: beyond
+  systems: [passive, sa_ic, sa_ic_cr, fa_ic, fa_ic_cr, sa_ic_crx, fa_ic_crx]
   params: {criterion: RSD, modes: [pade, exact], title: "Beyond the paper: RSD against speed, Padé (Cr, solid) and exact-delay (Crx, dotted) wheelbase preview"}
 - id: exact_time
   file: fig_exact_preview_time
   function: improvement_vs_preview
   inputs: [preview_sweeps, rms]
   section: beyond
+  systems: [sa_ic_cr_la, fa_ic_cr_la, sa_ic_crx_la, fa_ic_crx_la]
   params: {modes: [pade, exact], title: "Beyond the paper: combined preview against preview time, Padé (solid) and exact-delay (dotted) wheelbase preview"}
 - id: pade_order
   file: fig_pade_order
@@ -84,10 +93,12 @@
   function: monte_carlo
   inputs: [monte_carlo]
   section: beyond
-  params: {systems: all, title: "Beyond the paper: time-domain Monte Carlo RMS of two simulation routes against the frequency-domain RMS (exact road, {speed:g} m/s), pooled intervals at confidence {confidence}"}
+  systems: all
+  params: {title: "Beyond the paper: time-domain Monte Carlo RMS of two simulation routes against the frequency-domain RMS (exact road, {speed:g} m/s), pooled intervals at confidence {confidence}"}
 - id: actuators
   file: fig_actuator_cost
   function: actuator_cost
   inputs: [actuator_cost]
   section: beyond
-  params: {systems: all, title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}
+  systems: all
+  params: {title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}

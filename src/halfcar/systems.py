@@ -1,14 +1,14 @@
 """The suspension systems (paper section 4, and the exact-delay variants beyond it).
 
 One table, ``systems.yaml`` beside this module, lists every system: its plant,
-its wheelbase-preview kind, whether it uses look-ahead preview, and how figures
-draw it. Whether and over which window a system previews the road is decided
+its wheelbase-preview kind and whether it uses look-ahead preview. How figures
+draw a system is presentation (``halfcar/presentation/styles.yaml``). Whether and over which window a system previews the road is decided
 here only (:meth:`System.preview_windows`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -20,9 +20,8 @@ from .road import check_pade_order
 
 WHEELBASE_KINDS = ("none", "pade", "exact")
 DEFAULT_TABLE = "systems.yaml"
-COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead", "colour", "linestyle", "figures")
-REQUIRED = ("id", "label", "plant", "wheelbase", "look_ahead", "colour", "linestyle")
-LINESTYLES = ("-", "--", "-.", ":")
+COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead")
+REQUIRED = ("id", "label", "plant", "wheelbase", "look_ahead")
 ID_CHARACTERS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
 
 
@@ -37,7 +36,6 @@ class System:
     ``pade_order``; ``None`` means the reading in force) or ``exact`` (no delay
     model: the rear white noise is previewed over ``tau + t_p``).
     ``look_ahead``: the road ahead of the front wheel is previewed over ``t_p`` (s).
-    ``colour``, ``linestyle``, ``figures``: how and in which figures (tags of ``workflow/figures.yaml``) it is drawn.
     """
 
     id: str
@@ -46,9 +44,6 @@ class System:
     wheelbase: str = "none"
     look_ahead: bool = False
     pade_order: int | None = None
-    colour: str = "#000000"
-    linestyle: str = "-"
-    figures: tuple[str, ...] = field(default=())
 
     @property
     def controlled(self) -> bool:
@@ -137,17 +132,7 @@ def parse_table(rows: Any, source: str) -> dict[str, System]:
             raise _row_error(source, i, row, "wheelbase" if row["wheelbase"] != "none" else "look_ahead",
                              row["wheelbase"] if row["wheelbase"] != "none" else row["look_ahead"],
                              "the passive car has no controller to preview with")
-        if row["linestyle"] not in LINESTYLES:
-            raise _row_error(source, i, row, "linestyle", row["linestyle"], f"must be one of {list(LINESTYLES)}")
-        colour = row["colour"]
-        if not (isinstance(colour, str) and len(colour) == 7 and colour[0] == "#"
-                and all(ch in "0123456789abcdefABCDEF" for ch in colour[1:])):
-            raise _row_error(source, i, row, "colour", colour, "must be a colour like '#1f77b4'")
-        figures = row.get("figures", [])
-        if not (isinstance(figures, list) and all(isinstance(f, str) for f in figures)):
-            raise _row_error(source, i, row, "figures", figures, "must be a list of figure ids")
-        out[sid] = System(sid, str(row["label"]), row["plant"], row["wheelbase"], row["look_ahead"], order,
-                          colour, row["linestyle"], tuple(figures))
+        out[sid] = System(sid, str(row["label"]), row["plant"], row["wheelbase"], row["look_ahead"], order)
     return out
 
 
@@ -176,8 +161,3 @@ def get(system: System | str, table: Mapping[str, System] | None = None) -> Syst
     except KeyError:
         raise KeyError(f"unknown system {system!r}; known are {sorted(table)}") from None
 
-
-def with_tag(tag: str, table: Mapping[str, System] | None = None) -> list[System]:
-    """The systems whose ``figures`` list ``tag``, in table order."""
-    table = table if table is not None else load_systems()
-    return [s for s in table.values() if tag in s.figures]

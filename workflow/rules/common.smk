@@ -1,4 +1,5 @@
-# Shared names, paths and parameters of the rules (no rules here): every path comes from the run's plan.
+# Shared names, paths and parameters of the rules (no rules here): every path comes from the run's plan
+# (halfcar.glue.dag.Plan), which reads it from the path table workflow/paths.yaml.
 import glob
 import sys
 import shutil
@@ -12,8 +13,8 @@ PLAN = Plan(config)
 LAYOUT = PLAN.layout
 V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}
-LOGS = PLAN.derived("logs")
-PREFLIGHT = PLAN.derived("preflight.json")
+LOGS = PLAN.path("logs")
+PREFLIGHT = PLAN.path("preflight")
 
 # The config values a rule reads, as its params: a change of one reruns exactly the rules that read it.
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
@@ -34,43 +35,26 @@ GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
 # What every computing job runs of the glue: the job wrapper and the atomic writes.
 COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
-PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/criteria.py", f"{LIB}/systems.py",
-             f"{LIB}/systems.yaml", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py", f"{LIB}/glue/dag.py", "workflow/figures.yaml"]
+# (A figure's row of workflow/figures.yaml reaches its job as params: editing one row reruns that figure only.)
+PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/presentation/styles.py",
+             f"{LIB}/presentation/styles.yaml", f"{LIB}/criteria.py", f"{LIB}/systems.py", f"{LIB}/systems.yaml",
+             f"{LIB}/params.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
 REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 
-# The tables of the report (and of `snakemake --report`), by key.
-REPORT_TABLES = {
-    "table4": PLAN.table("table4_passive_modes.csv"),
-    "table4_compare": PLAN.table("table4_compare.csv"),
-    "shapes": PLAN.table("table4_mode_shapes.csv"),
-    "table5": PLAN.table("table5_passive_rms.csv"),
-    "table5_compare": PLAN.table("table5_compare.csv"),
-    "cross_check": PLAN.table("passive_cross_check.csv"),
-    "rms": PLAN.table(f"rms_v{V}.csv"),
-    "design_checks": PLAN.table("design_checks.csv"),
-    "exact_preview": PLAN.table(f"exact_preview_v{V}.csv"),
-    "bump_peaks": PLAN.table("bump_peaks.csv"),
-    "bump_integrator": PLAN.table("bump_integrator_check.csv"),
-    "rho_search": PLAN.table("rho_r_search.csv"),
-    "calibration_check": PLAN.table("calibration_check.csv"),
-    "claims": PLAN.table("claims.csv"),
-    "ambiguities": PLAN.table("ambiguities.csv"),
-    "hpa_readings": PLAN.table("hpa_readings.csv"),
-    "pade_order": PLAN.table(f"pade_order_v{V}.csv"),
-    "actuator_cost": PLAN.table(f"actuator_cost_v{V}.csv"),
-    "monte_carlo": PLAN.table(f"monte_carlo_v{V}.csv"),
-    "monte_carlo_replicates": PLAN.table(f"monte_carlo_replicates_v{V}.csv"),
-    "monte_carlo_coverage": PLAN.table(f"monte_carlo_coverage_v{V}.csv"),
-    "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
-}
+# The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.
+REPORT_TABLES = {key: PLAN.path(key) for key in (
+    "table4", "table4_compare", "shapes", "table5", "table5_compare", "cross_check", "rms", "design_checks",
+    "exact_preview", "bump_peaks", "bump_integrator", "rho_search", "calibration_check", "claims", "ambiguities",
+    "hpa_readings", "pade_order", "actuator_cost", "monte_carlo", "monte_carlo_replicates", "monte_carlo_coverage",
+    "actuator_mc")}
 # The paper replication's settings and data files (workflow/config.yaml as written), which a named run compares with.
 PAPER_CONFIG = read_yaml_document("workflow/config.yaml", "config")
 if config["run"] != PAPER_RUN:  # a named run's report may show what its road is (rule road)
-    REPORT_TABLES["road"] = PLAN.data("road")[0]
+    REPORT_TABLES["road"] = PLAN.path("road")
 ROAD_PSD_POINTS = 400  # the road PSD figure's grid over band_hz
 HAVE_PDFLATEX = shutil.which("pdflatex") is not None and shutil.which("latexmk") is not None
-REPORT_OUTPUTS = [f"{LAYOUT.report}/report.md", f"{LAYOUT.report}/report.tex", f"{LAYOUT.report}/provenance.json"]
-REPORT_OUTPUTS += [f"{LAYOUT.report}/report.pdf"] if HAVE_PDFLATEX else []
+REPORT_OUTPUTS = [PLAN.path("report_md"), PLAN.path("report_tex"), PLAN.path("provenance")]
+REPORT_OUTPUTS += [PLAN.path("report_pdf")] if HAVE_PDFLATEX else []
 if not HAVE_PDFLATEX:
     print("halfcar: pdflatex/latexmk not found, building report.md and report.tex only. For the PDF: "
           "apt-get install texlive-latex-base texlive-latex-recommended latexmk lmodern", file=sys.stderr)

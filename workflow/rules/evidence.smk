@@ -7,9 +7,8 @@ DIAGNOSIS_SNAPSHOT = {key: ancient(f"{READINGS_SNAPSHOT}/{name}.csv") for key, n
                        ("snap_effects", "diagnosis_readings"))} if _have_diagnosis else {}
 if _have_diagnosis:
     DIAGNOSIS_SNAPSHOT["snap_provenance"] = ancient(f"{READINGS_SNAPSHOT}/provenance.json")
-DIAGNOSIS_TABLES = {key: PLAN.table(f"{name}.csv") for key, name in
-                    (("diagnosis", "diagnosis"), ("rho_r_profile", "rho_r_profile"), ("rho_r_joint", "rho_r_joint"),
-                     ("diagnosis_readings", "diagnosis_readings"))} if _have_diagnosis else {}
+DIAGNOSIS_TABLES = {key: PLAN.path(key) for key in ("diagnosis", "rho_r_profile", "rho_r_joint", "diagnosis_readings")
+                    } if _have_diagnosis else {}
 REPORT_TABLES.update(DIAGNOSIS_TABLES)
 
 
@@ -30,7 +29,7 @@ rule calibration:
     output:
         search=REPORT_TABLES["rho_search"],
         check=REPORT_TABLES["calibration_check"],
-        rows=PLAN.table("calibration_rows.csv"),
+        rows=PLAN.path("calibration_rows"),
     params:
         **settings("band_hz", "readings", "speeds", "search_n_freq"),
         candidates=config["rho_r_candidates"],
@@ -60,9 +59,9 @@ rule evidence:
         table4=REPORT_TABLES["table4"],
         table5=REPORT_TABLES["table5"],
         rms=REPORT_TABLES["rms"],
-        psd=PLAN.data("psd_nominal")[0],
-        speed=[PLAN.speed_sweep(s) for s in PLAN.speed_systems],
-        preview=[PLAN.preview_sweep(s) for s in PLAN.preview_systems],
+        psd=PLAN.path("psd_nominal"),
+        speed=PLAN.files("speed_sweeps"),
+        preview=PLAN.files("preview_sweeps"),
         bump_peaks=REPORT_TABLES["bump_peaks"],
         rho_search=REPORT_TABLES["rho_search"],
         calibration_check=REPORT_TABLES["calibration_check"],
@@ -72,11 +71,11 @@ rule evidence:
     output:
         **DIAGNOSIS_TABLES,
         claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
-        claims_md=PLAN.table("claims.md"),
+        claims_md=PLAN.path("claims_md"),
         register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
-        register_md=PLAN.table("ambiguities.md"),
+        register_md=PLAN.path("ambiguities_md"),
         hpa=REPORT_TABLES["hpa_readings"],
-        sensitivity=PLAN.table("sensitivity.csv"),
+        sensitivity=PLAN.path("sensitivity"),
     params:
         **CASE,
         **NOMINAL,

@@ -10,15 +10,18 @@ rule figure:
     message:
         "figure {wildcards.name}"
     input:
-        code=PLOT_CODE,
-        data=lambda wc: [p for key in PLAN.figure_by_file(wc.name).inputs for p in PLAN.data(key, PLAN.figure_by_file(wc.name))],
+        unpack(lambda wc: {"code": PLOT_CODE, **PLAN.figure_inputs(wc.name)}),
     output:
-        png=report(f"{LAYOUT.figures}/{{name}}.png", caption="../report/figure.rst", category="Figures"),
-        pdf=f"{LAYOUT.figures}/{{name}}.pdf",
+        png=report(PLAN.path("figure_png"), caption="../report/figure.rst", category="Figures"),
+        pdf=PLAN.path("figure_pdf"),
     wildcard_constraints:
         name="|".join(FIGURE_FILES),
     params:
         caption=lambda wc: Path(f"workflow/report/{wc.name}.rst").read_text(),  # shown by `snakemake --report`
+        function=lambda wc: PLAN.figure_by_file(wc.name).function,
+        tables=lambda wc: list(PLAN.figure_by_file(wc.name).inputs),
+        systems=lambda wc: list(PLAN.figure_by_file(wc.name).systems),
+        figure=lambda wc: dict(PLAN.figure_by_file(wc.name).params),
         settings={**NOMINAL, **BUMP, "band_hz": config["band_hz"], "confidence": config["monte_carlo"]["confidence"]},
     log:
         f"{LOGS}/figure_{{name}}.log",

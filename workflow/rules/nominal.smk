@@ -12,9 +12,9 @@ rule nominal:
         weights=DATA["weights"],
     output:
         rms=report(REPORT_TABLES["rms"], caption="../report/rms.rst", category="Tables"),
-        md=PLAN.table(f"rms_v{V}.md"),
-        psd=PLAN.data("psd_nominal")[0],
-        eigs=PLAN.table("closed_loop_eigenvalues.csv"),
+        md=PLAN.path("rms_md"),
+        psd=PLAN.path("psd_nominal"),
+        eigs=PLAN.path("eigenvalues"),
         checks=REPORT_TABLES["design_checks"],
         exact_preview=report(REPORT_TABLES["exact_preview"], caption="../report/exact_preview.rst", category="Beyond the paper"),
         pade_order=REPORT_TABLES["pade_order"],

@@ -12,13 +12,13 @@ rule passive:
     output:
         preflight=PREFLIGHT,
         table4=report(REPORT_TABLES["table4"], caption="../report/table4.rst", category="Tables"),
-        table4_md=PLAN.table("table4_passive_modes.md"),
+        table4_md=PLAN.path("table4_md"),
         shapes=REPORT_TABLES["shapes"],
         table4_compare=REPORT_TABLES["table4_compare"],
         table5=report(REPORT_TABLES["table5"], caption="../report/table5.rst", category="Tables"),
-        table5_md=PLAN.table("table5_passive_rms.md"),
+        table5_md=PLAN.path("table5_md"),
         table5_compare=REPORT_TABLES["table5_compare"],
-        psd=PLAN.data("passive_psd")[0],
+        psd=PLAN.path("passive_psd"),
         cross_check=REPORT_TABLES["cross_check"],
     params:
         **CASE,

@@ -24,10 +24,10 @@ rule report:
         snapshots=ancient(glob.glob("report/snapshots/*/provenance.json")),
         **({"snap_figure": ancient(f"{READINGS_SNAPSHOT}/rho_r_profile.png")} if DIAGNOSIS_TABLES else {}),
     output:
-        md=f"{LAYOUT.report}/report.md",
-        tex=f"{LAYOUT.report}/report.tex",
-        provenance=report(f"{LAYOUT.report}/provenance.json", caption="../report/provenance.rst", category="Provenance"),
-        datapackage=f"{LAYOUT.tables}/datapackage.json",
+        md=PLAN.path("report_md"),
+        tex=PLAN.path("report_tex"),
+        provenance=report(PLAN.path("provenance"), caption="../report/provenance.rst", category="Provenance"),
+        datapackage=PLAN.path("datapackage"),
     params:
         figures=[{"id": f.id, "file": f.file, "png": PLAN.figure_paths(f)[0]} for f in PLAN.figures],
         tables=list(REPORT_TABLES),
@@ -49,10 +49,10 @@ rule pdf:
     message:
         "report PDF (latexmk)"
     input:
-        tex=f"{LAYOUT.report}/report.tex",
+        tex=PLAN.path("report_tex"),
         figures=PLAN.all_figures(),
     output:
-        f"{LAYOUT.report}/report.pdf",
+        PLAN.path("report_pdf"),
     params:
         folder=lambda wc, input: os.path.dirname(input.tex),
     log:

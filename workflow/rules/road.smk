@@ -8,8 +8,8 @@ rule road:
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         road=DATA["road"],
     output:
-        psd=PLAN.data("road_psd")[0],
-        table=PLAN.data("road")[0],
+        psd=PLAN.path("road_psd"),
+        table=PLAN.path("road"),
     params:
         **settings("speed", "band_hz"),
         n_freq=ROAD_PSD_POINTS,
@@ -24,8 +24,8 @@ rule road:
 # A named run compares its car with the paper's: the paper's data files at this run's settings.
 PAPER_FILES = {key: PAPER_CONFIG[key] for key in ("vehicle", "road", "weights")}
 if config["run"] != PAPER_RUN:
-    REPORT_TABLES.update(paper_table4=PLAN.table("paper_car_table4.csv"), paper_table5=PLAN.table("paper_car_table5.csv"),
-                         paper_rms=PLAN.table(f"paper_car_rms_v{V}.csv"))
+    REPORT_TABLES.update(paper_table4=PLAN.path("paper_table4"), paper_table5=PLAN.path("paper_table5"),
+                         paper_rms=PLAN.path("paper_rms"))
 
     rule paper_car:
         """The paper's car at this run's settings (Tables 4-5 and the RMS table), for the named run's report."""

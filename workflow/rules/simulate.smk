@@ -10,7 +10,7 @@ rule simulate:
         bump=DATA["bump"],
         weights=DATA["weights"],
     output:
-        histories=PLAN.data("bump_histories")[0],
+        histories=PLAN.path("bump_histories"),
         peaks=REPORT_TABLES["bump_peaks"],
         checks=REPORT_TABLES["bump_integrator"],
     params:

@@ -3,7 +3,6 @@
 from halfcar.glue.studies import READINGS, load_study, study_names
 
 STUDIES = {name: load_study(f"data/studies/{name}.yaml", config) for name in study_names()}
-STUDY_OUT = "report/studies"
 STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
 
 
@@ -16,8 +15,8 @@ rule study_chunk:
         study="data/studies/{study}.yaml",
         **STUDY_DATA,
     output:
-        verdicts=PLAN.derived("studies/{study}/chunk_{chunk}_verdicts.csv"),
-        cars=PLAN.derived("studies/{study}/chunk_{chunk}_cars.csv"),
+        verdicts=PLAN.path("study_verdicts"),
+        cars=PLAN.path("study_cars"),
     wildcard_constraints:
         study="|".join(STUDIES) or "none",
         chunk=r"\d+",
@@ -36,10 +35,11 @@ rule study_chunk:
 
 
 def study_chunks(name, what):
-    return [PLAN.derived(f"studies/{name}/chunk_{i}_{what}.csv") for i in range(STUDIES[name]["chunks"])]
+    return [PLAN.path(f"study_{what}", study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
 
 
 for _name, _study in STUDIES.items():
+    _folder = PLAN.path("study_folder", study=_name)
     if _study["population"]["kind"] == READINGS:
 
         rule:
@@ -55,16 +55,16 @@ for _name, _study in STUDIES.items():
                 template="report/templates/diagnosis.j2",
                 **DATA,
             output:
-                diagnosis=f"{STUDY_OUT}/{_name}/diagnosis.csv",
-                effects=f"{STUDY_OUT}/{_name}/diagnosis_readings.csv",
-                profile=f"{STUDY_OUT}/{_name}/rho_r_profile.csv",
-                joint=f"{STUDY_OUT}/{_name}/rho_r_joint.csv",
-                variants=f"{STUDY_OUT}/{_name}/variants.csv",
-                verdicts=f"{STUDY_OUT}/{_name}/verdicts.csv",
-                png=f"{STUDY_OUT}/{_name}/rho_r_profile.png",
-                pdf=f"{STUDY_OUT}/{_name}/rho_r_profile.pdf",
-                md=f"{STUDY_OUT}/{_name}/report.md",
-                provenance=f"{STUDY_OUT}/{_name}/provenance.json",
+                diagnosis=f"{_folder}/diagnosis.csv",
+                effects=f"{_folder}/diagnosis_readings.csv",
+                profile=f"{_folder}/rho_r_profile.csv",
+                joint=f"{_folder}/rho_r_joint.csv",
+                variants=f"{_folder}/variants.csv",
+                verdicts=f"{_folder}/verdicts.csv",
+                png=f"{_folder}/rho_r_profile.png",
+                pdf=f"{_folder}/rho_r_profile.pdf",
+                md=f"{_folder}/report.md",
+                provenance=f"{_folder}/provenance.json",
             params:
                 **CASE,
                 **settings("rho_r_candidates"),
@@ -94,16 +94,16 @@ for _name, _study in STUDIES.items():
                 template="report/templates/study.j2",
                 **DATA,
             output:
-                robustness=report(f"{STUDY_OUT}/{_name}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
-                cars=f"{STUDY_OUT}/{_name}/cars.csv",
-                distributions=f"{STUDY_OUT}/{_name}/distributions.csv",
-                convergence=f"{STUDY_OUT}/{_name}/convergence.csv",
-                png=f"{STUDY_OUT}/{_name}/fractions.png",
-                pdf=f"{STUDY_OUT}/{_name}/fractions.pdf",
-                dist_png=f"{STUDY_OUT}/{_name}/distributions.png",
-                dist_pdf=f"{STUDY_OUT}/{_name}/distributions.pdf",
-                md=f"{STUDY_OUT}/{_name}/report.md",
-                provenance=f"{STUDY_OUT}/{_name}/provenance.json",
+                robustness=report(f"{_folder}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
+                cars=f"{_folder}/cars.csv",
+                distributions=f"{_folder}/distributions.csv",
+                convergence=f"{_folder}/convergence.csv",
+                png=f"{_folder}/fractions.png",
+                pdf=f"{_folder}/fractions.pdf",
+                dist_png=f"{_folder}/distributions.png",
+                dist_pdf=f"{_folder}/distributions.pdf",
+                md=f"{_folder}/report.md",
+                provenance=f"{_folder}/provenance.json",
             params:
                 **CASE,
                 **NOMINAL,

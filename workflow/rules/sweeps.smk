@@ -11,7 +11,7 @@ if config["fanout"] == "per_system":
         input:
             **SWEEP_INPUTS,
         output:
-            PLAN.speed_sweep("{system}"),
+            PLAN.path("speed_sweeps"),
         wildcard_constraints:
             system="|".join(PLAN.speed_systems),
         params:
@@ -31,7 +31,7 @@ if config["fanout"] == "per_system":
         input:
             **SWEEP_INPUTS,
         output:
-            PLAN.preview_sweep("{system}"),
+            PLAN.path("preview_sweeps"),
         wildcard_constraints:
             system="|".join(PLAN.preview_systems),
         params:
@@ -53,7 +53,7 @@ else:
         input:
             **SWEEP_INPUTS,
         output:
-            [PLAN.speed_sweep(s) for s in PLAN.speed_systems],
+            PLAN.files("speed_sweeps"),
         params:
             **CASE,
             **settings("speeds", "preview_time"),
@@ -71,7 +71,7 @@ else:
         input:
             **SWEEP_INPUTS,
         output:
-            [PLAN.preview_sweep(s) for s in PLAN.preview_systems],
+            PLAN.files("preview_sweeps"),
         params:
             **CASE,
             **settings("speed", "preview_times"),

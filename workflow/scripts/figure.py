@@ -1,25 +1,13 @@
 """Draw one figure of the figure table (workflow/figures.yaml) from its input tables."""
-import pandas as pd
-
-from halfcar.glue.dag import Plan
-from halfcar.glue.io import save_figure
+from halfcar.glue.io import read_tables, save_figure
 from halfcar.glue.job import job
-from halfcar.presentation.figures import FIGURES
+from halfcar.presentation.figures import draw_figure
 
 
 def main(sm, log):
-    plan = Plan(sm.config)
-    fig_row = plan.figure_by_file(sm.wildcards.name)
-    data = {}
-    for key in fig_row.inputs:
-        paths = plan.data(key, fig_row)
-        data[key] = pd.concat([pd.read_csv(p) for p in paths], ignore_index=True) if len(paths) > 1 else pd.read_csv(paths[0])
-    s = sm.params.settings
-    params = {**s, "band": f"{s['band_hz'][0]:g}-{s['band_hz'][1]:g} Hz", "confidence": f"{100 * s['confidence']:g} %",
-              **fig_row.params, "_table": plan.systems}
-    systems = [plan.systems[sid] for sid in plan.figure_systems[fig_row.id]]
-    fig = FIGURES[fig_row.function](data, systems, params)
-    save_figure(fig, [sm.output.png, sm.output.pdf])
+    p = sm.params
+    tables = {key: read_tables(sm.input[key]) for key in p.tables}
+    save_figure(draw_figure(p.function, tables, p.systems, p.figure, p.settings), [sm.output.png, sm.output.pdf])
     log.info("wrote %s", list(sm.output))
 
 

@@ -1,27 +1,34 @@
 """The pipeline's plan: which files a run builds, where, and for which systems.
 
 The Snakefile asks this module for every path and list, so the rules stay
-declarative: the systems table (which systems, which sweeps), the figure
-table (``workflow/figures.yaml``) and the run's layout (the paper run at the
-top-level paths, a named run under ``report/runs/<run>/``).
+declarative. Three tables steer it: the path table (``workflow/paths.yaml``:
+every file by key, declared once), the figure table (``workflow/figures.yaml``:
+each figure's inputs by path key and the systems it shows) and the systems
+table (which systems exist). The run's layout puts the paper run at the
+top-level paths and a named run under ``report/runs/<run>/``.
 """
 
 from __future__ import annotations
 
+import string
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..evidence.claims_file import swept_systems
 from ..params import InputError, read_yaml_document, table_rows
-from ..systems import System, load_systems, with_tag
+from ..systems import System, load_systems
 from .settings import PAPER_RUN, Layout, speed_tag
 
+PATHS_FILE = "workflow/paths.yaml"
+FIGURES_FILE = "workflow/figures.yaml"
+LAYOUT_FIELDS = ("tables", "figures", "report", "derived")
+WILDCARDS = ("system", "study", "chunk", "name")
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
-# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are).
+# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are);
+# systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order.
+FIGURE_OPTIONAL = ("runs", "systems")
 FIGURE_RUNS = ("all", "named")
-DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
-             "monte_carlo", "actuator_cost", "road_psd", "road")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
 
 
@@ -34,81 +41,108 @@ class Figure:
     section: str
     params: Mapping[str, Any] = field(default_factory=dict)
     runs: str = "all"
+    systems: tuple[str, ...] = ()
 
 
-def load_figures(path: str | Path) -> list[Figure]:
-    """The figure table, checked (unknown keys, data keys or sections name the file, the row and the key)."""
+def load_paths(path: str | Path = PATHS_FILE) -> dict[str, str]:
+    """The path table: key -> pattern, checked (each placeholder a layout field, ``v`` or a wildcard)."""
+    source = str(path)
+    table = read_yaml_document(path, "path table")
+    if not isinstance(table, Mapping) or not table:
+        raise InputError(source, "<file>", type(table).__name__, "must be a mapping of key: path")
+    allowed = set(LAYOUT_FIELDS) | {"v"} | set(WILDCARDS)
+    for key, pattern in table.items():
+        if not isinstance(pattern, str) or not pattern:
+            raise InputError(source, str(key), pattern, "must be a path")
+        for _, name, _, _ in string.Formatter().parse(pattern):
+            if name is not None and name not in allowed:
+                raise InputError(source, str(key), pattern, f"placeholders must be among {sorted(allowed)}")
+    return dict(table)
+
+
+def load_figures(path: str | Path, paths: Mapping[str, str], systems: Mapping[str, System]) -> list[Figure]:
+    """The figure table, checked: unknown keys, input keys (of the path table), systems or sections name the
+    file, the row and the key."""
     source = str(path)
     rows = read_yaml_document(path, "figure table")
     out = []
-    for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows", optional=("runs",)):
+    for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows", optional=FIGURE_OPTIONAL):
         for key in r["inputs"]:
-            if key not in DATA_KEYS:
-                raise InputError(source, f"{where}.inputs", key, f"must be one of {list(DATA_KEYS)}")
+            if key not in paths or not paths[key].endswith(".csv"):
+                tables = [k for k, p in paths.items() if p.endswith(".csv")]
+                raise InputError(source, f"{where}.inputs", key, f"must be a table key of {PATHS_FILE}: {tables}")
         if r["section"] not in SECTIONS:
             raise InputError(source, f"{where}.section", r["section"], f"must be one of {list(SECTIONS)}")
         if r.get("runs", "all") not in FIGURE_RUNS:
             raise InputError(source, f"{where}.runs", r["runs"], f"must be one of {list(FIGURE_RUNS)}")
+        shown = r.get("systems", [])
+        if shown == "all":
+            shown = list(systems)
+        if not isinstance(shown, list) or any(s not in systems for s in shown):
+            raise InputError(source, f"{where}.systems", r.get("systems"),
+                             f"must be all or a list of system ids of the systems table: {list(systems)}")
         out.append(Figure(r["id"], r["file"], r["function"], tuple(r["inputs"]), r["section"], dict(r["params"] or {}),
-                          r.get("runs", "all")))
+                          r.get("runs", "all"), tuple(s for s in systems if s in shown)))
     return out
+
+
+class _Keep(dict):
+    """Formatting leaves a placeholder it has no value for as it is: a rule's wildcard."""
+
+    def __missing__(self, key):
+        return "{" + key + "}"
 
 
 class Plan:
     """Paths and lists of one run."""
 
-    def __init__(self, config: Mapping[str, Any], figures_path: str = "workflow/figures.yaml"):
+    def __init__(self, config: Mapping[str, Any], figures_path: str = FIGURES_FILE, paths_path: str = PATHS_FILE):
         self.layout = Layout.of(config["run"])
         self.v = speed_tag(config["speed"])
+        self.paths = load_paths(paths_path)
         self.systems: dict[str, System] = load_systems()
         named = config["run"] != PAPER_RUN
-        self.figures = [f for f in load_figures(figures_path) if f.runs == "all" or named]
-        self.figure_systems = {f.id: list(self.systems) if f.params.get("systems") == "all"
-                               else [s.id for s in with_tag(f.id, self.systems)] for f in self.figures}
-        # the systems the claims read from the sweeps, whatever the figures show
-        self.claim_sweeps = swept_systems(read_yaml_document(config["claims"], "claims"))
-        speed, preview = list(self.claim_sweeps["speed"]), list(self.claim_sweeps["preview"])
+        self.figures = [f for f in load_figures(figures_path, self.paths, self.systems) if f.runs == "all" or named]
+        # the systems the claims read from the sweeps and the bump runs, whatever the figures show
+        claimed = swept_systems(read_yaml_document(config["claims"], "claims"))
+        speed, preview, bump = list(claimed["speed"]), list(claimed["preview"]), list(claimed["bump"])
         for f in self.figures:
             if "speed_sweeps" in f.inputs:
-                speed += self.figure_systems[f.id]
+                speed += f.systems
             if "preview_sweeps" in f.inputs:
-                preview += [s for s in self.figure_systems[f.id] if self.systems[s].look_ahead]
+                preview += [s for s in f.systems if self.systems[s].look_ahead]
+            if "bump_histories" in f.inputs:
+                bump += f.systems
         self.speed_systems = [s for s in self.systems if s in speed]
         self.preview_systems = [s for s in self.systems if s in preview]
-        self.bump_systems = [s.id for s in self.systems.values() if {"fig9", "fig9_table"} & set(s.figures)]
+        self.bump_systems = [s for s in self.systems if s in bump]
 
     # ------------------------------------------------------------------ paths
-    def table(self, name: str) -> str:
-        return f"{self.layout.tables}/{name}"
+    def path(self, key: str, **wildcards: Any) -> str:
+        """The file of path-table ``key`` in this run; placeholders without a value stay (rule wildcards)."""
+        try:
+            pattern = self.paths[key]
+        except KeyError:
+            raise KeyError(f"no path {key!r} in {PATHS_FILE}; keys are {sorted(self.paths)}") from None
+        return pattern.format_map(_Keep({**{k: getattr(self.layout, k) for k in LAYOUT_FIELDS}, "v": self.v, **wildcards}))
 
-    def derived(self, name: str) -> str:
-        return f"{self.layout.derived}/{name}"
+    def members(self, key: str) -> list[str]:
+        """The systems a per-system key has files for (the swept systems)."""
+        return {"speed_sweeps": self.speed_systems, "preview_sweeps": self.preview_systems}[key]
 
-    def speed_sweep(self, system: str) -> str:
-        return self.derived(f"sweeps/speed_{system}.csv")
-
-    def preview_sweep(self, system: str) -> str:
-        return self.derived(f"sweeps/preview_{system}.csv")
+    def files(self, key: str, systems: list[str] | None = None) -> list[str]:
+        """The files behind ``key``: one, or one per swept system (of ``systems``, when given)."""
+        if "{system}" not in self.paths[key]:
+            return [self.path(key)]
+        return [self.path(key, system=s) for s in self.members(key) if systems is None or s in systems]
 
     def figure_paths(self, f: Figure) -> tuple[str, str]:
-        return f"{self.layout.figures}/{f.file}.png", f"{self.layout.figures}/{f.file}.pdf"
+        return self.path("figure_png", name=f.file), self.path("figure_pdf", name=f.file)
 
-    def data(self, key: str, figure: Figure | None = None) -> list[str]:
-        """The files behind a data key (for sweeps: those of the figure's systems)."""
-        members = self.figure_systems[figure.id] if figure is not None else list(self.systems)
-        if key == "speed_sweeps":
-            return [self.speed_sweep(s) for s in members if s in self.speed_systems]
-        if key == "preview_sweeps":
-            return [self.preview_sweep(s) for s in members if s in self.preview_systems]
-        return [{"passive_psd": self.derived("spectra/passive_psd.csv"),
-                 "psd_nominal": self.derived(f"spectra/psd_v{self.v}.csv"),
-                 "rms": self.table(f"rms_v{self.v}.csv"),
-                 "bump_histories": self.derived("sim/bump_histories.csv"),
-                 "pade_order": self.table(f"pade_order_v{self.v}.csv"),
-                 "monte_carlo": self.table(f"monte_carlo_v{self.v}.csv"),
-                 "actuator_cost": self.table(f"actuator_cost_v{self.v}.csv"),
-                 "road_psd": self.derived("spectra/road_psd.csv"),
-                 "road": self.table("road.csv")}[key]]
+    def figure_inputs(self, file: str) -> dict[str, list[str]]:
+        """The input files of figure ``file``, by path key (sweeps: those of the systems it shows)."""
+        f = self.figure_by_file(file)
+        return {key: self.files(key, list(f.systems)) for key in f.inputs}
 
     def figure_by_file(self, file: str) -> Figure:
         for f in self.figures:

@@ -83,6 +83,14 @@ def write_json(path: str | Path, data: Any) -> None:
         tmp.write_text(json.dumps(jsonable(data), indent=1, sort_keys=True) + "\n")
 
 
+def read_tables(paths: list[str | Path]):
+    """The CSV files at ``paths`` as one DataFrame (rows in path order)."""
+    import pandas as pd
+
+    frames = [pd.read_csv(p) for p in paths]
+    return frames[0] if len(frames) == 1 else pd.concat(frames, ignore_index=True)
+
+
 def save_figure(fig, paths: list[str | Path]) -> None:
     """Save a matplotlib figure to each path (PNG/PDF) without timestamps or tool versions."""
     for path in paths:

@@ -148,11 +148,10 @@ def write_study_report(inputs, params, outputs, log) -> None:
     headline = [c for c in cars.columns if c.endswith("_impr_pct")]
     dist = cars[cars.status == "ok"][["car", *headline]]
     write_csv(outputs.distributions, dist)
-    systems = load_systems()
     title = f"Study {params.name}: {study.get('description', '')}"
     save_figure(FIGURES["study_fractions"]({"claims_robustness": table}, [], {"title": title}), [outputs.png, outputs.pdf])
     shown = dist[["car", *[c for c in headline if c.endswith(("RSD_impr_pct", "HPA_impr_pct"))]]]
-    save_figure(FIGURES["study_distributions"]({"distributions": shown}, [], {"title": title, "_table": systems}),
+    save_figure(FIGURES["study_distributions"]({"distributions": shown}, [], {"title": title}),
                 [outputs.dist_png, outputs.dist_pdf])
     record = study_record(params.name, inputs, params, study)
     write_json(outputs.provenance, record)

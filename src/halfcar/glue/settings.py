@@ -24,6 +24,7 @@ import yaml
 from ..evidence.claims_file import check_document, required_sweep_points
 from ..evidence.wording import load_rules
 from ..params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
+from ..presentation.styles import load_styles
 from ..readings import Readings
 from ..systems import load_systems
 
@@ -195,6 +196,7 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
     load_weights(config["weights"])
     read_yaml(config["reference"], "reference")
     systems = load_systems()
+    load_styles()
     rules = load_rules(config["wording_rules"])
     document = read_yaml_document(config["claims"], "claims")
     check_document(document, rules, systems, config["claims"])

@@ -19,7 +19,8 @@ from matplotlib.figure import Figure  # not pyplot: no GUI backend to choose, no
 from matplotlib.ticker import NullLocator
 
 from ..criteria import BY_NAME, CRITERIA
-from ..systems import System
+from ..systems import System, load_systems
+from .styles import style
 
 STYLE = {
     "font.family": "DejaVu Sans",
@@ -53,6 +54,17 @@ def figure(name: str):
         FIGURES[name] = fn
         return fn
     return register
+
+
+def draw_figure(function: str, tables: Mapping[str, pd.DataFrame], system_ids: Sequence[str], params: Mapping,
+                settings: Mapping) -> Figure:
+    """Figure ``function`` (a name of FIGURES) of ``tables`` for the systems ``system_ids``, with the figure
+    row's ``params`` and the run's ``settings`` (speed in m/s, band_hz in Hz, confidence as a fraction), which
+    titles may quote; ``band`` and ``confidence`` are also offered as text ("0.1-30 Hz", "95 %")."""
+    quoted = {**settings, "band": f"{settings['band_hz'][0]:g}-{settings['band_hz'][1]:g} Hz",
+              "confidence": f"{100 * settings['confidence']:g} %"}
+    table = load_systems()
+    return FIGURES[function](tables, [table[s] for s in system_ids], {**quoted, **params})
 
 
 def grid(nrows: int, ncols: int, height: float, params: Mapping, top: float = 0.27, bottom: float = 0.85,
@@ -99,7 +111,8 @@ def legend_below(fig, ax, ncol: int) -> None:
 
 
 def draw(ax, s: System, x, y, **kw):
-    return ax.plot(x, y, color=s.colour, ls=s.linestyle, label=s.label, lw=1.5 if not s.controlled else 1.1, **kw)[0]
+    look = style(s.id)
+    return ax.plot(x, y, color=look.colour, ls=look.linestyle, label=s.label, lw=1.5 if not s.controlled else 1.1, **kw)[0]
 
 
 @figure("psd_panels")
@@ -180,7 +193,7 @@ def improvement_bars(data, systems, params):
     for ax, mode in zip(axes[0], modes):
         for k, s in enumerate(systems):
             row = rms.loc[(s.id, mode)]
-            ax.bar(x - 0.4 + width * (k + 0.5), [row[f"{c}_impr_pct"] for c in CRITERIA], width, color=s.colour,
+            ax.bar(x - 0.4 + width * (k + 0.5), [row[f"{c}_impr_pct"] for c in CRITERIA], width, color=style(s.id).colour,
                    label=s.label, hatch="//" if s.look_ahead else None, edgecolor="white", linewidth=0.3)
         ax.axhline(0, color="black", lw=0.6)
         ax.set_xticks(x, CRITERIA)
@@ -232,7 +245,7 @@ def improvement_vs_preview(data, systems, params):
     modes = params.get("modes", ["paper", "pade", "exact"])
     base = data["rms"].set_index(["system", "mode"])
     sweep = {key: sub.sort_values("preview_s") for key, sub in data["preview_sweeps"].groupby(["system", "mode"], sort=False)}
-    reference = {s.family: s.id for s in params["_table"].values() if s.controlled and s.wheelbase == "none" and not s.look_ahead}
+    reference = {s.family: s.id for s in load_systems().values() if s.controlled and s.wheelbase == "none" and not s.look_ahead}
 
     def curve(s, mode, c):
         sub = sweep[(s.id, mode)]
@@ -249,7 +262,7 @@ def improvement_vs_preview(data, systems, params):
             ax.axhline(0, color="black", lw=0.6)
             ax.set_title(f"({chr(97 + k)}) {', '.join(crits)}")
             ax.set_xlabel("preview time, s")
-            ax.set_ylabel(f"improvement over {params['_table'][reference[systems[0].family]].label}, %")
+            ax.set_ylabel(f"improvement over {load_systems()[reference[systems[0].family]].label}, %")
         legend_below(fig, axes[0, 0], 3)
     else:
         fig, axes = grid(len(modes), len(CRITERIA), 2.2 * len(modes) + 1.1, params, wspace=0.45, hspace=0.6)
@@ -298,12 +311,12 @@ def pade_order(data, systems, params):
     """RMS on the exact road of the Padé designs against their order, relative to the exact-delay design of the same plant."""
     t = data["pade_order"]
     fig, axes = grid(1, len(CRITERIA), 2.8, params, wspace=0.45, left=0.08)
-    table = params["_table"]
+    table = load_systems()
     for ax, c in zip(axes[0], CRITERIA):
         for sid, sub in t[t.kind == "pade"].groupby("system", sort=False):
             sub = sub.sort_values("pade_order")
             exact = t[(t.plant == sub.plant.iloc[0]) & (t.kind == "exact")][c].iloc[0]
-            ax.plot(sub.pade_order, 100.0 * (sub[c] / exact - 1.0), "o-", color=table[sid].colour, ms=3,
+            ax.plot(sub.pade_order, 100.0 * (sub[c] / exact - 1.0), "o-", color=style(sid).colour, ms=3,
                     label=f"{table[sid].label}, Padé order n")
         ax.axhline(0.0, color="black", ls=":", lw=1.0, label="exact-delay design (Crx)")
         ax.set_title(BY_NAME[c].short)
@@ -364,10 +377,10 @@ def actuator_cost(data, systems, params):
     for ax, (col, title) in zip(axes[0], panels):
         for k, (where, shade) in enumerate((("front", 0.35), ("rear", 0.7))):
             sub = t[t.actuator == where].set_index("system").loc[order]
-            ax.barh(y + (k - 0.5) * 0.38, sub[col], 0.38, color=[params["_table"][sid].colour for sid in order], alpha=shade + 0.3,
+            ax.barh(y + (k - 0.5) * 0.38, sub[col], 0.38, color=[style(sid).colour for sid in order], alpha=shade + 0.3,
                     label=f"{where} actuator")
         ax.set_title(title)
-        ax.set_yticks(y, [params["_table"][sid].label for sid in order] if col == panels[0][0] else [])
+        ax.set_yticks(y, [load_systems()[sid].label for sid in order] if col == panels[0][0] else [])
         ax.invert_yaxis()
     legend_below(fig, axes[0, 0], 2)
     return fig
@@ -415,7 +428,7 @@ def study_distributions(data, systems, params):
     fig, axes = grid(1, 1, 0.16 * len(cols) + 1.4, params, bottom=0.6, left=0.25)
     ax = axes[0, 0]
     ax.boxplot([dist[c].to_numpy() for c in cols], vert=False, whis=(2.5, 97.5), showfliers=False)
-    table = params.get("_table", {})
+    table = load_systems()
 
     def name(col):
         sid, crit = col.removesuffix("_impr_pct").split("__")

@@ -1,0 +1,80 @@
+# Every file the pipeline writes, declared once: key: path. The rules and the figure table name files by
+# these keys only (halfcar.glue.dag.Plan.path); no script builds a path.
+#
+#   {tables} {figures} {report} {derived}   the run's layout: the paper run writes report/tables, figures,
+#                                           report and data/derived; a named run the same under its own
+#                                           report/runs/<run>/ and data/derived/runs/<run>/
+#   {v}                                     the nominal speed (m/s) as in rms_v20.csv
+#   {system} {study} {chunk} {name}         a system id, a study name, a chunk number, a figure file
+#
+# Every table under {tables} is described, column by column, in the data dictionary (workflow/tables.yaml).
+
+# rule passive
+preflight: "{derived}/preflight.json"
+table4: "{tables}/table4_passive_modes.csv"
+table4_md: "{tables}/table4_passive_modes.md"
+shapes: "{tables}/table4_mode_shapes.csv"
+table4_compare: "{tables}/table4_compare.csv"
+table5: "{tables}/table5_passive_rms.csv"
+table5_md: "{tables}/table5_passive_rms.md"
+table5_compare: "{tables}/table5_compare.csv"
+passive_psd: "{derived}/spectra/passive_psd.csv"
+cross_check: "{tables}/passive_cross_check.csv"
+# rule road
+road_psd: "{derived}/spectra/road_psd.csv"
+road: "{tables}/road.csv"
+# rule paper_car (named runs only)
+paper_table4: "{tables}/paper_car_table4.csv"
+paper_table5: "{tables}/paper_car_table5.csv"
+paper_rms: "{tables}/paper_car_rms_v{v}.csv"
+# rule nominal
+rms: "{tables}/rms_v{v}.csv"
+rms_md: "{tables}/rms_v{v}.md"
+psd_nominal: "{derived}/spectra/psd_v{v}.csv"
+eigenvalues: "{tables}/closed_loop_eigenvalues.csv"
+design_checks: "{tables}/design_checks.csv"
+exact_preview: "{tables}/exact_preview_v{v}.csv"
+pade_order: "{tables}/pade_order_v{v}.csv"
+actuator_cost: "{tables}/actuator_cost_v{v}.csv"
+# rules speed_sweep(s), preview_sweep(s): one file per swept system
+speed_sweeps: "{derived}/sweeps/speed_{system}.csv"
+preview_sweeps: "{derived}/sweeps/preview_{system}.csv"
+# rule simulate
+bump_histories: "{derived}/sim/bump_histories.csv"
+bump_peaks: "{tables}/bump_peaks.csv"
+bump_integrator: "{tables}/bump_integrator_check.csv"
+# rule calibration
+rho_search: "{tables}/rho_r_search.csv"
+calibration_check: "{tables}/calibration_check.csv"
+calibration_rows: "{tables}/calibration_rows.csv"
+# rule evidence
+claims: "{tables}/claims.csv"
+claims_md: "{tables}/claims.md"
+ambiguities: "{tables}/ambiguities.csv"
+ambiguities_md: "{tables}/ambiguities.md"
+hpa_readings: "{tables}/hpa_readings.csv"
+sensitivity: "{tables}/sensitivity.csv"
+diagnosis: "{tables}/diagnosis.csv"
+rho_r_profile: "{tables}/rho_r_profile.csv"
+rho_r_joint: "{tables}/rho_r_joint.csv"
+diagnosis_readings: "{tables}/diagnosis_readings.csv"
+# rule monte_carlo
+monte_carlo: "{tables}/monte_carlo_v{v}.csv"
+monte_carlo_replicates: "{tables}/monte_carlo_replicates_v{v}.csv"
+monte_carlo_coverage: "{tables}/monte_carlo_coverage_v{v}.csv"
+actuator_mc: "{tables}/actuator_monte_carlo_v{v}.csv"
+# rule figure: one PNG and one PDF per row of workflow/figures.yaml
+figure_png: "{figures}/{name}.png"
+figure_pdf: "{figures}/{name}.pdf"
+# rules report, pdf
+report_md: "{report}/report.md"
+report_tex: "{report}/report.tex"
+report_pdf: "{report}/report.pdf"
+provenance: "{report}/provenance.json"
+datapackage: "{tables}/datapackage.json"
+# rules study_chunk, study_<name>: a study's chunks, and the folder of its results (its files are named there)
+study_folder: "report/studies/{study}"
+study_verdicts: "{derived}/studies/{study}/chunk_{chunk}_verdicts.csv"
+study_cars: "{derived}/studies/{study}/chunk_{chunk}_cars.csv"
+# every rule's log
+logs: "{derived}/logs"
