@@ -285,7 +285,7 @@ def _evaluate_chunk(args):
     from halfcar.glue.studies import load_study
     from halfcar.params import load_bump
     from halfcar.population import vehicle_of
-    from halfcar.replicate import RunSettings
+    from halfcar.case import RunSettings
 
     cfg = yaml.safe_load((root / "workflow/config.yaml").read_text())
     study = load_study(spec, {**cfg, **{k: root / cfg[k] for k in ("vehicle", "road", "weights", "ambiguities")}})

@@ -1,6 +1,7 @@
 """The wings of src/halfcar and the direction of their imports, read from the source (not from an import)."""
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -100,3 +101,32 @@ def test_the_eom_route_shares_no_model_assembly_with_the_psd_chain():
     chain's closed loop (design objects and parameters come in as values)."""
     assembly = {"halfcar.linear", "halfcar.models", "halfcar.augment", "halfcar.engine", "halfcar.psd"}
     assert not imported("halfcar.eom", MODULES["halfcar.eom"]) & assembly
+
+
+# The modules that design controllers or assemble closed loops: the glue calls the science's entry points
+# (halfcar.evaluation, halfcar.replicate's job tables through the scripts) and never these.
+SYNTHESIS = {"halfcar.synthesis", "halfcar.augment", "halfcar.engine", "halfcar.psd", "halfcar.covariance", "halfcar.moments",
+             "halfcar.eom", "halfcar.simulate", "halfcar.montecarlo", "halfcar.wheelbase", "halfcar.preflight"}
+SCRIPTS = sorted((PACKAGE.parents[1] / "workflow" / "scripts").glob("*.py"))
+SCRIPT_LINES = 30
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if wing_of(m) == "glue"))
+def test_the_glue_imports_no_synthesis(module):
+    assert not imported(module, MODULES[module]) & SYNTHESIS, module
+
+
+def test_the_synthesis_list_names_real_modules():
+    assert SYNTHESIS <= set(MODULES)
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)
+def test_scripts_only_adapt(script):
+    """A workflow script is a thin adapter: at most SCRIPT_LINES lines, no plan of the pipeline, and only the job's
+    input, output, params and log (no config, no wildcards: what a job needs reaches it as its rule declares)."""
+    text = script.read_text()
+    assert len(text.splitlines()) <= SCRIPT_LINES, f"{script.name}: {len(text.splitlines())} lines"
+    assert "halfcar.glue.dag" not in imported("script", script) and "Plan(" not in text
+    used = set(re.findall(r"\bsm\.(\w+)", text))
+    assert used <= {"input", "output", "params"}, used
+    assert re.findall(r"\bsnakemake\b(?:\.\w+)?", text) == ["snakemake"], "snakemake is only handed to job()"

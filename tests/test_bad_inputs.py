@@ -26,7 +26,7 @@ from halfcar.case import Case as StudyCase, frequency_grid
 from halfcar.engine import ClosedLoop, SpectrumError
 from halfcar.evaluation import road_mode
 from halfcar.glue import io
-from halfcar.glue.settings import DATA_FILE_KEYS, check_run_settings, preflight
+from halfcar.glue.settings import DATA_FILE_KEYS, check_run_settings
 from halfcar.montecarlo import MonteCarloSettings
 from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
 from halfcar.psd import spectra
@@ -411,14 +411,6 @@ def test_weights_with_no_riccati_solution_stop_at_the_preflight(scratch):
     log = "data/derived/runs/stiff/logs/passive.log"
     assert outputs(scratch) == [log], outputs(scratch)
     assert "these weights give no usable LQR design" in (scratch / log).read_text()
-
-
-def test_preflight_names_the_file_key_and_value():
-    config = {**copy.deepcopy(CONFIG), **{k: str(ROOT / CONFIG[k]) for k in FILE_KEYS}}
-    config["rho_r_candidates"] = [1e-30, 1.0]
-    with pytest.raises(InputError) as info:
-        preflight(config)
-    assert info.value.key == "rho_r_candidates[0]" and info.value.value == 1e-30
 
 
 # --- the systems table --------------------------------------------------------------------------------

@@ -14,7 +14,7 @@ from halfcar.evidence.calibration import best
 from halfcar.evidence.diagnosis import slow_active_claims
 from halfcar.evidence.robustness import evaluate_car
 from halfcar.params import load_bump
-from halfcar.replicate import RunSettings
+from halfcar.case import RunSettings
 from support import ledger_check
 from halfcar.evidence.claims import CHECKERS, CLAIM_COLUMNS, Tables, check_claims, verdict_counts
 from halfcar.evidence.claims_file import KINDS, check_document

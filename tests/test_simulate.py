@@ -5,7 +5,8 @@ import pytest
 import scipy.linalg as sla
 
 from halfcar.psd import system_loop
-from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, peak_table, preview_signal, rk4
+from halfcar.criteria import CRITERIA
+from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, integrator_check, peak_table, preview_signal, rk4
 from halfcar.synthesis import design
 
 
@@ -57,15 +58,18 @@ def test_step_outside_the_stability_region_is_refused(closed_loop_A):
 
 @pytest.mark.parametrize("sid", [None, "sa_ic", "sa_ic_cr_la", "fa_ic_cr_la", "fa_ic_crx_la"])
 def test_bump_rk4_matches_a_fine_exact_discretisation(case, bump, sid):
-    """The bump's white noise has kinks (bump start and end) off the grid, which
-    limit RK4 to about 1e-4 relative at the chosen step; the FOH reference at dt/8
-    is within 3e-6."""
+    """The pipeline's integrator check (bump_integrator_check.csv). The bump's white noise has kinks (bump start
+    and end) off the grid, which limit RK4 to about 1e-4 relative at the chosen step. The FOH reference at dt/8
+    is good to a few 1e-6 of the peak: at dt/16 the check reports the same difference within 4e-6 (measured:
+    at most 1.9e-6, SA+IC RTD), well below the 1e-4 it checks."""
     d = design(sid, case, 10.0) if sid else None
-    r = bump_response(case, bump, 10.0, 3.0, d, 0.3)
-    fine = bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=r.dt / 8, method="foh", preview_spacing=r.dt / 2)
-    for name, y in r.outputs.items():
-        ref = fine.outputs[name][::8][: y.size]
-        assert np.abs(y - ref).max() <= 1e-4 * np.abs(ref).max(), name
+    rows = integrator_check(case, bump, 10.0, d, 0.3)
+    finer = integrator_check(case, bump, 10.0, d, 0.3, refine=16)
+    assert [r["signal"] for r in rows] == list(CRITERIA) and {r["system"] for r in rows} == {sid or "passive"}
+    for row, other in zip(rows, finer, strict=True):
+        assert 1e-7 < row["max_abs_diff_rel"] <= 1e-4, row
+        assert abs(other["max_abs_diff_rel"] - row["max_abs_diff_rel"]) <= 4e-6, row["signal"]
+        assert row["reference_dt_s"] == pytest.approx(row["dt_s"] / 8)
 
 
 def test_bump_response_returns_to_rest_and_settles(case, bump):

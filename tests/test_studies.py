@@ -17,7 +17,7 @@ from halfcar.glue.dag import Plan
 from halfcar.glue.studies import chunk, load_study
 from halfcar.params import InputError, load_bump, load_vehicle
 from halfcar.population import TABLE1
-from halfcar.replicate import RunSettings
+from halfcar.case import RunSettings
 
 CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
 VEHICLE = DATA / "vehicle.yaml"

@@ -60,3 +60,23 @@ class Case:
     @property
     def band_hz(self) -> tuple[float, float]:
         return float(self.omega[0] / (2 * np.pi)), float(self.omega[-1] / (2 * np.pi))
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """The run settings of section 4 (m/s, s); the values are the run's config (workflow/config.yaml)."""
+
+    speed: float
+    preview_time: float
+    speeds: tuple[float, ...]
+    preview_times: tuple[float, ...]
+    bump_speed: float
+    bump_preview_time: float
+    bump_duration: float
+
+    @classmethod
+    def from_config(cls, config) -> "RunSettings":
+        """From a mapping with the config's keys (the config itself, or a rule's params)."""
+        return cls(float(config["speed"]), float(config["preview_time"]), tuple(map(float, config["speeds"])),
+                   tuple(map(float, config["preview_times"])), float(config["bump_speed"]),
+                   float(config["bump_preview_time"]), float(config["bump_duration"]))

@@ -27,13 +27,14 @@ import numpy as np
 import scipy.linalg as sla
 
 from .linear import StateSpace
+from .params import ComputationError
 from .synthesis import Design
 
 EIGENBASIS_COND_LIMIT = 1e8
 BLOCK = 512  # frequencies per block: keeps every temporary cache-sized
 
 
-class SpectrumError(RuntimeError):
+class SpectrumError(ComputationError):
     """A response could not be computed reliably (non-finite, unstable, or not converged on the grid)."""
 
 

@@ -24,7 +24,7 @@ import pandas as pd
 from .case import Case, frequency_grid
 from .criteria import CRITERIA
 from .params import check_preview_time, check_speed
-from .psd import Spectra, spectra
+from .psd import Spectra, psd_frame, spectra
 from .road import EVALUATION_MODES
 from .synthesis import Design, design, designs_over_speeds
 from .systems import System, get
@@ -77,15 +77,6 @@ def evaluate(system: System | str, case: Case, speed: float, preview_time: float
 def improvement_pct(rms: dict, reference: dict) -> dict:
     """Percentage reduction of each RMS relative to ``reference`` (positive is better)."""
     return {k: 100.0 * (1.0 - rms[k] / reference[k]) for k in rms if k in reference}
-
-
-def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
-    """A spectra result as a table: the ``labels`` columns, f_hz, then one column per output."""
-    df = pd.DataFrame(s.psd, columns=list(s.outputs))
-    df.insert(0, "f_hz", s.frequency_hz())
-    for k, v in reversed(list(labels.items())):
-        df.insert(0, k, v)
-    return df
 
 
 def rms_row(system: System, mode: str, preview_s: float, rms: dict, passive: dict) -> dict:

@@ -21,8 +21,12 @@ and ``a_pitch`` (rad/s^2), and the driver acceleration ``a_d`` (m/s^2).
 
 from __future__ import annotations
 
+from dataclasses import asdict
+
+import numpy as np
+
 from .linear import Lin, StateSpace, assemble
-from .params import Vehicle
+from .params import InputError, Vehicle
 
 RIGID_STATES = ("theta", "theta_dot", "x", "x_dot", "x1", "x1_dot", "x2", "x2_dot")
 ACTUATOR_STATES = ("x3", "x3_dot", "x4", "x4_dot", "lpf1", "lpf1_dot", "lpf2", "lpf2_dot")
@@ -165,3 +169,14 @@ def plant(kind: str, v: Vehicle, driver_side: str = "rear") -> StateSpace:
     if kind not in builders:
         raise ValueError(f"plant {kind!r} is not one of {PLANTS}")
     return builders[kind](v, driver_side)
+
+
+def check_passive_stable(vehicle: Vehicle, source: str, driver_side: str = "rear") -> float:
+    """The largest real part (1/s) of the passive car's eigenvalues, which must be < 0 (else its PSDs are
+    unbounded); an :class:`InputError` on ``source`` otherwise."""
+    worst = float(np.linalg.eigvals(passive(vehicle, driver_side).A).real.max())
+    if not worst < 0:
+        raise InputError(source, "<file>", {k: float(f"{v:.6g}") for k, v in asdict(vehicle).items()},
+                         f"the passive car is not stable (largest real part of its eigenvalues {worst:.3g} 1/s); "
+                         "springs, tyres, masses and dampers must all be > 0")
+    return worst

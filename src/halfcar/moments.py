@@ -14,9 +14,12 @@ the mean of ``|P|`` (the power an actuator that cannot regenerate draws) is
 
 from __future__ import annotations
 
-import numpy as np
+from typing import Mapping
 
-from .case import Case
+import numpy as np
+import pandas as pd
+
+from .case import Case, frequency_grid
 from .covariance import output_covariance
 from .criteria import CRITERIA, scale
 from .psd import cross_spectra, loop_response, simpson_weights, system_loop
@@ -24,6 +27,9 @@ from .road import channel_weights, white_noise_intensity, white_noise_psd
 from .synthesis import Design, weighted_signals
 
 ACTUATORS = (("front", "1"), ("rear", "2"))
+# The cross-spectra route integrates the full band on this grid (Hz, points): wide enough to meet the covariance.
+SPECTRAL_BAND_HZ = (1e-4, 1e4)
+SPECTRAL_POINTS = 30000
 ACTUATOR_SIGNALS = tuple(f"act_{kind}{i}" for _, i in ACTUATORS for kind in ("force", "stroke", "rate"))
 
 
@@ -85,3 +91,16 @@ def spectral_actuator_cost(case: Case, speed: float, design: Design, preview_tim
     S = cross_spectra(Y, white_noise_psd(case.road, speed), G).real
     cov = np.tensordot(simpson_weights(case.omega), S, axes=1)  # the rule every RMS of the package integrates with
     return actuator_rows(cov, ACTUATOR_SIGNALS)
+
+
+def actuator_cost_table(case: Case, speed: float, designs: Mapping[str, Design], preview_time: float) -> pd.DataFrame:
+    """What each design's actuators cost on the exact-delay road at ``speed`` (m/s), the look-ahead systems
+    previewing ``preview_time`` (s): :func:`actuator_cost` per actuator, with the power and force of the
+    cross-spectra route beside it (columns ``*_spectral``)."""
+    wide = case.replace(omega=frequency_grid(SPECTRAL_BAND_HZ, SPECTRAL_POINTS))
+    rows = []
+    for sid, d in designs.items():
+        tp = d.system.look_ahead_time(preview_time)
+        for cov, spec in zip(actuator_cost(case, speed, d, tp), spectral_actuator_cost(wide, speed, d, tp)):
+            rows.append({"system": sid, **cov, **{f"{k}_spectral": spec[k] for k in ("power_mean_W", "power_rms_W", "force_rms_N")}})
+    return pd.DataFrame(rows)

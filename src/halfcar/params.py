@@ -31,6 +31,11 @@ class InputError(ValueError):
         super().__init__(f"{source}: {key} = {value!r}: {allowed}")
 
 
+class ComputationError(RuntimeError):
+    """A car, road or weights the computation cannot handle, found while computing (no stabilising LQR design,
+    an unbounded spectrum): bad input, not a bug, but one no schema can catch."""
+
+
 def did_you_mean(word: Any, choices: Iterable[Any]) -> str:
     """`` did you mean 'kt2'?`` for the choice closest to a misspelt ``word`` (difflib), or ``""`` if none is close."""
     names = {str(c): c for c in choices}

@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from .augment import truth_model
 from .case import Case
@@ -186,3 +187,12 @@ def spectra(case: Case, speed: float, roads: str | tuple[str, ...], design: Desi
     many = not isinstance(roads, str)
     out = {road: road_spectra(loop, Y, case, speed, road, where, convergence_tol) for road in ((roads,) if not many else roads)}
     return out if many else out[roads]
+
+
+def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
+    """A spectra result as a table: the ``labels`` columns, f_hz, then one column per output."""
+    df = pd.DataFrame(s.psd, columns=list(s.outputs))
+    df.insert(0, "f_hz", s.frequency_hz())
+    for k, v in reversed(list(labels.items())):
+        df.insert(0, k, v)
+    return df

@@ -1,45 +1,34 @@
-"""Every table the claims ledger reads, for one car, in one process.
+"""The tables of each pipeline step, and every table the claims ledger reads for one car in one process.
 
-The pipeline computes these tables in separate jobs (so they fan out on a
-cluster); a study of many cars computes them here, car by car, with the same
-functions.
+The pipeline computes its tables in separate jobs (so they fan out on a
+cluster), each job one function here (:func:`nominal_tables`,
+:func:`bump_tables`, :func:`monte_carlo_results`; the passive car's are
+:func:`halfcar.tables.passive_tables`), which the workflow's scripts only
+call and write. A study of many cars computes the ledger's tables here, car by
+car, with the same functions (:func:`ledger_tables`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import pandas as pd
 
-from .case import Case
-from .evaluation import nominal_results, preview_sweep, speed_sweep
+from .case import Case, RunSettings
+from .criteria import CRITERIA
+from .evaluation import designs_for, evaluate, nominal_results, preview_sweep, rms_row, speed_sweep
 from .models import passive
+from .moments import actuator_cost_table
+from .montecarlo import MonteCarloSettings, monte_carlo_tables
 from .params import Bump
-from .simulate import bump_response, peak_table
+from .simulate import bump_response, integrator_check, peak_table
 from .synthesis import Design, design, designs_over_speeds
 from .systems import System
 from .tables import table4, table5
+from .wheelbase import pade_order_table
 
-
-@dataclass(frozen=True)
-class RunSettings:
-    """The run settings of section 4 (m/s, s); the values are the run's config (workflow/config.yaml)."""
-
-    speed: float
-    preview_time: float
-    speeds: tuple[float, ...]
-    preview_times: tuple[float, ...]
-    bump_speed: float
-    bump_preview_time: float
-    bump_duration: float
-
-    @classmethod
-    def from_config(cls, config) -> "RunSettings":
-        """From a mapping with the config's keys (the config itself, or a rule's params)."""
-        return cls(float(config["speed"]), float(config["preview_time"]), tuple(map(float, config["speeds"])),
-                   tuple(map(float, config["preview_times"])), float(config["bump_speed"]),
-                   float(config["bump_preview_time"]), float(config["bump_duration"]))
+# The exact-preview table: wheelbase preview by the Padé model against the exact delay, on these roads.
+EXACT_PREVIEW_MODES = ("exact", "pade")
 
 
 class Designs:
@@ -101,3 +90,72 @@ def ledger_tables(case: Case, bump: Bump, settings: RunSettings, systems: Mappin
                               for s in preview_systems], ignore_index=True),
         "bump": bump_table(case, bump, settings, [systems[s] for s in bump_systems], designs)[0],
     }
+
+
+def design_tables(designs: Mapping[str, Design]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Each design's closed-loop eigenvalues (``system, index, real`` 1/s, ``imag`` rad/s; sorted by real part)
+    and its checks (``system, states`` and the Riccati residual, stability margin ... of :class:`Design`)."""
+    eigs, checks = [], []
+    for sid, d in designs.items():
+        for k, lam in enumerate(sorted(d.closed_loop_eigenvalues, key=lambda z: (z.real, z.imag))):
+            eigs.append({"system": sid, "index": k, "real": lam.real, "imag": lam.imag})
+        checks.append({"system": sid, "states": d.model.n, **{k: float(v) for k, v in d.checks.items()}})
+    return pd.DataFrame(eigs), pd.DataFrame(checks)
+
+
+def exact_preview_table(systems: Mapping[str, System], designs: Mapping[str, Design], case: Case, speed: float,
+                        preview_time: float, rms: pd.DataFrame) -> pd.DataFrame:
+    """The systems with wheelbase preview (Padé or exact delay) at ``speed`` (m/s) on the exact-delay and the
+    Padé road, without look-ahead and, for look-ahead systems, at ``preview_time`` (s): rows of ``rms_v<speed>.csv``,
+    improvements over the passive car of ``rms`` in the same mode."""
+    passive_rms = rms[rms.system == "passive"].set_index("mode")
+    rows = []
+    for s in systems.values():
+        if s.wheelbase not in ("pade", "exact"):
+            continue
+        for tp in dict.fromkeys((0.0, s.look_ahead_time(preview_time))):
+            res = evaluate(s, case, speed, tp, EXACT_PREVIEW_MODES, designs[s.id])
+            for mode in EXACT_PREVIEW_MODES:
+                rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive_rms.loc[mode, c] for c in CRITERIA}))
+    return pd.DataFrame(rows)
+
+
+def nominal_tables(case: Case, systems: Mapping[str, System], speed: float, preview_time: float,
+                   pade_orders: Sequence[int]) -> dict[str, pd.DataFrame]:
+    """Every system at the nominal ``speed`` (m/s), look-ahead over ``preview_time`` (s): ``rms`` and ``psd`` in the
+    three evaluation modes, the designs' ``eigenvalues`` and ``design_checks``, the ``exact_preview`` table, the
+    Padé-order study over ``pade_orders`` (``pade_order``) and what the actuators cost (``actuator_cost``)."""
+    designs = designs_for(systems.values(), case, speed)
+    rms, psd = nominal_results(systems.values(), case, speed, preview_time, designs)
+    eigs, checks = design_tables(designs)
+    return {"rms": rms, "psd": psd, "eigenvalues": eigs, "design_checks": checks,
+            "exact_preview": exact_preview_table(systems, designs, case, speed, preview_time, rms),
+            "pade_order": pade_order_table(case, speed, systems, pade_orders),
+            "actuator_cost": actuator_cost_table(case, speed, designs, preview_time)}
+
+
+def bump_tables(case: Case, bump: Bump, systems: Sequence[System], speed: float, duration: float,
+                preview_time: float) -> dict[str, pd.DataFrame]:
+    """The sine bump at ``speed`` (m/s) for ``duration`` (s), look-ahead over ``preview_time`` (s): every system's
+    time histories (``histories``), the peak table (``peaks``) and the RK4 check (``integrator``)."""
+    designs = designs_for(systems, case, speed)
+    responses, frames, checks = [], [], []
+    for s in systems:
+        d = designs.get(s.id)
+        resp = bump_response(case, bump, speed, duration, d, preview_time)
+        checks += integrator_check(case, bump, speed, d, preview_time)
+        responses.append(resp)
+        frames.append(pd.DataFrame({"system": s.id, "t_s": resp.time, "road_front": resp.road_front,
+                                    "road_rear": resp.road_rear, **resp.outputs}))
+    return {"histories": pd.concat(frames, ignore_index=True),
+            "peaks": pd.DataFrame(peak_table(responses, case.readings.settling_fraction)),
+            "integrator": pd.DataFrame(checks)}
+
+
+def monte_carlo_results(case: Case, systems: Mapping[str, System], speed: float, preview_time: float, rms: pd.DataFrame,
+                        settings: MonteCarloSettings, progress=None) -> dict[str, pd.DataFrame]:
+    """The time-domain Monte Carlo of every system at ``speed`` (m/s) against the exact-road RMS of ``rms``
+    (``rms_v<speed>.csv``): the tables of :func:`halfcar.montecarlo.monte_carlo_tables`."""
+    exact = rms[rms["mode"] == "exact"].set_index("system")
+    return monte_carlo_tables(case, systems, designs_for(systems.values(), case, speed), exact.to_dict("index"),
+                              speed, preview_time, settings, progress)

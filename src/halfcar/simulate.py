@@ -266,3 +266,25 @@ def peak_table(responses: list[BumpResponse], settle_fraction: float = 0.05, cen
                 "final_abs": float(abs(y[-1])),
             })
     return rows
+
+
+# The RK4 check: the first CHECK_SECONDS of the run (the bump and its aftermath) against an exact
+# discretisation of the same forcing on a grid REFINE times finer.
+CHECK_SECONDS = 3.0
+CHECK_REFINE = 8
+
+
+def integrator_check(case: Case, bump: Bump, speed: float, design: Design | None, preview_time: float,
+                     seconds: float = CHECK_SECONDS, refine: int = CHECK_REFINE) -> list[dict]:
+    """How far the RK4 run over the bump is from an exact (first-order-hold) discretisation on a grid ``refine``
+    times finer: per output, the largest difference relative to the output's peak (rows ``system, signal, dt_s,
+    reference_dt_s, max_abs_diff_rel``). The preview nodes stay those of the RK4 run, so only the integrators differ."""
+    short = bump_response(case, bump, speed, seconds, design, preview_time)
+    exact = bump_response(case, bump, speed, seconds, design, preview_time, dt=short.dt / refine, method="foh",
+                          preview_spacing=short.dt / 2)
+    rows = []
+    for name in CRITERIA:
+        ref = exact.outputs[name][::refine][: short.time.size]
+        rows.append({"system": short.system, "signal": name, "dt_s": short.dt, "reference_dt_s": short.dt / refine,
+                     "max_abs_diff_rel": float(np.abs(short.outputs[name] - ref).max() / np.abs(ref).max())})
+    return rows

@@ -16,12 +16,12 @@ import scipy.linalg as sla
 from .augment import PADE_PREFIX, ROAD_STATES, design_model
 from .case import Case
 from .linear import StateSpace
-from .params import Weights
+from .params import ComputationError, Weights
 from .readings import Readings
 from .systems import System, get
 
 
-class SynthesisError(RuntimeError):
+class SynthesisError(ComputationError):
     """The Riccati problem has no stabilising solution, or the answer fails a check."""
 
 

@@ -65,6 +65,11 @@ class System:
             return None
         return self.pade_order if self.pade_order is not None else reading
 
+    def look_ahead_time(self, preview_time: float) -> float:
+        """The look-ahead window (s) this system uses when the run previews ``preview_time`` s: that, or 0 s
+        for a system without look-ahead preview."""
+        return float(preview_time) if self.look_ahead else 0.0
+
     def preview_windows(self, preview_time: float, delay: float) -> dict[str, float]:
         """Preview window (s) of each previewed white noise of the design model, by disturbance name.
 
@@ -76,7 +81,7 @@ class System:
         only disturbance is the front noise (eq 71). Windows of zero are left out.
         """
         windows: dict[str, float] = {}
-        tp = float(preview_time) if self.look_ahead else 0.0
+        tp = self.look_ahead_time(preview_time)
         if tp > 0:
             windows["xi_f"] = tp
             if self.wheelbase == "none":
@@ -161,3 +166,9 @@ def get(system: System | str, table: Mapping[str, System] | None = None) -> Syst
     except KeyError:
         raise KeyError(f"unknown system {system!r}; known are {sorted(table)}") from None
 
+
+def find(table: Mapping[str, System], **columns: Any) -> System | None:
+    """The first system of ``table`` (in its order) whose ``columns`` (plant, wheelbase, look_ahead) have the given
+    values, or ``None``: the design of a family without preview is ``find(table, plant=p, wheelbase="none",
+    look_ahead=False)``."""
+    return next((s for s in table.values() if all(getattr(s, k) == v for k, v in columns.items())), None)

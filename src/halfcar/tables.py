@@ -11,11 +11,16 @@ from .linear import StateSpace
 from .modal import modes
 from .moments import covariance_rms
 from .params import Road, Vehicle, iso8608_class_of
-from .psd import spectra
+from .psd import psd_frame, spectra
 from .road import road_psds
 
 TABLE5_ROAD = "exact"
 CROSS_CHECK_ROADS = ("exact", "pade", "independent")
+PASSIVE_PSD_ROADS = ("exact", "pade", "independent")
+# The covariance cross-check integrates the PSD over this band (Hz) on this many points: wide and fine enough
+# for the integral to meet the full-band covariance.
+WIDE_BAND_HZ = (1e-4, 1e4)
+CROSS_CHECK_POINTS = 40000
 
 
 def table4(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
@@ -90,6 +95,22 @@ def road_table(road: Road, speed: float) -> pd.DataFrame:
             ("iso8608_class", iso8608_class_of(road.Gd_n0), "-"), ("corner_rad_s", corner, "rad/s"),
             ("corner_hz", corner / (2.0 * np.pi), "Hz"), ("origin", road.origin or "-", "-")]
     return pd.DataFrame([{"quantity": q, "value": v, "unit": u} for q, v, u in rows])
+
+
+def passive_tables(case: Case, speed: float, reference: dict) -> dict[str, pd.DataFrame]:
+    """The passive car at ``speed`` (m/s): Table 4 (``table4``) with its mode shapes (``shapes``), Table 5
+    (``table5``), both beside the paper's ``reference`` values (``table4_compare``, ``table5_compare``), the PSDs
+    on the exact-delay, Padé and independent roads (``psd``) and the covariance cross-check (``cross_check``)."""
+    from .case import frequency_grid
+    from .models import passive
+
+    model = passive(case.vehicle, case.readings.driver_side)
+    t4, t5 = table4(model, case.vehicle), table5(case, speed)
+    roads = spectra(case, speed, PASSIVE_PSD_ROADS)
+    return {"table4": t4, "shapes": mode_shapes(model, case.vehicle), "table4_compare": compare_table4(t4, reference["table4"]),
+            "table5": t5, "table5_compare": compare_table5(t5, reference["table5"]),
+            "psd": pd.concat([psd_frame(s, mode=road) for road, s in roads.items()], ignore_index=True),
+            "cross_check": passive_cross_check(case, speed, frequency_grid(WIDE_BAND_HZ, CROSS_CHECK_POINTS))}
 
 
 def paper_car_tables(case: Case, speed: float, preview_time: float) -> dict[str, pd.DataFrame]:

@@ -12,10 +12,10 @@ rule nominal:
         weights=DATA["weights"],
     output:
         rms=report(REPORT_TABLES["rms"], caption="../report/rms.rst", category="Tables"),
-        md=PLAN.path("rms_md"),
+        rms_md=PLAN.path("rms_md"),
         psd=PLAN.path("psd_nominal"),
-        eigs=PLAN.path("eigenvalues"),
-        checks=REPORT_TABLES["design_checks"],
+        eigenvalues=PLAN.path("eigenvalues"),
+        design_checks=REPORT_TABLES["design_checks"],
         exact_preview=report(REPORT_TABLES["exact_preview"], caption="../report/exact_preview.rst", category="Beyond the paper"),
         pade_order=REPORT_TABLES["pade_order"],
         actuator_cost=report(REPORT_TABLES["actuator_cost"], caption="../report/actuator_cost.rst", category="Beyond the paper"),

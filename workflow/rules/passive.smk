@@ -4,7 +4,7 @@ rule passive:
     message:
         "passive car: preflight, Tables 4-5, PSDs"
     input:
-        code=COMPUTE_CODE + [f"{LIB}/glue/settings.py"] + EVIDENCE_CODE,  # the preflight checks the claims file too
+        code=COMPUTE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
@@ -23,7 +23,9 @@ rule passive:
     params:
         **CASE,
         **settings("speed"),
-        preflight={key: config[key] for key in ("speed", "bump_speed", "speeds", "rho_r_candidates", "readings")},
+        # every speed a design job designs at: the nominal and bump speeds and the ends of the sweep
+        design_speeds=sorted({config["speed"], config["bump_speed"], min(config["speeds"]), max(config["speeds"])}),
+        rho_r_candidates=config["rho_r_candidates"],
     log:
         f"{LOGS}/passive.log",
     conda:

@@ -12,7 +12,7 @@ rule simulate:
     output:
         histories=PLAN.path("bump_histories"),
         peaks=REPORT_TABLES["bump_peaks"],
-        checks=REPORT_TABLES["bump_integrator"],
+        integrator=REPORT_TABLES["bump_integrator"],
     params:
         **CASE,
         **BUMP,

@@ -26,6 +26,7 @@ rule study_chunk:
         **settings("speeds", "preview_times", "rho_r_candidates"),
         **BUMP,
         candidates=config["rho_r_candidates"],
+        chunk=lambda wc: int(wc.chunk),
     log:
         f"{LOGS}/study_{{study}}_chunk_{{chunk}}.log",
     conda:

@@ -17,6 +17,8 @@ if config["fanout"] == "per_system":
         params:
             **CASE,
             **settings("speeds", "preview_time"),
+            sweep="speed",
+            systems=lambda wc: [wc.system],
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
         conda:
@@ -37,6 +39,8 @@ if config["fanout"] == "per_system":
         params:
             **CASE,
             **settings("speed", "preview_times"),
+            sweep="preview",
+            systems=lambda wc: [wc.system],
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
         conda:
@@ -57,6 +61,8 @@ else:
         params:
             **CASE,
             **settings("speeds", "preview_time"),
+            sweep="speed",
+            systems=PLAN.speed_systems,
         log:
             f"{LOGS}/speed_sweeps.log",
         conda:
@@ -75,6 +81,8 @@ else:
         params:
             **CASE,
             **settings("speed", "preview_times"),
+            sweep="preview",
+            systems=PLAN.preview_systems,
         log:
             f"{LOGS}/preview_sweeps.log",
         conda:

@@ -6,7 +6,7 @@ from halfcar.glue.studies import evaluate_chunk
 def main(sm, log):
     i, p = sm.input, sm.params
     files = {key: i[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
-    evaluate_chunk(i.study, files, p, int(sm.wildcards.chunk), sm.output.verdicts, sm.output.cars, log)
+    evaluate_chunk(i.study, files, p, p.chunk, sm.output.verdicts, sm.output.cars, log)
 
 
 job(snakemake, main)  # noqa: F821

@@ -1,6 +1,4 @@
-"""Speed or preview-time sweeps of the systems named by the output files (speed_<id>.csv, preview_<id>.csv)."""
-from pathlib import Path
-
+"""Speed or preview-time sweeps of the rule's systems (params.systems), one output file each, in that order."""
 from halfcar.evaluation import preview_sweep, speed_sweep
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import case_of, job
@@ -9,16 +7,14 @@ from halfcar.systems import load_systems
 
 def main(sm, log):
     p = sm.params
-    case = case_of(sm.input, p)
-    systems = load_systems()
-    for path in sm.output:
-        kind, sid = Path(path).stem.split("_", 1)
-        if kind == "speed":
+    case, systems = case_of(sm.input, p), load_systems()
+    for sid, path in zip(p.systems, sm.output, strict=True):
+        if p.sweep == "speed":
             table = speed_sweep(systems[sid], case, p.speeds, p.preview_time)
         else:
             table = preview_sweep(systems[sid], case, p.speed, p.preview_times)
         write_csv(path, table)
-        log.info("%s %s: %d rows", kind, sid, len(table))
+        log.info("%s sweep of %s: %d rows", p.sweep, sid, len(table))
 
 
 job(snakemake, main)  # noqa: F821

@@ -18,7 +18,8 @@ from ..criteria import CRITERIA
 from ..engine import SpectrumError
 from ..intervals import wilson_interval
 from ..params import Bump, InputError
-from ..replicate import RunSettings, ledger_tables
+from ..case import RunSettings
+from ..replicate import ledger_tables
 from ..simulate import StepError
 from ..synthesis import SynthesisError
 from ..systems import System
@@ -94,3 +95,16 @@ def robustness(verdicts: pd.DataFrame, basis: str = VALIDATED, confidence: float
     out["median_margin"] = [float(grouped.get_group(i).margin.median()) for i in order]
     return out
 
+
+def study_tables(verdicts: pd.DataFrame, cars: pd.DataFrame, case: Case, document: Mapping[str, Any], speed: float,
+                 preview_time: float, study_n_freq: int, n_freq: int, band_hz: tuple[float, float]) -> dict[str, pd.DataFrame]:
+    """A study's results from its chunks' ``verdicts`` and ``cars``: the fraction of cars for which each claim holds
+    (``robustness``), the cars (``cars``, an empty reason where a car did not fail), the headline improvements of
+    the cars that were evaluated (``distributions``) and the study's frequency grid (``study_n_freq`` points)
+    against the pipeline's (``n_freq``) on ``case``, the study's base car (``convergence``); m/s, s, Hz."""
+    from ..evaluation import grid_convergence
+
+    cars = cars.assign(reason=cars["reason"].astype(object).where(cars["reason"].notna(), ""))
+    headline = [c for c in cars.columns if c.endswith("_impr_pct")]
+    return {"robustness": robustness(verdicts), "cars": cars, "distributions": cars[cars.status == "ok"][["car", *headline]],
+            "convergence": grid_convergence(compared_systems(document), case, speed, preview_time, study_n_freq, n_freq, band_hz)}

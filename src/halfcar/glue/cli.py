@@ -170,10 +170,7 @@ def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
     from ..case import Case
     from ..criteria import TABLE
     from ..evaluation import evaluate as evaluate_system, improvement_pct
-    from ..params import check_preview_time, check_speed
-
-    from ..engine import SpectrumError
-    from ..synthesis import SynthesisError
+    from ..params import ComputationError, check_preview_time, check_speed
 
     sys_row = _system(system)
     check_speed(speed, "--speed")
@@ -182,7 +179,7 @@ def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
     try:
         rms = evaluate_system(sys_row, case, speed, preview, (mode,))[mode].rms
         passive = evaluate_system("passive", case, speed, 0.0, (mode,))[mode].rms
-    except (SynthesisError, SpectrumError) as exc:  # a car or weights with no usable design: bad input, not a bug
+    except ComputationError as exc:  # a car or weights with no usable design: bad input, not a bug
         raise click.ClickException(f"{exc} (vehicle {vehicle}, weights {weights})") from None
     gain = improvement_pct(rms, passive)
     rows = [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]} for c in TABLE]
@@ -230,7 +227,7 @@ def guess_kind(path: Path, data: Any) -> str:
 def check_file(path: Path, kind: str | None = None) -> str:
     """Check one data file as the pipeline would; return its kind and what it holds (one line)."""
     from ..params import load_bump, load_road, load_vehicle, load_weights
-    from .settings import check_passive_stable
+    from ..models import check_passive_stable
 
     kind = kind or guess_kind(path, read_yaml_document(path, "data"))
     if kind == "vehicle":

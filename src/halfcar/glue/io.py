@@ -13,7 +13,7 @@ import os
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Iterator, Mapping
 
 import numpy as np
 
@@ -54,6 +54,21 @@ def write_csv(path: str | Path, df, allow_missing: bool = False) -> None:
         raise ValueError(f"{path}: refusing to write non-finite values in columns {bad}")
     with atomic_path(path) as tmp:
         df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+
+
+def write_tables(outputs, tables: Mapping[str, Any], markdown: Mapping[str, Any] | None = None,
+                 allow_missing: tuple[str, ...] = ()) -> None:
+    """A job's tables as its rule names them: each of ``tables`` (DataFrames by name) as CSV to the output of the
+    same name (the names in ``allow_missing`` may hold empty cells, see :func:`write_csv`), and for each
+    ``output: table`` or ``output: (table, columns)`` of ``markdown`` that table (those columns) as Markdown."""
+    from ..presentation.tables import markdown_table
+
+    for key, table in tables.items():
+        write_csv(outputs[key], table, allow_missing=key in allow_missing)
+    for key, spec in (markdown or {}).items():
+        name, columns = (spec, None) if isinstance(spec, str) else spec
+        table = tables[name] if columns is None else tables[name][list(columns)]
+        write_text(outputs[key], markdown_table(table) + "\n")
 
 
 def jsonable(obj: Any) -> Any:

@@ -129,9 +129,7 @@ def study_record(name: str, inputs, params, study: Mapping[str, Any]) -> dict:
 
 def write_study_report(inputs, params, outputs, log) -> None:
     """A population of cars: the robustness table, the distributions, the grid check, the figures and the report."""
-    from ..evaluation import grid_convergence
-    from ..evidence.claims_file import compared_systems
-    from ..evidence.robustness import robustness
+    from ..evidence.robustness import study_tables
     from ..presentation.figures import FIGURES
     from ..presentation.studies import study_context
     from .io import save_figure, write_csv
@@ -139,28 +137,22 @@ def write_study_report(inputs, params, outputs, log) -> None:
     from .studies import load_study
 
     study = load_study(inputs.study, {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}})
-    verdicts = pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True)
-    cars = pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True)
-    cars["reason"] = cars["reason"].astype(object).where(cars["reason"].notna(), "")
-    table = robustness(verdicts)
-    write_csv(outputs.robustness, table)
+    tables = study_tables(pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True),
+                          pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True), case_of(inputs, params),
+                          read_yaml_document(inputs.claims, "claims"), params.speed, params.preview_time, study["n_freq"],
+                          params.n_freq, tuple(params.band_hz))
+    table, cars, dist, convergence = (tables[k] for k in ("robustness", "cars", "distributions", "convergence"))
+    for key in ("robustness", "distributions", "convergence"):
+        write_csv(outputs[key], tables[key])
     write_csv(outputs.cars, cars, allow_missing=True)
-    headline = [c for c in cars.columns if c.endswith("_impr_pct")]
-    dist = cars[cars.status == "ok"][["car", *headline]]
-    write_csv(outputs.distributions, dist)
     title = f"Study {params.name}: {study.get('description', '')}"
     save_figure(FIGURES["study_fractions"]({"claims_robustness": table}, [], {"title": title}), [outputs.png, outputs.pdf])
-    shown = dist[["car", *[c for c in headline if c.endswith(("RSD_impr_pct", "HPA_impr_pct"))]]]
+    shown = dist[["car", *[c for c in dist.columns if c.endswith(("RSD_impr_pct", "HPA_impr_pct"))]]]
     save_figure(FIGURES["study_distributions"]({"distributions": shown}, [], {"title": title}),
                 [outputs.dist_png, outputs.dist_pdf])
     record = study_record(params.name, inputs, params, study)
     write_json(outputs.provenance, record)
-    document = read_yaml_document(inputs.claims, "claims")
-    # The study's grid against the pipeline's, on the paper's car (the study's base car).
-    convergence = grid_convergence(compared_systems(document), case_of(inputs, params), params.speed, params.preview_time,
-                                   study["n_freq"], params.n_freq, tuple(params.band_hz))
-    write_csv(outputs.convergence, convergence)
-    ctx = study_context(params.name, study, table, cars, dist, convergence, record, systems, params.n_freq)
+    ctx = study_context(params.name, study, table, cars, dist, convergence, record, load_systems(), params.n_freq)
     doc = render(inputs.template, ctx, f"halfcar-preview study {params.name}")
     write_text(outputs.md, doc.markdown())
     log.info("\n%s", table.to_string())

@@ -6,8 +6,8 @@ cannot express, every data file it names is loaded and checked (the claims
 against the wording rules and the systems table), and the run name is
 checked, so a bad value stops the run with one message naming the file, the
 key and the value, and nothing is written. These checks are cheap: no model
-is solved at parse time. The numerical preflight (:func:`preflight`) is a job
-of its own that every design job waits for.
+is solved at parse time. The numerical preflight (:mod:`halfcar.preflight`)
+is a job of its own that every design job waits for.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 import math
 import re
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping, MutableMapping
 
@@ -32,10 +32,6 @@ MIN_POINTS_PER_DECADE = 100
 DATA_FILE_KEYS = ("vehicle", "road", "bump", "weights", "reference", "claims", "wording_rules", "ambiguities")
 RUN_NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 PAPER_RUN = "paper"
-# Systems synthesised by the preflight, per family: the look-ahead preview does not
-# change the Riccati problem and the wheelbase preview only adds stable exogenous
-# states, so the IC design stands for its family.
-CHECK_SYSTEMS = {"slow_active": ("sa_ic",), "fully_active": ("fa_ic",)}
 
 
 @dataclass(frozen=True)
@@ -243,59 +239,3 @@ def _readings(data: Any, source: str) -> Readings:
         raise InputError(source, "readings", data, f"must map reading names to values ({exc})") from None
 
 
-def preflight(config: Mapping[str, Any]) -> dict:
-    """The numerical checks every design job waits for; a failure is an :class:`InputError` on the data file.
-
-    The passive car must be stable (else its PSDs are unbounded); each family's
-    weights must give a stabilising LQR design at the nominal, bump and extreme
-    sweep speeds, so weights that make the Riccati problem unsolvable are
-    reported as a bad entry of the weights file rather than as a failed job;
-    and so must the smallest and largest slow-active rho_R candidates.
-    Returns what was checked (for the job's record).
-    """
-    from ..case import Case
-    from ..synthesis import SynthesisError, design
-
-    readings = Readings.from_mapping(config["readings"], "config")
-    vehicle, road, weights = load_vehicle(config["vehicle"]), load_road(config["road"]), load_weights(config["weights"])
-    worst = check_passive_stable(vehicle, config["vehicle"], readings)
-    case = Case(vehicle, road, weights, readings)
-    speeds = sorted({float(config["speed"]), float(config["bump_speed"]), float(min(config["speeds"])), float(max(config["speeds"]))})
-    checked = []
-    for family, systems in CHECK_SYSTEMS.items():
-        for speed in speeds:
-            for sid in systems:
-                try:
-                    d = design(sid, case, speed)
-                except SynthesisError as exc:
-                    raise InputError(config["weights"], family, _compact(asdict(weights[family])),
-                                     f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR must be > 0 "
-                                     "and the weights must penalise every unstable or integrating state") from None
-                checked.append({"system": sid, "speed": speed, **d.checks})
-    candidates = list(config["rho_r_candidates"])
-    for i in sorted({candidates.index(min(candidates)), candidates.index(max(candidates))}):
-        try:
-            design("sa_ic", case.with_weight("slow_active", rhoR=float(candidates[i])), float(config["speed"]))
-        except SynthesisError as exc:
-            raise InputError("workflow/config.yaml", f"rho_r_candidates[{i}]", candidates[i],
-                             f"gives no usable slow-active design ({exc})") from None
-    return {"passive_max_real": worst, "designs": checked}
-
-
-def check_passive_stable(vehicle, source: str, readings: Readings = Readings()) -> float:
-    """The largest real part (1/s) of the passive car's eigenvalues, which must be < 0 (else its PSDs are
-    unbounded); an :class:`InputError` on ``source`` otherwise."""
-    import numpy as np
-
-    from ..models import passive
-
-    worst = float(np.linalg.eigvals(passive(vehicle, readings.driver_side).A).real.max())
-    if not worst < 0:
-        raise InputError(source, "<file>", _compact(asdict(vehicle)),
-                         f"the passive car is not stable (largest real part of its eigenvalues {worst:.3g} 1/s); "
-                         "springs, tyres, masses and dampers must all be > 0")
-    return worst
-
-
-def _compact(values: Mapping[str, float]) -> dict:
-    return {k: float(f"{v:.6g}") for k, v in values.items()}

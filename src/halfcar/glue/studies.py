@@ -143,7 +143,7 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
     from ..evidence.robustness import evaluate_cars
     from ..evidence.wording import load_rules
     from ..params import load_bump
-    from ..replicate import RunSettings
+    from ..case import RunSettings
     from ..systems import load_systems
     from .io import write_csv
     from .job import progress
