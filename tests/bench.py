@@ -76,8 +76,8 @@ def paper_case(root: Path, n_freq: int = NOMINAL["n_freq"]) -> Case:
 def nominal_loop(root: Path):
     """The closed loop of the nominal case wired to its truth model (paper data under ``root``)."""
     case = paper_case(root)
-    d = design(NOMINAL["system"], case, NOMINAL["speed"])
-    return system_loop(case, NOMINAL["speed"], d, NOMINAL["preview_time"])
+    d = design(NOMINAL["system"], case.at(NOMINAL["speed"]))
+    return system_loop(case.at(NOMINAL["speed"]), d, NOMINAL["preview_time"])
 
 
 # --------------------------------------------------------------------------- timing helpers
@@ -156,7 +156,7 @@ def bench_sweeps(root: Path, repeats: int = 3) -> dict:
     systems = load_systems(root / "src/halfcar/systems.yaml")
     jobs = {f"speed_{sid}": (lambda sid=sid: speed_sweep(systems[sid], case, cfg["speeds"], cfg["preview_time"]))
             for sid in ("passive", "sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr")}
-    jobs["preview_sa_ic_cr_la"] = lambda: preview_sweep(systems["sa_ic_cr_la"], case, cfg["speed"], cfg["preview_times"])
+    jobs["preview_sa_ic_cr_la"] = lambda: preview_sweep(systems["sa_ic_cr_la"], case.at(cfg["speed"]), cfg["preview_times"])
     timings = {name: summary(t) for name, t in round_robin(jobs, {k: repeats for k in jobs}).items()}
     total = sum(t["median_s"] for t in timings.values())
     evaluations = 5 * len(cfg["speeds"]) + len(cfg["preview_times"])

@@ -130,3 +130,14 @@ def test_scripts_only_adapt(script):
     used = set(re.findall(r"\bsm\.(\w+)", text))
     assert used <= {"input", "output", "params"}, used
     assert re.findall(r"\bsnakemake\b(?:\.\w+)?", text) == ["snakemake"], "snakemake is only handed to job()"
+
+
+def test_the_speed_is_checked_where_a_case_meets_it():
+    """halfcar.case.Case.at is the one caller of check_speed: every layer below takes the operating point."""
+    callers = set()
+    for module, path in MODULES.items():
+        tree = ast.parse(path.read_text())
+        if any(isinstance(n, ast.Call) and getattr(n.func, "id", getattr(n.func, "attr", None)) == "check_speed"
+               for n in ast.walk(tree)):
+            callers.add(module)
+    assert callers == {"halfcar.case"}, callers

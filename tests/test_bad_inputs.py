@@ -31,6 +31,7 @@ from halfcar.montecarlo import MonteCarloSettings
 from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
 from halfcar.psd import spectra
 from halfcar.readings import Readings
+from halfcar.road import EXACT, INDEPENDENT, pade_road
 from halfcar.simulate import StepError, bump_response, check_step
 from halfcar.synthesis import SynthesisError, design, lqr
 from halfcar.systems import parse_table
@@ -292,17 +293,17 @@ def _car(**changes):
 
 
 def _design(system="sa_ic", speed=20.0):
-    return lambda: design(system, _case(), speed)
+    return lambda: design(system, _case().at(speed))
 
 
 def _spectra(speed, preview_time=0.0):
-    return lambda: spectra(_case().replace(omega=frequency_grid((0.1, 30.0), 400)), speed, "exact", None, preview_time)
+    return lambda: spectra(_case().replace(omega=frequency_grid((0.1, 30.0), 400)).at(speed), EXACT, None, preview_time)
 
 
 def _bump(speed):
     from halfcar.params import load_bump
 
-    return lambda: bump_response(_case(), load_bump(DATA / "bump.yaml"), speed, 3.0)
+    return lambda: bump_response(_case().at(speed), load_bump(DATA / "bump.yaml"), 3.0)
 
 
 API_CASES = [
@@ -480,30 +481,30 @@ def test_riccati_failure_names_the_design():
 
 
 def test_unstable_closed_loop_is_refused_by_spectra(case):
-    d = design("sa_ic_la", case, 20.0)
+    d = design("sa_ic_la", case.at(20.0))
     flipped = dataclasses.replace(d, K1=-d.K1)
     with pytest.raises(SpectrumError, match=r"^sa_ic_la at 20 m/s, t_p = 0.2 s: the closed loop is not stable"):
-        spectra(case, 20.0, "independent", flipped, 0.2)
+        spectra(case.at(20.0), INDEPENDENT, flipped, 0.2)
 
 
 @pytest.mark.parametrize("sid,tp", [("passive", 0.0), ("sa_ic_cr_la", 0.2), ("fa_ic", 0.0), ("fa_ic_crx_la", 0.2)])
 def test_unconverged_psd_is_refused(case, sid, tp):
-    d = None if sid == "passive" else design(sid, case, 20.0)
+    d = None if sid == "passive" else design(sid, case.at(20.0))
     coarse = case.replace(omega=frequency_grid((0.1, 30.0), 30))
     with pytest.raises(SpectrumError, match=rf"^{sid} at 20 m/s, t_p = {tp:g} s, exact road: the PSD of \w+ has not converged"):
-        spectra(coarse, 20.0, "exact", d, tp)
+        spectra(coarse.at(20.0), EXACT, d, tp)
 
 
 def test_pipeline_grids_pass_the_convergence_check(case, systems):
     """The default grid (4000 points) for every system, and the calibration's grid for the systems it uses."""
     search = case.replace(omega=frequency_grid((0.1, 30.0), CONFIG["search_n_freq"]))
     for sid, system in systems.items():
-        d = design(sid, case, 20.0) if system.controlled else None
-        spectra(case, 20.0, tuple({road_mode(system, m) for m in ("paper", "pade", "exact")}), d, 0.2)
+        d = design(sid, case.at(20.0)) if system.controlled else None
+        spectra(case.at(20.0), tuple({road_mode(system, m, case.readings.pade_order) for m in ("paper", "pade", "exact")}), d, 0.2)
         if sid in ("passive", "sa_ic", "sa_ic_cr"):
             for speed in (5.0, 30.0):
-                ds = design(sid, case, speed) if system.controlled else None
-                spectra(search, speed, ("independent", "pade2", "exact"), ds)
+                ds = design(sid, case.at(speed)) if system.controlled else None
+                spectra(search.at(speed), (INDEPENDENT, pade_road(2), EXACT), ds)
 
 
 def test_ill_conditioned_eigenbasis_falls_back_to_solves():
@@ -520,20 +521,20 @@ def test_ill_conditioned_eigenbasis_falls_back_to_solves():
 def test_solve_route_agrees_with_the_eigen_route(case, monkeypatch):
     import halfcar.engine as engine
 
-    d = design("fa_ic_crx_la", case, 20.0)
-    eig = spectra(case, 20.0, "exact", d, 0.2, method="eig")
+    d = design("fa_ic_crx_la", case.at(20.0))
+    eig = spectra(case.at(20.0), EXACT, d, 0.2, method="eig")
     monkeypatch.setattr(engine, "EIGENBASIS_COND_LIMIT", 0.0)  # every basis counts as ill-conditioned
-    auto = spectra(case, 20.0, "exact", d, 0.2)
-    solve = spectra(case, 20.0, "exact", d, 0.2, method="solve")
+    auto = spectra(case.at(20.0), EXACT, d, 0.2)
+    solve = spectra(case.at(20.0), EXACT, d, 0.2, method="solve")
     assert np.array_equal(auto.psd, solve.psd)
     assert np.allclose(auto.psd, eig.psd, rtol=1e-7, atol=1e-12 * eig.psd.max())
 
 
 def test_rk4_step_too_large_names_design_speed_and_preview(case, bump):
-    d = design("sa_ic_cr_la", case, 10.0)
+    d = design("sa_ic_cr_la", case.at(10.0))
     with pytest.raises(StepError, match=r"^sa_ic_cr_la at 10 m/s, t_p = 0.3 s: RK4 step 0.1 s is unstable"):
-        bump_response(case, bump, 10.0, 3.0, d, 0.3, dt=0.1)
-    chosen = bump_response(case, bump, 10.0, 3.0, d, 0.3)  # the step it picks itself passes the check
+        bump_response(case.at(10.0), bump, 3.0, d, 0.3, dt=0.1)
+    chosen = bump_response(case.at(10.0), bump, 3.0, d, 0.3)  # the step it picks itself passes the check
     assert check_step(d.Ac, chosen.dt) < 1.0
 
 

@@ -17,7 +17,7 @@ from halfcar.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_
 from halfcar.psd import system_loop
 from halfcar.case import frequency_grid
 from halfcar.readings import Readings
-from halfcar.road import white_noise_intensity
+from halfcar.road import EXACT
 from halfcar.synthesis import design
 from halfcar.wheelbase import pade_order_table
 
@@ -26,26 +26,26 @@ SPEED = 20.0
 
 @pytest.fixture(scope="module")
 def designs(case, systems):
-    return {sid: design(s, case, SPEED) for sid, s in systems.items() if s.controlled}
+    return {sid: design(s, case.at(SPEED)) for sid, s in systems.items() if s.controlled}
 
 
 @pytest.mark.parametrize("family", ["sa", "fa"])
 def test_lq_cost_never_rises_with_the_preview_window(case, designs, family):
     d = designs[f"{family}_ic_crx_la"]
-    costs = [lq_cost(case, SPEED, "exact", d, tp) for tp in (0.0, 0.05, 0.1, 0.2, 0.4, 0.8)]
+    costs = [lq_cost(case.at(SPEED), EXACT, d, tp) for tp in (0.0, 0.05, 0.1, 0.2, 0.4, 0.8)]
     assert np.all(np.diff(costs) <= 1e-9 * costs[0]), costs
-    assert lq_cost(case, SPEED, "exact", designs[f"{family}_ic"]) >= costs[0]  # the rear window tau helps too
+    assert lq_cost(case.at(SPEED), EXACT, designs[f"{family}_ic"]) >= costs[0]  # the rear window tau helps too
 
 
 @pytest.mark.parametrize("family", ["sa", "fa"])
 def test_exact_delay_design_beats_the_pade_design_in_cost_on_the_exact_road(case, designs, family):
     for crx, cr, tp in ((f"{family}_ic_crx", f"{family}_ic_cr", 0.0), (f"{family}_ic_crx_la", f"{family}_ic_cr_la", 0.2)):
-        assert lq_cost(case, SPEED, "exact", designs[crx], tp) < lq_cost(case, SPEED, "exact", designs[cr], tp), crx
+        assert lq_cost(case.at(SPEED), EXACT, designs[crx], tp) < lq_cost(case.at(SPEED), EXACT, designs[cr], tp), crx
 
 
 def test_exact_delay_preview_tends_to_the_ic_design_as_the_window_vanishes(case, designs, omega):
-    ic = system_loop(case, SPEED, designs["fa_ic"])
-    crx = system_loop(case, SPEED, designs["fa_ic_crx"])
+    ic = system_loop(case.at(SPEED), designs["fa_ic"])
+    crx = system_loop(case.at(SPEED), designs["fa_ic_crx"])
     previous = None
     for window in (1e-2, 1e-3, 1e-4):
         Y = crx.with_windows([0.0, window]).response(omega)
@@ -56,7 +56,7 @@ def test_exact_delay_preview_tends_to_the_ic_design_as_the_window_vanishes(case,
 
 
 def test_pade_designs_converge_to_the_exact_delay_design(case, systems):
-    table = pade_order_table(case, SPEED, systems, range(1, 7))
+    table = pade_order_table(case.at(SPEED), systems, range(1, 7))
     for base, sub in table.groupby("system"):
         pade = sub[sub.kind == "pade"].sort_values("pade_order")
         exact = sub[sub.kind == "exact"].iloc[0]
@@ -73,8 +73,8 @@ def test_the_actuators_power_ratio_by_a_second_route(case, designs):
     wide = case.replace(omega=frequency_grid((1e-4, 1e4), 30000))
     ratio = {}
     for route, fn, c in (("covariance", actuator_cost, case), ("spectra", spectral_actuator_cost, wide)):
-        sa = sum(r["power_abs_mean_W"] for r in fn(c, SPEED, designs["sa_ic"]))
-        fa = sum(r["power_abs_mean_W"] for r in fn(c, SPEED, designs["fa_ic"]))
+        sa = sum(r["power_abs_mean_W"] for r in fn(c.at(SPEED), designs["sa_ic"]))
+        fa = sum(r["power_abs_mean_W"] for r in fn(c.at(SPEED), designs["fa_ic"]))
         ratio[route] = sa / fa
     assert ratio["covariance"] == pytest.approx(ratio["spectra"], rel=1e-5)
 
@@ -88,8 +88,8 @@ def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs)
     import independent as ind
     from support import handmade
 
-    cr = evaluate("fa_ic_cr_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_cr_la"])["exact"].rms
-    crx = evaluate("fa_ic_crx_la", case, SPEED, 0.2, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
+    cr = evaluate("fa_ic_cr_la", case.at(SPEED), 0.2, ("exact",), designs["fa_ic_cr_la"])["exact"].rms
+    crx = evaluate("fa_ic_crx_la", case.at(SPEED), 0.2, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
     car, w = asdict(case.vehicle), case.weights["fully_active"]
     theirs_crx = ind.exact_preview_rms(car, asdict(w), case.road.alpha, case.road.sigma2, SPEED, 0.2)
     loop = handmade.independent_loop("fa_ic_cr_la", car, w, case.road.alpha, SPEED)
@@ -97,7 +97,7 @@ def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs)
     theirs_cr = ind.rms(f, handmade.psd(loop, "exact", 0.2, case.road.alpha, case.road.sigma2, SPEED, f))
     for c in ("RTD", "HPA"):
         assert crx[c] == pytest.approx(theirs_crx[c], rel=1e-6) and cr[c] == pytest.approx(theirs_cr[c], rel=1e-6), c
-    passive = evaluate("passive", case, SPEED, modes=("exact",))["exact"].rms
+    passive = evaluate("passive", case.at(SPEED), modes=("exact",))["exact"].rms
     assert cr["RTD"] > passive["RTD"] > crx["RTD"]  # the Padé model makes the rear tyre worse than passive; the exact delay better
 
 
@@ -105,14 +105,14 @@ def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs)
 
 def _exact_rms(case, designs, systems, sid, tp=0.2):
     """The frequency-domain RMS on the exact-delay road (the PSD chain)."""
-    return evaluate(systems[sid], case, SPEED, tp, ("exact",), designs.get(sid))["exact"].rms
+    return evaluate(systems[sid], case.at(SPEED), tp, ("exact",), designs.get(sid))["exact"].rms
 
 
 def _routes(case, designs, systems, sid, tp=0.2, outputs=CRITERIA):
     """The main route's loop (the PSD chain's) and the EOM route's loop of one system."""
     s, d = systems[sid], designs.get(sid)
-    return {"main": system_loop(case, SPEED, d, tp, outputs),
-            "eom": eom.system_loop(s if s.controlled else None, d, case.vehicle, case.road, SPEED, tp, case.readings)}
+    return {"main": system_loop(case.at(SPEED), d, tp, outputs),
+            "eom": eom.system_loop(s if s.controlled else None, d, case.at(SPEED), tp)}
 
 
 TEST_SEED = 1  # a root of the tests' own: they do not replay the build's paths
@@ -124,7 +124,8 @@ def _seeds(systems, sid, route):
 
 
 def _run(case, loop, settings, seed_of, pairs=()):
-    return run_route(loop, case.vehicle.delay(SPEED), white_noise_intensity(case.road, SPEED), case.band_hz, settings, seed_of,
+    point = case.at(SPEED)
+    return run_route(loop, point.delay, point.intensity, case.band_hz, settings, seed_of,
                      CRITERIA if loop.outputs[:len(CRITERIA)] == CRITERIA else None, pairs)
 
 
@@ -183,7 +184,7 @@ def test_eom_closed_loop_equals_the_psd_chains_after_reordering_the_states_by_na
     s, d = systems[sid], designs.get(sid)
     loops = _routes(case, designs, systems, sid)
     chain, mine = loops["main"], loops["eom"]
-    names = truth_model(s if s.controlled else None, case.vehicle, case.road, SPEED, case.readings).states
+    names = truth_model(s if s.controlled else None, case.at(SPEED)).states
     order = [mine.states.index(n) for n in names]
     assert sorted(mine.states) == sorted(names) and list(mine.states) != list(names)  # the same states, in its own order
     close = lambda a, b: np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))  # noqa: E731
@@ -197,9 +198,9 @@ def test_eom_closed_loop_equals_the_psd_chains_after_reordering_the_states_by_na
 def test_eom_follows_the_readings(case, systems):
     """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's matrices."""
     other = case.replace(readings=Readings(driver_side="front", integral_signal="actuator_stroke", pade_order=3))
-    d = design(systems["sa_ic_cr_la"], other, SPEED)
-    chain = system_loop(other, SPEED, d, 0.2)
-    mine = eom.system_loop(systems["sa_ic_cr_la"], d, other.vehicle, other.road, SPEED, 0.2, other.readings)
+    d = design(systems["sa_ic_cr_la"], other.at(SPEED))
+    chain = system_loop(other.at(SPEED), d, 0.2)
+    mine = eom.system_loop(systems["sa_ic_cr_la"], d, other.at(SPEED), 0.2)
     order = [mine.states.index(n) for n in d.model.states]
     assert np.max(np.abs(mine.A[np.ix_(order, order)] - chain.A)) <= 1e-10 * np.max(np.abs(chain.A))
     assert np.max(np.abs(mine.G[order] - chain.G)) <= 1e-10 * np.max(np.abs(chain.G))
@@ -207,7 +208,7 @@ def test_eom_follows_the_readings(case, systems):
 
 def _expected_band_rms(loop, case, settings=MonteCarloSettings()):
     """What the estimator tends to: the recursion's response to one noise sample, squared and summed over the band."""
-    d = mc.discretise(loop, case.vehicle.delay(SPEED), settings.dt, len(CRITERIA))
+    d = mc.discretise(loop, case.at(SPEED).delay, settings.dt, len(CRITERIA))
     steps = 8192 * mc.LIFT
     rows, base = mc._noise_rows(d, steps)
     impulse = np.zeros((rows, 1))
@@ -215,7 +216,7 @@ def _expected_band_rms(loop, case, settings=MonteCarloSettings()):
     y = mc._simulate(d, mc._signals(d, impulse, steps, base, 1.0), 0)[:len(CRITERIA), :, 0]
     H = np.fft.rfft(y, axis=1)
     weights = mc.band_weights(steps, d.dt, case.band_hz) * steps**2 / 2  # |H|^2 weighted as a PSD of unit white noise
-    W = white_noise_intensity(case.road, SPEED)
+    W = case.at(SPEED).intensity
     ms = 2 * W / (steps * d.dt) * (np.abs(H) ** 2 @ weights)
     return dict(zip(CRITERIA, np.sqrt(ms) * np.array([scale(c) for c in CRITERIA])))
 
@@ -264,7 +265,7 @@ def test_progress_is_reported_while_a_route_runs(case, designs, systems):
     texts = []
     loop = _routes(case, designs, systems, "sa_ic")["main"]
     settings = MonteCarloSettings(replicates=40, max_replicates=40)
-    run_route(loop, case.vehicle.delay(SPEED), white_noise_intensity(case.road, SPEED), case.band_hz, settings,
+    run_route(loop, case.at(SPEED).delay, case.at(SPEED).intensity, case.band_hz, settings,
               _seeds(systems, "sa_ic", "main"), CRITERIA, progress=Throttled(texts.append, interval=0.0), label="sa_ic main")
     assert len(texts) >= 40 // (mc.MAX_PATHS // settings.paths) and texts[-1] == "sa_ic main: 40 replicates so far"
     calls = []
@@ -299,10 +300,10 @@ def test_actuator_cost_three_routes_agree(case, designs, systems, sid):
     widened by 0.1 % of the RMS power; the RMS power (a fourth moment: its paths scatter widely) by its own 99.9 %
     interval widened by 0.1 %. The earlier check (95 % interval widened by 2 %, RMS power within 8 %) was looser."""
     tp = 0.2 if systems[sid].look_ahead else 0.0
-    cov = actuator_cost(case, SPEED, designs[sid], tp)
-    spec = spectral_actuator_cost(case.replace(omega=frequency_grid((1e-4, 1e4), 30000)), SPEED, designs[sid], tp)
+    cov = actuator_cost(case.at(SPEED), designs[sid], tp)
+    spec = spectral_actuator_cost(case.replace(omega=frequency_grid((1e-4, 1e4), 30000)).at(SPEED), designs[sid], tp)
     pairs = tuple(pair for _, pair in mc.ACTUATORS)
-    loop = system_loop(case, SPEED, designs[sid], tp, CRITERIA + mc.ACTUATOR_SIGNALS)
+    loop = system_loop(case.at(SPEED), designs[sid], tp, CRITERIA + mc.ACTUATOR_SIGNALS)
     sim = _run(case, loop, MonteCarloSettings(replicates=16, max_replicates=16), _seeds(systems, sid, "main"), pairs)
     power = {row["actuator"]: row for row in mc._power_rows(sid, sim, 0.999)}
     for row_c, row_s in zip(cov, spec):

@@ -53,8 +53,8 @@ HAND_OUTPUTS = ("FTD", "RTD", "FSD", "RSD", "HPA", "p1", "p2", "u1", "u2")  # th
 def make_loop(system_id, case, speed=SPEED, preview_time=PREVIEW_TIME):
     """The closed loop of a system on its truth model (the passive car without a controller)."""
     system = SYSTEMS[system_id]
-    d = design(system, case, speed) if system.controlled else None
-    return system_loop(case, speed, d, preview_time)
+    d = design(system, case.at(speed)) if system.controlled else None
+    return system_loop(case.at(speed), d, preview_time)
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +69,7 @@ def spot_omega(omega):
 
 
 def test_every_previewing_loop_has_its_windows(loops, case):
-    tau = case.vehicle.delay(SPEED)
+    tau = case.at(SPEED).delay
     for sid, loop in loops.items():
         s = SYSTEMS[sid]
         assert loop.has_preview == (sid in PREVIEWING), sid
@@ -87,9 +87,9 @@ def per_output_difference(Y: np.ndarray, reference: np.ndarray) -> float:
 def test_engine_matches_the_hand_assembled_loop(case, omega, system_id):
     """The package's loop (system_loop) and response against the loop assembled from the hand-typed models."""
     system = SYSTEMS[system_id]
-    d = design(system, case, SPEED) if system.controlled else None
+    d = design(system, case.at(SPEED)) if system.controlled else None
     outputs = HAND_OUTPUTS if system.controlled else HAND_OUTPUTS[:5]
-    loop = system_loop(case, SPEED, d, PREVIEW_TIME, outputs)
+    loop = system_loop(case.at(SPEED), d, PREVIEW_TIME, outputs)
     freqs = omega[::250]
     reference = handmade_response(system_id, case, SPEED, d, PREVIEW_TIME, freqs, outputs)
     assert np.abs(reference).max(axis=(0, 2)).min() > 0

@@ -15,6 +15,7 @@ from halfcar.criteria import CRITERIA
 from halfcar.evaluation import nominal_results
 from halfcar.models import passive
 from halfcar.psd import spectra
+from halfcar.road import EXACT
 from halfcar.simulate import bump_response, peak_table
 from halfcar.synthesis import design
 from halfcar.tables import table4, table5
@@ -30,11 +31,11 @@ def test_table4(vehicle, dataframe_regression):
 
 
 def test_table5(case, dataframe_regression):
-    dataframe_regression.check(table5(case, 20.0), basename="table5_passive_rms", default_tolerance=TOLERANCES["table5_passive_rms"])
+    dataframe_regression.check(table5(case.at(20.0)), basename="table5_passive_rms", default_tolerance=TOLERANCES["table5_passive_rms"])
 
 
 def test_rms_v20(case, systems, dataframe_regression):
-    df, _ = nominal_results(systems.values(), case, 20.0, 0.2)
+    df, _ = nominal_results(systems.values(), case.at(20.0), 0.2)
     dataframe_regression.check(df, basename="rms_v20", default_tolerance=TOLERANCES["rms_v20"])
 
 
@@ -42,8 +43,8 @@ def test_psd_sample(case, dataframe_regression):
     sample = case.replace(omega=2 * np.pi * np.array(SAMPLE_HZ))
     rows = []
     for sid in ("passive", "sa_ic_cr_la", "fa_ic", "fa_ic_crx_la"):
-        d = None if sid == "passive" else design(sid, case, 20.0)
-        s = spectra(sample, 20.0, "exact", d, 0.2, convergence_tol=None)
+        d = None if sid == "passive" else design(sid, case.at(20.0))
+        s = spectra(sample.at(20.0), EXACT, d, 0.2, convergence_tol=None)
         for f, row in zip(SAMPLE_HZ, s.psd):
             rows.append({"system": sid, "f_hz": f, **dict(zip(CRITERIA, row))})
     dataframe_regression.check(pd.DataFrame(rows), basename="psd_sample", default_tolerance=TOLERANCES["psd_sample"])
@@ -52,6 +53,6 @@ def test_psd_sample(case, dataframe_regression):
 def test_bump_peaks(case, bump, dataframe_regression):
     responses = []
     for sid in BUMP_SYSTEMS:
-        d = None if sid == "passive" else design(sid, case, 10.0)
-        responses.append(bump_response(case, bump, 10.0, 10.0, d, 0.3))
+        d = None if sid == "passive" else design(sid, case.at(10.0))
+        responses.append(bump_response(case.at(10.0), bump, 10.0, d, 0.3))
     dataframe_regression.check(pd.DataFrame(peak_table(responses)), basename="bump_peaks", default_tolerance=TOLERANCES["bump_peaks"])

@@ -13,6 +13,7 @@ from halfcar.criteria import CRITERIA
 from halfcar.modal import modes
 from halfcar.models import passive, slow_active
 from halfcar.psd import spectra
+from halfcar.road import EXACT
 from halfcar.synthesis import design
 
 SPEED, TP = 20.0, 0.2
@@ -26,9 +27,9 @@ def grid_case(case):
     return case.replace(omega=2 * np.pi * F_HZ)
 
 
-def ours(grid_case, sid, road="exact", tp=0.0):
-    d = design(sid, grid_case, SPEED) if sid != "passive" else None
-    return spectra(grid_case, SPEED, road, d, tp, convergence_tol=None), d
+def ours(grid_case, sid, road=EXACT, tp=0.0):
+    d = design(sid, grid_case.at(SPEED)) if sid != "passive" else None
+    return spectra(grid_case.at(SPEED), road, d, tp, convergence_tol=None), d
 
 
 def agree(s, theirs, rms_theirs):
@@ -125,4 +126,4 @@ def test_lq_cost_agrees(vehicle, road, case):
     S = ind.closed_loop_psd(A, B, D, K1, outputs, Cu={"u1": [1.0, 0.0], "u2": [0.0, 1.0]}, road="exact",
                             tau=vehicle.wheelbase / SPEED, alpha=road.alpha, sigma2=road.sigma2, v=SPEED, f_hz=wide)
     theirs = ind.lq_cost(wide, S, WEIGHTS["slow_active"])
-    assert lq_cost(case, SPEED, "exact", design("sa_ic", case, SPEED)) == pytest.approx(theirs, rel=1e-4)
+    assert lq_cost(case.at(SPEED), EXACT, design("sa_ic", case.at(SPEED))) == pytest.approx(theirs, rel=1e-4)

@@ -36,7 +36,7 @@ def nominal(coarse, systems):
 
 def test_the_nominal_job_is_its_routines(coarse, systems, nominal):
     assert set(nominal) == {"rms", "psd", "eigenvalues", "design_checks", "exact_preview", "pade_order", "actuator_cost"}
-    rms, _ = nominal_results(systems.values(), coarse, SPEED, TP)
+    rms, _ = nominal_results(systems.values(), coarse.at(SPEED), TP)
     pd.testing.assert_frame_equal(nominal["rms"], rms)
     assert set(nominal["design_checks"].system) == {s for s, row in systems.items() if row.controlled}
     assert sorted(set(nominal["pade_order"].pade_order)) == [0, 1, 2]
@@ -46,7 +46,7 @@ def test_closed_loop_eigenvalues_are_stable_and_one_per_state(coarse, systems, n
     eigs, checks = nominal["eigenvalues"], nominal["design_checks"].set_index("system")
     assert (eigs.real < 0).all()
     counts = eigs.groupby("system").size()
-    designs = designs_for(["sa_ic", "fa_ic_cr_la"], coarse, SPEED)
+    designs = designs_for(["sa_ic", "fa_ic_cr_la"], coarse.at(SPEED))
     again, _ = design_tables(designs)
     for sid, d in designs.items():
         assert counts[sid] == len(d.closed_loop_eigenvalues) and checks.loc[sid, "states"] == d.model.n
@@ -70,18 +70,18 @@ def test_zero_look_ahead_equals_no_look_ahead(systems, nominal):
 
 
 def test_exact_preview_rows_are_evaluations(coarse, systems, nominal):
-    designs = designs_for(["fa_ic_crx_la"], coarse, SPEED)
-    table = exact_preview_table({"fa_ic_crx_la": systems["fa_ic_crx_la"]}, designs, coarse, SPEED, TP, nominal["rms"])
-    direct = evaluate("fa_ic_crx_la", coarse, SPEED, TP, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
+    designs = designs_for(["fa_ic_crx_la"], coarse.at(SPEED))
+    table = exact_preview_table({"fa_ic_crx_la": systems["fa_ic_crx_la"]}, designs, coarse.at(SPEED), TP, nominal["rms"])
+    direct = evaluate("fa_ic_crx_la", coarse.at(SPEED), TP, ("exact",), designs["fa_ic_crx_la"])["exact"].rms
     row = table[(table["mode"] == "exact") & (table.preview_s == TP)].iloc[0]
     for c in CRITERIA:
         assert row[c] == pytest.approx(direct[c], rel=1e-12)
 
 
 def test_the_actuator_table_holds_both_routes(coarse, systems):
-    designs = designs_for(["sa_ic_cr_la"], coarse, SPEED)
-    table = actuator_cost_table(coarse, SPEED, designs, TP)
-    cov = actuator_cost(coarse, SPEED, designs["sa_ic_cr_la"], TP)
+    designs = designs_for(["sa_ic_cr_la"], coarse.at(SPEED))
+    table = actuator_cost_table(coarse.at(SPEED), designs, TP)
+    cov = actuator_cost(coarse.at(SPEED), designs["sa_ic_cr_la"], TP)
     assert list(table.actuator) == [row["actuator"] for row in cov]
     for row, c in zip(table.itertuples(), cov):
         assert row.power_mean_W == c["power_mean_W"]
@@ -107,7 +107,7 @@ def _settings(speed, duration, tp):
 def test_the_monte_carlo_is_judged_against_the_rms_table_it_is_given(coarse, systems):
     """The frequency-domain values come from the RMS table passed in: doubled, no pooled interval holds them."""
     shown = {"passive": systems["passive"]}
-    rms, _ = nominal_results(shown.values(), coarse, SPEED, TP)
+    rms, _ = nominal_results(shown.values(), coarse.at(SPEED), TP)
     settings = MonteCarloSettings(replicates=8, max_replicates=8, record_s=10.0)
     honest = monte_carlo_results(coarse, shown, SPEED, TP, rms, settings)["table"].set_index("criterion")
     doubled = rms.assign(**{c: 2 * rms[c] for c in CRITERIA})
@@ -122,7 +122,7 @@ def test_the_monte_carlo_is_judged_against_the_rms_table_it_is_given(coarse, sys
 def test_the_passive_job_is_its_routines(coarse):
     reference = read_yaml_document(DATA / "reference.yaml", "reference")
     tables = passive_tables(coarse, SPEED, reference)
-    pd.testing.assert_frame_equal(tables["table5"], table5(coarse, SPEED))
+    pd.testing.assert_frame_equal(tables["table5"], table5(coarse.at(SPEED)))
     assert set(tables["psd"]["mode"]) == {"exact", "pade", "independent"}
     # the covariance cross-check: the PSD integral over the wide band meets the full-band covariance
     assert (tables["cross_check"].filter(like="rel").abs().to_numpy() < 1e-3).all()

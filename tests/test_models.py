@@ -74,16 +74,16 @@ def test_fully_active_force_balance(vehicle):
 
 @pytest.mark.parametrize("sid,n", [("sa_ic", 22), ("sa_ic_cr", 24), ("sa_ic_crx", 22), ("fa_ic", 14), ("fa_ic_cr", 16),
                                    ("fa_ic_crx_la", 14)])
-def test_design_model_dimensions(vehicle, road, systems, sid, n):
+def test_design_model_dimensions(case, systems, sid, n):
     """Eq 59-61 (22 and 14 states) and eq 71-72 (two Padé states more); the exact-delay design needs no delay states."""
-    model = design_model(systems[sid], vehicle, road, 20.0)
+    model = design_model(systems[sid], case.at(20.0))
     assert model.n == n
     assert model.disturbances == (("xi_f",) if systems[sid].wheelbase == "pade" else ("xi_f", "xi_r"))
 
 
 @pytest.mark.parametrize("order", range(1, 7))
-def test_pade_orders_add_their_states(vehicle, road, systems, order):
-    model = design_model(systems["sa_ic_cr"].replace(pade_order=order), vehicle, road, 20.0)
+def test_pade_orders_add_their_states(case, systems, order):
+    model = design_model(systems["sa_ic_cr"].replace(pade_order=order), case.at(20.0))
     assert model.n == 22 + order
     assert model.states[-order:] == tuple(f"pade{k}" for k in range(1, order + 1))
 

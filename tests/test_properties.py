@@ -41,7 +41,7 @@ from halfcar.evaluation import evaluate, road_mode
 from halfcar.models import passive
 from halfcar.moments import lq_cost
 from halfcar.params import Vehicle
-from halfcar.road import white_noise_intensity
+from halfcar.road import INDEPENDENT
 from halfcar.synthesis import design
 import independent as ind
 from support import handmade
@@ -75,7 +75,7 @@ def test_passive_car_is_stable(car):
 @SETTINGS
 @given(car=vehicles, speed=speeds, sid=st.sampled_from(["sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr", "fa_ic_crx"]))
 def test_riccati_solution_is_symmetric_positive_semidefinite(case, car, speed, sid):
-    d = design(sid, case_of(car, case), speed)
+    d = design(sid, case_of(car, case).at(speed))
     P = d.P
     scale = np.abs(P).max()
     assert np.all(np.isfinite(P))
@@ -106,9 +106,9 @@ def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_ti
     road of the evaluation mode (tests/support/handmade.py). On the pipeline's grid the spectra guards, the
     convergence check included, must pass too."""
     c = case_of(car, case)
-    evaluate(sid, c, speed, preview_time, (mode,))  # guards on the pipeline's grid
+    evaluate(sid, c.at(speed), preview_time, (mode,))  # guards on the pipeline's grid
     coarse = c.replace(omega=frequency_grid(c.band_hz, COARSE_N))
-    ours = evaluate(sid, coarse, speed, preview_time, (mode,))[mode].rms
+    ours = evaluate(sid, coarse.at(speed), preview_time, (mode,))[mode].rms
     s = handmade.spec(sid)
     loop = handmade.independent_loop(sid, asdict(car), c.weights[s.plant] if s.controlled else None, c.road.alpha, speed)
     f_hz = coarse.omega / (2.0 * np.pi)
@@ -143,14 +143,14 @@ def test_preview_never_increases_the_design_cost(case, car, speed, data, sid, lo
     tested on a wrong J."""
     preview_time = data.draw(st.floats(0.01, longest), label="preview_time")
     c = case_of(car, case)
-    d = design(sid, c, speed)
-    road = road_mode(d.system, "paper")
-    assert road == "independent"  # the design road of a look-ahead design without wheelbase preview
-    intensity = white_noise_intensity(c.road, speed)
-    j0 = lq_cost(c, speed, road, d, 0.0)
+    d = design(sid, c.at(speed))
+    road = road_mode(d.system, "paper", c.readings.pade_order)
+    assert road == INDEPENDENT  # the design road of a look-ahead design without wheelbase preview
+    intensity = c.at(speed).intensity
+    j0 = lq_cost(c.at(speed), road, d, 0.0)
     closed_form = intensity * float(np.trace(d.model.D.T @ d.P @ d.model.D))
     assert j0 == pytest.approx(closed_form, rel=1e-8)
-    jp = lq_cost(c, speed, road, d, preview_time)
+    jp = lq_cost(c.at(speed), road, d, preview_time)
     loop = handmade.independent_loop(sid, asdict(car), c.weights[d.system.plant], c.road.alpha, speed)
     assert jp == pytest.approx(handmade.preview_cost(loop, preview_time, intensity), rel=tolerance, abs=0)
     assert jp <= j0 * (1 + 1e-9)
@@ -169,12 +169,12 @@ def test_design_cost_with_preview_agrees_with_the_wide_band_psd(case, sid):
     the frequency-domain route of tests/independent.py (closed_loop_psd of the weighted signals and both inputs with
     the preview vector by expm per frequency, integrated by lq_cost over a wide band), on independent.py's design."""
     speed, tp = 20.0, 0.2
-    d = design(sid, case, speed)
+    d = design(sid, case.at(speed))
     w = case.weights[d.system.plant]
     loop = handmade.independent_loop(sid, asdict(case.vehicle), w, case.road.alpha, speed)
     theirs = handmade.wide_band_lq_cost(loop, "independent", tp, case.road.alpha, case.road.sigma2, speed, w, WIDE_F_HZ)
-    assert lq_cost(case, speed, "independent", d, tp) == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
-    closed = handmade.preview_cost(loop, tp, white_noise_intensity(case.road, speed))
+    assert lq_cost(case.at(speed), INDEPENDENT, d, tp) == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
+    closed = handmade.preview_cost(loop, tp, case.at(speed).intensity)
     assert closed == pytest.approx(theirs, rel=WIDE_TOLERANCE, abs=0)
 
 
@@ -187,15 +187,15 @@ def test_slow_active_design_cost_over_a_long_window(case):
 
 def check_long_window(case, tp):
     speed = 20.0
-    d = design("sa_ic_la", case, speed)
+    d = design("sa_ic_la", case.at(speed))
     loop = handmade.independent_loop("sa_ic_la", asdict(case.vehicle), case.weights["slow_active"], case.road.alpha, speed)
-    closed = handmade.preview_cost(loop, tp, white_noise_intensity(case.road, speed))
-    assert lq_cost(case, speed, "independent", d, tp) == pytest.approx(closed, rel=COST_CASES[0][2], abs=0)
+    closed = handmade.preview_cost(loop, tp, case.at(speed).intensity)
+    assert lq_cost(case.at(speed), INDEPENDENT, d, tp) == pytest.approx(closed, rel=COST_CASES[0][2], abs=0)
 
 
 def test_nominal_preview_cost_drops_measurably(case):
     """The property above is not vacuous: at the paper's values, 0.2 s of preview lowers J by several per cent."""
     for sid in ("sa_ic_la", "fa_ic_la"):
-        d = design(sid, case, 20.0)
-        road = road_mode(d.system, "paper")
-        assert lq_cost(case, 20.0, road, d, 0.2) < 0.95 * lq_cost(case, 20.0, road, d, 0.0)
+        d = design(sid, case.at(20.0))
+        road = road_mode(d.system, "paper", case.readings.pade_order)
+        assert lq_cost(case.at(20.0), road, d, 0.2) < 0.95 * lq_cost(case.at(20.0), road, d, 0.0)

@@ -10,7 +10,9 @@ from halfcar.evaluation import evaluate, preview_sweep, road_mode
 from halfcar.moments import covariance_rms
 from halfcar.params import load_vehicle
 from halfcar.psd import spectra
-from halfcar.road import white_noise_intensity
+from halfcar.case import Case
+from halfcar.params import load_road, load_weights
+from halfcar.road import EXACT, INDEPENDENT, pade_road
 from halfcar.synthesis import design
 from halfcar.systems import load_systems
 from project import ROOT
@@ -20,7 +22,8 @@ WIDE = frequency_grid((1e-4, 1e5), 30000)
 
 SYSTEM_PREVIEW = [("passive", 0.0), ("sa_ic", 0.0), ("sa_ic_cr", 0.0), ("fa_ic", 0.0), ("sa_ic_la", 0.2), ("sa_ic_cr_la", 0.2),
                   ("fa_ic_cr_la", 0.2), ("sa_ic_crx", 0.0), ("fa_ic_crx_la", 0.2)]
-DELAY_20 = load_vehicle(ROOT / "data/paper/vehicle.yaml").delay(20.0)
+DELAY_20 = Case(load_vehicle(ROOT / "data/paper/vehicle.yaml"), load_road(ROOT / "data/paper/road.yaml"),
+                load_weights(ROOT / "data/paper/weights.yaml")).at(20.0).delay
 
 
 def previews_the_rear_input(sid: str, tp: float) -> bool:
@@ -28,60 +31,60 @@ def previews_the_rear_input(sid: str, tp: float) -> bool:
     return "xi_r" in load_systems()[sid].preview_windows(tp, DELAY_20)
 
 
-@pytest.mark.parametrize("sid,tp,road_", [(sid, tp, road_) for road_ in ("independent", "exact", "pade2")
+@pytest.mark.parametrize("sid,tp,road_", [(sid, tp, road_) for road_ in (INDEPENDENT, EXACT, pade_road(2))
                                           for sid, tp in SYSTEM_PREVIEW
-                                          if not (road_ == "pade2" and previews_the_rear_input(sid, tp))])
+                                          if not (road_.kind == "pade" and previews_the_rear_input(sid, tp))], ids=str)
 def test_wide_band_integral_equals_the_exact_covariance(case, systems, sid, tp, road_):
     """The PSD integral over 1e-4..1e5 Hz meets the time-domain covariance (preview and exact delay included)."""
     s = systems[sid]
-    d = design(s, case, 20.0) if s.controlled else None
+    d = design(s, case.at(20.0)) if s.controlled else None
     wide = case.replace(omega=WIDE)
-    band = spectra(wide, 20.0, road_, d, tp, convergence_tol=None).rms
-    exact = covariance_rms(case, 20.0, road_, d, tp)
+    band = spectra(wide.at(20.0), road_, d, tp, convergence_tol=None).rms
+    exact = covariance_rms(case.at(20.0), road_, d, tp)
     for c in CRITERIA:
         assert band[c] == pytest.approx(exact[c], rel=3e-5), c
 
 
 def test_pade_road_on_a_cr_design_is_its_own_design_model(case):
     """Feeding xi_r = Padé(xi_f) to the truth model gives back the design model of eq 71-72."""
-    d = design("sa_ic_cr", case, 20.0)
+    d = design("sa_ic_cr", case.at(20.0))
     C, Cu, _ = d.model.output_matrices(CRITERIA)
-    X = sla.solve_continuous_lyapunov(d.Ac, -white_noise_intensity(case.road, 20.0) * d.model.D @ d.model.D.T)
+    X = sla.solve_continuous_lyapunov(d.Ac, -case.at(20.0).intensity * d.model.D @ d.model.D.T)
     direct = np.sqrt(np.einsum("oi,ij,oj->o", C - Cu @ d.K1, X, C - Cu @ d.K1)) * np.array([scale(c) for c in CRITERIA])
-    via_truth = covariance_rms(case, 20.0, "pade", d)
+    via_truth = covariance_rms(case.at(20.0), pade_road(2), d)
     assert np.allclose(direct, [via_truth[c] for c in CRITERIA], rtol=1e-9)
 
 
 def test_exact_and_pade_roads_agree_where_the_pade_is_good(case):
     low = case.omega / (2 * np.pi) < 1.0  # omega tau < 0.8 at 20 m/s
-    a = spectra(case, 20.0, "exact").psd[low]
-    b = spectra(case, 20.0, "pade").psd[low]
+    a = spectra(case.at(20.0), EXACT).psd[low]
+    b = spectra(case.at(20.0), pade_road(2)).psd[low]
     assert np.allclose(a, b, rtol=2e-3)
 
 
 @pytest.mark.parametrize("sid", ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la"])
 def test_zero_preview_time_equals_no_preview(case, systems, sid):
     """t_p = 0 through the preview machinery equals the same design without look-ahead, bit for bit."""
-    d = design(sid, case, 20.0)
+    d = design(sid, case.at(20.0))
     base = sid.replace("_la", "")
-    with_zero = evaluate(sid, case, 20.0, 0.0, the_design=d)
-    no_la = evaluate(base, case, 20.0)
+    with_zero = evaluate(sid, case.at(20.0), 0.0, the_design=d)
+    no_la = evaluate(base, case.at(20.0))
     for mode in with_zero:
         assert np.array_equal(with_zero[mode].psd, no_la[mode].psd), mode
-    tiny = evaluate(sid, case, 20.0, 1e-9, the_design=d)
+    tiny = evaluate(sid, case.at(20.0), 1e-9, the_design=d)
     for mode in tiny:
         assert np.allclose(tiny[mode].psd, no_la[mode].psd, rtol=1e-6), mode
     # and the preview term vanishes at first order in t_p: a tenth of the window, a tenth of the change
-    gaps = [np.abs(evaluate(sid, case, 20.0, tp, the_design=d)["exact"].psd / no_la["exact"].psd - 1.0).max() for tp in (1e-3, 1e-4)]
+    gaps = [np.abs(evaluate(sid, case.at(20.0), tp, the_design=d)["exact"].psd / no_la["exact"].psd - 1.0).max() for tp in (1e-3, 1e-4)]
     assert 7.0 < gaps[0] / gaps[1] < 13.0, gaps
 
 
 def test_preview_improvement_saturates(case):
     """The preview kernel decays with A_c's slowest mode, so long preview adds nothing."""
-    d = design("sa_ic_cr_la", case, 20.0)
+    d = design("sa_ic_cr_la", case.at(20.0))
     slowest = -np.linalg.eigvals(d.Ac).real
     slowest = slowest[slowest > 3.01].min()  # skip the road-filter pole -alpha v (it never enters the kernel)
-    table = preview_sweep("sa_ic_cr_la", case, 20.0, [3.0 / slowest, 6.0 / slowest, 12.0 / slowest])
+    table = preview_sweep("sa_ic_cr_la", case.at(20.0), [3.0 / slowest, 6.0 / slowest, 12.0 / slowest])
     for mode, sub in table.groupby("mode"):
         for c in CRITERIA:
             values = sub[c].to_numpy()
@@ -89,13 +92,13 @@ def test_preview_improvement_saturates(case):
 
 
 def test_evaluation_modes_pick_the_roads(systems):
-    assert road_mode(systems["passive"], "paper") == "pade2"
-    assert road_mode(systems["sa_ic"], "paper") == "independent"
-    assert road_mode(systems["sa_ic_cr"], "paper") == "pade2"
-    assert road_mode(systems["sa_ic_crx"], "paper") == "exact"
-    assert road_mode(systems["sa_ic_cr"].replace(pade_order=5), "paper") == "pade5"
-    assert {road_mode(s, "pade") for s in systems.values()} == {"pade2"}
-    assert {road_mode(s, "exact") for s in systems.values()} == {"exact"}
+    assert road_mode(systems["passive"], "paper", 2) == pade_road(2)
+    assert road_mode(systems["sa_ic"], "paper", 2) == INDEPENDENT
+    assert road_mode(systems["sa_ic_cr"], "paper", 3) == pade_road(3)  # the reading in force
+    assert road_mode(systems["sa_ic_crx"], "paper", 2) == EXACT
+    assert road_mode(systems["sa_ic_cr"].replace(pade_order=5), "paper", 2) == pade_road(5)  # the row's own order
+    assert {road_mode(s, "pade", 2) for s in systems.values()} == {pade_road(2)}
+    assert {road_mode(s, "exact", 2) for s in systems.values()} == {EXACT}
 
 
 def test_bad_band_is_refused():

@@ -7,17 +7,20 @@ from scipy import integrate, signal
 from halfcar.params import Bump
 from halfcar.params import InputError
 from halfcar.road import (MAX_PADE_ORDER, bump_profile, bump_white_noise, check_pade_order, exact_delay_response, pade_response,
-                          pade_sections, pade_state_space, road_psd, white_noise_psd)
+                          pade_sections, pade_state_space, road_psd)
 
 
-def test_road_psd_integrates_to_variance(road):
-    speed = 20.0
-    value, _ = integrate.quad(lambda w: road_psd(road, speed, w), 0, np.inf, limit=200)
+def test_road_psd_integrates_to_variance(case, road):
+    point = case.replace(road=road).at(20.0)
+    value, _ = integrate.quad(lambda w: road_psd(point, w), 0, np.inf, limit=200)
     assert value == pytest.approx(road.sigma2, rel=1e-8)
 
 
-def test_white_noise_level_is_eq89(road):
-    assert white_noise_psd(road, 20.0) == pytest.approx(2 * road.alpha * 20.0 * road.sigma2 / np.pi)
+def test_white_noise_level_is_eq89(case, road):
+    point = case.replace(road=road).at(20.0)
+    assert point.white_noise_psd == pytest.approx(2 * road.alpha * 20.0 * road.sigma2 / np.pi)
+    assert point.intensity == pytest.approx(2 * road.alpha * 20.0 * road.sigma2)  # eq 40
+    assert point.road_pole == pytest.approx(road.alpha * 20.0) and point.delay == pytest.approx(case.vehicle.wheelbase / 20.0)
 
 
 @pytest.mark.parametrize("order", range(1, MAX_PADE_ORDER + 1))
@@ -68,10 +71,11 @@ def test_pade_matches_exact_delay_at_low_frequency(order, limit, probe):
     assert np.log2(e2 / e1) == pytest.approx(2 * order + 1, abs=0.1)
 
 
-def test_bump_white_noise_drives_the_shaping_filter_to_the_profile(road):
+def test_bump_white_noise_drives_the_shaping_filter_to_the_profile(case, road):
     bump, speed = Bump(h=0.05, Lb=2.5, Lb1=3.0), 10.0
+    point = case.replace(road=road).at(speed)
     t = np.linspace(0, 1.5, 30001)
-    xi = bump_white_noise(bump, road, speed, t)
+    xi = bump_white_noise(bump, point, t)
     sys = signal.StateSpace([[-road.alpha * speed]], [[1.0]], [[1.0]], [[0.0]])
     _, y, _ = signal.lsim(sys, xi, t)
     assert np.max(np.abs(y - bump_profile(bump, speed, t))) < 1e-6 * bump.h
@@ -98,7 +102,7 @@ def test_iso8608_line_is_the_spatial_psd_seen_at_speed():
 
 
 @pytest.mark.parametrize("form,Gd_n0", [("iso8608_class: C", 256e-6), ("iso8608_class: D", 1024e-6), ("Gd_n0: 1.0e-4", 1e-4)])
-def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(tmp_path, form, Gd_n0):
+def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(case, tmp_path, form, Gd_n0):
     from halfcar.params import load_road
     from halfcar.road import road_psds
 
@@ -108,7 +112,7 @@ def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(tm
     v = 20.0
     corner = road.alpha * v
     omega = np.array([corner / 10, corner, 100 * corner, 1000 * corner])
-    psd = road_psds(road, v, omega)
+    psd = road_psds(case.replace(road=road).at(v), omega)
     ratio = psd["paper"] / psd["iso8608"]  # = omega^2 / (corner^2 + omega^2)
     assert np.allclose(ratio, omega**2 / (corner**2 + omega**2), rtol=1e-12)
     assert ratio[2] == pytest.approx(1.0, abs=1e-4) and ratio[0] < 0.01  # flat below the corner, ISO keeps rising
@@ -154,23 +158,24 @@ def test_a_bad_road_file_names_the_key_and_value(tmp_path, text, key, value, all
     assert allowed in info.value.allowed, str(info.value)
 
 
-def test_road_tables_for_the_report(road):
+def test_road_tables_for_the_report(case, road):
     from halfcar.case import frequency_grid
-    from halfcar.tables import road_psd_table, road_table
+    from halfcar.tables import road_tables
 
     omega = frequency_grid((0.1, 30.0), 100)
-    psd = road_psd_table(road, 20.0, omega)
+    tables = road_tables(case.replace(road=road, omega=omega), 20.0)
+    psd = tables["psd"]
     assert list(psd.columns) == ["f_hz", "omega_rad_s", "paper", "iso8608"]
-    assert np.allclose(psd.paper, road_psd(road, 20.0, omega))
-    table = road_table(road, 20.0).set_index("quantity").value
+    assert np.allclose(psd.paper, road_psd(case.replace(road=road).at(20.0), omega))
+    table = tables["table"].set_index("quantity").value
     assert table["iso8608_class"] == "A" and table["corner_rad_s"] == pytest.approx(3.0)
 
 
-def test_the_road_figure_is_drawn_in_named_runs_only(road):
+def test_the_road_figure_is_drawn_in_named_runs_only(case, road):
     from halfcar.case import frequency_grid
     from halfcar.glue.dag import Plan
     from halfcar.presentation.figures import FIGURES
-    from halfcar.tables import road_psd_table, road_table
+    from halfcar.tables import road_tables
 
     import yaml
     from conftest import ROOT
@@ -181,7 +186,37 @@ def test_the_road_figure_is_drawn_in_named_runs_only(road):
     named = Plan({**config, "run": "rough"}, figures)
     row = named.figure_by_file("fig_road_psd")
     assert named.figure_inputs("fig_road_psd")["road_psd"] == ["data/derived/runs/rough/spectra/road_psd.csv"]
-    data = {"road_psd": road_psd_table(road, 20.0, frequency_grid((0.1, 30.0), 100)), "road": road_table(road, 20.0)}
+    tables = road_tables(case.replace(road=road, omega=frequency_grid((0.1, 30.0), 100)), 20.0)
+    data = {"road_psd": tables["psd"], "road": tables["table"]}
     fig = FIGURES[row.function](data, [], {**row.params, "speed": 20.0})
     ax = fig.axes[0]
     assert len(ax.get_lines()) == 3 and "class A" in ax.get_title()
+
+
+def test_a_road_mode_is_typed_and_carries_its_order():
+    from halfcar.road import EXACT, INDEPENDENT, PAPER_PADE_ORDER, RoadMode, pade_road
+    from halfcar.readings import Readings
+
+    assert pade_road(3) == RoadMode("pade", 3) != pade_road(2) and str(pade_road(3)) == "Padé order 3"
+    assert Readings().pade_order == PAPER_PADE_ORDER == 2  # eq 65: the one default
+    for bad in (lambda: RoadMode("pade"), lambda: RoadMode("exact", 2), lambda: RoadMode("pade2")):
+        with pytest.raises((ValueError, InputError)):
+            bad()
+    with pytest.raises(InputError):
+        pade_road(MAX_PADE_ORDER + 1)
+    assert {EXACT, INDEPENDENT, pade_road(2), pade_road(2)} == {EXACT, INDEPENDENT, pade_road(2)}
+
+
+def test_the_case_road_of_a_kind_follows_the_readings(case):
+    from halfcar.readings import Readings
+    from halfcar.road import EXACT, pade_road
+
+    assert case.road_mode("pade") == pade_road(2) and case.road_mode("exact") == EXACT
+    assert case.replace(readings=Readings(pade_order=4)).road_mode("pade") == pade_road(4)
+
+
+@pytest.mark.parametrize("speed", [0.0, -5.0, float("nan"), True, "20"])
+def test_an_operating_point_checks_its_speed_once(case, speed):
+    with pytest.raises(InputError) as info:
+        case.at(speed, "speeds")
+    assert info.value.source == "speeds" and info.value.key == "speed"

@@ -12,7 +12,7 @@ from halfcar.synthesis import design
 
 @pytest.fixture(scope="module")
 def closed_loop_A(case):
-    d = design("sa_ic", case, 10.0)
+    d = design("sa_ic", case.at(10.0))
     return d.Ac, d.model.D[:, 0]
 
 
@@ -62,9 +62,9 @@ def test_bump_rk4_matches_a_fine_exact_discretisation(case, bump, sid):
     and end) off the grid, which limit RK4 to about 1e-4 relative at the chosen step. The FOH reference at dt/8
     is good to a few 1e-6 of the peak: at dt/16 the check reports the same difference within 4e-6 (measured:
     at most 1.9e-6, SA+IC RTD), well below the 1e-4 it checks."""
-    d = design(sid, case, 10.0) if sid else None
-    rows = integrator_check(case, bump, 10.0, d, 0.3)
-    finer = integrator_check(case, bump, 10.0, d, 0.3, refine=16)
+    d = design(sid, case.at(10.0)) if sid else None
+    rows = integrator_check(case.at(10.0), bump, d, 0.3)
+    finer = integrator_check(case.at(10.0), bump, d, 0.3, refine=16)
     assert [r["signal"] for r in rows] == list(CRITERIA) and {r["system"] for r in rows} == {sid or "passive"}
     for row, other in zip(rows, finer, strict=True):
         assert 1e-7 < row["max_abs_diff_rel"] <= 1e-4, row
@@ -73,23 +73,23 @@ def test_bump_rk4_matches_a_fine_exact_discretisation(case, bump, sid):
 
 
 def test_bump_response_returns_to_rest_and_settles(case, bump):
-    d = design("sa_ic_cr_la", case, 10.0)
-    r = bump_response(case, bump, 10.0, 10.0, d, 0.3)
+    d = design("sa_ic_cr_la", case.at(10.0))
+    r = bump_response(case.at(10.0), bump, 10.0, d, 0.3)
     for name, y in r.outputs.items():
         assert abs(y[-1]) < 1e-4 * np.abs(y).max(), name
     # the rear wheel meets the bump tau = L / v after the front
-    tau = case.vehicle.delay(10.0)
+    tau = case.at(10.0).delay
     assert r.time[np.argmax(r.road_rear)] - r.time[np.argmax(r.road_front)] == pytest.approx(tau, abs=r.dt)
     rows = peak_table([r])
     assert not any(row["censored"] for row in rows)
-    short = peak_table([bump_response(case, bump, 10.0, 1.2, None)])
+    short = peak_table([bump_response(case.at(10.0), bump, 1.2, None)])
     assert any(row["censored"] for row in short)  # the passive car has not settled 1.2 s into the run
 
 
 def test_preview_quadrature_converges(case, bump):
-    d = design("sa_ic_cr_la", case, 10.0)
-    coarse = bump_response(case, bump, 10.0, 2.0, d, 0.3)
-    finer = bump_response(case, bump, 10.0, 2.0, d, 0.3, dt=coarse.dt / 2)
+    d = design("sa_ic_cr_la", case.at(10.0))
+    coarse = bump_response(case.at(10.0), bump, 2.0, d, 0.3)
+    finer = bump_response(case.at(10.0), bump, 2.0, d, 0.3, dt=coarse.dt / 2)
     y, z = coarse.outputs["FSD"], finer.outputs["FSD"][::2][: coarse.outputs["FSD"].size]
     assert np.abs(y - z).max() < 1e-4 * np.abs(z).max()
 
@@ -100,9 +100,9 @@ def test_time_domain_sine_matches_the_frequency_response(case, sid):
     response with the preview computed from the known road ahead equals the frequency engine's response."""
     speed, tp, f = 20.0, 0.2, 1.7
     w = 2 * np.pi * f
-    d = design(sid, case, speed)
-    loop = system_loop(case, speed, d, tp)
-    tau = case.vehicle.delay(speed)
+    d = design(sid, case.at(speed))
+    loop = system_loop(case.at(speed), d, tp)
+    tau = case.at(speed).delay
     delays = (0.0, tau)
     dt = 1e-3
     t = np.arange(2 * 12000 + 1) * dt / 2

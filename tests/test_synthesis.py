@@ -17,7 +17,7 @@ CONTROLLED = [sid for sid, s in load_systems().items() if s.controlled]
 
 @pytest.fixture(scope="module")
 def designs(case):
-    return {s: design(s, case, 20.0) for s in CONTROLLED}
+    return {s: design(s, case.at(20.0)) for s in CONTROLLED}
 
 
 @pytest.mark.parametrize("sid", CONTROLLED)
@@ -39,9 +39,9 @@ def test_every_design_is_stable_with_small_residual(designs, sid):
 def test_designs_shared_over_speeds_equal_fresh_ones(case, sid):
     """designs_over_speeds (one Riccati solution, a Sylvester and a Lyapunov equation per speed) against design()."""
     speeds = [5.0, 20.0, 30.0]
-    shared = designs_over_speeds(sid, case, speeds)
+    shared = designs_over_speeds(sid, [case.at(v) for v in speeds])
     for v in speeds:
-        fresh = design(sid, case, v)
+        fresh = design(sid, case.at(v))
         for name in ("K1", "P", "Ac"):
             a, b = getattr(shared[v], name), getattr(fresh, name)
             assert np.allclose(a, b, rtol=1e-9, atol=1e-10 * np.abs(b).max()), (sid, v, name)
@@ -113,7 +113,7 @@ def test_weighting_raw_a_d_gives_the_hand_typed_a_d_design(case, sid):
     neither the cost nor the plant, so its gains vanish; and the HPA design differs from the a_d one by far more than
     the tolerance, so the comparison tells the readings apart."""
     c = case.replace(readings=Readings(weighted_acceleration="a_d"))
-    ours = design(sid, c, 20.0)
+    ours = design(sid, c.at(20.0))
     p, w = asdict(c.vehicle), handmade.weights_dict(c.weights["slow_active"])
     loop = handmade.models(sid, p, c.road.alpha, 20.0)
     A, B, _, rows = loop.design

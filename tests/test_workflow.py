@@ -127,7 +127,7 @@ def test_no_op_rerun_does_nothing_and_solves_nothing(built_project, tmp_path):
     probe = ("import sys; sys.path.insert(0, 'tests'); from conftest import DATA; from halfcar.case import Case; "
              "from halfcar.params import load_road, load_vehicle, load_weights; from halfcar.synthesis import design; "
              "design('sa_ic', Case(load_vehicle(DATA / 'vehicle.yaml'), load_road(DATA / 'road.yaml'), "
-             "load_weights(DATA / 'weights.yaml')), 20.0)")
+             "load_weights(DATA / 'weights.yaml')).at(20.0))")
     subprocess.run([sys.executable, "-c", probe], cwd=ROOT, check=True,
                    env={**os.environ, **env, "PYTHONPATH": f"{spy}{os.pathsep}{ROOT / 'src'}"})
     assert log.read_text().count("solve_continuous_are") >= 1, "the spy missed a solve"

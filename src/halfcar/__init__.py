@@ -5,10 +5,11 @@ The main entry points (``import halfcar as hc``)::
     case = hc.Case.from_files("data/paper/vehicle.yaml",   # Table 1, SI units
                               "data/paper/road.yaml",      # Table 2 (or an ISO 8608 class)
                               "data/paper/weights.yaml")   # Table 6; grid 0.1-30 Hz
-    passive = hc.spectra(case, 20.0, "exact")    # passive car, exact-delay road: Spectra
+    point = case.at(20.0)                        # the case at 20 m/s: OperatingPoint (tau, alpha v, W)
+    passive = hc.spectra(point, hc.EXACT)        # passive car, exact-delay road: Spectra
     passive.rms                                  # {"FTD": m, "RTD": m, "FSD": m, "RSD": m, "HPA": g}
-    d = hc.design("sa_ic_cr_la", case, speed=20.0)                     # the LQR design: Design
-    active = hc.evaluate("sa_ic_cr_la", case, 20.0, preview_time=0.2)  # {mode: Spectra}, paper/pade/exact
+    d = hc.design("sa_ic_cr_la", point)                              # the LQR design: Design
+    active = hc.evaluate("sa_ic_cr_la", point, preview_time=0.2)     # {mode: Spectra}, paper/pade/exact
 
 Every other public name (models, modes, systems, readings, loaders, criteria) resolves on first
 use: ``dir(halfcar)`` lists them, ``help(hc.Spectra)`` and the like document them. The command
@@ -25,7 +26,7 @@ from importlib import metadata as _metadata
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
 _EXPORTS = {
-    "case": ("Case", "frequency_grid"),
+    "case": ("Case", "OperatingPoint", "RunSettings", "frequency_grid"),
     "covariance": ("output_covariance", "stationary_covariance"),
     "criteria": ("CRITERIA", "GRAVITY"),
     "engine": ("ClosedLoop", "SpectrumError", "closed_loop"),
@@ -36,7 +37,7 @@ _EXPORTS = {
     "models": ("fully_active", "passive", "plant", "slow_active"),
     "params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
     "readings": ("Readings",),
-    "road": ("ROAD_MODES", "road_psds"),
+    "road": ("EXACT", "INDEPENDENT", "PAPER_PADE_ORDER", "RoadMode", "pade_road", "road_psds"),
     "simulate": ("bump_response",),
     "psd": ("Spectra", "spectra", "system_loop"),
     "synthesis": ("Design", "SynthesisError", "design"),

@@ -17,10 +17,9 @@ State order follows eq 60 and 72: plant, road ``xo1, xo2`` (m), HPA filter
 
 from __future__ import annotations
 
+from .case import OperatingPoint
 from .linear import Lin, StateSpace, assemble
 from .models import plant as build_plant
-from .params import Road, Vehicle, check_speed
-from .readings import Readings
 from .road import pade_block
 from .systems import System
 
@@ -43,31 +42,21 @@ def hpa_block(a_d: Lin, f: dict = HPA_FILTER) -> tuple[dict[str, Lin], Lin]:
     return rates, L("q1", f["h1"]) + L("q2", f["h2"])
 
 
-def road_block(road: Road, speed: float, front: Lin, rear: Lin) -> dict[str, Lin]:
-    """Shaping filters of eq 39/42 for the front and rear road displacement."""
-    pole = -road.alpha * speed
-    return {"xo1": L("xo1", pole) + front, "xo2": L("xo2", pole) + rear}
+def road_block(road_pole: float, front: Lin, rear: Lin) -> dict[str, Lin]:
+    """Shaping filters of eq 39/42 for the front and rear road displacement, pole ``-alpha v`` (``road_pole`` in rad/s)."""
+    return {"xo1": L("xo1", -road_pole) + front, "xo2": L("xo2", -road_pole) + rear}
 
 
-def augmented(
-    plant_kind: str,
-    vehicle: Vehicle,
-    road: Road,
-    speed: float,
-    *,
-    pade_order: int | None = None,
-    truth: bool = False,
-    readings: Readings = Readings(),
-) -> StateSpace:
-    """The augmented model of a plant at ``speed`` (m/s).
+def augmented(plant_kind: str, point: OperatingPoint, *, pade_order: int | None = None, truth: bool = False) -> StateSpace:
+    """The augmented model of a plant of ``point``'s case (its vehicle, road and readings) at ``point``'s speed.
 
     ``pade_order``: include Padé wheelbase-delay states of that order (eq 62-72).
     ``truth``: build the evaluation model (rear road input kept as its own
     disturbance ``xi_r``) rather than the design model. The passive plant gets
     no integral states (it has no controller to use them).
     """
-    speed = check_speed(speed)
-    base = build_plant(plant_kind, vehicle, readings.driver_side)
+    readings = point.case.readings
+    base = build_plant(plant_kind, point.case.vehicle, readings.driver_side)
     rates = dict(base.rates)
     signals = dict(base.signals)
     states = list(base.states) + list(ROAD_STATES) + list(HPA_STATES)
@@ -76,12 +65,12 @@ def augmented(
     rear = L("xi_r")
     pade_states: tuple[str, ...] = ()
     if pade_order is not None:
-        pade_rates, delayed, pade_states = pade_block(vehicle.delay(speed), pade_order, L("xi_f"), PADE_PREFIX)
+        pade_rates, delayed, pade_states = pade_block(point.delay, pade_order, L("xi_f"), PADE_PREFIX)
         rates.update(pade_rates)
         if not truth:
             rear = delayed
             disturbances = ["xi_f"]
-    rates.update(road_block(road, speed, L("xi_f"), rear))
+    rates.update(road_block(point.road_pole, L("xi_f"), rear))
 
     hpa_rates, hpa_signal = hpa_block(signals["a_d"])
     rates.update(hpa_rates)
@@ -96,15 +85,14 @@ def augmented(
     return assemble(rates, states, base.inputs, disturbances, signals)
 
 
-def design_model(system: System, vehicle: Vehicle, road: Road, speed: float, readings: Readings = Readings()) -> StateSpace:
-    """The design model of ``system`` (eq 59-61, or eq 71-72 with Padé delay states)."""
-    return augmented(system.plant, vehicle, road, speed, pade_order=system.design_pade_order(readings.pade_order),
-                     readings=readings)
+def design_model(system: System, point: OperatingPoint) -> StateSpace:
+    """The design model of ``system`` at ``point`` (eq 59-61, or eq 71-72 with Padé delay states)."""
+    return augmented(system.plant, point, pade_order=system.design_pade_order(point.case.readings.pade_order))
 
 
-def truth_model(system: System | None, vehicle: Vehicle, road: Road, speed: float, readings: Readings = Readings()) -> StateSpace:
-    """The evaluation model of ``system`` (``None``: the passive car): the design model's states, both road noises as inputs."""
+def truth_model(system: System | None, point: OperatingPoint) -> StateSpace:
+    """The evaluation model of ``system`` (``None``: the passive car) at ``point``: the design model's states, both
+    road noises as inputs."""
     if system is None or not system.controlled:
-        return augmented("passive", vehicle, road, speed, truth=True, readings=readings)
-    return augmented(system.plant, vehicle, road, speed, pade_order=system.design_pade_order(readings.pade_order),
-                     truth=True, readings=readings)
+        return augmented("passive", point, truth=True)
+    return augmented(system.plant, point, pade_order=system.design_pade_order(point.case.readings.pade_order), truth=True)

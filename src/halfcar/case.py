@@ -1,4 +1,5 @@
-"""A study case: everything an evaluation needs besides the system, the speed and the preview time."""
+"""A study case (everything an evaluation needs besides the system, the speed and the preview time), the operating
+point where it meets a speed, and the run settings of section 4."""
 
 from __future__ import annotations
 
@@ -8,8 +9,9 @@ from typing import Mapping
 
 import numpy as np
 
-from .params import InputError, Road, Vehicle, Weights, load_road, load_vehicle, load_weights
+from .params import InputError, Road, Vehicle, Weights, check_speed, load_road, load_vehicle, load_weights
 from .readings import Readings
+from .road import RoadMode, pade_road
 
 DEFAULT_BAND_HZ = (0.1, 30.0)
 DEFAULT_N_FREQ = 4000
@@ -60,6 +62,51 @@ class Case:
     @property
     def band_hz(self) -> tuple[float, float]:
         return float(self.omega[0] / (2 * np.pi)), float(self.omega[-1] / (2 * np.pi))
+
+    def at(self, speed: float, source: str = "speed") -> "OperatingPoint":
+        """This case at ``speed`` (m/s): the one place a speed is checked (an :class:`InputError` on ``source``)."""
+        return OperatingPoint(self, check_speed(speed, source))
+
+    def road_mode(self, kind: str) -> RoadMode:
+        """The road of ``kind`` (``independent``, ``exact`` or ``pade``) under this case's readings: a Padé road has
+        the order of the reading ``pade_order``."""
+        return pade_road(self.readings.pade_order) if kind == "pade" else RoadMode(kind)
+
+
+@dataclass(frozen=True, eq=False)
+class OperatingPoint:
+    """A case at a speed, made by :meth:`Case.at`, which checks the speed once; everything below the evaluation
+    takes a point and trusts it.
+
+    case: the :class:`Case`; speed: m/s. Derived from them: ``delay`` tau = L / v (s, the wheelbase delay of eqs
+    62-65), ``road_pole`` alpha v (rad/s, the corner of the road's shaping filter, eq 39), ``intensity``
+    W = 2 alpha v sigma2 of the filter's white noise (m^2/s, eq 40) and its one-sided PSD ``white_noise_psd``
+    S_Q = W / pi (m^2/s^2 per rad/s, eq 89).
+    """
+
+    case: Case
+    speed: float
+
+    @property
+    def delay(self) -> float:
+        return self.case.vehicle.wheelbase / self.speed
+
+    @property
+    def road_pole(self) -> float:
+        return self.case.road.alpha * self.speed
+
+    @property
+    def intensity(self) -> float:
+        return 2.0 * self.road_pole * self.case.road.sigma2
+
+    @property
+    def white_noise_psd(self) -> float:
+        return self.intensity / np.pi
+
+    def preview_windows(self, system, preview_time: float) -> dict[str, float]:
+        """The preview window (s) of each previewed white noise of ``system``'s design at this point, the run
+        previewing ``preview_time`` (s): :meth:`halfcar.systems.System.preview_windows` with this point's delay."""
+        return system.preview_windows(preview_time, self.delay)
 
 
 @dataclass(frozen=True)

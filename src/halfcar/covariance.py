@@ -29,7 +29,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .engine import ClosedLoop
-from .road import pade_state_space, road_pade_order
+from .road import RoadMode, pade_state_space
 
 STEP_NORM = 0.5  # |M| h of the Van Loan steps: far inside the range where e^{-M h} is well conditioned
 
@@ -130,11 +130,11 @@ def source_covariance(A: np.ndarray, G: np.ndarray | None, K: np.ndarray | None,
     return 0.5 * (total + total.T)
 
 
-def stationary_covariance(loop: ClosedLoop, road: str, tau: float, intensity: float, pade_default: int = 2) -> np.ndarray:
-    """Covariance of ``z = [x; r]`` (SI units) of ``loop`` on ``road`` (``independent``, ``exact`` or ``pade<n>``).
+def stationary_covariance(loop: ClosedLoop, road: RoadMode, tau: float, intensity: float) -> np.ndarray:
+    """Covariance of ``z = [x; r]`` (SI units) of ``loop`` on ``road`` (independent, exact or Padé of an order).
 
     ``tau`` is the wheelbase delay (s), ``intensity`` the white-noise intensity
-    ``W`` of eq 40 (m^2/s). On a Padé road the rear channel may not be
+    ``W`` of eq 40 (m^2/s), both of the operating point. On a Padé road the rear channel may not be
     previewed (its input is not white); the Padé states are integrated out of
     the result.
     """
@@ -145,17 +145,14 @@ def stationary_covariance(loop: ClosedLoop, road: str, tau: float, intensity: fl
     nk = 0 if K is None else K.shape[0]
     H = loop.H if preview else np.zeros((0, D.shape[1]))
     T = loop.windows if preview else np.zeros(D.shape[1])
-    if road == "independent":
+    if road.kind == "independent":
         total = sum(source_covariance(A, G, K, [Piece(D[:, c], H[:, c], T[c], 0.0)]) for c in range(D.shape[1]))
-    elif road == "exact":
+    elif road.kind == "exact":
         total = source_covariance(A, G, K, [Piece(D[:, 0], H[:, 0], T[0], 0.0), Piece(D[:, 1], H[:, 1], T[1], tau)])
     else:
-        order = road_pade_order(road, pade_default)
-        if order is None:
-            raise ValueError(f"road {road!r} is not independent, exact or pade<n>")
         if preview and T[1] > 0:
             raise ValueError("on a Padé road the rear input is not white: its preview has no finite covariance route here")
-        Ap, Bp, Cp, Dp = pade_state_space(tau, order)
+        Ap, Bp, Cp, Dp = pade_state_space(tau, road.pade_order)
         n, m = A.shape[0], Ap.shape[0]
         A_big = np.block([[A, np.outer(D[:, 1], Cp)], [np.zeros((m, n)), Ap]])
         d_big = np.concatenate([D[:, 0] + Dp * D[:, 1], Bp])
@@ -174,7 +171,7 @@ def output_rows(loop: ClosedLoop) -> np.ndarray:
     return np.hstack([loop.C, -loop.Cr])
 
 
-def output_covariance(loop: ClosedLoop, road: str, tau: float, intensity: float, pade_default: int = 2) -> np.ndarray:
+def output_covariance(loop: ClosedLoop, road: RoadMode, tau: float, intensity: float) -> np.ndarray:
     """Covariance of the loop's outputs (SI units), full band."""
     rows = output_rows(loop)
-    return rows @ stationary_covariance(loop, road, tau, intensity, pade_default) @ rows.T
+    return rows @ stationary_covariance(loop, road, tau, intensity) @ rows.T

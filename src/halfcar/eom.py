@@ -36,7 +36,8 @@ from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
-from .params import Road, Vehicle
+from .case import OperatingPoint
+from .params import Vehicle
 from .readings import Readings
 from .road import pade_sections
 
@@ -152,12 +153,13 @@ def _pade_rates(s, tau: float, order: int, xi_f) -> dict:
 
 @dataclass(frozen=True)
 class Car:
-    """The car of ``plant`` on ``road`` at ``speed`` (m/s) under ``readings``, ``pade_order`` delay states (or none)."""
+    """The car of ``plant`` on a road of shaping-filter pole ``road_pole`` (alpha v, rad/s) with the wheelbase delay
+    ``delay`` (s) under ``readings``, ``pade_order`` delay states (or none)."""
 
     plant: str
     vehicle: Vehicle
-    road: Road
-    speed: float
+    road_pole: float
+    delay: float
     readings: Readings = Readings()
     pade_order: int | None = None
 
@@ -183,7 +185,7 @@ class Car:
                 stroke_acc = _low_pass(v, tip - s[top], tip_dot - s[f"{top}_dot"], s[lpf])
                 out[top], out[f"{top}_dot"] = s[f"{top}_dot"], tip_acc[i] - stroke_acc
                 out[lpf], out[f"{lpf}_dot"] = s[f"{lpf}_dot"], _low_pass(v, s[lpf], s[f"{lpf}_dot"], u[i])
-        pole = self.road.alpha * self.speed
+        pole = self.road_pole
         out["xo1"], out["xo2"] = -pole * s["xo1"] + xi[0], -pole * s["xo2"] + xi[1]
         a_d = driver_acceleration(v, heave_acc, pitch_acc, self.readings.driver_side)
         out["q1"] = HPA_A[0][0] * s["q1"] + HPA_A[0][1] * s["q2"]
@@ -191,7 +193,7 @@ class Car:
         if plant != "passive":
             out["p1"], out["p2"] = self.integrands(s)
         if self.pade_order is not None:
-            out.update(_pade_rates(s, self.vehicle.delay(self.speed), self.pade_order, xi[0]))
+            out.update(_pade_rates(s, self.delay, self.pade_order, xi[0]))
         return out
 
     def integrands(self, s) -> tuple:
@@ -217,11 +219,12 @@ def _unit_columns(names: tuple[str, ...], count: int, offset: int) -> dict:
     return dict(zip(names, eye))
 
 
-def car_of(system: System | None, vehicle: Vehicle, road: Road, speed: float, readings: Readings = Readings()) -> Car:
-    """The car a system's controller runs on (``None``: the passive car)."""
+def car_of(system: System | None, point: OperatingPoint) -> Car:
+    """The car a system's controller runs on (``None``: the passive car) at ``point``: its case's vehicle and readings."""
+    vehicle, readings = point.case.vehicle, point.case.readings
     if system is None or not system.controlled:
-        return Car("passive", vehicle, road, speed, readings)
-    return Car(system.plant, vehicle, road, speed, readings, system.design_pade_order(readings.pade_order))
+        return Car("passive", vehicle, point.road_pole, point.delay, readings)
+    return Car(system.plant, vehicle, point.road_pole, point.delay, readings, system.design_pade_order(readings.pade_order))
 
 
 def closed_loop(car: Car, design: Design | None = None, windows: Mapping[str, float] | None = None,
@@ -267,11 +270,10 @@ def closed_loop(car: Car, design: Design | None = None, windows: Mapping[str, fl
     return EomLoop(states, tuple(outputs), A, D, C, K, G, H, Cr, T)
 
 
-def system_loop(system: System | None, design: Design | None, vehicle: Vehicle, road: Road, speed: float,
-                preview_time: float, readings: Readings = Readings()) -> EomLoop:
-    """The closed loop of a system (``None`` or the passive system: no controller) at ``speed`` (m/s) with
-    look-ahead ``preview_time`` (s), windows from :meth:`halfcar.systems.System.preview_windows`."""
-    car = car_of(system, vehicle, road, speed, readings)
+def system_loop(system: System | None, design: Design | None, point: OperatingPoint, preview_time: float) -> EomLoop:
+    """The closed loop of a system (``None`` or the passive system: no controller) at ``point`` with look-ahead
+    ``preview_time`` (s), windows from :meth:`halfcar.systems.System.preview_windows`."""
+    car = car_of(system, point)
     if design is None:
         return closed_loop(car)
-    return closed_loop(car, design, design.system.preview_windows(preview_time, vehicle.delay(speed)))
+    return closed_loop(car, design, point.preview_windows(design.system, preview_time))

@@ -21,11 +21,11 @@ from typing import Iterable
 
 import pandas as pd
 
-from .case import Case, frequency_grid
+from .case import Case, OperatingPoint, frequency_grid
 from .criteria import CRITERIA
-from .params import check_preview_time, check_speed
+from .params import check_preview_time
 from .psd import Spectra, psd_frame, spectra
-from .road import EVALUATION_MODES
+from .road import EVALUATION_MODES, EXACT, INDEPENDENT, RoadMode, pade_road
 from .synthesis import Design, design, designs_over_speeds
 from .systems import System, get
 
@@ -42,34 +42,34 @@ MODE_MEANINGS = {
 }
 
 
-def road_mode(system: System, evaluation: str, pade_order: int = 2) -> str:
-    """The road (:data:`halfcar.road.ROAD_MODES`) ``system`` is evaluated on in ``evaluation``."""
+def road_mode(system: System, evaluation: str, pade_order: int) -> RoadMode:
+    """The road ``system`` is evaluated on in ``evaluation``, ``pade_order`` being the reading in force."""
     if evaluation == "exact":
-        return "exact"
+        return EXACT
     if evaluation == "pade":
-        return f"pade{pade_order}"
+        return pade_road(pade_order)
     if evaluation != "paper":
         raise ValueError(f"evaluation mode {evaluation!r} is not one of {EVALUATION_MODES}")
     if not system.controlled:
-        return f"pade{pade_order}"
+        return pade_road(pade_order)
     if system.wheelbase == "pade":
-        return f"pade{system.design_pade_order(pade_order)}"
-    return "exact" if system.wheelbase == "exact" else "independent"
+        return pade_road(system.design_pade_order(pade_order))
+    return EXACT if system.wheelbase == "exact" else INDEPENDENT
 
 
-def evaluate(system: System | str, case: Case, speed: float, preview_time: float = 0.0,
+def evaluate(system: System | str, point: OperatingPoint, preview_time: float = 0.0,
              modes: tuple[str, ...] = EVALUATION_MODES, the_design: Design | None = None,
              outputs: tuple[str, ...] = CRITERIA) -> dict[str, Spectra]:
-    """PSDs and RMS of ``system`` at ``speed`` (m/s) in each evaluation mode; one response serves all modes.
+    """PSDs and RMS of ``system`` at ``point`` in each evaluation mode; one response serves all modes.
 
     ``preview_time`` (s) is the look-ahead window (for look-ahead systems);
     ``the_design`` a ready design (else one is synthesised).
     """
     sys = get(system)
     if sys.controlled and the_design is None:
-        the_design = design(sys, case, speed)
-    roads = {m: road_mode(sys, m, case.readings.pade_order) for m in modes}
-    by_road = spectra(case, speed, tuple(dict.fromkeys(roads.values())), the_design if sys.controlled else None,
+        the_design = design(sys, point)
+    roads = {m: road_mode(sys, m, point.case.readings.pade_order) for m in modes}
+    by_road = spectra(point, tuple(dict.fromkeys(roads.values())), the_design if sys.controlled else None,
                       preview_time, outputs)
     return {m: by_road[r] for m, r in roads.items()}
 
@@ -86,7 +86,7 @@ def rms_row(system: System, mode: str, preview_s: float, rms: dict, passive: dic
             **{k: rms[k] for k in CRITERIA}, **{f"{k}_impr_pct": impr[k] for k in CRITERIA}}
 
 
-def nominal_results(systems: Iterable[System | str], case: Case, speed: float, preview_time: float,
+def nominal_results(systems: Iterable[System | str], point: OperatingPoint, preview_time: float,
                     designs: dict[str, Design] | None = None,
                     modes: tuple[str, ...] = EVALUATION_MODES) -> tuple[pd.DataFrame, pd.DataFrame]:
     """``rms_v<speed>.csv`` (system, mode, preview_s, criteria, improvements) and the long PSD table.
@@ -96,17 +96,17 @@ def nominal_results(systems: Iterable[System | str], case: Case, speed: float, p
     """
     systems = [get(s) for s in systems]
     designs = dict(designs or {})
-    passive = evaluate(get("passive"), case, speed, modes=modes)
+    passive = evaluate(get("passive"), point, modes=modes)
     rows, frames = [], []
     results = {}
     for sys in systems:
         if sys.controlled and sys.id not in designs:
-            designs[sys.id] = design(sys, case, speed)
-        results[sys.id] = passive if not sys.controlled else evaluate(sys, case, speed, preview_time, modes, designs.get(sys.id))
+            designs[sys.id] = design(sys, point)
+        results[sys.id] = passive if not sys.controlled else evaluate(sys, point, preview_time, modes, designs.get(sys.id))
     for mode in modes:
         for sys in systems:
             s = results[sys.id][mode]
-            rows.append(rms_row(sys, mode, preview_time if sys.look_ahead else 0.0, s.rms, passive[mode].rms))
+            rows.append(rms_row(sys, mode, sys.look_ahead_time(preview_time), s.rms, passive[mode].rms))
             frames.append(psd_frame(s, system=sys.id, mode=mode))
     return pd.DataFrame(rows), pd.concat(frames, ignore_index=True)
 
@@ -116,35 +116,35 @@ def speed_sweep(system: System | str, case: Case, speeds: Iterable[float], previ
     """RMS of one system at each speed (m/s) in each mode; the designs share one Riccati solution
     (:func:`halfcar.synthesis.designs_over_speeds`) unless ``designs`` gives them by speed."""
     sys = get(system)
-    speeds = [check_speed(v, "speeds") for v in speeds]
+    points = [case.at(v, "speeds") for v in speeds]
     if sys.controlled and designs is None:
-        designs = designs_over_speeds(sys, case, speeds)
+        designs = designs_over_speeds(sys, points)
     rows = []
-    for speed in speeds:
-        d = designs[speed] if sys.controlled else None
-        for mode, s in evaluate(sys, case, speed, preview_time, modes, d).items():
-            rows.append({"system": sys.id, "speed": speed, "mode": mode, **s.rms})
+    for point in points:
+        d = designs[point.speed] if sys.controlled else None
+        for mode, s in evaluate(sys, point, preview_time, modes, d).items():
+            rows.append({"system": sys.id, "speed": point.speed, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
 
-def preview_sweep(system: System | str, case: Case, speed: float, preview_times: Iterable[float],
+def preview_sweep(system: System | str, point: OperatingPoint, preview_times: Iterable[float],
                   modes: tuple[str, ...] = EVALUATION_MODES, base: Design | None = None) -> pd.DataFrame:
     """RMS of a look-ahead system against preview time (s): one design (``base``, or synthesised), the window changes."""
     sys = get(system)
     if not sys.look_ahead:
         raise ValueError(f"{sys.id} has no look-ahead preview to sweep")
-    base = base or design(sys, case, speed)
+    base = base or design(sys, point)
     rows = []
     for tp in preview_times:
         tp = check_preview_time(tp, "preview_times")
-        for mode, s in evaluate(sys, case, speed, tp, modes, base).items():
+        for mode, s in evaluate(sys, point, tp, modes, base).items():
             rows.append({"system": sys.id, "preview_s": tp, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
 
-def designs_for(systems: Iterable[System | str], case: Case, speed: float) -> dict[str, Design]:
-    """Designs of the controlled ``systems`` at ``speed``, by id."""
-    return {s.id: design(s, case, speed) for s in map(get, systems) if s.controlled}
+def designs_for(systems: Iterable[System | str], point: OperatingPoint) -> dict[str, Design]:
+    """Designs of the controlled ``systems`` at ``point``, by id."""
+    return {s.id: design(s, point) for s in map(get, systems) if s.controlled}
 
 
 def grid_convergence(systems: Iterable[System | str], case: Case, speed: float, preview_time: float, n_coarse: int,
@@ -152,8 +152,8 @@ def grid_convergence(systems: Iterable[System | str], case: Case, speed: float, 
     """How far the RMS on an ``n_coarse``-point frequency grid is from the ``n_fine``-point one, per system, mode and
     criterion: ``system, mode, criterion, rms_fine, rms_coarse, rel_diff`` (the designs do not depend on the grid)."""
     systems = [get(s) for s in systems]
-    designs = designs_for(systems, case, speed)
-    fine, coarse = (nominal_results(systems, case.replace(omega=frequency_grid(band_hz, n)), speed, preview_time, designs)[0]
+    designs = designs_for(systems, case.at(speed))
+    fine, coarse = (nominal_results(systems, case.replace(omega=frequency_grid(band_hz, n)).at(speed), preview_time, designs)[0]
                     for n in (n_fine, n_coarse))
     rows = []
     for (f, c) in zip(fine.itertuples(index=False), coarse.itertuples(index=False)):

@@ -19,11 +19,11 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
-from .case import Case, frequency_grid
+from .case import OperatingPoint, frequency_grid
 from .covariance import output_covariance
 from .criteria import CRITERIA, scale
 from .psd import cross_spectra, loop_response, simpson_weights, system_loop
-from .road import channel_weights, white_noise_intensity, white_noise_psd
+from .road import EXACT, RoadMode, channel_weights
 from .synthesis import Design, weighted_signals
 
 ACTUATORS = (("front", "1"), ("rear", "2"))
@@ -33,26 +33,25 @@ SPECTRAL_POINTS = 30000
 ACTUATOR_SIGNALS = tuple(f"act_{kind}{i}" for _, i in ACTUATORS for kind in ("force", "stroke", "rate"))
 
 
-def covariance(case: Case, speed: float, road: str, design: Design | None, preview_time: float,
+def covariance(point: OperatingPoint, road: RoadMode, design: Design | None, preview_time: float,
                outputs: tuple[str, ...]) -> np.ndarray:
-    """Full-band covariance (SI) of the named outputs of a system on ``road``."""
-    loop = system_loop(case, speed, design, preview_time, outputs)
-    return output_covariance(loop, road, case.vehicle.delay(speed), white_noise_intensity(case.road, speed),
-                             case.readings.pade_order)
+    """Full-band covariance (SI) of the named outputs of a system at ``point`` on ``road``."""
+    loop = system_loop(point, design, preview_time, outputs)
+    return output_covariance(loop, road, point.delay, point.intensity)
 
 
-def covariance_rms(case: Case, speed: float, road: str, design: Design | None = None, preview_time: float = 0.0,
+def covariance_rms(point: OperatingPoint, road: RoadMode, design: Design | None = None, preview_time: float = 0.0,
                    outputs: tuple[str, ...] = CRITERIA) -> dict:
     """Exact full-band RMS (reporting units) of ``outputs``."""
-    cov = covariance(case, speed, road, design, preview_time, outputs)
+    cov = covariance(point, road, design, preview_time, outputs)
     return {o: float(np.sqrt(cov[i, i]) * scale(o)) for i, o in enumerate(outputs)}
 
 
-def lq_cost(case: Case, speed: float, road: str, design: Design, preview_time: float = 0.0) -> float:
+def lq_cost(point: OperatingPoint, road: RoadMode, design: Design, preview_time: float = 0.0) -> float:
     """The performance index of eq 74, ``E[sum rho_i s_i^2 + rho_R u'u]``, of a design on ``road`` (full band)."""
     terms = weighted_signals(design.weights, design.readings) + [(u, design.weights.rhoR) for u in design.model.inputs]
     names = tuple(dict.fromkeys(name for name, _ in terms))
-    cov = covariance(case, speed, road, design, preview_time, names)
+    cov = covariance(point, road, design, preview_time, names)
     index = {n: i for i, n in enumerate(names)}
     return float(sum(rho * cov[index[n], index[n]] for n, rho in terms))
 
@@ -77,30 +76,30 @@ def actuator_rows(cov: np.ndarray, names: tuple[str, ...]) -> list[dict]:
     return rows
 
 
-def actuator_cost(case: Case, speed: float, design: Design, preview_time: float = 0.0, road: str = "exact") -> list[dict]:
-    """What the actuators of a design cost on ``road`` (default: the exact-delay road), from the covariance."""
-    cov = covariance(case, speed, road, design, preview_time, ACTUATOR_SIGNALS)
+def actuator_cost(point: OperatingPoint, design: Design, preview_time: float = 0.0, road: RoadMode = EXACT) -> list[dict]:
+    """What the actuators of a design cost at ``point`` on ``road`` (default: the exact-delay road), from the covariance."""
+    cov = covariance(point, road, design, preview_time, ACTUATOR_SIGNALS)
     return actuator_rows(cov, ACTUATOR_SIGNALS)
 
 
-def spectral_actuator_cost(case: Case, speed: float, design: Design, preview_time: float = 0.0, road: str = "exact") -> list[dict]:
-    """The same moments from the frequency engine's cross-spectra, integrated over ``case.omega`` (a wide grid)."""
-    loop = system_loop(case, speed, design, preview_time, ACTUATOR_SIGNALS)
-    Y = loop_response(loop, case.omega, design.system.id)
-    G = channel_weights(road, case.vehicle.delay(speed), case.omega, case.readings.pade_order)
-    S = cross_spectra(Y, white_noise_psd(case.road, speed), G).real
-    cov = np.tensordot(simpson_weights(case.omega), S, axes=1)  # the rule every RMS of the package integrates with
+def spectral_actuator_cost(point: OperatingPoint, design: Design, preview_time: float = 0.0, road: RoadMode = EXACT) -> list[dict]:
+    """The same moments from the frequency engine's cross-spectra, integrated over the point's grid (a wide one)."""
+    omega = point.case.omega
+    loop = system_loop(point, design, preview_time, ACTUATOR_SIGNALS)
+    Y = loop_response(loop, omega, design.system.id)
+    S = cross_spectra(Y, point.white_noise_psd, channel_weights(road, point.delay, omega)).real
+    cov = np.tensordot(simpson_weights(omega), S, axes=1)  # the rule every RMS of the package integrates with
     return actuator_rows(cov, ACTUATOR_SIGNALS)
 
 
-def actuator_cost_table(case: Case, speed: float, designs: Mapping[str, Design], preview_time: float) -> pd.DataFrame:
-    """What each design's actuators cost on the exact-delay road at ``speed`` (m/s), the look-ahead systems
-    previewing ``preview_time`` (s): :func:`actuator_cost` per actuator, with the power and force of the
-    cross-spectra route beside it (columns ``*_spectral``)."""
-    wide = case.replace(omega=frequency_grid(SPECTRAL_BAND_HZ, SPECTRAL_POINTS))
+def actuator_cost_table(point: OperatingPoint, designs: Mapping[str, Design], preview_time: float) -> pd.DataFrame:
+    """What each design's actuators cost on the exact-delay road at ``point``, the look-ahead systems previewing
+    ``preview_time`` (s): :func:`actuator_cost` per actuator, with the power and force of the cross-spectra route
+    beside it (columns ``*_spectral``)."""
+    wide = point.case.replace(omega=frequency_grid(SPECTRAL_BAND_HZ, SPECTRAL_POINTS)).at(point.speed)
     rows = []
     for sid, d in designs.items():
         tp = d.system.look_ahead_time(preview_time)
-        for cov, spec in zip(actuator_cost(case, speed, d, tp), spectral_actuator_cost(wide, speed, d, tp)):
+        for cov, spec in zip(actuator_cost(point, d, tp), spectral_actuator_cost(wide, d, tp)):
             rows.append({"system": sid, **cov, **{f"{k}_spectral": spec[k] for k in ("power_mean_W", "power_rms_W", "force_rms_N")}})
     return pd.DataFrame(rows)

@@ -70,12 +70,11 @@ import scipy.linalg as sla
 from scipy.linalg.blas import dgemm
 
 from . import eom
-from .case import Case
+from .case import OperatingPoint
 from .criteria import CRITERIA, scale
 from .intervals import t_interval, wilson_interval
 from .params import InputError, is_number
 from .psd import system_loop
-from .road import white_noise_intensity
 from .synthesis import Design
 from .systems import System
 
@@ -529,8 +528,8 @@ class _Reordered:
 
 # ----------------------------------------------------------------------------- tables
 
-def monte_carlo_tables(case: Case, systems: Mapping[str, System], designs: Mapping[str, Design],
-                       frequency: Mapping[str, Mapping[str, float]], speed: float, preview_time: float,
+def monte_carlo_tables(point: OperatingPoint, systems: Mapping[str, System], designs: Mapping[str, Design],
+                       frequency: Mapping[str, Mapping[str, float]], preview_time: float,
                        settings: MonteCarloSettings, progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
     """Both routes for every system of ``systems`` (the systems table, in its order: it fixes the seeds).
 
@@ -539,22 +538,21 @@ def monte_carlo_tables(case: Case, systems: Mapping[str, System], designs: Mappi
     a replicate interval holds the frequency value, per route, with its Wilson interval) and ``actuators``
     (the power from the main route's paths).
     """
-    settings.check_band(case.band_hz)
+    band_hz = point.case.band_hz
+    settings.check_band(band_hz)
     report = Throttled(progress)
     start = time.monotonic()
-    tau = case.vehicle.delay(speed)
-    W = white_noise_intensity(case.road, speed)
+    tau, W = point.delay, point.intensity
     rows, replicate_rows, power = [], [], []
     for i, s in enumerate(systems.values()):
         d = designs.get(s.id) if s.controlled else None
         outputs = CRITERIA + (ACTUATOR_SIGNALS if s.controlled else ())
         pairs = tuple(pair for _, pair in ACTUATORS) if s.controlled else ()
-        loops = {"main": system_loop(case, speed, d, preview_time, outputs),
-                 "eom": eom.system_loop(s if s.controlled else None, d, case.vehicle, case.road, speed, preview_time,
-                                        case.readings)}
+        loops = {"main": system_loop(point, d, preview_time, outputs),
+                 "eom": eom.system_loop(s if s.controlled else None, d, point, preview_time)}
         results = {}
         for k, route in enumerate(ROUTES):
-            results[route] = run_route(loops[route], tau, W, case.band_hz, settings,
+            results[route] = run_route(loops[route], tau, W, band_hz, settings,
                                        lambda r, k=k: replicate_seed(settings.seed, i, k, r), CRITERIA,
                                        pairs if route == "main" else (), report, f"{s.id} {route}")
             res = results[route]

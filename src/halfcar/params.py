@@ -316,11 +316,6 @@ class Vehicle:
         """Actuator filter cut-off, rad/s."""
         return 2.0 * math.pi * self.omega_c_hz
 
-    def delay(self, speed: float) -> float:
-        """Wheelbase delay tau = L / v, s."""
-        check_speed(speed)
-        return self.wheelbase / speed
-
     def replace(self, **changes) -> "Vehicle":
         """A copy with ``changes`` (checked like a new vehicle)."""
         return Vehicle(**{**asdict(self), **changes})

@@ -33,16 +33,17 @@ def check_designs(case: Case, speeds: Iterable[float], weights_source: str) -> l
     (rows ``system, speed`` and :attr:`halfcar.synthesis.Design.checks`), or an :class:`InputError` on the
     weights file naming the family whose weights give no usable design."""
     checked = []
+    points = [case.at(v, "speeds") for v in sorted(set(map(float, speeds)))]
     for family, systems in CHECK_SYSTEMS.items():
-        for speed in sorted(set(map(float, speeds))):
+        for point in points:
             for sid in systems:
                 try:
-                    d = design(sid, case, speed)
+                    d = design(sid, point)
                 except SynthesisError as exc:
                     raise InputError(weights_source, family, compact(asdict(case.weights[family])),
                                      f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR "
                                      "must be > 0 and the weights must penalise every unstable or integrating state") from None
-                checked.append({"system": sid, "speed": speed, **d.checks})
+                checked.append({"system": sid, "speed": point.speed, **d.checks})
     return checked
 
 
@@ -52,7 +53,7 @@ def check_rho_r_candidates(case: Case, speed: float, candidates: Sequence[float]
     candidates = list(candidates)
     for i in sorted({candidates.index(min(candidates)), candidates.index(max(candidates))}):
         try:
-            design("sa_ic", case.with_weight("slow_active", rhoR=float(candidates[i])), float(speed))
+            design("sa_ic", case.with_weight("slow_active", rhoR=float(candidates[i])).at(speed))
         except SynthesisError as exc:
             raise InputError(source, f"rho_r_candidates[{i}]", candidates[i], f"gives no usable slow-active design ({exc})") from None
 

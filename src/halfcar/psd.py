@@ -17,11 +17,11 @@ import numpy as np
 import pandas as pd
 
 from .augment import truth_model
-from .case import Case
+from .case import OperatingPoint
 from .criteria import CRITERIA, scale
 from .engine import ClosedLoop, SpectrumError, closed_loop
-from .params import check_preview_time, check_speed
-from .road import channel_weights, white_noise_psd
+from .params import check_preview_time
+from .road import RoadMode, channel_weights
 from .synthesis import Design
 
 
@@ -99,43 +99,42 @@ class Spectra:
     psd: (F, O) one-sided PSDs in reporting units^2 per rad/s: ``psd[:, k]`` of ``outputs[k]`` at ``omega``
         (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA).
     rms: ``{output: RMS}`` in reporting units (m, g): ``sqrt`` of the PSD integrated over ``omega`` (Simpson).
-    road: the road mode (:data:`halfcar.ROAD_MODES`: ``exact``, ``pade2``, ``independent`` ...).
+    road: the :class:`halfcar.road.RoadMode` (independent, exact or Padé of an order).
     """
 
     omega: np.ndarray
     outputs: tuple[str, ...]
     psd: np.ndarray  # (F, O)
     rms: dict
-    road: str
+    road: RoadMode
 
     def frequency_hz(self) -> np.ndarray:
         return self.omega / (2.0 * np.pi)
 
 
-def system_loop(case: Case, speed: float, design: Design | None = None, preview_time: float = 0.0,
+def system_loop(point: OperatingPoint, design: Design | None = None, preview_time: float = 0.0,
                 outputs: tuple[str, ...] = CRITERIA) -> ClosedLoop:
-    """The closed loop of ``design`` (``None``: the passive car) at ``speed`` with look-ahead ``preview_time`` (s).
+    """The closed loop of ``design`` (``None``: the passive car) at ``point`` with look-ahead ``preview_time`` (s).
 
-    The truth model and the road weights both follow ``case.readings``; a design made under other readings
-    is refused rather than wired to a model it was not made for."""
-    speed = check_speed(speed)
+    The truth model and the road weights both follow the point's case; a design made under other readings or
+    at another speed is refused rather than wired to a model it was not made for."""
     preview_time = check_preview_time(preview_time)
     if design is None:
-        return closed_loop(truth_model(None, case.vehicle, case.road, speed, case.readings), outputs)
-    if design.readings != case.readings:
-        raise ValueError(f"{design.system.id}: designed under readings {design.readings}, evaluated under {case.readings}")
-    truth = truth_model(design.system, case.vehicle, case.road, speed, case.readings)
-    windows = design.system.preview_windows(preview_time, case.vehicle.delay(speed))
-    return closed_loop(truth, outputs, design, windows)
+        return closed_loop(truth_model(None, point), outputs)
+    if design.readings != point.case.readings:
+        raise ValueError(f"{design.system.id}: designed under readings {design.readings}, evaluated under {point.case.readings}")
+    if design.speed != point.speed:
+        raise ValueError(f"{design.system.id}: designed at {design.speed:g} m/s, evaluated at {point.speed:g} m/s")
+    return closed_loop(truth_model(design.system, point), outputs, design, point.preview_windows(design.system, preview_time))
 
 
-def road_spectra(loop: ClosedLoop, Y: np.ndarray, case: Case, speed: float, road: str, where: str,
+def road_spectra(loop: ClosedLoop, Y: np.ndarray, point: OperatingPoint, road: RoadMode, where: str,
                  convergence_tol: float | None = 1e-3) -> Spectra:
     """PSDs and RMS of a computed response ``Y`` on ``road``, with the finiteness and convergence guards."""
-    omega = case.omega
-    G = channel_weights(road, case.vehicle.delay(speed), omega, case.readings.pade_order)
+    omega = point.case.omega
+    G = channel_weights(road, point.delay, omega)
     factors = np.array([scale(o) for o in loop.outputs])
-    S = psd_from_response(Y, white_noise_psd(case.road, speed), G) * factors**2
+    S = psd_from_response(Y, point.white_noise_psd, G) * factors**2
     rms = rms_from_psd(omega, S)
     if not (np.all(np.isfinite(rms)) and np.all(np.isfinite(S))):
         raise SpectrumError(f"{where}, {road} road: non-finite PSD or RMS")
@@ -166,14 +165,14 @@ def describe(design: Design | None, speed: float, preview_time: float) -> str:
     return f"{design.system.id if design is not None else 'passive'} at {speed:g} m/s, t_p = {preview_time:g} s"
 
 
-def spectra(case: Case, speed: float, roads: str | tuple[str, ...], design: Design | None = None,
+def spectra(point: OperatingPoint, roads: RoadMode | tuple[RoadMode, ...], design: Design | None = None,
             preview_time: float = 0.0, outputs: tuple[str, ...] = CRITERIA, method: str = "auto",
-            convergence_tol: float | None = 1e-3) -> Spectra | dict[str, Spectra]:
+            convergence_tol: float | None = 1e-3) -> Spectra | dict[RoadMode, Spectra]:
     """Output PSDs and RMS of the passive car (``design=None``) or a design, on one road or several.
 
-    ``roads``: a road mode of :data:`halfcar.road.ROAD_MODES` (returns one
-    :class:`Spectra`) or a tuple of them (returns ``{road: Spectra}``; the
-    response is computed once). ``preview_time`` (s) is the look-ahead window
+    ``roads``: a :class:`halfcar.road.RoadMode` (returns one :class:`Spectra`)
+    or a tuple of them (returns ``{road: Spectra}``; the response is computed
+    once). ``preview_time`` (s) is the look-ahead window
     of a look-ahead system, ignored otherwise.
 
     Guards (each raises :class:`SpectrumError` naming the system, speed,
@@ -181,11 +180,11 @@ def spectra(case: Case, speed: float, roads: str | tuple[str, ...], design: Desi
     must be finite; and each mean square must have converged on the grid
     (:func:`convergence_error` at most ``convergence_tol``; ``None`` skips it).
     """
-    loop = system_loop(case, speed, design, preview_time, outputs)
-    where = describe(design, speed, preview_time if loop.has_preview else 0.0)
-    Y = loop_response(loop, case.omega, where, method)
-    many = not isinstance(roads, str)
-    out = {road: road_spectra(loop, Y, case, speed, road, where, convergence_tol) for road in ((roads,) if not many else roads)}
+    loop = system_loop(point, design, preview_time, outputs)
+    where = describe(design, point.speed, preview_time if loop.has_preview else 0.0)
+    Y = loop_response(loop, point.case.omega, where, method)
+    many = not isinstance(roads, RoadMode)
+    out = {road: road_spectra(loop, Y, point, road, where, convergence_tol) for road in ((roads,) if not many else roads)}
     return out if many else out[roads]
 
 

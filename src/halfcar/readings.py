@@ -14,7 +14,7 @@ from typing import Any, Mapping
 
 from .models import DRIVER_SIDES
 from .params import InputError, is_number, unknown_key
-from .road import check_pade_order
+from .road import PAPER_PADE_ORDER, check_pade_order
 
 WEIGHTED_ACCELERATIONS = ("hpa", "a_d")
 INTEGRAL_SIGNALS = ("suspension_deflection", "actuator_stroke")
@@ -40,7 +40,7 @@ class Readings:
     weighted_acceleration: str = "hpa"
     integral_signal: str = "suspension_deflection"
     preview_kernel: str = "closed_loop_transpose"
-    pade_order: int = 2
+    pade_order: int = PAPER_PADE_ORDER
     settling_fraction: float = 0.05
 
     def __post_init__(self):

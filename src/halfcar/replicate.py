@@ -14,7 +14,7 @@ from typing import Mapping, Sequence
 
 import pandas as pd
 
-from .case import Case, RunSettings
+from .case import Case, OperatingPoint, RunSettings
 from .criteria import CRITERIA
 from .evaluation import designs_for, evaluate, nominal_results, preview_sweep, rms_row, speed_sweep
 from .models import passive
@@ -36,20 +36,28 @@ class Designs:
 
     def __init__(self, case: Case):
         self.case = case
+        self.points: dict[float, OperatingPoint] = {}
         self.cache: dict[tuple[str, float], Design] = {}
+
+    def at(self, speed: float) -> OperatingPoint:
+        """The case's operating point at ``speed`` (m/s), made once."""
+        if float(speed) not in self.points:
+            point = self.case.at(speed)
+            self.points[point.speed] = point
+        return self.points[float(speed)]
 
     def get(self, system: System, speed: float) -> Design | None:
         if not system.controlled:
             return None
         key = (system.id, float(speed))
         if key not in self.cache:
-            self.cache[key] = design(system, self.case, speed)
+            self.cache[key] = design(system, self.at(speed))
         return self.cache[key]
 
     def over_speeds(self, system: System, speeds: Sequence[float]) -> dict[float, Design]:
         missing = [v for v in speeds if (system.id, float(v)) not in self.cache]
         if missing:
-            for v, d in designs_over_speeds(system, self.case, missing).items():
+            for v, d in designs_over_speeds(system, [self.at(v) for v in missing]).items():
                 self.cache[(system.id, v)] = d
         return {float(v): self.cache[(system.id, float(v))] for v in speeds}
 
@@ -58,7 +66,8 @@ def bump_table(case: Case, bump: Bump, settings: RunSettings, systems: Sequence[
                designs: Designs | None = None) -> tuple[pd.DataFrame, list]:
     """Peak table (and the responses) of ``systems`` over the bump."""
     designs = designs or Designs(case)
-    responses = [bump_response(case, bump, settings.bump_speed, settings.bump_duration, designs.get(s, settings.bump_speed),
+    point = designs.at(settings.bump_speed)
+    responses = [bump_response(point, bump, settings.bump_duration, designs.get(s, settings.bump_speed),
                                settings.bump_preview_time) for s in systems]
     return pd.DataFrame(peak_table(responses, case.readings.settling_fraction)), responses
 
@@ -78,15 +87,16 @@ def ledger_tables(case: Case, bump: Bump, settings: RunSettings, systems: Mappin
         sys = systems[s]
         speed[s] = speed_sweep(sys, case, settings.speeds, settings.preview_time,
                                designs=designs.over_speeds(sys, settings.speeds) if sys.controlled else None)
+    point = designs.at(settings.speed)
     ready = {s: designs.get(systems[s], settings.speed) for s in nominal if systems[s].controlled}
-    rms, psd = nominal_results([systems[s] for s in nominal], case, settings.speed, settings.preview_time, ready)
+    rms, psd = nominal_results([systems[s] for s in nominal], point, settings.preview_time, ready)
     return {
         "table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle),
-        "table5": table5(case, settings.speed),
+        "table5": table5(point),
         "rms": rms,
         "psd": psd,
         "speed": speed,
-        "preview": pd.concat([preview_sweep(systems[s], case, settings.speed, settings.preview_times, base=ready.get(s))
+        "preview": pd.concat([preview_sweep(systems[s], point, settings.preview_times, base=ready.get(s))
                               for s in preview_systems], ignore_index=True),
         "bump": bump_table(case, bump, settings, [systems[s] for s in bump_systems], designs)[0],
     }
@@ -103,9 +113,9 @@ def design_tables(designs: Mapping[str, Design]) -> tuple[pd.DataFrame, pd.DataF
     return pd.DataFrame(eigs), pd.DataFrame(checks)
 
 
-def exact_preview_table(systems: Mapping[str, System], designs: Mapping[str, Design], case: Case, speed: float,
+def exact_preview_table(systems: Mapping[str, System], designs: Mapping[str, Design], point: OperatingPoint,
                         preview_time: float, rms: pd.DataFrame) -> pd.DataFrame:
-    """The systems with wheelbase preview (Padé or exact delay) at ``speed`` (m/s) on the exact-delay and the
+    """The systems with wheelbase preview (Padé or exact delay) at ``point`` on the exact-delay and the
     Padé road, without look-ahead and, for look-ahead systems, at ``preview_time`` (s): rows of ``rms_v<speed>.csv``,
     improvements over the passive car of ``rms`` in the same mode."""
     passive_rms = rms[rms.system == "passive"].set_index("mode")
@@ -114,7 +124,7 @@ def exact_preview_table(systems: Mapping[str, System], designs: Mapping[str, Des
         if s.wheelbase not in ("pade", "exact"):
             continue
         for tp in dict.fromkeys((0.0, s.look_ahead_time(preview_time))):
-            res = evaluate(s, case, speed, tp, EXACT_PREVIEW_MODES, designs[s.id])
+            res = evaluate(s, point, tp, EXACT_PREVIEW_MODES, designs[s.id])
             for mode in EXACT_PREVIEW_MODES:
                 rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive_rms.loc[mode, c] for c in CRITERIA}))
     return pd.DataFrame(rows)
@@ -125,25 +135,27 @@ def nominal_tables(case: Case, systems: Mapping[str, System], speed: float, prev
     """Every system at the nominal ``speed`` (m/s), look-ahead over ``preview_time`` (s): ``rms`` and ``psd`` in the
     three evaluation modes, the designs' ``eigenvalues`` and ``design_checks``, the ``exact_preview`` table, the
     Padé-order study over ``pade_orders`` (``pade_order``) and what the actuators cost (``actuator_cost``)."""
-    designs = designs_for(systems.values(), case, speed)
-    rms, psd = nominal_results(systems.values(), case, speed, preview_time, designs)
+    point = case.at(speed)
+    designs = designs_for(systems.values(), point)
+    rms, psd = nominal_results(systems.values(), point, preview_time, designs)
     eigs, checks = design_tables(designs)
     return {"rms": rms, "psd": psd, "eigenvalues": eigs, "design_checks": checks,
-            "exact_preview": exact_preview_table(systems, designs, case, speed, preview_time, rms),
-            "pade_order": pade_order_table(case, speed, systems, pade_orders),
-            "actuator_cost": actuator_cost_table(case, speed, designs, preview_time)}
+            "exact_preview": exact_preview_table(systems, designs, point, preview_time, rms),
+            "pade_order": pade_order_table(point, systems, pade_orders),
+            "actuator_cost": actuator_cost_table(point, designs, preview_time)}
 
 
 def bump_tables(case: Case, bump: Bump, systems: Sequence[System], speed: float, duration: float,
                 preview_time: float) -> dict[str, pd.DataFrame]:
     """The sine bump at ``speed`` (m/s) for ``duration`` (s), look-ahead over ``preview_time`` (s): every system's
     time histories (``histories``), the peak table (``peaks``) and the RK4 check (``integrator``)."""
-    designs = designs_for(systems, case, speed)
+    point = case.at(speed)
+    designs = designs_for(systems, point)
     responses, frames, checks = [], [], []
     for s in systems:
         d = designs.get(s.id)
-        resp = bump_response(case, bump, speed, duration, d, preview_time)
-        checks += integrator_check(case, bump, speed, d, preview_time)
+        resp = bump_response(point, bump, duration, d, preview_time)
+        checks += integrator_check(point, bump, d, preview_time)
         responses.append(resp)
         frames.append(pd.DataFrame({"system": s.id, "t_s": resp.time, "road_front": resp.road_front,
                                     "road_rear": resp.road_rear, **resp.outputs}))
@@ -157,5 +169,6 @@ def monte_carlo_results(case: Case, systems: Mapping[str, System], speed: float,
     """The time-domain Monte Carlo of every system at ``speed`` (m/s) against the exact-road RMS of ``rms``
     (``rms_v<speed>.csv``): the tables of :func:`halfcar.montecarlo.monte_carlo_tables`."""
     exact = rms[rms["mode"] == "exact"].set_index("system")
-    return monte_carlo_tables(case, systems, designs_for(systems.values(), case, speed), exact.to_dict("index"),
-                              speed, preview_time, settings, progress)
+    point = case.at(speed)
+    return monte_carlo_tables(point, systems, designs_for(systems.values(), point), exact.to_dict("index"),
+                              preview_time, settings, progress)

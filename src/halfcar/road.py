@@ -13,49 +13,81 @@ as an ISO 8608 class or ``Gd(n0)`` is mapped onto this filter by :func:`halfcar.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .linear import Lin, assemble
-from .params import ISO8608_N0, Bump, InputError, Road, check_speed
+from .params import ISO8608_N0, Bump, InputError
+
+if TYPE_CHECKING:  # the operating point is made from a case (halfcar.case), which needs this module's readings
+    from .case import OperatingPoint
 
 MAX_PADE_ORDER = 6
+# The paper's wheelbase-delay model is second order (eq 65): the one default of every Padé order
+# (the reading pade_order of halfcar.readings; a system row may name its own).
+PAPER_PADE_ORDER = 2
 # Evaluation modes (halfcar.evaluation.road_mode maps a system to its road in each).
 EVALUATION_MODES = ("paper", "pade", "exact")
-ROAD_MODES = ("independent", "exact", "pade", *(f"pade{n}" for n in range(1, MAX_PADE_ORDER + 1)))
+ROAD_KINDS = ("independent", "exact", "pade")
 
 
-def white_noise_psd(road: Road, speed: float) -> float:
-    """One-sided PSD ``S_Q`` of the shaping-filter input xi, m^2/s^2 per rad/s (eq 89)."""
-    speed = check_speed(speed)
-    return 2.0 * road.alpha * speed * road.sigma2 / np.pi
+def check_pade_order(order) -> int:
+    """``order`` as an int in ``1 .. MAX_PADE_ORDER``; an :class:`InputError` otherwise."""
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 1 <= int(order) <= MAX_PADE_ORDER:
+        raise InputError("pade_order", "pade_order", order, f"must be a whole number from 1 to {MAX_PADE_ORDER}")
+    return int(order)
 
 
-def white_noise_intensity(road: Road, speed: float) -> float:
-    """Intensity ``W`` of xi in ``E[xi(t) xi(t - s)] = W delta(s)``, m^2/s (eq 40)."""
-    return 2.0 * road.alpha * check_speed(speed) * road.sigma2
+@dataclass(frozen=True)
+class RoadMode:
+    """How the rear wheel's input follows the front one: ``independent`` (two independent white noises), ``exact``
+    (the front input delayed by exactly tau = L / v) or ``pade`` (through the Padé delay of ``pade_order``).
+    A Padé road always carries its order; the others carry none."""
+
+    kind: str
+    pade_order: int | None = None
+
+    def __post_init__(self):
+        if self.kind not in ROAD_KINDS:
+            raise ValueError(f"road kind {self.kind!r} is not one of {ROAD_KINDS}")
+        if self.kind == "pade":
+            object.__setattr__(self, "pade_order", check_pade_order(self.pade_order))
+        elif self.pade_order is not None:
+            raise ValueError(f"a road of kind {self.kind} has no Padé order (got {self.pade_order})")
+
+    def __str__(self) -> str:
+        return f"Padé order {self.pade_order}" if self.kind == "pade" else self.kind
 
 
-def road_psd(road: Road, speed: float, omega: np.ndarray) -> np.ndarray:
-    """Displacement PSD of eq 38 at temporal frequency ``omega`` (rad/s), m^2 s/rad."""
-    speed = check_speed(speed)
-    return white_noise_psd(road, speed) / ((road.alpha * speed) ** 2 + np.asarray(omega) ** 2)
+INDEPENDENT = RoadMode("independent")
+EXACT = RoadMode("exact")
+
+
+def pade_road(order: int) -> RoadMode:
+    """The road whose rear input is the front one through the Padé delay of ``order``."""
+    return RoadMode("pade", order)
+
+
+def road_psd(point: OperatingPoint, omega: np.ndarray) -> np.ndarray:
+    """Displacement PSD of eq 38 at temporal frequency ``omega`` (rad/s) on the case's road at ``point``, m^2 s/rad."""
+    return point.white_noise_psd / (point.road_pole ** 2 + np.asarray(omega) ** 2)
 
 
 def iso8608_psd(Gd_n0: float, speed: float, omega: np.ndarray) -> np.ndarray:
     """ISO 8608's straight line ``Gd(n) = Gd(n0) (n / n0)^-2`` (``Gd_n0`` in m^3, n0 = 0.1 cycles/m) seen at
-    ``speed`` (m/s), as a one-sided PSD in rad/s like :func:`road_psd` (m^2 s/rad): with ``n = omega / (2 pi v)``,
-    ``S(omega) = Gd(n) / (2 pi v) = 2 pi v Gd(n0) n0^2 / omega^2``."""
-    speed = check_speed(speed)
+    ``speed`` (m/s, checked by the caller's operating point), as a one-sided PSD in rad/s like :func:`road_psd`
+    (m^2 s/rad): with ``n = omega / (2 pi v)``, ``S(omega) = Gd(n) / (2 pi v) = 2 pi v Gd(n0) n0^2 / omega^2``."""
     return 2.0 * np.pi * speed * Gd_n0 * ISO8608_N0**2 / np.asarray(omega, dtype=float) ** 2
 
 
-def road_psds(road: Road, speed: float, omega: np.ndarray) -> dict[str, np.ndarray]:
+def road_psds(point: OperatingPoint, omega: np.ndarray) -> dict[str, np.ndarray]:
     """Both forms of the road's displacement PSD on ``omega`` (rad/s), one-sided, m^2 s/rad:
     ``paper`` (eq 38's first-order filter, :func:`road_psd`) and ``iso8608`` (ISO 8608's line of
     ``road.Gd_n0``, :func:`iso8608_psd`). They agree above the filter's corner ``alpha v`` (rad/s), where the
     filter falls as 1/omega^2; below it the filter flattens to ``2 sigma2 / (pi alpha v)`` while ISO's line rises."""
-    return {"paper": road_psd(road, speed, omega), "iso8608": iso8608_psd(road.Gd_n0, speed, omega)}
+    return {"paper": road_psd(point, omega), "iso8608": iso8608_psd(point.case.road.Gd_n0, point.speed, omega)}
 
 
 def pade_denominator(order: int) -> np.ndarray:
@@ -66,13 +98,6 @@ def pade_denominator(order: int) -> np.ndarray:
     n = check_pade_order(order)
     return np.array([math.factorial(2 * n - k) * math.factorial(n) / (math.factorial(2 * n) * math.factorial(k) * math.factorial(n - k))
                      for k in range(n + 1)])
-
-
-def check_pade_order(order) -> int:
-    """``order`` as an int in ``1 .. MAX_PADE_ORDER``; an :class:`InputError` otherwise."""
-    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 1 <= int(order) <= MAX_PADE_ORDER:
-        raise InputError("pade_order", "pade_order", order, f"must be a whole number from 1 to {MAX_PADE_ORDER}")
-    return int(order)
 
 
 def pade_sections(tau: float, order: int) -> list[tuple[float, ...]]:
@@ -122,7 +147,7 @@ def pade_block(tau: float, order: int, front: Lin, prefix: str = "pade") -> tupl
     return rates, v, tuple(names)
 
 
-def pade_state_space(tau: float, order: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+def pade_state_space(tau: float, order: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """``(A, B, C, D)`` of :func:`pade_block`: ``eta' = A eta + B xi_f``, ``xi_r = C eta + D xi_f``."""
     rates, out, names = pade_block(tau, order, Lin.of("xi_f"))
     model = assemble(rates, names, (), ("xi_f",))
@@ -130,7 +155,7 @@ def pade_state_space(tau: float, order: int = 2) -> tuple[np.ndarray, np.ndarray
     return model.A, model.D[:, 0], C, out.get("xi_f", 0.0)
 
 
-def pade_response(tau: float, omega: np.ndarray, order: int = 2) -> np.ndarray:
+def pade_response(tau: float, omega: np.ndarray, order: int) -> np.ndarray:
     """Frequency response of the order-``order`` Padé approximant of ``exp(-j omega tau)`` (its sections' product)."""
     s = 1j * np.asarray(omega, dtype=float)
     out = np.ones_like(s)
@@ -147,35 +172,19 @@ def exact_delay_response(tau: float, omega: np.ndarray) -> np.ndarray:
     return np.exp(-1j * np.asarray(omega, dtype=float) * tau)
 
 
-def road_pade_order(mode: str, default: int = 2) -> int | None:
-    """The Padé order of a road mode (``pade`` is ``default``, ``pade3`` is 3), or ``None``."""
-    if mode == "pade":
-        return default
-    if mode.startswith("pade") and mode[4:].isdigit():
-        return check_pade_order(int(mode[4:]))
-    return None
-
-
-def channel_weights(mode: str, tau: float, omega: np.ndarray, pade_default: int = 2) -> np.ndarray | None:
-    """``G(jw)`` with ``xi_r = G xi_f`` on road ``mode``, or ``None`` for independent front and rear noises.
-
-    Modes: ``independent``; ``exact`` (the rear input is the front one delayed
-    by ``tau``); ``pade`` (Padé delay of order ``pade_default``, the paper's 2)
-    and ``pade1`` .. ``pade6`` (that order).
-    """
-    if mode == "independent":
+def channel_weights(road: RoadMode, tau: float, omega: np.ndarray) -> np.ndarray | None:
+    """``G(jw)`` with ``xi_r = G xi_f`` on ``road``, or ``None`` for independent front and rear noises; ``tau`` (s)
+    is the wheelbase delay, ``omega`` (rad/s) the grid."""
+    if road.kind == "independent":
         return None
-    if mode == "exact":
+    if road.kind == "exact":
         return exact_delay_response(tau, omega)
-    order = road_pade_order(mode, pade_default)
-    if order is None:
-        raise ValueError(f"road mode {mode!r} is not one of {list(ROAD_MODES)}")
-    return pade_response(tau, omega, order)
+    return pade_response(tau, omega, road.pade_order)
 
 
 def bump_profile(bump: Bump, speed: float, t: np.ndarray, delay: float = 0.0) -> np.ndarray:
-    """Road height under a wheel that reaches the bump start at ``Lb1/v + delay`` (eq 48), m."""
-    speed = check_speed(speed)
+    """Road height under a wheel that reaches the bump start at ``Lb1/v + delay`` (eq 48), m; ``speed`` (m/s)
+    from an operating point, ``t`` and ``delay`` in s."""
     t = np.asarray(t, dtype=float)
     tb = bump.Lb / speed
     t1 = bump.Lb1 / speed + delay
@@ -186,7 +195,6 @@ def bump_profile(bump: Bump, speed: float, t: np.ndarray, delay: float = 0.0) ->
 
 def bump_slope(bump: Bump, speed: float, t: np.ndarray, delay: float = 0.0) -> np.ndarray:
     """Time derivative of :func:`bump_profile`, m/s."""
-    speed = check_speed(speed)
     t = np.asarray(t, dtype=float)
     tb = bump.Lb / speed
     t1 = bump.Lb1 / speed + delay
@@ -195,6 +203,6 @@ def bump_slope(bump: Bump, speed: float, t: np.ndarray, delay: float = 0.0) -> n
     return np.where(on, 0.5 * bump.h * omega_b * np.sin(omega_b * (t - t1)), 0.0)
 
 
-def bump_white_noise(bump: Bump, road: Road, speed: float, t: np.ndarray, delay: float = 0.0) -> np.ndarray:
-    """The shaping-filter input that reproduces the bump exactly: ``xi = w' + alpha v w`` (eq 39), m/s."""
-    return bump_slope(bump, speed, t, delay) + road.alpha * speed * bump_profile(bump, speed, t, delay)
+def bump_white_noise(bump: Bump, point: OperatingPoint, t: np.ndarray, delay: float = 0.0) -> np.ndarray:
+    """The shaping-filter input that reproduces the bump exactly at ``point``: ``xi = w' + alpha v w`` (eq 39), m/s."""
+    return bump_slope(bump, point.speed, t, delay) + point.road_pole * bump_profile(bump, point.speed, t, delay)

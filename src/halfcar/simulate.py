@@ -22,10 +22,10 @@ from typing import Callable
 import numpy as np
 import scipy.linalg as sla
 
-from .case import Case
+from .case import OperatingPoint
 from .criteria import CRITERIA, scale
 from .engine import ClosedLoop
-from .params import Bump, check_speed
+from .params import Bump
 from .psd import simpson_weights, system_loop
 from .road import bump_profile, bump_white_noise
 from .synthesis import Design
@@ -184,10 +184,10 @@ class BumpResponse:
     exit_time: float
 
 
-def bump_response(case: Case, bump: Bump, speed: float, duration: float, design: Design | None = None,
+def bump_response(point: OperatingPoint, bump: Bump, duration: float, design: Design | None = None,
                   preview_time: float = 0.0, dt: float | None = None, method: str = "rk4",
                   outputs: tuple[str, ...] = CRITERIA, preview_spacing: float | None = None) -> BumpResponse:
-    """Simulate the passive car (``design=None``) or a design over the bump for ``duration`` (s).
+    """Simulate the passive car (``design=None``) or a design over the bump at ``point`` for ``duration`` (s).
 
     The front wheel meets the bump ``Lb1 / v`` after the start, the rear one
     ``tau`` later; look-ahead systems preview ``preview_time`` (s). ``dt``
@@ -197,10 +197,9 @@ def bump_response(case: Case, bump: Bump, speed: float, duration: float, design:
     apart (default: half a step); a cross-check on a finer grid keeps the
     coarse run's spacing, so it compares the integrators alone.
     """
-    speed = check_speed(speed)
-    loop = system_loop(case, speed, design, preview_time, outputs)
+    speed, tau = point.speed, point.delay
+    loop = system_loop(point, design, preview_time, outputs)
     sid = design.system.id if design is not None else "passive"
-    tau = case.vehicle.delay(speed)
     step = choose_step(loop.A, bump.Lb / speed) if dt is None else float(dt)
     check_step(loop.A, step, f"{sid} at {speed:g} m/s, t_p = {preview_time:g} s")
     steps = int(np.ceil(duration / step))
@@ -212,7 +211,7 @@ def bump_response(case: Case, bump: Bump, speed: float, duration: float, design:
     delays = (0.0, tau)  # the front and rear channels meet the bump tau apart
 
     def noise(channel, times):
-        return bump_white_noise(bump, case.road, speed, times, delays[channel])
+        return bump_white_noise(bump, point, times, delays[channel])
 
     def support(channel, window):
         start = bump.Lb1 / speed + delays[channel]
@@ -274,13 +273,13 @@ CHECK_SECONDS = 3.0
 CHECK_REFINE = 8
 
 
-def integrator_check(case: Case, bump: Bump, speed: float, design: Design | None, preview_time: float,
+def integrator_check(point: OperatingPoint, bump: Bump, design: Design | None, preview_time: float,
                      seconds: float = CHECK_SECONDS, refine: int = CHECK_REFINE) -> list[dict]:
     """How far the RK4 run over the bump is from an exact (first-order-hold) discretisation on a grid ``refine``
     times finer: per output, the largest difference relative to the output's peak (rows ``system, signal, dt_s,
     reference_dt_s, max_abs_diff_rel``). The preview nodes stay those of the RK4 run, so only the integrators differ."""
-    short = bump_response(case, bump, speed, seconds, design, preview_time)
-    exact = bump_response(case, bump, speed, seconds, design, preview_time, dt=short.dt / refine, method="foh",
+    short = bump_response(point, bump, seconds, design, preview_time)
+    exact = bump_response(point, bump, seconds, design, preview_time, dt=short.dt / refine, method="foh",
                           preview_spacing=short.dt / 2)
     rows = []
     for name in CRITERIA:

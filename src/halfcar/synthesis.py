@@ -9,12 +9,13 @@ equation with the cross term through scipy and checks the answer.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 import scipy.linalg as sla
 
 from .augment import PADE_PREFIX, ROAD_STATES, design_model
-from .case import Case
+from .case import OperatingPoint
 from .linear import StateSpace
 from .params import ComputationError, Weights
 from .readings import Readings
@@ -133,7 +134,8 @@ class Design:
     not depend on the preview time: look-ahead enters only through ``r`` (eq 83), which the evaluation
     builds for the preview time it is given.
 
-    system: the :class:`halfcar.System` designed; speed: m/s.
+    system: the :class:`halfcar.System` designed; point: the :class:`halfcar.case.OperatingPoint` designed at (its
+    ``speed`` in m/s).
     Q (n, n), R (m, m), N (n, m): the cost ``E[x'Qx + u'Ru + 2x'Nu]`` of eq 77, from ``weights``.
     P (n, n): the stabilising Riccati solution. K1 (m, n): state feedback; K2 (m, n): the preview gain
     ``R^-1 B'`` on the preview vector r (n,). Ac (n, n): the closed-loop matrix ``A - B K1`` (1/s).
@@ -142,7 +144,7 @@ class Design:
     """
 
     system: System
-    speed: float
+    point: OperatingPoint
     model: StateSpace
     Q: np.ndarray
     R: np.ndarray
@@ -156,30 +158,34 @@ class Design:
     weights: Weights
 
     @property
+    def speed(self) -> float:
+        return self.point.speed
+
+    @property
     def closed_loop_eigenvalues(self) -> np.ndarray:
         return np.linalg.eigvals(self.Ac)
 
 
-def design(system: System | str, case: Case, speed: float) -> Design:
-    """Synthesise the controller of ``system`` at ``speed`` (m/s) for ``case`` (its vehicle, road, weights, readings)."""
+def design(system: System | str, point: OperatingPoint) -> Design:
+    """Synthesise the controller of ``system`` at ``point`` (its case's vehicle, road, weights and readings, its speed)."""
     sys = get(system)
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
-    readings = case.readings
-    w = case.weights[sys.plant]
-    model = design_model(sys, case.vehicle, case.road, speed, readings)
+    readings = point.case.readings
+    w = point.case.weights[sys.plant]
+    model = design_model(sys, point)
     Q, R, N = cost_matrices(model, w, readings)
-    context = f"{sys.id} at {speed:g} m/s"
+    context = f"{sys.id} at {point.speed:g} m/s"
     sol = lqr(model.A, model.B, Q, R, N, context=context)
     K2 = np.linalg.solve(R, model.B.T)
-    return Design(sys, float(speed), model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings, w)
+    return Design(sys, point, model, Q, R, N, sol.P, sol.K, K2, sol.Ac, sol.checks, readings, w)
 
 
 EXOGENOUS_STATES = ROAD_STATES + (PADE_PREFIX,)  # road filters and Padé delay states: driven by the noise, never by u
 
 
-def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float, Design]:
-    """Designs of ``system`` at each speed (m/s), one Riccati solution shared by all.
+def designs_over_speeds(system: System | str, points: Sequence[OperatingPoint]) -> dict[float, Design]:
+    """Designs of ``system`` at each of ``points`` (of one case), by speed (m/s), one Riccati solution shared by all.
 
     The design model is block triangular: the plant (with its HPA filter and
     integral states) does not depend on the speed, and the exogenous states
@@ -195,14 +201,15 @@ def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float,
     Riccati residual of the whole ``P`` included).
     """
     sys = get(system)
-    speeds = [float(v) for v in speeds]
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
-    readings, w = case.readings, case.weights[sys.plant]
+    if len({id(p.case) for p in points}) > 1:
+        raise ValueError("designs over speeds share one case: the points must be of the same case")
     out: dict[float, Design] = {}
     plant_block = None
-    for speed in speeds:
-        model = design_model(sys, case.vehicle, case.road, speed, readings)
+    for point in points:
+        readings, w, speed = point.case.readings, point.case.weights[sys.plant], point.speed
+        model = design_model(sys, point)
         Q, R, N = cost_matrices(model, w, readings)
         e = np.array([s.startswith(EXOGENOUS_STATES) for s in model.states])
         p = ~e
@@ -227,5 +234,5 @@ def designs_over_speeds(system: System | str, case: Case, speeds) -> dict[float,
                       max_real_closed_loop=float(np.linalg.eigvals(Ac).real.max()), P_min_eig=float(np.linalg.eigvalsh(P)[0]))
         if checks["max_real_closed_loop"] >= 0 or checks["riccati_residual"] > 1e-8:
             raise SynthesisError(f"{context}: the speed-reused design fails its checks ({checks})")
-        out[speed] = Design(sys, speed, model, Q, R, N, P, K, np.linalg.solve(R, B.T), Ac, checks, readings, w)
+        out[speed] = Design(sys, point, model, Q, R, N, P, K, np.linalg.solve(R, B.T), Ac, checks, readings, w)
     return out

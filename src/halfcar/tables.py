@@ -5,15 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .case import Case
+from .case import Case, OperatingPoint
 from .criteria import CRITERIA, unit
 from .linear import StateSpace
 from .modal import modes
 from .moments import covariance_rms
-from .params import Road, Vehicle, iso8608_class_of
+from .params import Vehicle, iso8608_class_of
 from .psd import psd_frame, spectra
 from .road import road_psds
 
+# The kinds of road (halfcar.road.ROAD_KINDS) of each table; a Padé road is of the reading's order.
 TABLE5_ROAD = "exact"
 CROSS_CHECK_ROADS = ("exact", "pade", "independent")
 PASSIVE_PSD_ROADS = ("exact", "pade", "independent")
@@ -36,22 +37,24 @@ def mode_shapes(model: StateSpace, vehicle: Vehicle) -> pd.DataFrame:
                          for md in modes(model, vehicle)])
 
 
-def table5(case: Case, speed: float) -> pd.DataFrame:
-    """Passive RMS over the band on the exact-delay road (columns criterion, unit, rms)."""
-    rms = spectra(case, speed, TABLE5_ROAD).rms
+def table5(point: OperatingPoint) -> pd.DataFrame:
+    """Passive RMS over the band on the exact-delay road at ``point`` (columns criterion, unit, rms)."""
+    rms = spectra(point, point.case.road_mode(TABLE5_ROAD)).rms
     return pd.DataFrame([{"criterion": c, "unit": unit(c), "rms": rms[c]} for c in CRITERIA])
 
 
-def passive_cross_check(case: Case, speed: float, wide_omega: np.ndarray) -> pd.DataFrame:
-    """Band RMS, wide-band PSD integral and the exact covariance RMS of the passive car on each road."""
+def passive_cross_check(point: OperatingPoint, wide_omega: np.ndarray) -> pd.DataFrame:
+    """Band RMS, wide-band PSD integral and the exact covariance RMS of the passive car at ``point`` on each road
+    (the PSD integral on ``wide_omega``, rad/s)."""
     rows = []
-    wide = case.replace(omega=wide_omega)
-    band = spectra(case, speed, CROSS_CHECK_ROADS)
-    broad = spectra(wide, speed, CROSS_CHECK_ROADS, convergence_tol=None)
-    for road in CROSS_CHECK_ROADS:
-        exact = covariance_rms(case, speed, road)
+    roads = {kind: point.case.road_mode(kind) for kind in CROSS_CHECK_ROADS}
+    wide = point.case.replace(omega=wide_omega).at(point.speed)
+    band = spectra(point, tuple(roads.values()))
+    broad = spectra(wide, tuple(roads.values()), convergence_tol=None)
+    for kind, road in roads.items():
+        exact = covariance_rms(point, road)
         for c in CRITERIA:
-            rows.append({"road": road, "criterion": c, "unit": unit(c), "band_rms": band[road].rms[c],
+            rows.append({"road": kind, "criterion": c, "unit": unit(c), "band_rms": band[road].rms[c],
                          "wide_band_rms": broad[road].rms[c], "covariance_rms": exact[c],
                          "wide_vs_covariance_rel": broad[road].rms[c] / exact[c] - 1.0})
     return pd.DataFrame(rows)
@@ -80,21 +83,28 @@ def compare_table5(table: pd.DataFrame, reference: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def road_psd_table(road: Road, speed: float, omega: np.ndarray) -> pd.DataFrame:
-    """The road's displacement PSD at ``speed`` on ``omega`` (rad/s) in both forms (:func:`halfcar.road.road_psds`):
+def road_psd_table(point: OperatingPoint, omega: np.ndarray) -> pd.DataFrame:
+    """The road's displacement PSD at ``point`` on ``omega`` (rad/s) in both forms (:func:`halfcar.road.road_psds`):
     columns f_hz, omega_rad_s, paper, iso8608 (one-sided, m^2 s/rad)."""
-    psds = road_psds(road, speed, omega)
+    psds = road_psds(point, omega)
     return pd.DataFrame({"f_hz": omega / (2.0 * np.pi), "omega_rad_s": omega, **psds})
 
 
-def road_table(road: Road, speed: float) -> pd.DataFrame:
-    """What the road is (columns quantity, value, unit): alpha, sigma2, the ISO 8608 Gd(n0) the filter
-    approaches and its class, the filter's corner at ``speed``, and how the road was given."""
-    corner = road.alpha * speed
+def road_table(point: OperatingPoint) -> pd.DataFrame:
+    """What the road of ``point``'s case is (columns quantity, value, unit): alpha, sigma2, the ISO 8608 Gd(n0) the
+    filter approaches and its class, the filter's corner at the point's speed, and how the road was given."""
+    road, corner = point.case.road, point.road_pole
     rows = [("alpha", road.alpha, "1/m"), ("sigma2", road.sigma2, "m^2"), ("Gd_n0", road.Gd_n0, "m^3"),
             ("iso8608_class", iso8608_class_of(road.Gd_n0), "-"), ("corner_rad_s", corner, "rad/s"),
             ("corner_hz", corner / (2.0 * np.pi), "Hz"), ("origin", road.origin or "-", "-")]
     return pd.DataFrame([{"quantity": q, "value": v, "unit": u} for q, v, u in rows])
+
+
+def road_tables(case: Case, speed: float) -> dict[str, pd.DataFrame]:
+    """The road of ``case`` at ``speed`` (m/s): its displacement PSD in both forms on the case's grid (``psd``) and
+    what it is (``table``)."""
+    point = case.at(speed)
+    return {"psd": road_psd_table(point, case.omega), "table": road_table(point)}
 
 
 def passive_tables(case: Case, speed: float, reference: dict) -> dict[str, pd.DataFrame]:
@@ -104,13 +114,14 @@ def passive_tables(case: Case, speed: float, reference: dict) -> dict[str, pd.Da
     from .case import frequency_grid
     from .models import passive
 
+    point = case.at(speed)
     model = passive(case.vehicle, case.readings.driver_side)
-    t4, t5 = table4(model, case.vehicle), table5(case, speed)
-    roads = spectra(case, speed, PASSIVE_PSD_ROADS)
+    t4, t5 = table4(model, case.vehicle), table5(point)
+    roads = spectra(point, tuple(case.road_mode(kind) for kind in PASSIVE_PSD_ROADS))
     return {"table4": t4, "shapes": mode_shapes(model, case.vehicle), "table4_compare": compare_table4(t4, reference["table4"]),
             "table5": t5, "table5_compare": compare_table5(t5, reference["table5"]),
-            "psd": pd.concat([psd_frame(s, mode=road) for road, s in roads.items()], ignore_index=True),
-            "cross_check": passive_cross_check(case, speed, frequency_grid(WIDE_BAND_HZ, CROSS_CHECK_POINTS))}
+            "psd": pd.concat([psd_frame(s, mode=road.kind) for road, s in roads.items()], ignore_index=True),
+            "cross_check": passive_cross_check(point, frequency_grid(WIDE_BAND_HZ, CROSS_CHECK_POINTS))}
 
 
 def paper_car_tables(case: Case, speed: float, preview_time: float) -> dict[str, pd.DataFrame]:
@@ -119,5 +130,6 @@ def paper_car_tables(case: Case, speed: float, preview_time: float) -> dict[str,
     from .models import passive
     from .systems import load_systems
 
-    rms, _ = nominal_results(load_systems().values(), case, speed, preview_time)
-    return {"table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle), "table5": table5(case, speed), "rms": rms}
+    point = case.at(speed)
+    rms, _ = nominal_results(load_systems().values(), point, preview_time)
+    return {"table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle), "table5": table5(point), "rms": rms}

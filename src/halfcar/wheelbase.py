@@ -15,32 +15,33 @@ from typing import Iterable, Mapping
 
 import pandas as pd
 
-from .case import Case
+from .case import OperatingPoint
 from .criteria import CRITERIA
 from .evaluation import evaluate, improvement_pct
 from .moments import lq_cost
 from .synthesis import design
-from .systems import System
+from .road import EXACT
+from .systems import System, find
 
-ROAD = "exact"
+ROAD = "exact"  # the evaluation mode of the study: the exact-delay road
 
 
-def pade_order_table(case: Case, speed: float, systems: Mapping[str, System], orders: Iterable[int]) -> pd.DataFrame:
+def pade_order_table(point: OperatingPoint, systems: Mapping[str, System], orders: Iterable[int]) -> pd.DataFrame:
     """RMS, improvement over passive and LQ cost on the exact road of each Padé design (no look-ahead) by order,
     and of the exact-delay design of the same family (``kind`` exact, ``pade_order`` 0)."""
-    passive = evaluate(systems["passive"], case, speed, modes=(ROAD,))[ROAD].rms
+    passive = evaluate(systems["passive"], point, modes=(ROAD,))[ROAD].rms
     rows = []
     for base in systems.values():
         if base.wheelbase != "pade" or base.look_ahead:
             continue
-        exact = next(s for s in systems.values() if s.plant == base.plant and s.wheelbase == "exact" and not s.look_ahead)
+        exact = find(systems, plant=base.plant, wheelbase="exact", look_ahead=False)
         variants = [(base.replace(id=f"{base.id}_p{n}", label=f"{base.label} (Padé {n})", pade_order=int(n)), "pade", int(n))
                     for n in orders]
         for s, kind, order in variants + [(exact, "exact", 0)]:
-            d = design(s, case, speed)
-            rms = evaluate(s, case, speed, 0.0, (ROAD,), d)[ROAD].rms
+            d = design(s, point)
+            rms = evaluate(s, point, 0.0, (ROAD,), d)[ROAD].rms
             impr = improvement_pct(rms, passive)
             rows.append({"system": base.id, "plant": base.plant, "kind": kind, "pade_order": order, "design": s.id,
                          **{c: rms[c] for c in CRITERIA}, **{f"{c}_impr_pct": impr[c] for c in CRITERIA},
-                         "lq_cost": lq_cost(case, speed, ROAD, d), "states": d.model.n})
+                         "lq_cost": lq_cost(point, EXACT, d), "states": d.model.n})
     return pd.DataFrame(rows)

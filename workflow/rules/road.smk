@@ -6,12 +6,14 @@ rule road:
     input:
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
+        vehicle=DATA["vehicle"],
         road=DATA["road"],
+        weights=DATA["weights"],
     output:
         psd=PLAN.path("road_psd"),
         table=PLAN.path("road"),
     params:
-        **settings("speed", "band_hz"),
+        **settings("speed", "band_hz", "readings"),
         n_freq=ROAD_PSD_POINTS,
     log:
         f"{LOGS}/road.log",

@@ -12,7 +12,7 @@ def main(sm, log):
         if p.sweep == "speed":
             table = speed_sweep(systems[sid], case, p.speeds, p.preview_time)
         else:
-            table = preview_sweep(systems[sid], case, p.speed, p.preview_times)
+            table = preview_sweep(systems[sid], case.at(p.speed), p.preview_times)
         write_csv(path, table)
         log.info("%s sweep of %s: %d rows", p.sweep, sid, len(table))
 

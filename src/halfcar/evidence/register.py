@@ -112,9 +112,10 @@ def _reading(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
         extra = ""
         if name == "driver_side":
             hpa = ctx.tables["hpa_readings"]
+            from ..road import EXACT
             from .sensitivity import HPA_ROADS, seat_road_text
 
-            row = hpa[hpa.value == seat_road_text(alt, HPA_ROADS["exact"], True)].iloc[0]
+            row = hpa[hpa.value == seat_road_text(alt, HPA_ROADS[EXACT], True)].iloc[0]
             extra = f" passive HPA {row.hpa_g:.5f} g ({row.err_pct:+.1f} % vs Table 5);"
         texts.append(f"with {reading_text(name, alt)}:{extra} " + changes(ctx, df))
     return f"Chosen: {reading_text(name, chosen)}. " + " ".join(f"{t[0].upper()}{t[1:]}." for t in texts)
@@ -142,9 +143,10 @@ def _mode_shapes(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 @effect("hpa_gap")
 def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     hpa = ctx.tables["hpa_readings"]
+    from ..road import EXACT
     from .sensitivity import HPA_ROADS, seat_road_text
 
-    chosen = hpa[hpa.value == seat_road_text(ctx.case.readings.driver_side, HPA_ROADS["exact"], True)].iloc[0]
+    chosen = hpa[hpa.value == seat_road_text(ctx.case.readings.driver_side, HPA_ROADS[EXACT], True)].iloc[0]
     coherent = hpa[hpa.reading != "seat distance"]
     near = coherent.iloc[int(np.argmin(np.abs(coherent.err_pct)))]
     seats = hpa[hpa.reading == "seat distance"]
@@ -179,7 +181,7 @@ def _evaluation_roads(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 @effect("bump_start")
 def _bump_start(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     return (f"$t_{{b1}} = L_{{b1}}/v$ = {ctx.bump.Lb1 / ctx.bump_speed:.3g} s against $t_p$ = {ctx.bump_preview_time:g} s; "
-            f"the rear wheel meets the bump {ctx.case.vehicle.delay(ctx.bump_speed):.3g} s after the front.")
+            f"the rear wheel meets the bump {ctx.case.at(ctx.bump_speed).delay:.3g} s after the front.")
 
 
 @effect("actuators")

@@ -12,12 +12,12 @@ from ..case import Case
 from ..criteria import CRITERIA, GRAVITY
 from ..evaluation import evaluate
 from ..psd import loop_response, psd_from_response, rms_from_psd, spectra, system_loop
-from ..road import channel_weights, white_noise_psd
+from ..road import EXACT, INDEPENDENT, RoadMode, channel_weights, pade_road
 from ..readings import reading_text
 from ..systems import System
 
-HPA_ROADS = {"exact": "exact delay", "pade2": "second-order Padé", "pade1": "first-order Padé (eq 62 as printed)",
-             "independent": "independent front/rear"}
+HPA_ROADS = {EXACT: "exact delay", pade_road(2): "second-order Padé", pade_road(1): "first-order Padé (eq 62 as printed)",
+             INDEPENDENT: "independent front/rear"}
 SIDES = ("rear", "front", "eq56_literal")
 
 
@@ -25,8 +25,8 @@ def sensitivity(case: Case, alternative: Case, systems: Iterable[System], speed:
     """RMS of ``systems`` on the exact-delay road under ``case`` and under ``alternative`` (another reading or weights)."""
     rows = []
     for s in systems:
-        base = evaluate(s, case, speed, preview_time, ("exact",))["exact"].rms
-        alt = evaluate(s, alternative, speed, preview_time, ("exact",))["exact"].rms
+        base = evaluate(s, case.at(speed), preview_time, ("exact",))["exact"].rms
+        alt = evaluate(s, alternative.at(speed), preview_time, ("exact",))["exact"].rms
         rows.append({"system": s.id, **{f"{c}_chosen": base[c] for c in CRITERIA}, **{f"{c}_alt": alt[c] for c in CRITERIA},
                      **{f"{c}_change_pct": 100.0 * (alt[c] / base[c] - 1.0) for c in CRITERIA}})
     return pd.DataFrame(rows)
@@ -38,20 +38,21 @@ def filter_response(omega: np.ndarray, f: Mapping[str, float] = HPA_FILTER) -> n
     return (f["h2"] * s + f["h1"]) / (s * s - f["a22"] * s - f["a21"])
 
 
-def passive_hpa(case: Case, speed: float, road: str = "exact", filt: Mapping[str, float] | None = HPA_FILTER,
+def passive_hpa(case: Case, speed: float, road: RoadMode = EXACT, filt: Mapping[str, float] | None = HPA_FILTER,
                 tau: float | None = None, linear_grid: np.ndarray | None = None) -> float:
     """Passive HPA RMS (g) from the driver acceleration through a shaping filter (``None``: unfiltered), on ``road``.
 
     ``tau`` overrides the wheelbase delay of the road; ``linear_grid`` (rad/s)
     integrates with the trapezoid rule on that grid instead of Simpson's on the case's.
     """
+    point = case.at(speed)
     omega = case.omega if linear_grid is None else linear_grid
-    loop = system_loop(case, speed, None, 0.0, ("a_d",))
+    loop = system_loop(point, None, 0.0, ("a_d",))
     Y = loop_response(loop, omega, "passive")
     if filt is not None:
         Y = Y * filter_response(omega, filt)[:, None, None]
-    G = channel_weights(road, case.vehicle.delay(speed) if tau is None else tau, omega, case.readings.pade_order)
-    S = psd_from_response(Y, white_noise_psd(case.road, speed), G)[:, 0]
+    G = channel_weights(road, point.delay if tau is None else tau, omega)
+    S = psd_from_response(Y, point.white_noise_psd, G)[:, 0]
     ms = np.trapezoid(S, omega) if linear_grid is not None else rms_from_psd(omega, S[:, None])[0] ** 2
     return float(np.sqrt(ms) / GRAVITY)
 
@@ -60,7 +61,7 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     """Passive HPA (g) under every reading tried for the Table 5 gap (the readings in the report's markup, $...$ mathematics) (``paper_value``, g), with the largest error
     of the other criteria; ``paper_pitch_wn`` (rad/s, Table 4) sets the pitch inertia tried."""
     rows = []
-    base_others = spectra(case, speed, "exact").rms
+    base_others = spectra(case.at(speed), EXACT).rms
 
     def add(reading: str, value: str, hpa: float, others: dict | None = None):
         other_err = max(abs(others[c] / base_others[c] - 1.0) for c in CRITERIA if c != "HPA") if others else 0.0
@@ -76,7 +77,7 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     if np.isfinite(I):  # another car may have no such inertia in range: the row is left out (the register says so)
         inertia = case.replace(vehicle=case.vehicle.replace(I=I))
         add("pitch inertia", f"$I$ = {I:.0f} kg m$^2$ (gives Table 4's pitch mode, {paper_pitch_wn:g} rad/s; Table 1 gives "
-            f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia, speed, "exact").rms)
+            f"{case.vehicle.I:g})", passive_hpa(inertia, speed), spectra(inertia.at(speed), EXACT).rms)
     add("wheelbase in the delay", "$L$ = 2.0 m in $\\tau = L/v$", passive_hpa(case, speed, tau=2.0 / speed))
     for step in (0.1, 0.25, 0.5):
         grid = 2.0 * np.pi * np.arange(case.band_hz[0], case.band_hz[1] + step / 2, step)

@@ -170,15 +170,15 @@ def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
     from ..case import Case
     from ..criteria import TABLE
     from ..evaluation import evaluate as evaluate_system, improvement_pct
-    from ..params import ComputationError, check_preview_time, check_speed
+    from ..params import ComputationError, check_preview_time
 
     sys_row = _system(system)
-    check_speed(speed, "--speed")
     check_preview_time(preview, "--preview")
     case = Case.from_files(vehicle, road, weights)
+    point = case.at(speed, "--speed")
     try:
-        rms = evaluate_system(sys_row, case, speed, preview, (mode,))[mode].rms
-        passive = evaluate_system("passive", case, speed, 0.0, (mode,))[mode].rms
+        rms = evaluate_system(sys_row, point, preview, (mode,))[mode].rms
+        passive = evaluate_system("passive", point, 0.0, (mode,))[mode].rms
     except ComputationError as exc:  # a car or weights with no usable design: bad input, not a bug
         raise click.ClickException(f"{exc} (vehicle {vehicle}, weights {weights})") from None
     gain = improvement_pct(rms, passive)

@@ -19,7 +19,7 @@ from matplotlib.figure import Figure  # not pyplot: no GUI backend to choose, no
 from matplotlib.ticker import NullLocator
 
 from ..criteria import BY_NAME, CRITERIA
-from ..systems import System, load_systems
+from ..systems import System, find, load_systems
 from .styles import style
 
 STYLE = {
@@ -245,7 +245,8 @@ def improvement_vs_preview(data, systems, params):
     modes = params.get("modes", ["paper", "pade", "exact"])
     base = data["rms"].set_index(["system", "mode"])
     sweep = {key: sub.sort_values("preview_s") for key, sub in data["preview_sweeps"].groupby(["system", "mode"], sort=False)}
-    reference = {s.family: s.id for s in load_systems().values() if s.controlled and s.wheelbase == "none" and not s.look_ahead}
+    table = load_systems()
+    reference = {s.family: find(table, plant=s.plant, wheelbase="none", look_ahead=False).id for s in systems}
 
     def curve(s, mode, c):
         sub = sweep[(s.id, mode)]

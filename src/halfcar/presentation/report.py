@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from ..criteria import BY_NAME, CRITERIA
+from ..systems import find
 from .document import Column, Figure, Table
 
 VERDICT_SYMBOL = {"reproduced": "$\\checkmark$", "partly": "$\\sim$", "not reproduced": "$\\times$"}
@@ -374,8 +375,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
                                       for s in c.get(k, [])))
     ep = t["exact_preview"]
     shifted = systems[shift["sid"]]
-    twin = next((s for s, v in systems.items() if v.plant == shifted.plant and v.look_ahead == shifted.look_ahead
-                 and v.wheelbase == "exact"), None)  # the same design with the exact delay instead of the Padé model
+    twin = find(systems, plant=shifted.plant, look_ahead=shifted.look_ahead, wheelbase="exact")
+    twin = twin.id if twin else None  # the same design with the exact delay instead of the Padé model
     crx = ep[(ep["mode"] == "exact") & (ep.system == twin)] if twin else ep.iloc[:0]
     best_crx = crx.loc[crx.preview_s.idxmax()] if len(crx) else None
     diag = evidence.get("diagnosis")
@@ -392,8 +393,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
     snapshots = extras.get("snapshots", {})
     readings_snapshot = snapshots.get("study_readings")
     study = study_summary(extras.get("study"), ledger, extras.get("study_settings"))
-    sa_ic = next(s for s, v in systems.items() if v.plant == "slow_active" and v.wheelbase == "none" and not v.look_ahead)
-    fa_ic = next(s for s, v in systems.items() if v.plant == "fully_active" and v.wheelbase == "none" and not v.look_ahead)
+    sa_ic, fa_ic = (find(systems, plant=plant, wheelbase="none", look_ahead=False).id for plant in ("slow_active", "fully_active"))
     return {
         "run": record["run"], "speed": f"{settings['speed']:g}", "preview_time": f"{settings['preview_time']:g}",
         "band": f"{settings['band_hz'][0]:g}-{settings['band_hz'][1]:g} Hz", "n_freq": str(settings["n_freq"]),
