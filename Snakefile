@@ -48,6 +48,7 @@ try:
     include: "workflow/rules/figures.smk"
     include: "workflow/rules/report.smk"
     include: "workflow/rules/studies.smk"
+    include: "workflow/rules/fair.smk"
 
 except InputError as _exc:
     print(f"halfcar: {_exc}", file=sys.stderr)

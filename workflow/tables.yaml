@@ -6,6 +6,7 @@
 # the row's <column> gives the unit. Columns used by several tables are described once under "columns";
 # a table may describe a column again to say more. {c} in a column name stands for each of the paper's
 # criteria FTD, RTD, FSD, RSD (m) and HPA (g); {v} in a file name for the run's nominal speed (rms_v20.csv).
+# WK, a reported metric beyond the paper (not a criterion of the paper's claims), is described on its own.
 
 columns:
   system: {type: string, unit: "-", description: "system id of the systems table (`src/halfcar/systems.yaml`)"}
@@ -16,6 +17,8 @@ columns:
   preview_s: {type: number, unit: s, description: "look-ahead preview time t_p"}
   "{c}": {type: number, unit: "m (HPA: g)", description: "RMS of the criterion over the analysis band"}
   "{c}_impr_pct": {type: number, unit: "%", description: "improvement of the RMS over the passive car in the same mode (positive is better)"}
+  WK: {type: number, unit: "m/s^2", description: "beyond the paper, a reported metric: RMS over the analysis band of the driver's seat acceleration a_d weighted by ISO 2631-1:1997's Wk (its response times |Wk(j omega)|)"}
+  WK_impr_pct: {type: number, unit: "%", description: "improvement of WK over the passive car in the same mode (positive is better)"}
   id: {type: string, unit: "-", description: "ledger row: claim id of `data/paper/claims.yaml`, with @paper, @pade or @exact for the evaluation mode"}
   claim: {type: string, unit: "-", description: "the paper's statement, shortened where marked ..."}
   verdict: {type: string, unit: "-", description: "reproduced, partly or not reproduced, under the claim's wording rule"}
@@ -85,6 +88,11 @@ tables:
     description: "every system at the nominal speed in the three evaluation modes: RMS and improvement over passive"
   exact_preview_v{v}.csv:
     description: "wheelbase preview by the Padé model and by the exact delay, without and with look-ahead"
+  iso2631_wk.csv:
+    description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; Annex A, Table A.2, data/standards/iso2631_wk.yaml) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
+    columns:
+      frequency_hz: {type: number, unit: Hz, description: "nominal one-third-octave centre frequency (IEC 61260 preferred number, as Table 3 lists it)"}
+      weight: {type: number, unit: "-", description: "|Wk(j 2 pi f)|, the weighting factor of Table 3"}
   design_checks.csv:
     description: "checks of every design at the nominal speed"
     columns:

@@ -26,9 +26,10 @@ SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not
 # The code each wing runs, as rule inputs: editing the science reruns the computations,
 # editing the plotting reruns only the figures.
 LIB = "src/halfcar"
-# The ISO 8608 road classes are the science's reference data (halfcar.params.load_road reads them).
+# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.params.load_road,
+# halfcar.iso2631 read them).
 SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json")
-                      + ["data/standards/iso8608.yaml"])
+                      + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
 # (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
 GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/cli.py"))
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
@@ -62,6 +63,7 @@ REPORT_TABLES = {
     "monte_carlo_replicates": PLAN.table(f"monte_carlo_replicates_v{V}.csv"),
     "monte_carlo_coverage": PLAN.table(f"monte_carlo_coverage_v{V}.csv"),
     "actuator_mc": PLAN.table(f"actuator_monte_carlo_v{V}.csv"),
+    "iso2631_wk": PLAN.table("iso2631_wk.csv"),
 }
 # The paper replication's settings and data files (workflow/config.yaml as written), which a named run compares with.
 PAPER_CONFIG = read_yaml_document("workflow/config.yaml", "config")
