@@ -120,6 +120,17 @@ def test_a_claim_without_a_rule_is_refused_naming_the_file_the_claim_and_the_key
     assert info.value.source == "my_claims.yaml" and info.value.key == f"{doc['claims'][3]['id']}.rule"
 
 
+def test_a_claim_may_name_the_paper_s_criteria_only():
+    """WK is reported beside the five, but it is not one of the paper's criteria: no claim may read it."""
+    doc = copy.deepcopy(DOCUMENT)
+    claim = next(c for c in doc["claims"] if c["id"] == "C1-comparable")
+    claim["criteria"] = ["HPA", "WK"]
+    with pytest.raises(InputError) as info:
+        check_document(doc, RULES, load_systems(), "my_claims.yaml")
+    assert info.value.key == "C1-comparable.criteria" and info.value.value == "WK"
+    assert "the paper's criteria ['FTD', 'RTD', 'FSD', 'RSD', 'HPA']" in str(info.value)
+
+
 def test_a_rules_file_with_an_unknown_key_is_refused(tmp_path):
     raw = yaml.safe_load((DATA / "wording_rules.yaml").read_text())
     raw["rules"]["about"]["tolerance"] = 0.3
@@ -261,3 +272,43 @@ def test_a_changed_weight_changes_the_affected_verdicts(built_project, tmp_path)
     assert problems and all("rms_v20.csv" in p or "bump_peaks.csv" in p for p in problems)
     assert any("('sa_ic', 'exact') HPA: golden" in p and "rel diff" in p for p in problems)
     assert compare_golden(built_project) == []
+
+
+@pytest.mark.workflow
+def test_a_new_reported_metric_changes_no_claim_s_evidence(built_project, case, tmp_path):
+    """The claims read the paper's five criteria only: with one more reported metric (the body heave acceleration
+    a_heave, m/s^2) in every table the ledger reads (the RMS table, the PSDs, the speed and preview sweeps, recomputed
+    through the library and written as the pipeline writes them), the ledger is the pipeline's, row by row."""
+    from halfcar.criteria import CRITERIA, METRICS
+    from halfcar.evaluation import nominal_results, preview_sweep, speed_sweep
+    from halfcar.glue.dag import Plan
+    from halfcar.glue.io import write_csv
+
+    config = yaml.safe_load((built_project / "workflow/config.yaml").read_text())
+    plan = Plan(config, str(built_project / "workflow/figures.yaml"))
+    metrics = METRICS + ("a_heave",)
+    systems = load_systems()
+
+    def as_written(name, df):  # the pipeline's tables keep 10 significant digits: read them back the same way
+        write_csv(tmp_path / name, df)
+        return pd.read_csv(tmp_path / name)
+
+    rms, psd = (as_written(n, df) for n, df in zip(("rms.csv", "psd.csv"), nominal_results(
+        systems.values(), case, config["speed"], config["preview_time"], metrics=metrics)))
+    speed = {s: as_written(f"speed_{s}.csv", speed_sweep(s, case, config["speeds"], config["preview_time"], metrics=metrics))
+             for s in plan.speed_systems}
+    preview = pd.concat([as_written(f"preview_{s}.csv", preview_sweep(s, case, config["speed"], config["preview_times"], metrics=metrics))
+                         for s in plan.preview_systems], ignore_index=True)
+    assert {"a_heave", "a_heave_impr_pct", "WK"} <= set(rms.columns) and "a_heave" in psd and "a_heave" in preview
+    assert set(CRITERIA) < set(METRICS) and "a_heave" not in METRICS
+    t = built_project / "report/tables"
+    tables = Tables.from_frames(systems, pd.read_csv(t / "table4_passive_modes.csv"), pd.read_csv(t / "table5_passive_rms.csv"),
+                                rms, psd, speed, preview, pd.read_csv(t / "bump_peaks.csv"))
+    ours = check_claims(DOCUMENT, tables, RULES).set_index("id")
+    theirs = pd.read_csv(t / "claims.csv").set_index("id")
+    assert list(ours.index) == list(theirs.index)
+    for column in ("verdict", "basis", "cases", "verdict_earlier"):
+        assert (ours[column] == theirs[column]).all(), column
+    # The margins to the tables' last digit: measured 4e-10 relative at most (one more output changes the response's
+    # arithmetic at 1e-13, enough to round a table's tenth digit the other way now and then).
+    assert np.allclose(ours.margin.astype(float), theirs.margin, rtol=1e-8, atol=1e-12)

@@ -22,7 +22,7 @@ from typing import Iterable
 import pandas as pd
 
 from .case import Case, frequency_grid
-from .criteria import CRITERIA
+from .criteria import METRICS
 from .params import check_preview_time, check_speed
 from .psd import Spectra, spectra
 from .road import EVALUATION_MODES
@@ -59,11 +59,12 @@ def road_mode(system: System, evaluation: str, pade_order: int = 2) -> str:
 
 def evaluate(system: System | str, case: Case, speed: float, preview_time: float = 0.0,
              modes: tuple[str, ...] = EVALUATION_MODES, the_design: Design | None = None,
-             outputs: tuple[str, ...] = CRITERIA) -> dict[str, Spectra]:
+             outputs: tuple[str, ...] = METRICS) -> dict[str, Spectra]:
     """PSDs and RMS of ``system`` at ``speed`` (m/s) in each evaluation mode; one response serves all modes.
 
     ``preview_time`` (s) is the look-ahead window (for look-ahead systems);
-    ``the_design`` a ready design (else one is synthesised).
+    ``the_design`` a ready design (else one is synthesised); ``outputs`` the reported metrics
+    (:data:`halfcar.criteria.METRICS`: the paper's five criteria and WK) or any model signals.
     """
     sys = get(system)
     if sys.controlled and the_design is None:
@@ -89,29 +90,32 @@ def psd_frame(s: Spectra, **labels) -> pd.DataFrame:
 
 
 def rms_row(system: System, mode: str, preview_s: float, rms: dict, passive: dict) -> dict:
-    """One row of ``rms_v<speed>.csv``: RMS and improvement over passive in the same mode."""
+    """One row of ``rms_v<speed>.csv``: RMS of every metric of ``rms`` and improvement over passive in the same mode."""
     impr = improvement_pct(rms, passive)
     return {"system": system.id, "mode": mode, "preview_s": preview_s,
-            **{k: rms[k] for k in CRITERIA}, **{f"{k}_impr_pct": impr[k] for k in CRITERIA}}
+            **{k: rms[k] for k in rms}, **{f"{k}_impr_pct": impr[k] for k in rms}}
 
 
 def nominal_results(systems: Iterable[System | str], case: Case, speed: float, preview_time: float,
                     designs: dict[str, Design] | None = None,
-                    modes: tuple[str, ...] = EVALUATION_MODES) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """``rms_v<speed>.csv`` (system, mode, preview_s, criteria, improvements) and the long PSD table.
+                    modes: tuple[str, ...] = EVALUATION_MODES,
+                    metrics: tuple[str, ...] = METRICS) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """``rms_v<speed>.csv`` (system, mode, preview_s, metrics, improvements) and the long PSD table.
 
     ``designs`` supplies ready designs by system id; missing ones are
-    synthesised. Look-ahead systems use ``preview_time`` (s).
+    synthesised. Look-ahead systems use ``preview_time`` (s). ``metrics``: the
+    reported metrics (columns), :data:`halfcar.criteria.METRICS` by default.
     """
     systems = [get(s) for s in systems]
     designs = dict(designs or {})
-    passive = evaluate(get("passive"), case, speed, modes=modes)
+    passive = evaluate(get("passive"), case, speed, modes=modes, outputs=metrics)
     rows, frames = [], []
     results = {}
     for sys in systems:
         if sys.controlled and sys.id not in designs:
             designs[sys.id] = design(sys, case, speed)
-        results[sys.id] = passive if not sys.controlled else evaluate(sys, case, speed, preview_time, modes, designs.get(sys.id))
+        results[sys.id] = passive if not sys.controlled else evaluate(sys, case, speed, preview_time, modes, designs.get(sys.id),
+                                                                      metrics)
     for mode in modes:
         for sys in systems:
             s = results[sys.id][mode]
@@ -121,9 +125,10 @@ def nominal_results(systems: Iterable[System | str], case: Case, speed: float, p
 
 
 def speed_sweep(system: System | str, case: Case, speeds: Iterable[float], preview_time: float = 0.0,
-                modes: tuple[str, ...] = EVALUATION_MODES, designs: dict[float, Design] | None = None) -> pd.DataFrame:
-    """RMS of one system at each speed (m/s) in each mode; the designs share one Riccati solution
-    (:func:`halfcar.synthesis.designs_over_speeds`) unless ``designs`` gives them by speed."""
+                modes: tuple[str, ...] = EVALUATION_MODES, designs: dict[float, Design] | None = None,
+                metrics: tuple[str, ...] = METRICS) -> pd.DataFrame:
+    """RMS of the ``metrics`` of one system at each speed (m/s) in each mode; the designs share one Riccati
+    solution (:func:`halfcar.synthesis.designs_over_speeds`) unless ``designs`` gives them by speed."""
     sys = get(system)
     speeds = [check_speed(v, "speeds") for v in speeds]
     if sys.controlled and designs is None:
@@ -131,14 +136,16 @@ def speed_sweep(system: System | str, case: Case, speeds: Iterable[float], previ
     rows = []
     for speed in speeds:
         d = designs[speed] if sys.controlled else None
-        for mode, s in evaluate(sys, case, speed, preview_time, modes, d).items():
+        for mode, s in evaluate(sys, case, speed, preview_time, modes, d, metrics).items():
             rows.append({"system": sys.id, "speed": speed, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
 
 def preview_sweep(system: System | str, case: Case, speed: float, preview_times: Iterable[float],
-                  modes: tuple[str, ...] = EVALUATION_MODES, base: Design | None = None) -> pd.DataFrame:
-    """RMS of a look-ahead system against preview time (s): one design (``base``, or synthesised), the window changes."""
+                  modes: tuple[str, ...] = EVALUATION_MODES, base: Design | None = None,
+                  metrics: tuple[str, ...] = METRICS) -> pd.DataFrame:
+    """RMS of the ``metrics`` of a look-ahead system against preview time (s): one design (``base``, or
+    synthesised), the window changes."""
     sys = get(system)
     if not sys.look_ahead:
         raise ValueError(f"{sys.id} has no look-ahead preview to sweep")
@@ -146,7 +153,7 @@ def preview_sweep(system: System | str, case: Case, speed: float, preview_times:
     rows = []
     for tp in preview_times:
         tp = check_preview_time(tp, "preview_times")
-        for mode, s in evaluate(sys, case, speed, tp, modes, base).items():
+        for mode, s in evaluate(sys, case, speed, tp, modes, base, metrics).items():
             rows.append({"system": sys.id, "preview_s": tp, "mode": mode, **s.rms})
     return pd.DataFrame(rows)
 
@@ -166,7 +173,7 @@ def grid_convergence(systems: Iterable[System | str], case: Case, speed: float, 
                     for n in (n_fine, n_coarse))
     rows = []
     for (f, c) in zip(fine.itertuples(index=False), coarse.itertuples(index=False)):
-        for crit in CRITERIA:
+        for crit in METRICS:
             a, b = getattr(f, crit), getattr(c, crit)
             rows.append({"system": f.system, "mode": f.mode, "criterion": crit, "rms_fine": a, "rms_coarse": b,
                          "rel_diff": b / a - 1.0})

@@ -6,7 +6,8 @@ one-sided PSD ``S_Q = 2 alpha v sigma^2 / pi`` of eq 89), or the rear one a
 delayed copy of the front, ``xi_r = G(jw) xi_f``, with ``G`` the exact delay or
 a Padé approximant (:func:`halfcar.road.channel_weights`). RMS values integrate
 the one-sided PSD over the grid in rad/s (Simpson's rule), reported in the
-units of :mod:`halfcar.criteria` (HPA in g).
+units of :mod:`halfcar.criteria` (HPA in g). A frequency-weighted metric (``WK``:
+ISO 2631-1's Wk on ``a_d``) is its model signal's response times the weighting.
 """
 
 from __future__ import annotations
@@ -17,8 +18,9 @@ import numpy as np
 
 from .augment import truth_model
 from .case import Case
-from .criteria import CRITERIA, scale
+from .criteria import CRITERIA, METRICS, model_signal, scale, weighting
 from .engine import ClosedLoop, SpectrumError, closed_loop
+from .iso2631 import WEIGHTINGS
 from .params import check_preview_time, check_speed
 from .road import channel_weights, white_noise_psd
 from .synthesis import Design
@@ -94,10 +96,10 @@ class Spectra:
     """PSDs and RMS of named outputs on one road.
 
     omega: (F,) angular frequencies, rad/s (the case's grid, log-spaced over the band).
-    outputs: (O,) names of the outputs, e.g. ``("FTD", "RTD", "FSD", "RSD", "HPA")`` (:data:`halfcar.CRITERIA`).
+    outputs: (O,) names of the outputs, e.g. ``("FTD", "RTD", "FSD", "RSD", "HPA", "WK")`` (:data:`halfcar.criteria.METRICS`).
     psd: (F, O) one-sided PSDs in reporting units^2 per rad/s: ``psd[:, k]`` of ``outputs[k]`` at ``omega``
-        (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA).
-    rms: ``{output: RMS}`` in reporting units (m, g): ``sqrt`` of the PSD integrated over ``omega`` (Simpson).
+        (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA, (m/s^2)^2/(rad/s) for WK).
+    rms: ``{output: RMS}`` in reporting units (m, g, m/s^2): ``sqrt`` of the PSD integrated over ``omega`` (Simpson).
     road: the road mode (:data:`halfcar.ROAD_MODES`: ``exact``, ``pade2``, ``independent`` ...).
     """
 
@@ -128,12 +130,31 @@ def system_loop(case: Case, speed: float, design: Design | None = None, preview_
     return closed_loop(truth, outputs, design, windows)
 
 
+def weighted_response(Y: np.ndarray, signals: tuple[str, ...], outputs: tuple[str, ...], omega: np.ndarray) -> np.ndarray:
+    """The responses of the reported ``outputs`` from those of the model ``signals`` (:func:`model_signals`):
+    a frequency-weighted output is its signal's response times its weighting at ``omega`` (no new states)."""
+    columns = []
+    for name in outputs:
+        y = Y[:, signals.index(model_signal(name)), :]
+        kind = weighting(name)
+        columns.append(y if kind is None else y * WEIGHTINGS[kind](omega)[:, None])
+    return np.stack(columns, axis=1)
+
+
+def model_signals(outputs: tuple[str, ...]) -> tuple[str, ...]:
+    """The model signals the closed loop must output for ``outputs`` (``WK`` needs ``a_d``), once each."""
+    return tuple(dict.fromkeys(model_signal(o) for o in outputs))
+
+
 def road_spectra(loop: ClosedLoop, Y: np.ndarray, case: Case, speed: float, road: str, where: str,
-                 convergence_tol: float | None = 1e-3) -> Spectra:
-    """PSDs and RMS of a computed response ``Y`` on ``road``, with the finiteness and convergence guards."""
+                 convergence_tol: float | None = 1e-3, names: tuple[str, ...] | None = None) -> Spectra:
+    """PSDs and RMS of a computed response ``Y`` on ``road``, with the finiteness and convergence guards.
+
+    ``names``: the outputs the columns of ``Y`` are (default: the loop's)."""
     omega = case.omega
+    names = loop.outputs if names is None else tuple(names)
     G = channel_weights(road, case.vehicle.delay(speed), omega, case.readings.pade_order)
-    factors = np.array([scale(o) for o in loop.outputs])
+    factors = np.array([scale(o) for o in names])
     S = psd_from_response(Y, white_noise_psd(case.road, speed), G) * factors**2
     rms = rms_from_psd(omega, S)
     if not (np.all(np.isfinite(rms)) and np.all(np.isfinite(S))):
@@ -144,10 +165,10 @@ def road_spectra(loop: ClosedLoop, Y: np.ndarray, case: Case, speed: float, road
             i = int(np.argmax(error))
             f_lo, f_hi = omega[0] / (2.0 * np.pi), omega[-1] / (2.0 * np.pi)
             raise SpectrumError(
-                f"{where}, {road} road: the PSD of {loop.outputs[i]} has not converged on the grid of {omega.size} points over "
+                f"{where}, {road} road: the PSD of {names[i]} has not converged on the grid of {omega.size} points over "
                 f"{f_lo:.4g}-{f_hi:.4g} Hz (estimated relative error of the mean square {error[i]:.2g} > {convergence_tol:g}); "
                 "use more frequency points (n_freq)")
-    return Spectra(omega, loop.outputs, S, dict(zip(loop.outputs, rms.tolist())), road)
+    return Spectra(omega, names, S, dict(zip(names, rms.tolist())), road)
 
 
 def loop_response(loop: ClosedLoop, omega: np.ndarray, where: str, method: str = "auto") -> np.ndarray:
@@ -166,23 +187,29 @@ def describe(design: Design | None, speed: float, preview_time: float) -> str:
 
 
 def spectra(case: Case, speed: float, roads: str | tuple[str, ...], design: Design | None = None,
-            preview_time: float = 0.0, outputs: tuple[str, ...] = CRITERIA, method: str = "auto",
+            preview_time: float = 0.0, outputs: tuple[str, ...] = METRICS, method: str = "auto",
             convergence_tol: float | None = 1e-3) -> Spectra | dict[str, Spectra]:
     """Output PSDs and RMS of the passive car (``design=None``) or a design, on one road or several.
 
     ``roads``: a road mode of :data:`halfcar.road.ROAD_MODES` (returns one
     :class:`Spectra`) or a tuple of them (returns ``{road: Spectra}``; the
     response is computed once). ``preview_time`` (s) is the look-ahead window
-    of a look-ahead system, ignored otherwise.
+    of a look-ahead system, ignored otherwise. ``outputs``: reported metrics
+    (:data:`halfcar.criteria.METRICS` by default) or any model signals.
 
     Guards (each raises :class:`SpectrumError` naming the system, speed,
     preview time and road): the closed loop must be stable; the PSDs and RMS
     must be finite; and each mean square must have converged on the grid
     (:func:`convergence_error` at most ``convergence_tol``; ``None`` skips it).
     """
-    loop = system_loop(case, speed, design, preview_time, outputs)
+    outputs = tuple(outputs)
+    signals = model_signals(outputs)
+    loop = system_loop(case, speed, design, preview_time, signals)
     where = describe(design, speed, preview_time if loop.has_preview else 0.0)
     Y = loop_response(loop, case.omega, where, method)
+    if signals != outputs:
+        Y = weighted_response(Y, signals, outputs, case.omega)
     many = not isinstance(roads, str)
-    out = {road: road_spectra(loop, Y, case, speed, road, where, convergence_tol) for road in ((roads,) if not many else roads)}
+    out = {road: road_spectra(loop, Y, case, speed, road, where, convergence_tol, outputs)
+           for road in ((roads,) if not many else roads)}
     return out if many else out[roads]

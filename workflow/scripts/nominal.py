@@ -3,7 +3,7 @@ and beyond the paper the Padé-order study and what the actuators cost."""
 import pandas as pd
 
 from halfcar.case import frequency_grid
-from halfcar.criteria import CRITERIA
+from halfcar.criteria import METRICS
 from halfcar.evaluation import designs_for, evaluate, nominal_results, rms_row
 from halfcar.glue.io import write_csv, write_text
 from halfcar.glue.job import case_of, job
@@ -27,7 +27,7 @@ def exact_preview_table(systems, designs, case, speed, preview_time, rms):
         for tp in times:
             res = evaluate(s, case, speed, tp, EXACT_PREVIEW_MODES, designs[s.id])
             for mode in EXACT_PREVIEW_MODES:
-                rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive.loc[mode, c] for c in CRITERIA}))
+                rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive.loc[mode, c] for c in METRICS}))
     return pd.DataFrame(rows)
 
 
