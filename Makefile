@@ -18,7 +18,7 @@ export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all help venv run test test-slurm bench bench-snapshot repro study diagnosis lock clean clean-runs distclean check-python FORCE
+.PHONY: all help venv run test test-slurm bench bench-snapshot repro study diagnosis fronts lock clean clean-runs distclean check-python FORCE
 
 all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
 	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
@@ -74,6 +74,9 @@ study: $(STAMP) ## the 1,000-car robustness study (about four minutes on 2 cores
 
 diagnosis: $(STAMP) ## the reading search over the ambiguity register (a few minutes), snapshot into report/snapshots/ (tracked; refuses a dirty tree)
 	@$(BIN)/python -m halfcar.glue.snapshots readings $(CORES)
+
+fronts: $(STAMP) ## the weights study: trade-off fronts of every system (a few minutes on 2 cores), snapshot into report/snapshots/ (tracked; refuses a dirty tree)
+	@$(BIN)/python -m halfcar.glue.snapshots fronts $(CORES)
 
 # The SLURM path: a single-node cluster from Debian packages (needs root and apt), the
 # executor plugin in its own venv (kept out of .venv: it slows every local start).

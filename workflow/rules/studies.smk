@@ -1,8 +1,10 @@
 # Studies: populations of cars, or of readings (data/studies/<name>.yaml), fanned out in chunks of
 # chunk_size members, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
-from halfcar.glue.studies import READINGS, load_study, study_names
+from halfcar.glue.studies import READINGS, WEIGHTS, load_study, study_names
 
 STUDIES = {name: load_study(f"data/studies/{name}.yaml", config) for name in study_names()}
+# Populations of cars and the reading search here; the weights studies (trade-off fronts) in fair.smk.
+CAR_STUDIES = {name: s for name, s in STUDIES.items() if s["population"]["kind"] != WEIGHTS}
 STUDY_OUT = "report/studies"
 STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
 
@@ -19,7 +21,7 @@ rule study_chunk:
         verdicts=PLAN.derived("studies/{study}/chunk_{chunk}_verdicts.csv"),
         cars=PLAN.derived("studies/{study}/chunk_{chunk}_cars.csv"),
     wildcard_constraints:
-        study="|".join(STUDIES) or "none",
+        study="|".join(CAR_STUDIES) or "none",
         chunk=r"\d+",
     params:
         **CASE,
@@ -39,7 +41,7 @@ def study_chunks(name, what):
     return [PLAN.derived(f"studies/{name}/chunk_{i}_{what}.csv") for i in range(STUDIES[name]["chunks"])]
 
 
-for _name, _study in STUDIES.items():
+for _name, _study in CAR_STUDIES.items():
     if _study["population"]["kind"] == READINGS:
 
         rule:

@@ -253,7 +253,8 @@ def check_file(path: Path, kind: str | None = None) -> str:
     root = project_folder()
     config = yaml.safe_load((root / "workflow" / "config.yaml").read_text())
     study = load_study(path, {**config, **{key: root / config[key] for key in ("vehicle", "road", "weights", "ambiguities")}})
-    what = "variants of the paper car's readings" if study["population"]["kind"] == "readings" else "cars around the paper's car"
+    what = {"readings": "variants of the paper car's readings", "weights": "designs (system and weights, passive cars)"}.get(
+        study["population"]["kind"], "cars around the paper's car")
     return f"study of {len(study['cars'])} {what}, {study['chunks']} chunk(s)"
 
 

@@ -8,8 +8,11 @@ the ledger's code (:mod:`halfcar.evidence.robustness`). Its settings:
                 ``parameters``: ``all`` or a list of Table 1 keys), ``kind: grid`` (``parameters``: values per key),
                 ``kind: cases`` (``cases``: named changes of the car), or ``kind: readings``: the paper's car under
                 the alternative readings of the ambiguity register, alone and in pairs (the reading search,
-                :mod:`halfcar.evidence.diagnosis`; ``pairs: false`` tries them one at a time only)
-``rho_r``       ``fixed`` (the paper car's calibrated slow-active rho_R) or ``recalibrate`` (the calibration redone per car)
+                :mod:`halfcar.evidence.diagnosis`; ``pairs: false`` tries them one at a time only), or ``kind: weights``:
+                (system, weights) designs on log grids of the LQR weights and the passive car over its springs and
+                dampers, the trade-off fronts (:mod:`halfcar.glue.fronts`)
+``rho_r``       ``fixed`` (the paper car's calibrated slow-active rho_R) or ``recalibrate`` (the calibration redone per car;
+                not for ``weights``, whose members give their own)
 ``chunk_size``  cars per job
 ``n_freq``      frequency points per evaluation (the RMS has converged there: the study report shows it)
 """
@@ -24,12 +27,14 @@ from ..case import Case
 from ..params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
 from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
 from ..readings import Readings
+from .fronts import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
 from .settings import min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
 READINGS = "readings"  # the population kind of the reading search
 POPULATION_KEYS = {"monte_carlo": {"kind", "n", "seed", "distribution", "spread", "parameters"},
-                   "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}, READINGS: {"kind", "pairs", "entries"}}
+                   "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}, READINGS: {"kind", "pairs", "entries"},
+                   WEIGHTS: WEIGHTS_KEYS}
 RHO_R = ("fixed", "recalibrate")
 
 
@@ -57,9 +62,11 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
     band_hz = tuple(config["band_hz"])
     data = read_yaml_document(path, "study")
     _need(isinstance(data, Mapping), source, "<file>", type(data).__name__, "must be a mapping of study settings")
-    check_keys(data, source, "", STUDY_KEYS, STUDY_KEYS - {"description"})
+    pop = data.get("population")
+    weights = isinstance(pop, Mapping) and pop.get("kind") == WEIGHTS  # its designs carry their own rho_R
+    check_keys(data, source, "", STUDY_KEYS - ({"rho_r"} if weights else set()), STUDY_KEYS - {"description", *(["rho_r"] if weights else [])})
     pop = data["population"]
-    kinds = (*KINDS, READINGS)
+    kinds = (*KINDS, READINGS, WEIGHTS)
     _need(isinstance(pop, Mapping) and pop.get("kind") in kinds, source, "population.kind",
           pop.get("kind") if isinstance(pop, Mapping) else pop, f"must be one of {list(kinds)}")
     check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]] - {"entries"})
@@ -81,6 +88,8 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
             _need(k in TABLE1, source, f"population.parameters.{k}", values, f"is not a Table 1 parameter ({list(TABLE1)})")
             _need(isinstance(values, list) and values and all(is_number(v) for v in values), source,
                   f"population.parameters.{k}", values, "must be a non-empty list of numbers")
+    elif weights:
+        pass  # checked as its members are generated (halfcar.glue.fronts.members)
     elif pop["kind"] == READINGS:
         _need(isinstance(pop["pairs"], bool), source, "population.pairs", pop["pairs"], "must be true or false")
         register = read_yaml_document(config["ambiguities"], "ambiguity register")
@@ -94,14 +103,14 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
             _need(isinstance(changes, Mapping), source, f"population.cases.{name}", changes, "must map Table 1 keys to values")
             for k, v in changes.items():
                 _need(k in TABLE1, source, f"population.cases.{name}.{k}", v, f"is not a Table 1 parameter ({list(TABLE1)})")
-    _need(data["rho_r"] in RHO_R, source, "rho_r", data["rho_r"], f"must be one of {list(RHO_R)}")
+    _need(weights or data["rho_r"] in RHO_R, source, "rho_r", data.get("rho_r"), f"must be one of {list(RHO_R)}")
     size = data["chunk_size"]
     _need(isinstance(size, int) and not isinstance(size, bool) and size >= 1, source, "chunk_size", size, "must be a whole number >= 1 (cars per job)")
     fewest = min_n_freq(band_hz)
     _need(isinstance(data["n_freq"], int) and data["n_freq"] >= fewest, source, "n_freq", data["n_freq"],
           f"must be a whole number >= {fewest} (to resolve the band {band_hz[0]:g}-{band_hz[1]:g} Hz)")
     population = (reading_variants(config, pop["pairs"], pop.get("entries")) if pop["kind"] == READINGS
-                  else cars(load_vehicle(config["vehicle"]), pop, source))
+                  else weight_members(pop, source, config) if weights else cars(load_vehicle(config["vehicle"]), pop, source))
     _need(len(population) >= 1, source, "population", pop, "has no cars")
     return {**data, "cars": population, "chunks": math.ceil(len(population) / size)}
 

@@ -1,0 +1,284 @@
+"""The weights study (``population: kind: weights``): trade-off fronts of the controlled systems and the passive car.
+
+A study file of this kind lists the systems, a log grid of factors on the run's weights per family (the
+weights file's Table 6 values times ``10^d`` over ``decades: [lo, hi]``, or over ``factors: [lo, hi]``, ``n``
+values, ends included; a weight left out stays at its Table 6 value) and a grid of factors on the passive
+car's springs (k1, k2) and dampers (c1, c2). Its members are ``(system, weights)`` designs and passive cars;
+they fan out in chunks like the cars of a population (rule ``fronts_chunk``), each evaluated on the
+exact-delay road at the run's nominal speed (look-ahead at its nominal preview time) by
+:func:`halfcar.fronts.evaluate_member`, on the study's coarser grid (``n_freq``) or, for a design whose
+spectrum has not converged there, on the pipeline's. The aggregation (:func:`write_fronts_report`) writes
+``pareto_v<speed>.csv`` (every evaluated design, ``on_front`` by brute force), the paper's point designs
+(``points_v<speed>.csv``: Table 6's weights, Table 1's passive car), the grid's convergence against the
+pipeline's on a few designs, every member with its status (``designs.csv``), the fronts figure and a report.
+
+    population:
+      kind: weights
+      systems: [sa_ic, sa_ic_cr, ...]
+      grids: {slow_active: {rho1: {decades: [-2, 2], n: 5}, ...}, fully_active: {...}}
+      passive: {spring_scale: {factors: [0.5, 2.0], n: 7}, damper_scale: {factors: [0.5, 4.0], n: 7}}
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+
+from ..fronts import PASSIVE_SCALES, POWER, WEIGHT_KEYS, log_grid, passive_members, weight_members
+from ..params import FAMILIES, InputError, check_keys, is_number, load_weights
+
+WEIGHTS = "weights"  # the population kind
+POPULATION_KEYS = {"kind", "systems", "grids", "passive"}
+GRID_KEYS = ({"decades", "n"}, {"factors", "n"})
+DATA_KEYS = ("vehicle", "road", "weights")  # the data files the study reads (its snapshot is stale when one changes)
+PARETO_COLUMNS = ["system", *WEIGHT_KEYS, "FTD", "RTD", "FSD", "RSD", "HPA", "WK", POWER, "on_front"]
+# designs.csv: every member, what it is and how its evaluation went (its numbers are in the pareto table)
+MEMBER_COLUMNS = ["design", "system", *WEIGHT_KEYS, *PASSIVE_SCALES, "status", "n_freq", "reason"]
+
+
+def _need(ok: bool, source: str, key: str, value: Any, allowed: str) -> None:
+    if not ok:
+        raise InputError(source, key, value, allowed)
+
+
+def grid_values(spec: Any, source: str, where: str) -> list[float]:
+    """The factors a grid spec gives: ``{decades: [lo, hi], n}`` (``10^lo .. 10^hi``) or ``{factors: [lo, hi], n}``."""
+    _need(isinstance(spec, Mapping) and set(spec) in GRID_KEYS, source, where, spec,
+          "must be {decades: [low, high], n: count} or {factors: [low, high], n: count} (log-spaced, ends included)")
+    n = spec["n"]
+    _need(isinstance(n, int) and not isinstance(n, bool) and n >= 1, source, f"{where}.n", n, "must be a whole number >= 1")
+    key = "decades" if "decades" in spec else "factors"
+    ends = spec[key]
+    _need(isinstance(ends, list) and len(ends) == 2 and all(is_number(e) for e in ends), source, f"{where}.{key}", ends,
+          "must be two numbers [low, high]")
+    if key == "factors":
+        _need(0 < ends[0] <= ends[1], source, f"{where}.factors", ends, "must satisfy 0 < low <= high")
+        return log_grid(ends[0], ends[1], n)
+    _need(ends[0] <= ends[1], source, f"{where}.decades", ends, "must satisfy low <= high")
+    return [float(10.0 ** float(e)) for e in np.linspace(ends[0], ends[1], n)] if n > 1 else [float(10.0 ** ends[0])]
+
+
+def members(pop: Mapping[str, Any], source: str, config: Mapping[str, Any]) -> list[tuple[str, dict]]:
+    """The checked population of a weights study, as ``(name, member)``: every system's designs, then the passive cars."""
+    from ..systems import load_systems
+
+    check_keys(pop, source, "population", POPULATION_KEYS, POPULATION_KEYS)
+    systems = load_systems()
+    chosen = pop["systems"]
+    _need(isinstance(chosen, list) and chosen, source, "population.systems", chosen, "must be a non-empty list of controlled systems")
+    for sid in chosen:
+        _need(sid in systems and systems[sid].controlled, source, "population.systems", sid,
+              f"must be a controlled system of the systems table ({sorted(s for s in systems if systems[s].controlled)})")
+    grids = pop["grids"]
+    _need(isinstance(grids, Mapping), source, "population.grids", grids, f"must map families ({list(FAMILIES)}) to weight grids")
+    base = load_weights(config["weights"])
+    factors: dict[str, dict[str, list[float]]] = {}
+    for family, spec in grids.items():
+        _need(family in FAMILIES, source, f"population.grids.{family}", spec, f"is not a family ({list(FAMILIES)})")
+        _need(isinstance(spec, Mapping) and spec, source, f"population.grids.{family}", spec, "must map weights to grids")
+        factors[family] = {}
+        for key, g in spec.items():
+            where = f"population.grids.{family}.{key}"
+            _need(key in WEIGHT_KEYS, source, where, g, f"is not a weight ({list(WEIGHT_KEYS)})")
+            _need(getattr(base[family], key) > 0, source, where, g,
+                  f"is 0 in {config['weights']}: factors cannot move it (the fully active rho1 is 'not applicable', Table 6)")
+            factors[family][key] = grid_values(g, source, where)
+    out: list[tuple[str, dict]] = []
+    for sid in chosen:
+        family = systems[sid].plant
+        _need(family in factors, source, f"population.grids.{family}", "<missing>", f"{sid} is {family}: give its grid")
+        values = {k: [getattr(base[family], k) * f for f in fs] for k, fs in factors[family].items()}
+        out += [(f"{sid}_{i:04d}", m) for i, m in enumerate(weight_members(sid, base[family], values))]
+    passive = pop["passive"]
+    _need(isinstance(passive, Mapping) and set(passive) == set(PASSIVE_SCALES), source, "population.passive", passive,
+          f"must give grids of {sorted(PASSIVE_SCALES)}")
+    scales = {k: grid_values(passive[k], source, f"population.passive.{k}") for k in PASSIVE_SCALES}
+    out += [(f"passive_{i:03d}", m) for i, m in enumerate(passive_members(scales["spring_scale"], scales["damper_scale"]))]
+    return out
+
+
+FINEST = 8  # the last grid a design whose spectrum has not converged is tried on: this many times the pipeline's points
+
+
+def evaluate(member: Mapping[str, Any], case, fine, speed: float, preview_time: float) -> dict:
+    """One member: its metrics on the study's grid (``case``), or, when its spectrum has not converged there, on the
+    pipeline's (``fine``) and then on one :data:`FINEST` times finer (a lightly damped wheel hop: a fully active design
+    with little weight on the deflections); a failure is a row with ``status: failed`` and its reason."""
+    from ..case import frequency_grid
+    from ..engine import SpectrumError
+    from ..fronts import evaluate_member
+    from ..synthesis import SynthesisError
+
+    finest = fine.replace(omega=frequency_grid(fine.band_hz, FINEST * fine.omega.size))
+    for grid in (case, fine, finest):
+        try:
+            return {"status": "ok", "reason": "", "n_freq": grid.omega.size, **evaluate_member(member, grid, speed, preview_time)}
+        except SpectrumError as exc:
+            reason = f"SpectrumError: {exc}"
+            if "has not converged" not in str(exc):
+                break
+        except (SynthesisError, InputError, np.linalg.LinAlgError) as exc:
+            reason = f"{type(exc).__name__}: {exc}"
+            break
+    return {"status": "failed", "reason": reason, "n_freq": grid.omega.size}
+
+
+def grids_of(params: Mapping[str, Any], files: Mapping[str, str], n_freq: int):
+    """The study's case (its coarser grid) and the pipeline's (``params["n_freq"]``), from the run's data files."""
+    from ..case import frequency_grid
+    from .studies import base_case
+
+    base = base_case({**params, **files})
+    band = tuple(params["band_hz"])
+    return base.replace(omega=frequency_grid(band, n_freq)), base.replace(omega=frequency_grid(band, params["n_freq"]))
+
+
+def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[str, Any], index: int, out_path: str, log) -> None:
+    """Evaluate chunk ``index`` of a weights study: one row per member (design, its weights or scales, status,
+    reason, the grid used, the metrics and the actuators' power)."""
+    import pandas as pd
+
+    from .io import write_csv
+    from .job import progress
+    from .studies import chunk, load_study
+
+    live = progress(log)
+    study = load_study(study_path, {**params, **files})
+    case, fine = grids_of(params, files, study["n_freq"])
+    part = chunk(study, index)
+    rows = []
+    for k, (name, member) in enumerate(part, 1):
+        rows.append({"design": name, **member, **evaluate(member, case, fine, params["speed"], params["preview_time"])})
+        if k % 25 == 0 or k == len(part):
+            live.info("%d of %d (%s) %s", k, len(part), name, rows[-1]["status"])
+    table = pd.DataFrame(rows)
+    write_csv(out_path, table, allow_missing=True)
+    log.info("%d designs, %d failed, %d on a finer grid than the study's", len(table), int((table.status != "ok").sum()),
+             int((table.n_freq > study["n_freq"]).sum()))
+
+
+def point_designs(systems, files: Mapping[str, str], params: Mapping[str, Any], n_freq: int):
+    """The paper's point designs: each system at the weights file's values (Table 6), the passive car at Table 1,
+    evaluated like the members (a DataFrame: system, rho1..rhoR, status, n_freq, metrics, power)."""
+    import pandas as pd
+
+    case, fine = grids_of(params, files, n_freq)
+    rows = []
+    for sid in ["passive", *systems]:
+        member = ({"system": sid, "spring_scale": 1.0, "damper_scale": 1.0} if sid == "passive" else
+                  {"system": sid, **{k: float(getattr(case.weights[_family(sid)], k)) for k in WEIGHT_KEYS}})
+        row = evaluate(member, case, fine, params["speed"], params["preview_time"])
+        rows.append({"system": sid, **{k: member.get(k, np.nan) for k in WEIGHT_KEYS}, **row})
+    return pd.DataFrame(rows)
+
+
+def _family(sid: str) -> str:
+    from ..systems import get
+
+    return get(sid).plant
+
+
+def convergence(evaluated, points, files: Mapping[str, str], params: Mapping[str, Any], n_freq: int):
+    """The study's grid against the pipeline's on a few designs: each system's point design and the two ends of its
+    three-dimensional front in HPA (``system, design, metric, rms_fine, rms_coarse, rel_diff, note``).
+    ``evaluated``: the evaluated members (their weights or scales) with their ``on_front`` flags."""
+    import pandas as pd
+
+    from ..criteria import METRICS
+    from ..fronts import evaluate_member
+
+    case, fine = grids_of(params, files, n_freq)
+    picks = []
+    for sid, sub in evaluated.groupby("system", sort=False):
+        front = sub[sub.on_front]
+        point = points[points.system == sid].iloc[0]
+        picks.append((sid, "point design", point))
+        if len(front):
+            picks += [(sid, "front, least HPA", front.loc[front.HPA.idxmin()]), (sid, "front, most HPA", front.loc[front.HPA.idxmax()])]
+    rows = []
+    for sid, what, r in picks:
+        member = {"system": sid, **({k: float(r.get(k, 1.0)) for k in PASSIVE_SCALES} if sid == "passive"
+                                    else {k: float(r[k]) for k in WEIGHT_KEYS})}
+        try:
+            a, b = evaluate_member(member, fine, params["speed"], params["preview_time"]), \
+                evaluate_member(member, case, params["speed"], params["preview_time"])
+        except Exception as exc:  # noqa: BLE001  - a design that does not converge on the coarse grid is shown as such
+            rows.append({"system": sid, "design": what, "metric": "-", "rms_fine": np.nan, "rms_coarse": np.nan, "rel_diff": np.nan,
+                         "note": f"{type(exc).__name__}"})
+            continue
+        for m in METRICS:  # (the power comes from the covariance, on no grid)
+            rows.append({"system": sid, "design": what, "metric": m, "rms_fine": a[m], "rms_coarse": b[m],
+                         "rel_diff": (b[m] / a[m] - 1.0) if a[m] else 0.0, "note": ""})
+    return pd.DataFrame(rows)
+
+
+def pareto_table(designs):
+    """The pareto table of the evaluated designs (:data:`PARETO_COLUMNS`, in the members' order; the passive rows have
+    no weights and no power), and the evaluated members themselves with the same ``on_front``."""
+    from ..fronts import on_front
+
+    ok = designs[designs.status == "ok"].reset_index(drop=True)
+    table = ok.reindex(columns=[c for c in PARETO_COLUMNS if c != "on_front"])
+    table["on_front"] = on_front(table)
+    return table, ok.assign(on_front=table.on_front)
+
+
+def write_fronts_report(inputs, params, outputs, log) -> None:
+    """Aggregate a weights study: the pareto table, the point designs, the grid check, the members, figure, report."""
+    import pandas as pd
+
+    from ..presentation.document import render
+    from ..presentation.figures import FIGURES
+    from ..presentation.fronts import fronts_context
+    from ..systems import load_systems
+    from .io import save_figure, write_csv, write_json, write_text
+    from .reporting import study_record
+    from .studies import load_study
+
+    files = {k: inputs[k] for k in DATA_KEYS}
+    study = load_study(inputs.study, {**params, **files})
+    designs = pd.concat([pd.read_csv(f) for f in inputs.chunks], ignore_index=True)
+    designs["reason"] = designs["reason"].astype(object).where(designs["reason"].notna(), "")
+    pareto, evaluated = pareto_table(designs)
+    chosen = study["population"]["systems"]
+    points = point_designs(chosen, files, params, study["n_freq"])
+    grid = convergence(evaluated, points, files, params, study["n_freq"])
+    write_csv(outputs.designs, designs.reindex(columns=[c for c in MEMBER_COLUMNS if c in designs]), allow_missing=True)
+    write_csv(outputs.pareto, pareto, allow_missing=True)
+    write_csv(outputs.points, points, allow_missing=True)
+    write_csv(outputs.convergence, grid, allow_missing=True)
+    systems = load_systems()
+    title = f"Study {params.name}: trade-off fronts at {params.speed:g} m/s on the exact-delay road"
+    fig = FIGURES["fronts"]({"pareto": pareto, "pareto_points": points}, [systems[s] for s in ["passive", *chosen]],
+                            {"title": title})
+    save_figure(fig, [outputs.png, outputs.pdf])
+    record = study_record(params.name, inputs, params, study)
+    write_json(outputs.provenance, record)
+    doc = render(inputs.template, fronts_context(params.name, study, designs, pareto, points, grid, record, systems),
+                 f"halfcar-preview study {params.name}")
+    write_text(outputs.md, doc.markdown())
+    log.info("%d designs, %d on a front, %d failed", len(pareto), int(pareto.on_front.sum()), int((designs.status != "ok").sum()))
+
+
+def write_fair_comparison(inputs, outputs, log) -> None:
+    """The paper run's fair comparison: the weights study's pareto table, point designs and grid check (from its tracked
+    snapshot) copied into the run's tables, and every question of :func:`halfcar.fronts.questions` answered from them, with the
+    thresholds of the wording rules (the tie of 'better', 'significant', 'comparable')."""
+    import pandas as pd
+
+    from ..fronts import answers
+    from ..params import read_yaml_document
+    from ..systems import load_systems
+    from .io import write_csv
+
+    pareto, points = pd.read_csv(inputs.pareto), pd.read_csv(inputs.points)
+    rules = read_yaml_document(inputs.wording_rules, "wording rules")
+    thresholds = {"better": rules["tie_pct"], "significant": rules["rules"]["significant"]["threshold_pct"],
+                  "comparable": rules["rules"]["comparable"]["tolerance_pct"]}
+    table = answers(pareto, points, thresholds, load_systems())
+    write_csv(outputs.pareto, pareto, allow_missing=True)
+    write_csv(outputs.points, points, allow_missing=True)
+    write_csv(outputs.convergence, pd.read_csv(inputs.convergence), allow_missing=True)
+    write_csv(outputs.answers, table, allow_missing=True)
+    log.info("%d designs, %d questions", len(pareto), len(table))

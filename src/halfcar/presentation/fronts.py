@@ -1,0 +1,179 @@
+"""What the fair comparison shows: the weights study's own report, and the section and appendix of the replication report.
+
+The numbers come from the study's tables (``pareto_v<speed>.csv``, ``points_v<speed>.csv``, ``convergence.csv``,
+``designs.csv``) and, in the replication report, from ``fair_comparison_v<speed>.csv``, the answers the glue computed
+from the snapshot's tables with :func:`halfcar.fronts.answers`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+import pandas as pd
+
+from .document import Column, Figure, Table
+from .report import pct, provenance_tables, sig
+
+QUESTION_WORDS = {
+    "fa_buys_ride": "fully active against slow-active, the same preview",
+    "preview_buys": "a preview against the same plant without",
+    "comparable": "conclusion 1: slow-active comparable to fully active",
+    "rear_station": "wheelbase preview and the rear wheel station",
+}
+TEST_WORDS = {"better": "better (beyond the tie)", "significant": "significant", "comparable": "comparable"}
+
+
+def grid_summary(grid: pd.DataFrame, label=lambda s: s) -> dict:
+    """The largest difference the study's grid makes against the pipeline's, over the designs checked."""
+    ok = grid[grid.rel_diff.notna()]
+    if ok.empty:
+        return {"gap": "–", "where": "", "designs": 0, "failed": int(len(grid))}
+    worst = ok.loc[ok.rel_diff.abs().idxmax()]
+    return {"gap": sig(100 * abs(worst.rel_diff), 2) + "\u00a0%", "where": f"{label(worst.system)}, {worst.design}, {worst.metric}",
+            "designs": int(ok.groupby(["system", "design"]).ngroups), "failed": int(grid.rel_diff.isna().sum())}
+
+
+def share_text(x: float) -> str:
+    return "–" if not np.isfinite(x) else pct(100 * x, 0, False)
+
+
+def answers_table(answers: pd.DataFrame, label, questions: tuple[str, ...] | None = None, size: str = "scriptsize") -> Table:
+    """The answers, one row per question and pair: the gain along the common range of the fronts (least, median,
+    most), at the reference's point design, between the point designs, and where the test holds."""
+    t = answers if questions is None else answers[answers.question.isin(questions)]
+    t = t.copy()
+    t["pair"] = [f"{label(c)} vs {label(r)}" for c, r in zip(t.candidate, t.reference)]
+    t["what"] = [f"{c} at equal {a}" for c, a in zip(t.criterion, t.axis)]
+    t["range"] = [f"{lo * (1e3 if a != 'HPA' else 1):.3g}-{hi * (1e3 if a != 'HPA' else 1):.3g}" + (" mm" if a != "HPA" else " g")
+                  if np.isfinite(lo) else "–" for lo, hi, a in zip(t.range_lo, t.range_hi, t.axis)]
+    t["test_words"] = [f"{TEST_WORDS[x]}, {sig(v, 2)} %" for x, v in zip(t.test, t.threshold_pct)]
+    t["share"] = t.holds_share.map(share_text)
+    t["weights"] = t.holds_at_weights.map({True: "holds", False: "fails"})
+    columns = (Column("pair", "candidate vs reference", width="2.4cm"), Column("what", "gain in", width="1.3cm"),
+               Column("gain_min_pct", "least", "+.1f"), Column("gain_median_pct", "median", "+.1f"),
+               Column("gain_max_pct", "most", "+.1f"), Column("range", "over", width="1.6cm"),
+               Column("gain_at_point_pct", "at point", "+.1f"), Column("gain_points_pct", "Table 6", "+.1f"),
+               Column("test_words", "test", width="1.5cm"), Column("share", "holds on", numeric=True),
+               Column("weights", "Table 6", numeric=False))
+    return Table(t, columns, size=size)
+
+
+def _span(lo: float, hi: float) -> str:
+    """``-70.2 to +11.2`` (%), or a dash where the fronts share no range."""
+    return "–" if not (np.isfinite(lo) and np.isfinite(hi)) else f"{lo:+.1f} to {hi:+.1f}"
+
+
+def _shares(rows: pd.DataFrame) -> str:
+    return " / ".join(share_text(x) for x in rows.holds_share) if len(rows) else "–"
+
+
+def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[str, Any] | None) -> dict | None:
+    """The replication report's section "The fair comparison" (its computed answers, in two compact tables and a few
+    numbers for the sentences) and its appendix, or ``None`` without the weights study's snapshot."""
+    from ..fronts import on_grid_edge
+
+    answers = tables.get("fair_comparison")
+    if answers is None:
+        return None
+    pareto, points = tables["pareto"], tables["pareto_points"].set_index("system")
+    q = {k: answers[answers.question == k] for k in QUESTION_WORDS}
+
+    def pick(question, candidate, reference, criterion=None, axis=None):
+        t = q[question]
+        t = t[(t.candidate == candidate) & (t.reference == reference)]
+        if criterion is not None:
+            t = t[t.criterion == criterion]
+        if axis is not None:
+            t = t[t.axis == axis]
+        return t
+
+    ride = []
+    for x in q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].itertuples(index=False):
+        wk = pick("fa_buys_ride", x.candidate, x.reference, "WK")
+        comp = pick("comparable", x.reference, x.candidate)
+        ride.append({"pair": f"{label(x.candidate)} vs {label(x.reference)}", "rtd": 1e3 * x.point_axis, "hpa": x.gain_at_point_pct,
+                     "wk": wk.gain_at_point_pct.iloc[0] if len(wk) else np.nan, "along": _span(x.gain_min_pct, x.gain_max_pct),
+                     "wk_along": _span(wk.gain_min_pct.iloc[0], wk.gain_max_pct.iloc[0]) if len(wk) else "–",
+                     "points": x.gain_points_pct, "comparable": _shares(comp)})
+    previews = []
+    for x in q["preview_buys"][(q["preview_buys"].criterion == "HPA") & (q["preview_buys"].axis == "RTD")].itertuples(index=False):
+        rsd = pick("preview_buys", x.candidate, x.reference, "HPA", "RSD")
+        rear = pick("rear_station", x.candidate, x.reference)
+        previews.append({"system": f"{label(x.candidate)} vs {label(x.reference)}", "rtd": _span(x.gain_min_pct, x.gain_max_pct),
+                         "median": x.gain_median_pct,
+                         "rsd": _span(rsd.gain_min_pct.iloc[0], rsd.gain_max_pct.iloc[0]) if len(rsd) else "–",
+                         "points": x.gain_points_pct,
+                         "rear": (" / ".join(share_text(rear[rear.criterion == c].holds_share.iloc[0]) for c in ("RSD", "RTD"))
+                                  if len(rear) else "–")})
+    comp, rs = q["comparable"], q["rear_station"]
+    pade = rs[rs.candidate.map(lambda sid: "crx" not in sid)]  # Padé (Cr) against the exact delay (Crx)
+    exact = rs[rs.candidate.map(lambda sid: "crx" in sid)]
+    front = pareto[pareto.on_front.astype(bool) & (pareto.system != "passive")]
+    edge = on_grid_edge(pareto)[front.index]
+    grid = grid_summary(tables["pareto_convergence"], label) if "pareto_convergence" in tables else {"gap": "–", "designs": 0}
+    counts = pareto.groupby("system", sort=False).agg(designs=("on_front", "size"), front=("on_front", "sum")).reset_index()
+    counts["label"] = counts.system.map(label)
+    pct_col = lambda key, head: Column(key, head, "+.1f")  # noqa: E731
+    return {
+        "snapshot": snapshot["text"] if snapshot else "",
+        "designs": f"{len(pareto):,}", "systems": int(pareto.system.nunique()),
+        "passive_rtd": sig(1e3 * points.loc["passive", "RTD"], 3), "passive_rsd": sig(1e3 * points.loc["passive", "RSD"], 3),
+        "ride": Table(pd.DataFrame(ride), (Column("pair", "fully active vs slow-active", width="3.4cm"),
+                                           Column("rtd", "SA's RTD, mm", ".3g"), pct_col("hpa", "HPA there"), pct_col("wk", "WK there"),
+                                           Column("along", "HPA along", numeric=True), Column("wk_along", "WK along", numeric=True),
+                                           pct_col("points", "Table 6"), Column("comparable", "comparable on", numeric=True)),
+                      size="scriptsize"),
+        "previews": Table(pd.DataFrame(previews), (Column("system", "preview vs none", width="3.4cm"),
+                                                   Column("rtd", "HPA at equal RTD", numeric=True), pct_col("median", "its median"),
+                                                   Column("rsd", "HPA at equal RSD", numeric=True), pct_col("points", "Table 6"),
+                                                   Column("rear", "rear station on", numeric=True)),
+                          size="scriptsize"),
+        "fa_better_at_point": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_at_point_pct > 0).sum()),
+        "fa_better_points": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_points_pct > 0).sum()),
+        "pairs": len(ride),
+        "comparable_tol": sig(comp.threshold_pct.iloc[0], 2) if len(comp) else "",
+        "comparable_weights": f"{int(comp.groupby(['candidate', 'reference']).holds_at_weights.all().sum())} of "
+                              f"{comp.groupby(['candidate', 'reference']).ngroups}",
+        "comparable_range": f"{share_text(comp.holds_share.min())} to {share_text(comp.holds_share.max())}" if len(comp) else "–",
+        "comparable_everywhere": bool((comp.holds_share >= 1.0).all()) if len(comp) else False,
+        "significant": sig(rs.threshold_pct.iloc[0], 2) if len(rs) else "",
+        "pade_weights": f"{int(pade.holds_at_weights.sum())} of {len(pade)}",
+        "pade_range": f"{share_text(pade.holds_share.min())} to {share_text(pade.holds_share.max())}" if len(pade) else "–",
+        "pade_everywhere": bool((pade.holds_share >= 1.0).all()) if len(pade) else False,
+        "exact_weights": f"{int(exact.holds_at_weights.sum())} of {len(exact)}",
+        "exact_everywhere": int((exact.holds_share >= 1.0).sum()), "exact_n": len(exact),
+        "edge": pct(100 * edge.mean(), 0, False) if len(edge) else "–", "grid_gap": grid["gap"], "grid_designs": grid["designs"],
+        "table_ride": answers_table(answers, label, ("fa_buys_ride", "comparable")),
+        "table_preview": answers_table(answers, label, ("preview_buys", "rear_station")),
+        "counts": Table(counts, (Column("label", "system"), Column("designs", "designs", ".0f"), Column("front", "on the front", ".0f")),
+                        size="footnotesize", blocks=3),
+    }
+
+
+def fronts_context(name: str, study: Mapping[str, Any], designs: pd.DataFrame, pareto: pd.DataFrame, points: pd.DataFrame,
+                   grid: pd.DataFrame, record: Mapping[str, Any], systems: Mapping[str, Any]) -> dict:
+    """The weights study's own report: the population, the fronts, the point designs, the grid check."""
+    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    failed = designs[designs.status != "ok"][["design", "reason"]]
+    counts = designs.groupby("system", sort=False).agg(designs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
+                                                       fine=("n_freq", lambda n: int((n > study["n_freq"]).sum()))).reset_index()
+    front = pareto.groupby("system", sort=False).on_front.sum()
+    counts["front"] = counts.system.map(front).fillna(0).astype(int)
+    counts["label"] = counts.system.map(label)
+    pts = points.copy()
+    pts["label"] = pts.system.map(label)
+    g = grid_summary(grid, label)
+    return {"name": name, "description": study.get("description", ""), "n": len(designs), "ok": int((designs.status == "ok").sum()),
+            "failed_n": len(failed), "n_freq": str(study["n_freq"]), "grid": g,
+            "counts": Table(counts, (Column("label", "system"), Column("designs", "designs", ".0f"), Column("ok", "evaluated", ".0f"),
+                                     Column("fine", "on a finer grid", ".0f"), Column("front", "on the front", ".0f")),
+                            size="footnotesize"),
+            "points": Table(pts, (Column("label", "system"), Column("FTD", "FTD, m", ".4g"), Column("RTD", "RTD, m", ".4g"),
+                                  Column("FSD", "FSD, m", ".4g"), Column("RSD", "RSD, m", ".4g"), Column("HPA", "HPA, g", ".4g"),
+                                  Column("WK", "WK, m/s$^2$", ".4g"), Column("power_abs_mean_W", "mean absolute power, W", ".3g")),
+                            size="footnotesize"),
+            "failed": Table(failed, (Column("design", "design"), Column("reason", "why", width="12cm")), size="footnotesize")
+            if len(failed) else None,
+            "fronts_figure": Figure("fronts.png", "fronts.pdf", "The two-dimensional fronts of every system, the point designs marked."),
+            "provenance": provenance_tables(record)}

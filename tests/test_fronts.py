@@ -1,0 +1,215 @@
+"""The fair comparison: the weights study (trade-off fronts), its pareto table and the answers read from it."""
+
+from __future__ import annotations
+
+import copy
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT, copy_project, snakemake
+from halfcar.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
+                            log_grid, on_front, questions)
+from halfcar.glue.fronts import PARETO_COLUMNS
+from halfcar.glue.studies import load_study
+from halfcar.moments import actuator_cost
+from halfcar.params import InputError
+from halfcar.synthesis import design
+from halfcar.systems import load_systems
+
+CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
+SMOKE = yaml.safe_load((ROOT / "data/studies/fronts_smoke.yaml").read_text())
+RULES = yaml.safe_load((ROOT / "data/paper/wording_rules.yaml").read_text())
+THRESHOLDS = {"better": RULES["tie_pct"], "significant": RULES["rules"]["significant"]["threshold_pct"],
+              "comparable": RULES["rules"]["comparable"]["tolerance_pct"]}
+
+
+def brute_force_front(rows: list[tuple[float, ...]]) -> list[bool]:
+    """On the front: no other row at least as good on every criterion and better on one (plain loops)."""
+    out = []
+    for i, a in enumerate(rows):
+        beaten = any(all(b[k] <= a[k] for k in range(len(a))) and any(b[k] < a[k] for k in range(len(a)))
+                     for j, b in enumerate(rows) if j != i)
+        out.append(not beaten)
+    return out
+
+
+def brute_force_best(rows: pd.DataFrame, ride: str, axis: str, bound: str, limit: float, x: float) -> float:
+    """The least ride among the rows with axis <= x and bound <= limit (a loop), NaN if none."""
+    best = np.nan
+    for r in rows.to_dict("records"):
+        if r[axis] <= x and r[bound] <= limit and not r[ride] >= best:
+            best = r[ride]
+    return best
+
+
+# --------------------------------------------------------------------------- the front functions
+
+
+def test_dominated_against_brute_force_on_random_designs():
+    rng = np.random.default_rng(7)
+    values = rng.random((300, 3))
+    values[10] = values[11]  # an exact tie: neither dominates the other
+    values[20:25, 0] = values[19, 0]
+    assert list(~dominated(values)) == brute_force_front([tuple(r) for r in values])
+
+
+def test_a_two_dimensional_front_is_a_falling_staircase():
+    rng = np.random.default_rng(3)
+    t = pd.DataFrame(rng.random((200, 3)), columns=["HPA", "RTD", "RSD"])
+    f = front_2d(t, "HPA", "RTD", ("RSD", 0.5))
+    assert (f.RSD <= 0.5).all() and np.all(np.diff(f.RTD) > 0) and np.all(np.diff(f.HPA) < 0)
+    for x in np.linspace(0, 1, 41):
+        got = gain_at(f, f.assign(HPA=f.HPA * 2), "HPA", "RTD", x)
+        assert np.isnan(got) if x < f.RTD.iloc[0] else got == pytest.approx(50.0)
+        best = brute_force_best(t, "HPA", "RTD", "RSD", 0.5, x)
+        got = front_2d(t, "HPA", "RTD", ("RSD", 0.5))
+        assert np.isnan(best) if x < got.RTD.iloc[0] else best == got[got.RTD <= x].HPA.min()
+
+
+def test_comparing_two_hand_made_fronts():
+    """Two staircases with known steps: the gain on each piece, its extremes, the log-weighted median and shares."""
+    a = pd.DataFrame({"x": [1.0, 2.0, 4.0], "y": [3.0, 2.0, 1.0]})
+    b = pd.DataFrame({"x": [1.0, 4.0], "y": [4.0, 2.0]})
+    c = compare(a, b, "y", "x")
+    assert (c.lo, c.hi) == (1.0, 4.0) and list(c.at) == [1.0, 2.0, 4.0]
+    assert np.allclose(c.gain, [25.0, 50.0]) and np.allclose(c.widths, [np.log(2), np.log(2)])
+    assert c.extremes() == (25.0, 50.0) and c.share(lambda g: g >= 40) == pytest.approx(0.5)
+    assert c.median() in (25.0, 50.0)
+    assert log_grid(0.5, 2.0, 3) == [0.5, 1.0, 2.0]
+
+
+# --------------------------------------------------------------------------- the study file
+
+
+def _changed(**changes):
+    data = copy.deepcopy(SMOKE)
+    for key, value in changes.items():
+        where = data
+        *path, last = key.split(".")
+        for part in path:
+            where = where[part]
+        if value is None:
+            del where[last]
+        else:
+            where[last] = value
+    return data
+
+
+@pytest.mark.parametrize("data,key,value", [
+    (_changed(**{"population.grids.fully_active.rho1": {"decades": [-1, 1], "n": 3}}), "population.grids.fully_active.rho1",
+     {"decades": [-1, 1], "n": 3}),
+    (_changed(**{"population.systems": ["sa_ic", "passive"]}), "population.systems", "passive"),
+    (_changed(**{"population.grids.slow_active.rho9": {"decades": [0, 1], "n": 2}}), "population.grids.slow_active.rho9",
+     {"decades": [0, 1], "n": 2}),
+    (_changed(**{"population.grids.slow_active.rhoR": {"decades": [1, 0], "n": 2}}), "population.grids.slow_active.rhoR.decades", [1, 0]),
+    (_changed(**{"population.passive.damper_scale": {"factors": [0.0, 2.0], "n": 2}}), "population.passive.damper_scale.factors", [0.0, 2.0]),
+    (_changed(**{"population.grids.fully_active": None}), "population.grids.fully_active", "<missing>"),
+], ids=["a zero weight", "the passive car as a controlled system", "unknown weight", "decades reversed", "a zero factor",
+        "a family without a grid"])
+def test_a_bad_weights_study_names_the_file_key_and_value(tmp_path, data, key, value):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    with pytest.raises(InputError) as info:
+        load_study(path, CONFIG)
+    assert info.value.source == str(path) and info.value.key == key and info.value.value == value, str(info.value)
+
+
+def test_the_shipped_weights_studies_hold_table_6_and_enough_designs():
+    systems = load_systems()
+    full = load_study(ROOT / "data/studies/fronts.yaml", CONFIG)
+    weights = yaml.safe_load((ROOT / "data/paper/weights.yaml").read_text())
+    members = pd.DataFrame([m for _, m in full["cars"]])
+    per = members.groupby("system").size()
+    assert set(per.index) == {"passive", "sa_ic", "sa_ic_cr", "sa_ic_la", "sa_ic_crx", "fa_ic", "fa_ic_cr", "fa_ic_la", "fa_ic_crx"}
+    assert (per.drop("passive") >= 400).all()
+    for sid, sub in members[members.system != "passive"].groupby("system"):
+        table6 = weights[systems[sid].plant]
+        assert ((sub[list(table6)[:5]] == pd.Series({k: table6[k] for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")})).all(axis=1)).sum() == 1
+        assert (sub.rho4 == table6["rho4"]).all()
+        assert (sub.rho1 == 0).all() if systems[sid].plant == "fully_active" else sub.rho1.nunique() > 1
+    passive = members[members.system == "passive"]
+    assert ((passive.spring_scale == 1.0) & (passive.damper_scale == 1.0)).sum() == 1
+
+
+# --------------------------------------------------------------------------- the smoke study through the pipeline
+
+
+@pytest.fixture(scope="module")
+def smoke_study(tmp_path_factory):
+    """`snakemake study_fronts_smoke` in a scratch copy of the project (it needs no other output), timed."""
+    project = copy_project(tmp_path_factory.mktemp("fronts") / "project")
+    start = time.perf_counter()
+    snakemake(project, "study_fronts_smoke", "-c2")
+    return project / "report/studies/fronts_smoke", time.perf_counter() - start
+
+
+@pytest.mark.workflow
+def test_the_smoke_study_runs_quickly_and_writes_its_outputs(smoke_study):
+    out, seconds = smoke_study
+    assert seconds < 30, f"the smoke weights study took {seconds:.1f} s"  # measured about 10 s on 2 cores
+    for name in ("pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "fronts.png", "fronts.pdf", "report.md",
+                 "provenance.json"):
+        assert (out / name).stat().st_size > 0, name
+    pareto = pd.read_csv(out / "pareto_v20.csv")
+    assert list(pareto.columns) == PARETO_COLUMNS
+    sizes = pareto.groupby("system").size()
+    assert (sizes[[s for s in sizes.index if s.startswith("sa_")]] == 8).all() and (sizes[[s for s in sizes.index if s.startswith("fa_")]] == 4).all()
+    passive = pareto[pareto.system == "passive"]
+    assert len(passive) == 4 and (passive[POWER] == 0).all() and passive[["rho1", "rhoR"]].isna().all().all()
+    assert (pareto[pareto.system != "passive"][POWER] > 0).all()
+    grid = pd.read_csv(out / "convergence.csv")
+    assert grid.rel_diff.abs().max() < 1e-5  # 400 log-spaced points against 4000 (measured 7e-7)
+
+
+@pytest.mark.workflow
+def test_on_front_recomputed_by_brute_force(smoke_study):
+    pareto = pd.read_csv(smoke_study[0] / "pareto_v20.csv")
+    for sid, sub in pareto.groupby("system"):
+        assert list(sub.on_front) == brute_force_front(list(sub[list(FRONT_CRITERIA)].itertuples(index=False))), sid
+    assert list(on_front(pareto)) == list(pareto.on_front)
+
+
+@pytest.mark.workflow
+def test_a_design_of_the_table_recomputed_alone(smoke_study, case):
+    """One slow-active and one fully active design of the pareto table evaluated again: its metrics through the
+    library on the pipeline's grid (to 1e-6: the table's 400 points), its power from actuator_cost directly."""
+    pareto = pd.read_csv(smoke_study[0] / "pareto_v20.csv")
+    systems = load_systems()
+    for sid in ("sa_ic_la", "fa_ic_crx"):
+        row = pareto[pareto.system == sid].iloc[-1]
+        weights = {k: float(row[k]) for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")}
+        mine = case.with_weight(systems[sid].plant, **weights)
+        d = design(sid, mine, 20.0)
+        tp = CONFIG["preview_time"] if systems[sid].look_ahead else 0.0
+        power = sum(r["power_abs_mean_W"] for r in actuator_cost(mine, 20.0, d, tp))
+        assert row[POWER] == pytest.approx(power, rel=1e-9)
+        again = evaluate_member({"system": sid, **weights}, case, 20.0, CONFIG["preview_time"])
+        for m in ("FTD", "RTD", "FSD", "RSD", "HPA", "WK"):
+            assert row[m] == pytest.approx(again[m], rel=1e-6), (sid, m)
+
+
+@pytest.mark.workflow
+def test_the_answers_against_brute_force(smoke_study):
+    """The fair comparison's answers on the smoke study's tables: the gain at the reference's point design recomputed
+    by a loop over the designs; a gain between point designs from the points table."""
+    out = smoke_study[0]
+    pareto, points = pd.read_csv(out / "pareto_v20.csv"), pd.read_csv(out / "points_v20.csv")
+    systems = load_systems()
+    table = answers(pareto, points, THRESHOLDS, systems)
+    assert len(table) == len(questions(systems, list(dict.fromkeys(pareto.system)))) > 20
+    assert set(table.question) == {"fa_buys_ride", "preview_buys", "comparable", "rear_station"}
+    pts = points.set_index("system")
+    for r in table.itertuples(index=False):
+        limit = pts.loc["passive", r.bound]
+        x = pts.loc[r.reference, r.axis]
+        a = brute_force_best(pareto[pareto.system == r.candidate], r.criterion, r.axis, r.bound, limit, x)
+        b = brute_force_best(pareto[pareto.system == r.reference], r.criterion, r.axis, r.bound, limit, x)
+        expected = 100 * (1 - a / b)
+        assert (np.isnan(r.gain_at_point_pct) and np.isnan(expected)) or r.gain_at_point_pct == pytest.approx(expected), r
+        assert r.gain_points_pct == pytest.approx(100 * (1 - pts.loc[r.candidate, r.criterion] / pts.loc[r.reference, r.criterion]))
+        if np.isfinite(r.gain_min_pct):
+            assert r.gain_min_pct <= r.gain_median_pct <= r.gain_max_pct and 0 <= r.holds_share <= 1
