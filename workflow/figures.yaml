@@ -91,3 +91,10 @@
   inputs: [actuator_cost]
   section: beyond
   params: {systems: all, title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}
+- id: fronts
+  file: fig_fronts
+  function: fronts
+  inputs: [pareto, pareto_points]
+  section: fair
+  runs: paper
+  params: {systems: all, title: "The fair comparison: trade-off fronts of the weights study, {speed:g} m/s, exact-delay road"}

@@ -88,8 +88,61 @@ tables:
     description: "every system at the nominal speed in the three evaluation modes: RMS and improvement over passive"
   exact_preview_v{v}.csv:
     description: "wheelbase preview by the Padé model and by the exact delay, without and with look-ahead"
+  pareto_v{v}.csv:
+    description: "the fair comparison (beyond the paper): every design of the weights study (`make fronts`, copied from `report/snapshots/study_fronts/`): each controlled system on a log grid of its LQR weights and the passive car over its springs and dampers, on the exact-delay road at the nominal speed"
+    columns:
+      rho1: {type: number, unit: "(m/s^2)^-2", description: "weight on the human-perceived acceleration (0 for the fully active car: not applicable; empty for the passive car)"}
+      rho2: {type: number, unit: "m^-2", description: "weight on the tyre deflections (empty for the passive car)"}
+      rho3: {type: number, unit: "m^-2", description: "weight on the suspension deflections (empty for the passive car)"}
+      rho4: {type: number, unit: "(m s)^-2", description: "weight on their integrals, Table 6's value (empty for the passive car)"}
+      rhoR: {type: number, unit: "m^-2 (slow-active) or N^-2 (fully active)", description: "weight on the inputs (empty for the passive car)"}
+      power_abs_mean_W: {type: number, unit: W, description: "mean absolute power of both actuators together, full band, from the exact covariance (0 for the passive car)"}
+      on_front: {type: boolean, unit: "-", description: "no other design of the same system is at least as good on HPA, RTD and RSD and better on one"}
+  pareto_points_v{v}.csv:
+    description: "the paper's point designs evaluated as the weights study's designs: every system at Table 6's weights, the passive car of Table 1"
+    columns:
+      rho1: {type: number, unit: "(m/s^2)^-2", description: "weight on the human-perceived acceleration (empty for the passive car)"}
+      rho2: {type: number, unit: "m^-2", description: "weight on the tyre deflections (empty for the passive car)"}
+      rho3: {type: number, unit: "m^-2", description: "weight on the suspension deflections (empty for the passive car)"}
+      rho4: {type: number, unit: "(m s)^-2", description: "weight on their integrals (empty for the passive car)"}
+      rhoR: {type: number, unit: "m^-2 (slow-active) or N^-2 (fully active)", description: "weight on the inputs (empty for the passive car)"}
+      status: {type: string, unit: "-", description: "ok, or failed"}
+      reason: {type: string, unit: "-", description: "why the evaluation failed (empty when ok)"}
+      n_freq: {type: integer, unit: "-", description: "frequency points of the grid its band RMS were taken on"}
+      power_abs_mean_W: {type: number, unit: W, description: "mean absolute power of both actuators together (0 for the passive car)"}
+  pareto_convergence_v{v}.csv:
+    description: "the weights study's coarser frequency grid against the pipeline's on a few designs (each system's point design and the ends of its front in HPA)"
+    columns:
+      design: {type: string, unit: "-", description: "which design: the point design, or the front's design of least or most HPA"}
+      metric: {type: string, unit: "-", description: "the reported metric (FTD ... HPA, WK)"}
+      rms_fine: {type: number, unit: "per row: metric (m, HPA g, WK m/s^2)", description: "band RMS on the pipeline's grid"}
+      rms_coarse: {type: number, unit: "per row: metric (m, HPA g, WK m/s^2)", description: "band RMS on the study's grid"}
+      rel_diff: {type: number, unit: "-", description: "rms_coarse / rms_fine - 1"}
+      note: {type: string, unit: "-", description: "why a design could not be compared (empty otherwise)"}
+  fair_comparison_v{v}.csv:
+    description: "the fair comparison's answers: for each question a candidate system's front against a reference's, the candidate's gain along their common range, at the reference's point design and between the Table 6 point designs, and where the wording rule's test holds"
+    columns:
+      question: {type: string, unit: "-", description: "fa_buys_ride (fully active against slow-active, same preview), preview_buys (a preview against none, same plant), comparable (conclusion 1), rear_station (wheelbase preview and the rear wheel station)"}
+      candidate: {type: string, unit: "-", description: "system id of the candidate"}
+      reference: {type: string, unit: "-", description: "system id of the reference"}
+      criterion: {type: string, unit: "-", description: "the criterion compared (HPA, WK, RSD or RTD)"}
+      axis: {type: string, unit: "-", description: "the criterion held equal along the fronts"}
+      bound: {type: string, unit: "-", description: "the third criterion, bounded by the passive car's value"}
+      bound_value: {type: number, unit: m, description: "the passive car's value of the bound"}
+      test: {type: string, unit: "-", description: "the wording rule's test of the gain: better (beyond the tie), significant or comparable"}
+      threshold_pct: {type: number, unit: "%", description: "the test's threshold, from `data/paper/wording_rules.yaml`"}
+      point_axis: {type: number, unit: "m (HPA: g)", description: "the reference's point design's value of the axis"}
+      gain_at_point_pct: {type: number, unit: "%", description: "the candidate front's gain over the reference front at point_axis, 100 (1 - candidate / reference)"}
+      gain_points_pct: {type: number, unit: "%", description: "the candidate's Table 6 point design's gain over the reference's"}
+      gain_min_pct: {type: number, unit: "%", description: "the least gain along the common range of the fronts"}
+      gain_median_pct: {type: number, unit: "%", description: "the median gain along the common range (in log of the axis)"}
+      gain_max_pct: {type: number, unit: "%", description: "the largest gain along the common range"}
+      range_lo: {type: number, unit: "m (HPA: g)", description: "start of the common range of the axis: where both fronts have begun"}
+      range_hi: {type: number, unit: "m (HPA: g)", description: "end of the common range: where the later front ends"}
+      holds_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the test holds"}
+      holds_at_weights: {type: boolean, unit: "-", description: "whether the test holds between the Table 6 point designs"}
   iso2631_wk.csv:
-    description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; Annex A, Table A.2, data/standards/iso2631_wk.yaml) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
+    description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; Annex A, Table A.2: `data/standards/iso2631_wk.yaml`) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
     columns:
       frequency_hz: {type: number, unit: Hz, description: "nominal one-third-octave centre frequency (IEC 61260 preferred number, as Table 3 lists it)"}
       weight: {type: number, unit: "-", description: "|Wk(j 2 pi f)|, the weighting factor of Table 3"}

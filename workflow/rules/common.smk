@@ -79,3 +79,9 @@ if not HAVE_PDFLATEX:
 GIT = git_state(workflow.basedir)
 # The pipeline's software for --software-deployment-method conda (pinned like requirements.lock).
 CONDA_ENV = "../envs/halfcar.yaml"
+# The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into
+# its tables (rule fair_comparison) and answers the fair comparison from them; without the snapshot there is none.
+FRONTS_TABLES = {"pareto": PLAN.data("pareto")[0], "pareto_points": PLAN.data("pareto_points")[0],
+                 "pareto_convergence": PLAN.table(f"pareto_convergence_v{V}.csv"),
+                 "fair_comparison": PLAN.table(f"fair_comparison_v{V}.csv")} if PLAN.has_fronts else {}
+REPORT_TABLES.update(FRONTS_TABLES)

@@ -18,11 +18,16 @@ from ..systems import System, load_systems, with_tag
 from .settings import PAPER_RUN, Layout, speed_tag
 
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
-# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are).
-FIGURE_RUNS = ("all", "named")
+# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are); paper in the
+# paper run only, and only when the tracked snapshots its data keys read are in the checkout (SNAPSHOT_KEYS).
+FIGURE_RUNS = ("all", "named", "paper")
 DATA_KEYS = ("passive_psd", "psd_nominal", "rms", "speed_sweeps", "preview_sweeps", "bump_histories", "pade_order",
-             "monte_carlo", "actuator_cost", "road_psd", "road")
-SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
+             "monte_carlo", "actuator_cost", "road_psd", "road", "pareto", "pareto_points")
+SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
+# Data keys copied into the paper run's tables from a tracked snapshot (report/snapshots/study_<name>/<file>):
+# the weights study's fronts (make fronts).
+FRONTS_SNAPSHOT = "report/snapshots/study_fronts"
+SNAPSHOT_KEYS = {"pareto": "pareto_v{v}.csv", "pareto_points": "points_v{v}.csv"}
 
 
 @dataclass(frozen=True)
@@ -62,7 +67,9 @@ class Plan:
         self.v = speed_tag(config["speed"])
         self.systems: dict[str, System] = load_systems()
         named = config["run"] != PAPER_RUN
-        self.figures = [f for f in load_figures(figures_path) if f.runs == "all" or named]
+        self.has_fronts = not named and all(Path(self.snapshot_file(k)).is_file() for k in SNAPSHOT_KEYS)
+        self.figures = [f for f in load_figures(figures_path) if f.runs == "all" or (f.runs == "named" and named)
+                        or (f.runs == "paper" and not named and (self.has_fronts or not set(f.inputs) & set(SNAPSHOT_KEYS)))]
         self.figure_systems = {f.id: list(self.systems) if f.params.get("systems") == "all"
                                else [s.id for s in with_tag(f.id, self.systems)] for f in self.figures}
         # the systems the claims read from the sweeps, whatever the figures show
@@ -90,6 +97,10 @@ class Plan:
     def preview_sweep(self, system: str) -> str:
         return self.derived(f"sweeps/preview_{system}.csv")
 
+    def snapshot_file(self, key: str) -> str:
+        """The tracked snapshot file a snapshot data key is copied from (:data:`SNAPSHOT_KEYS`)."""
+        return f"{FRONTS_SNAPSHOT}/{SNAPSHOT_KEYS[key].format(v=self.v)}"
+
     def figure_paths(self, f: Figure) -> tuple[str, str]:
         return f"{self.layout.figures}/{f.file}.png", f"{self.layout.figures}/{f.file}.pdf"
 
@@ -108,7 +119,9 @@ class Plan:
                  "monte_carlo": self.table(f"monte_carlo_v{self.v}.csv"),
                  "actuator_cost": self.table(f"actuator_cost_v{self.v}.csv"),
                  "road_psd": self.derived("spectra/road_psd.csv"),
-                 "road": self.table("road.csv")}[key]]
+                 "road": self.table("road.csv"),
+                 "pareto": self.table(f"pareto_v{self.v}.csv"),
+                 "pareto_points": self.table(f"pareto_points_v{self.v}.csv")}[key]]
 
     def figure_by_file(self, file: str) -> Figure:
         for f in self.figures:

@@ -471,3 +471,51 @@ def rho_r_profile(data, systems, params):
         handles.append(Patch(fill=False, ec="black", label=f"in use ({params['rho_in_use']:g})"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
     return fig
+
+
+@figure("fronts")
+def fronts(data, systems, params):
+    """The fair comparison's two-dimensional fronts: for each plant (rows: slow-active, fully active) the best HPA
+    against RTD with RSD at most the passive car's (left), and against RSD with RTD at most the passive car's
+    (right): one staircase per system of the weights study (the passive car's over its springs and dampers in
+    every panel), the paper's point designs (Table 6's weights, Table 1's passive car) marked."""
+    from ..fronts import front_2d
+
+    pareto, points = data["pareto"], data["pareto_points"].set_index("system")
+    present = set(pareto.system)
+    shown = [s for s in systems if s.id in present]
+    passive = [s for s in shown if not s.controlled]
+    plants = [p for p in ("slow_active", "fully_active") if any(s.plant == p for s in shown)]
+    panels = (("RTD", "RSD"), ("RSD", "RTD"))
+    fig, axes = grid(len(plants), 2, 2.2 * len(plants) + 0.9, params, bottom=0.9, hspace=0.5, wspace=0.2, left=0.08)
+    names = {"slow_active": "slow-active", "fully_active": "fully active"}
+    for i, plant in enumerate(plants):
+        members = passive + [s for s in shown if s.plant == plant]
+        for j, (axis, bound) in enumerate(panels):
+            ax = axes[i, j]
+            limit = float(points.loc["passive", bound]) if "passive" in points.index else np.inf
+            ref_x = float(points.loc["passive", axis]) if "passive" in points.index else None
+            for s in members:
+                f = front_2d(pareto[pareto.system == s.id], "HPA", axis, (bound, limit))
+                if f.empty:
+                    continue
+                x, y = f[axis].to_numpy() * 1e3, f["HPA"].to_numpy()
+                right = max(x[-1], (ref_x or 0) * 1e3 * 1.6)
+                ax.step(np.append(x, right), np.append(y, y[-1]), where="post", color=s.colour, ls=s.linestyle,
+                        lw=1.5 if not s.controlled else 1.1, label=s.label)
+                if s.id in points.index and points.loc[s.id, "status"] == "ok":
+                    p = points.loc[s.id]
+                    ax.plot(p[axis] * 1e3, p["HPA"], marker="*" if not s.controlled else "o", ms=6 if not s.controlled else 4.5,
+                            mfc="white" if s.controlled else "black", mec=s.colour, mew=1.1, ls="none")
+            if ref_x is not None:
+                ax.set_xlim(0.0, ref_x * 1e3 * 1.6)
+                ax.axvline(ref_x * 1e3, color="0.5", lw=0.6, ls=":")
+            ax.set_ylim(bottom=0.0)
+            ax.set_title(f"({chr(97 + 2 * i + j)}) {names[plant]}: HPA against {axis}, {bound} $\\leq$ passive")
+            ax.set_xlabel(f"{axis} RMS, mm")
+            ax.set_ylabel("HPA RMS, g")
+            ax.legend(loc="upper right", fontsize=6, frameon=False, ncol=2)
+    note = ("Staircases: the best HPA among a system's designs whose criterion on the axis is at most its value. Markers: the "
+            "paper's point designs (Table 6's weights: circles; Table 1's passive car: star). Dotted: the passive car's value.")
+    fig.text(0.5, 0.012, "\n".join(textwrap.wrap(note, 140)), ha="center", va="bottom", fontsize=6.5)
+    return fig

@@ -392,6 +392,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
     snapshots = extras.get("snapshots", {})
     readings_snapshot = snapshots.get("study_readings")
     study = study_summary(extras.get("study"), ledger, extras.get("study_settings"))
+    from .fronts import fair_summary  # (it formats with this module's helpers)
+
     sa_ic = next(s for s, v in systems.items() if v.plant == "slow_active" and v.wheelbase == "none" and not v.look_ahead)
     fa_ic = next(s for s, v in systems.items() if v.plant == "fully_active" and v.wheelbase == "none" and not v.look_ahead)
     return {
@@ -424,6 +426,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
         "pade": pade_summary(t["pade_order"], label),
         "mc": mc, "actuators": actuator_summary(t["actuator_cost"], sa_ic, fa_ic, label),
         "study": study, "study_snapshot": snapshots.get("study_table1_pm10", {}).get("text", ""),
+        "fair": fair_summary(t, label, snapshots.get("study_fronts")),
         "checks": {"residual": sig(checks.riccati_residual.max(), 2), "max_real": sig(checks.max_real_closed_loop.max(), 3),
                    "cross": sig(t["cross_check"].wide_vs_covariance_rel.abs().max(), 2), "rk4": sig(integ.max_abs_diff_rel.max(), 2),
                    "rk4_dt": sig(integ.dt_s.iloc[0], 3), "refine": f"{integ.dt_s.iloc[0] / integ.reference_dt_s.iloc[0]:.0f}"},
