@@ -99,3 +99,9 @@
   alternatives: "Counting only the delivered power (an actuator that cannot regenerate: the mean of $|P|$, also reported)."
   effect: {kind: actuators, systems: [sa_ic, fa_ic]}
   not_searched: "beyond the paper: no claim reads the actuators"
+- id: A14
+  paper_text: "Section 3.2: human perception is 'a shape filter' defined 'in the vertical and longitudinal directions (ISO 2631-1, 1997)'; eq 58 realises the vertical one with the matrices of Muller et al. (1979)."
+  reading: "HPA, the criterion the claims read, is eq 58's filter (Muller et al., 1979) on $a_d$, in g, as the paper computes it. Beyond the paper, WK is reported beside it: $a_d$ weighted by ISO 2631-1:1997's Wk (its Annex A, `data/standards/iso2631_wk.yaml`), in m/s$^2$, a reported metric that no claim reads."
+  alternatives: "ISO 2631-1:1997's Wk, the standard the text cites, in place of eq 58's filter."
+  effect: {kind: weighting, systems: [sa_ic, fa_ic, sa_ic_cr_la, fa_ic_cr_la]}
+  not_searched: "WK is a reported metric, not a reading the claims depend on: the claims read the paper's HPA (eq 58) and no other criterion"

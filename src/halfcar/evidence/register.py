@@ -192,6 +192,31 @@ def _actuators(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
         f"{ctx.label(r.system)} {r.actuator} {r.power_mean_W:+.2f} W" for r in rows.itertuples())
 
 
+@effect("weighting")
+def _weighting(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
+    """The paper's HPA filter (eq 58, Muller et al.) against ISO 2631-1's Wk: their gains, and the passive and active
+    HPA against WK on the exact road (from the RMS table)."""
+    from ..augment import HPA_FILTER
+    from ..criteria import GRAVITY
+    from ..iso2631 import wk
+
+    f = np.array(p.get("frequencies_hz", [1.0, 4.0, 8.0, 16.0]))
+    s = 2j * np.pi * f
+    h = HPA_FILTER
+    muller = np.abs((h["h2"] * s + h["h1"]) / (s**2 - h["a22"] * s - h["a21"]))
+    ratio = muller / np.abs(wk(2 * np.pi * f))
+    rms = ctx.tables["rms"]
+    rms = rms[rms["mode"] == "exact"].set_index("system")
+    if "WK" not in rms:
+        return "Not computed in this run (its RMS table has no WK)."
+    passive = rms.loc["passive"]
+    gains = "; ".join(f"{ctx.label(sid)} HPA {rms.loc[sid, 'HPA_impr_pct']:+.1f} %, WK {rms.loc[sid, 'WK_impr_pct']:+.1f} %"
+                      for sid in p["systems"] if sid in rms.index)
+    return ("Gain of eq 58's filter relative to Wk's: " + ", ".join(f"{r:.2f} at {x:g} Hz" for x, r in zip(f, ratio)) + ". "
+            f"Passive car at {ctx.speed:g} m/s, exact road: HPA {passive.HPA:.5f} g ({passive.HPA * GRAVITY:.4f} m/s$^2$), "
+            f"WK {passive.WK:.4f} m/s$^2$. Improvement over passive: {gains}.")
+
+
 @effect("settling")
 def _settling(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     peaks = ctx.tables["bump_peaks"]
