@@ -7,6 +7,7 @@ rule iso2631_wk:
         "ISO 2631-1 Wk weighting at the one-third-octave centres"
     input:
         code=COMPUTE_CODE,
+        preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         standard="data/standards/iso2631_wk.yaml",
     output:
         REPORT_TABLES["iso2631_wk"],
@@ -97,6 +98,7 @@ if FRONTS_TABLES:
             "the fair comparison: fronts from the weights study's snapshot"
         input:
             code=sorted(set(COMPUTE_CODE + GLUE_CODE)),
+            preflight=PREFLIGHT,
             pareto=ancient(PLAN.snapshot_file("pareto")),
             points=ancient(PLAN.snapshot_file("pareto_points")),
             convergence=ancient(f"{FRONTS_SNAPSHOT}/convergence.csv"),
