@@ -495,11 +495,13 @@ def fronts(data, systems, params):
             ax = axes[i, j]
             limit = float(points.loc["passive", bound]) if "passive" in points.index else np.inf
             ref_x = float(points.loc["passive", axis]) if "passive" in points.index else None
+            top = 0.0
             for s in members:
                 f = front_2d(pareto[pareto.system == s.id], "HPA", axis, (bound, limit))
                 if f.empty:
                     continue
                 x, y = f[axis].to_numpy() * 1e3, f["HPA"].to_numpy()
+                top = max(top, float(y.max()), float(points.loc[s.id, "HPA"]) if s.id in points.index else 0.0)
                 right = max(x[-1], (ref_x or 0) * 1e3 * 1.6)
                 ax.step(np.append(x, right), np.append(y, y[-1]), where="post", color=s.colour, ls=s.linestyle,
                         lw=1.5 if not s.controlled else 1.1, label=s.label)
@@ -510,11 +512,11 @@ def fronts(data, systems, params):
             if ref_x is not None:
                 ax.set_xlim(0.0, ref_x * 1e3 * 1.6)
                 ax.axvline(ref_x * 1e3, color="0.5", lw=0.6, ls=":")
-            ax.set_ylim(bottom=0.0)
+            ax.set_ylim(0.0, 1.4 * top if top > 0 else None)  # headroom for the legend above the staircases
             ax.set_title(f"({chr(97 + 2 * i + j)}) {names[plant]}: HPA against {axis}, {bound} $\\leq$ passive")
             ax.set_xlabel(f"{axis} RMS, mm")
             ax.set_ylabel("HPA RMS, g")
-            ax.legend(loc="upper right", fontsize=6, frameon=False, ncol=2)
+            ax.legend(loc="upper right", fontsize=6, ncol=2, frameon=True, framealpha=0.9, edgecolor="none")
     note = ("Staircases: the best HPA among a system's designs whose criterion on the axis is at most its value. Markers: the "
             "paper's point designs (Table 6's weights: circles; Table 1's passive car: star). Dotted: the passive car's value.")
     fig.text(0.5, 0.012, "\n".join(textwrap.wrap(note, 140)), ha="center", va="bottom", fontsize=6.5)

@@ -21,7 +21,7 @@ QUESTION_WORDS = {
     "comparable": "conclusion 1: slow-active comparable to fully active",
     "rear_station": "wheelbase preview and the rear wheel station",
 }
-TEST_WORDS = {"better": "better (beyond the tie)", "significant": "significant", "comparable": "comparable"}
+TEST_WORDS = {"better": "better by", "significant": "significant at", "comparable": "comparable within"}
 
 
 def grid_summary(grid: pd.DataFrame, label=lambda s: s) -> dict:
@@ -44,17 +44,17 @@ def answers_table(answers: pd.DataFrame, label, questions: tuple[str, ...] | Non
     t = answers if questions is None else answers[answers.question.isin(questions)]
     t = t.copy()
     t["pair"] = [f"{label(c)} vs {label(r)}" for c, r in zip(t.candidate, t.reference)]
-    t["what"] = [f"{c} at equal {a}" for c, a in zip(t.criterion, t.axis)]
+    t["what"] = [f"{c} at {a}" for c, a in zip(t.criterion, t.axis)]
     t["range"] = [f"{lo * (1e3 if a != 'HPA' else 1):.3g}-{hi * (1e3 if a != 'HPA' else 1):.3g}" + (" mm" if a != "HPA" else " g")
                   if np.isfinite(lo) else "–" for lo, hi, a in zip(t.range_lo, t.range_hi, t.axis)]
-    t["test_words"] = [f"{TEST_WORDS[x]}, {sig(v, 2)} %" for x, v in zip(t.test, t.threshold_pct)]
+    t["test_words"] = [f"{TEST_WORDS[x]} {sig(v, 2)} %" for x, v in zip(t.test, t.threshold_pct)]
     t["share"] = t.holds_share.map(share_text)
     t["weights"] = t.holds_at_weights.map({True: "holds", False: "fails"})
-    columns = (Column("pair", "candidate vs reference", width="2.4cm"), Column("what", "gain in", width="1.3cm"),
+    columns = (Column("pair", "candidate vs reference", width="3.1cm"), Column("what", "gain in", width="1.2cm"),
                Column("gain_min_pct", "least", "+.1f"), Column("gain_median_pct", "median", "+.1f"),
-               Column("gain_max_pct", "most", "+.1f"), Column("range", "over", width="1.6cm"),
+               Column("gain_max_pct", "most", "+.1f"), Column("range", "over", width="2.0cm"),
                Column("gain_at_point_pct", "at point", "+.1f"), Column("gain_points_pct", "Table 6", "+.1f"),
-               Column("test_words", "test", width="1.5cm"), Column("share", "holds on", numeric=True),
+               Column("test_words", "test", width="1.9cm"), Column("share", "holds on", numeric=True),
                Column("weights", "Table 6", numeric=False))
     return Table(t, columns, size=size)
 
@@ -119,7 +119,7 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
         "snapshot": snapshot["text"] if snapshot else "",
         "designs": f"{len(pareto):,}", "systems": int(pareto.system.nunique()),
         "passive_rtd": sig(1e3 * points.loc["passive", "RTD"], 3), "passive_rsd": sig(1e3 * points.loc["passive", "RSD"], 3),
-        "ride": Table(pd.DataFrame(ride), (Column("pair", "fully active vs slow-active", width="3.4cm"),
+        "ride": Table(pd.DataFrame(ride), (Column("pair", "fully active vs slow-active", width="3.8cm"),
                                            Column("rtd", "SA's RTD, mm", ".3g"), pct_col("hpa", "HPA there"), pct_col("wk", "WK there"),
                                            Column("along", "HPA along", numeric=True), Column("wk_along", "WK along", numeric=True),
                                            pct_col("points", "Table 6"), Column("comparable", "comparable on", numeric=True)),
