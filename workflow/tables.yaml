@@ -142,7 +142,7 @@ tables:
       holds_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the test holds"}
       holds_at_weights: {type: boolean, unit: "-", description: "whether the test holds between the Table 6 point designs"}
   iso2631_wk.csv:
-    description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; Annex A, Table A.2: `data/standards/iso2631_wk.yaml`) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
+    description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; its Annex A: `data/standards/iso2631_wk.yaml`) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
     columns:
       frequency_hz: {type: number, unit: Hz, description: "nominal one-third-octave centre frequency (IEC 61260 preferred number, as Table 3 lists it)"}
       weight: {type: number, unit: "-", description: "|Wk(j 2 pi f)|, the weighting factor of Table 3"}

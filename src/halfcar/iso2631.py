@@ -2,8 +2,8 @@
 
 Beyond the paper. The paper perceives the driver's acceleration through the filter of Muller et al. (1979,
 eq 58, the HPA); ISO 2631-1:1997 weights vertical seat acceleration with Wk, defined in its Annex A as a
-product of rational factors in ``p = j omega`` (the parameters, Table A.2, typed into
-``data/standards/iso2631_wk.yaml`` with their source):
+product of rational factors in ``p = j omega`` (the parameters of its table of the principal weightings, typed
+into ``data/standards/iso2631_wk.yaml`` with their source):
 
     Wk(p) = Hh(p) Hl(p) Ht(p) Hs(p)
     Hh = 1 / (1 + sqrt(2) w1 / p + (w1 / p)^2)                    band limiting, high pass at f1 (Butterworth)
