@@ -150,7 +150,7 @@ def smoke_study(tmp_path_factory):
 @pytest.mark.workflow
 def test_the_smoke_study_runs_quickly_and_writes_its_outputs(smoke_study):
     out, seconds = smoke_study
-    assert seconds < 30, f"the smoke weights study took {seconds:.1f} s"  # measured about 10 s on 2 cores
+    assert seconds < 30, f"the smoke weights study took {seconds:.1f} s"  # measured 7.3 s on 2 cores (Snakemake's start included)
     for name in ("pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "fronts.png", "fronts.pdf", "report.md",
                  "provenance.json"):
         assert (out / name).stat().st_size > 0, name

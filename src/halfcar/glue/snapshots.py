@@ -8,7 +8,7 @@ copied into the repository, where the report quotes it. So that a quoted snapsho
 * :func:`status` compares the input files a snapshot's provenance recorded (path and SHA-256) with today's
   files: a snapshot whose inputs changed is *stale*, and the report says so.
 
-``python -m halfcar.glue.snapshots NAME`` is :func:`make` (``make study``, ``make diagnosis``).
+``python -m halfcar.glue.snapshots NAME`` is :func:`make` (``make study``, ``make diagnosis``, ``make fronts``).
 """
 
 from __future__ import annotations
