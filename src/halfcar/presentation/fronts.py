@@ -131,6 +131,8 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
                           size="scriptsize"),
         "fa_better_at_point": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_at_point_pct > 0).sum()),
         "fa_better_points": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_points_pct > 0).sum()),
+        "fa_median": _span(q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_median_pct.min(),
+                           q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_median_pct.max()).replace(" to ", " % to ") + " %",
         "pairs": len(ride),
         "comparable_tol": sig(comp.threshold_pct.iloc[0], 2) if len(comp) else "",
         "comparable_weights": f"{int(comp.groupby(['candidate', 'reference']).holds_at_weights.all().sum())} of "
