@@ -11,7 +11,8 @@
 #             order), or all; none by default. Colours and line styles: src/halfcar/presentation/styles.yaml
 #   params    passed to the function; "{speed}" etc. in a title take the run settings
 #   section   where the report shows it
-#   runs      optional: named draws it in named runs only (report/runs/<run>/), all (the default) in every run
+#   runs      optional: named draws it in named runs only (report/runs/<run>/), paper in the paper run only (when
+#             the tracked snapshots it reads are there), all (the default) in every run
 
 - id: fig_passive_psd
   file: fig_passive_psd
@@ -102,3 +103,11 @@
   section: beyond
   systems: all
   params: {title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}
+- id: fronts
+  file: fig_fronts
+  function: fronts
+  inputs: [pareto, pareto_points]
+  section: fair
+  runs: paper
+  systems: all
+  params: {title: "The fair comparison: trade-off fronts of the weights study, {speed:g} m/s, exact-delay road"}

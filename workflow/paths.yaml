@@ -63,6 +63,13 @@ monte_carlo: "{tables}/monte_carlo_v{v}.csv"
 monte_carlo_replicates: "{tables}/monte_carlo_replicates_v{v}.csv"
 monte_carlo_coverage: "{tables}/monte_carlo_coverage_v{v}.csv"
 actuator_mc: "{tables}/actuator_monte_carlo_v{v}.csv"
+# rule iso2631_wk
+iso2631_wk: "{tables}/iso2631_wk.csv"
+# rule fair_comparison (the paper run, from the weights study's snapshot)
+pareto: "{tables}/pareto_v{v}.csv"
+pareto_points: "{tables}/pareto_points_v{v}.csv"
+pareto_convergence: "{tables}/pareto_convergence_v{v}.csv"
+fair_comparison: "{tables}/fair_comparison_v{v}.csv"
 # rule figure: one PNG and one PDF per row of workflow/figures.yaml
 figure_png: "{figures}/{name}.png"
 figure_pdf: "{figures}/{name}.pdf"
@@ -72,9 +79,10 @@ report_tex: "{report}/report.tex"
 report_pdf: "{report}/report.pdf"
 provenance: "{report}/provenance.json"
 datapackage: "{tables}/datapackage.json"
-# rules study_chunk, study_<name>: a study's chunks, and the folder of its results (its files are named there)
+# rules study_chunk, fronts_chunk, study_<name>: a study's chunks, and the folder of its results (its files are named there)
 study_folder: "report/studies/{study}"
 study_verdicts: "{derived}/studies/{study}/chunk_{chunk}_verdicts.csv"
+study_designs: "{derived}/studies/{study}/chunk_{chunk}_designs.csv"
 study_cars: "{derived}/studies/{study}/chunk_{chunk}_cars.csv"
 # every rule's log
 logs: "{derived}/logs"

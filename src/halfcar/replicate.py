@@ -15,7 +15,7 @@ from typing import Mapping, Sequence
 import pandas as pd
 
 from .case import Case, OperatingPoint, RunSettings
-from .criteria import CRITERIA
+from .criteria import METRICS
 from .evaluation import designs_for, evaluate, nominal_results, preview_sweep, rms_row, speed_sweep
 from .models import passive
 from .moments import actuator_cost_table
@@ -126,7 +126,7 @@ def exact_preview_table(systems: Mapping[str, System], designs: Mapping[str, Des
         for tp in dict.fromkeys((0.0, s.look_ahead_time(preview_time))):
             res = evaluate(s, point, tp, EXACT_PREVIEW_MODES, designs[s.id])
             for mode in EXACT_PREVIEW_MODES:
-                rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive_rms.loc[mode, c] for c in CRITERIA}))
+                rows.append(rms_row(s, mode, tp, res[mode].rms, {c: passive_rms.loc[mode, c] for c in METRICS}))
     return pd.DataFrame(rows)
 
 

@@ -27,9 +27,10 @@ SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not
 # The code each wing runs, as rule inputs: editing the science reruns the computations,
 # editing the plotting reruns only the figures.
 LIB = "src/halfcar"
-# The ISO 8608 road classes are the science's reference data (halfcar.params.load_road reads them).
+# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.params.load_road,
+# halfcar.iso2631 read them).
 SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json")
-                      + ["data/standards/iso8608.yaml"])
+                      + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
 # (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
 GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/cli.py"))
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
@@ -46,7 +47,7 @@ REPORT_TABLES = {key: PLAN.path(key) for key in (
     "table4", "table4_compare", "shapes", "table5", "table5_compare", "cross_check", "rms", "design_checks",
     "exact_preview", "bump_peaks", "bump_integrator", "rho_search", "calibration_check", "claims", "ambiguities",
     "hpa_readings", "pade_order", "actuator_cost", "monte_carlo", "monte_carlo_replicates", "monte_carlo_coverage",
-    "actuator_mc")}
+    "actuator_mc", "iso2631_wk")}
 # The paper replication's settings and data files (workflow/config.yaml as written), which a named run compares with.
 PAPER_CONFIG = read_yaml_document("workflow/config.yaml", "config")
 if config["run"] != PAPER_RUN:  # a named run's report may show what its road is (rule road)
@@ -61,3 +62,8 @@ if not HAVE_PDFLATEX:
 GIT = git_state(workflow.basedir)
 # The pipeline's software for --software-deployment-method conda (pinned like requirements.lock).
 CONDA_ENV = "../envs/halfcar.yaml"
+# The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into
+# its tables (rule fair_comparison) and answers the fair comparison from them; without the snapshot there is none.
+FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "fair_comparison")
+                 } if PLAN.has_fronts else {}
+REPORT_TABLES.update(FRONTS_TABLES)

@@ -25,11 +25,16 @@ FIGURES_FILE = "workflow/figures.yaml"
 LAYOUT_FIELDS = ("tables", "figures", "report", "derived")
 WILDCARDS = ("system", "study", "chunk", "name")
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
-# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are);
+# Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are); paper in the
+# paper run only, and only when the tracked snapshots its inputs read are in the checkout (SNAPSHOT_KEYS);
 # systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order.
 FIGURE_OPTIONAL = ("runs", "systems")
-FIGURE_RUNS = ("all", "named")
-SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond")
+FIGURE_RUNS = ("all", "named", "paper")
+SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
+# Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
+# the weights study's fronts (make fronts).
+FRONTS_SNAPSHOT = "report/snapshots/study_fronts"
+SNAPSHOT_KEYS = {"pareto": "pareto_v{v}.csv", "pareto_points": "points_v{v}.csv"}
 
 
 @dataclass(frozen=True)
@@ -102,7 +107,10 @@ class Plan:
         self.paths = load_paths(paths_path)
         self.systems: dict[str, System] = load_systems()
         named = config["run"] != PAPER_RUN
-        self.figures = [f for f in load_figures(figures_path, self.paths, self.systems) if f.runs == "all" or named]
+        self.has_fronts = not named and all(Path(self.snapshot_file(k)).is_file() for k in SNAPSHOT_KEYS)
+        self.figures = [f for f in load_figures(figures_path, self.paths, self.systems)
+                        if f.runs == "all" or (f.runs == "named" and named)
+                        or (f.runs == "paper" and not named and (self.has_fronts or not set(f.inputs) & set(SNAPSHOT_KEYS)))]
         # the systems the claims read from the sweeps and the bump runs, whatever the figures show
         claimed = swept_systems(read_yaml_document(config["claims"], "claims"))
         speed, preview, bump = list(claimed["speed"]), list(claimed["preview"]), list(claimed["bump"])
@@ -135,6 +143,10 @@ class Plan:
         if "{system}" not in self.paths[key]:
             return [self.path(key)]
         return [self.path(key, system=s) for s in self.members(key) if systems is None or s in systems]
+
+    def snapshot_file(self, key: str) -> str:
+        """The tracked snapshot file a snapshot table key is copied from (:data:`SNAPSHOT_KEYS`)."""
+        return f"{FRONTS_SNAPSHOT}/{SNAPSHOT_KEYS[key].format(v=self.v)}"
 
     def figure_paths(self, f: Figure) -> tuple[str, str]:
         return self.path("figure_png", name=f.file), self.path("figure_pdf", name=f.file)
