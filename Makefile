@@ -60,10 +60,10 @@ test: $(STAMP) ## run the test suite
 	$(BIN)/python -m pytest -q
 
 repro: $(STAMP) ## two clean builds: byte-identical outputs, and the tables against the golden values
-	$(BIN)/python tests/repro.py
+	$(BIN)/python tests/support/repro.py
 
 bench: $(STAMP) ## benchmarks (engine, sweeps, pipeline, study throughput), written under data/derived/benchmarks/
-	$(BIN)/python tests/bench.py
+	$(BIN)/python tests/support/bench.py
 
 bench-snapshot: ## copy the last `make bench` into report/benchmarks/ (tracked: commit it to update the report's numbers)
 	@test -n "$$(ls data/derived/benchmarks/*.json 2>/dev/null)" || { echo "halfcar: run make bench first" >&2; exit 1; }
@@ -87,7 +87,7 @@ $(SLURM_VENV)/.installed: requirements.lock workflow/profiles/slurm/requirements
 	@touch $@
 
 test-slurm: $(STAMP) $(SLURM_VENV)/.installed ## run the smoke study and one figure through SLURM; byte-identical to a local run
-	$(BIN)/python tests/slurm_check.py --slurm-python $(SLURM_VENV)/bin/python
+	$(BIN)/python tests/support/slurm_check.py --slurm-python $(SLURM_VENV)/bin/python
 
 lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yaml from pyproject.toml
 	rm -rf /tmp/halfcar-lock && $(PYTHON) -m venv /tmp/halfcar-lock

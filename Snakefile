@@ -29,7 +29,7 @@ report: "workflow/report/workflow.rst"
 
 
 from halfcar.glue.settings import check_run_settings
-from halfcar.params import InputError
+from halfcar.model.params import InputError
 
 # Bad input (a data file, the config, the systems or figure table, a study file) ends in one message and exit
 # status 1, before any job: Snakemake would print the message with the traceback of the parse.

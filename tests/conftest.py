@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from halfcar.case import Case, frequency_grid
-from halfcar.params import load_bump, load_road, load_vehicle, load_weights
-from halfcar.systems import load_systems
-from project import ROOT, copy_project, snakemake  # noqa: F401  (re-exported for the tests)
+from halfcar.model.case import Case, frequency_grid
+from halfcar.model.params import load_bump, load_road, load_vehicle, load_weights
+from halfcar.model.systems import load_systems
+from support.project import ROOT, copy_project, snakemake  # noqa: F401  (re-exported for the tests)
 
 DATA = ROOT / "data" / "paper"
 

@@ -1,5 +1,5 @@
 # Relative tolerances of the golden values (pytest-regressions default_tolerance),
-# shared by tests/test_golden.py and `make repro` (tests/repro.py).
+# shared by tests/test_golden.py and `make repro` (tests/support/repro.py).
 # The numbers are deterministic on one machine to ~1e-13; these bands allow a
 # different BLAS or CPU while catching any change of model, weights or grid.
 table4_passive_modes: {rtol: 1.0e-9, atol: 1.0e-12}

@@ -51,10 +51,10 @@ def imported(module: str, path: Path) -> set[str]:
                 base = base[: len(base) - node.level + 1]
                 name = ".".join(base + ([node.module] if node.module else []))
                 out.add(name)
-                if not node.module:
-                    out |= {f"{name}.{a.name}" for a in node.names}
+                out |= {f"{name}.{a.name}" for a in node.names if not node.module or f"{name}.{a.name}" in MODULES}
             else:
                 out.add(node.module)
+                out |= {f"{node.module}.{a.name}" for a in node.names if f"{node.module}.{a.name}" in MODULES}
     return out
 
 
@@ -78,16 +78,20 @@ def test_science_does_not_plot_or_run_the_workflow(module):
 
 def test_the_test_sees_a_violation(tmp_path):
     """The checker is not vacuous: a science module importing the evidence is caught."""
-    bad = tmp_path / "halfcar" / "models.py"
-    bad.parent.mkdir()
-    bad.write_text("from .evidence.claims import check_claims\n")
-    targets = imported("halfcar.models", bad)
+    bad = tmp_path / "halfcar" / "model" / "models.py"
+    bad.parent.mkdir(parents=True)
+    bad.write_text("from ..evidence.claims import check_claims\nfrom ..control import synthesis\n")
+    targets = imported("halfcar.model.models", bad)
     assert "halfcar.evidence.claims" in targets and wing_of("halfcar.evidence.claims") not in ALLOWED["science"]
+    assert "halfcar.control.synthesis" in targets and layer_of("halfcar.control.synthesis") not in LAYERS["model"]
 
 
-def test_benchmark_driver_is_not_in_the_package():
-    assert not (PACKAGE / "bench.py").exists()
-    assert (PACKAGE.parents[1] / "tests" / "bench.py").exists()
+def test_test_helpers_live_in_tests_support():
+    """The benchmark driver is not in the package, and no helper sits among the tests: every tests/*.py but the
+    conftest is a test module."""
+    tests = PACKAGE.parents[1] / "tests"
+    assert not (PACKAGE / "bench.py").exists() and (tests / "support" / "bench.py").exists()
+    assert {p.name for p in tests.glob("*.py") if not p.name.startswith("test_")} == {"conftest.py"}
 
 
 def test_nothing_imports_the_entry_point():
@@ -97,16 +101,17 @@ def test_nothing_imports_the_entry_point():
 
 
 def test_the_eom_route_shares_no_model_assembly_with_the_psd_chain():
-    """halfcar.eom writes the equations of motion itself: it imports none of the modules that assemble the PSD
+    """halfcar.analysis.eom writes the equations of motion itself: it imports none of the modules that assemble the PSD
     chain's closed loop (design objects and parameters come in as values)."""
-    assembly = {"halfcar.linear", "halfcar.models", "halfcar.augment", "halfcar.engine", "halfcar.psd"}
-    assert not imported("halfcar.eom", MODULES["halfcar.eom"]) & assembly
+    assembly = {"halfcar.model.linear", "halfcar.model.models", "halfcar.control.augment", "halfcar.analysis.engine",
+                "halfcar.analysis.psd"}
+    assert not imported("halfcar.analysis.eom", MODULES["halfcar.analysis.eom"]) & assembly
 
 
 # The modules that design controllers or assemble closed loops: the glue calls the science's entry points
-# (halfcar.evaluation, halfcar.replicate's job tables through the scripts) and never these.
-SYNTHESIS = {"halfcar.synthesis", "halfcar.augment", "halfcar.engine", "halfcar.psd", "halfcar.covariance", "halfcar.moments",
-             "halfcar.eom", "halfcar.simulate", "halfcar.montecarlo", "halfcar.wheelbase", "halfcar.preflight"}
+# (halfcar.analysis.evaluation, halfcar.analysis.replicate's job tables through the scripts) and never these.
+SYNTHESIS = {m for m in MODULES if m.startswith("halfcar.control")} | {
+    f"halfcar.analysis.{m}" for m in ("engine", "psd", "covariance", "moments", "eom", "simulate", "montecarlo", "wheelbase")}
 SCRIPTS = sorted((PACKAGE.parents[1] / "workflow" / "scripts").glob("*.py"))
 SCRIPT_LINES = 30
 
@@ -117,7 +122,36 @@ def test_the_glue_imports_no_synthesis(module):
 
 
 def test_the_synthesis_list_names_real_modules():
-    assert SYNTHESIS <= set(MODULES)
+    assert SYNTHESIS <= set(MODULES) and "halfcar.control.synthesis" in SYNTHESIS
+
+
+# The science's own layers: the car and its road, then control synthesis, then the evaluation.
+LAYERS = {"model": {"model"}, "control": {"model", "control"}, "analysis": {"model", "control", "analysis"}}
+
+
+def layer_of(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 2 and parts[1] in LAYERS else None
+
+
+def test_the_science_is_grouped_in_its_layers():
+    """No science module sits at the top of the package but the package's own entry points."""
+    loose = {m for m in MODULES if wing_of(m) == "science" and layer_of(m) is None}
+    assert loose == {"halfcar", "halfcar.__main__", "halfcar.model", "halfcar.control", "halfcar.analysis"}, loose
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if layer_of(m)))
+def test_the_science_layers_import_downwards(module):
+    for target in imported(module, MODULES[module]):
+        layer = layer_of(target)
+        if layer is not None:
+            assert layer in LAYERS[layer_of(module)], f"{module} ({layer_of(module)}) imports {target} ({layer})"
+
+
+@pytest.mark.parametrize("package", sorted(LAYERS))
+def test_each_layer_says_what_belongs_there(package):
+    doc = ast.get_docstring(ast.parse((PACKAGE / package / "__init__.py").read_text()))
+    assert doc and len(doc) > 200, package
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)
@@ -133,11 +167,11 @@ def test_scripts_only_adapt(script):
 
 
 def test_the_speed_is_checked_where_a_case_meets_it():
-    """halfcar.case.Case.at is the one caller of check_speed: every layer below takes the operating point."""
+    """halfcar.model.case.Case.at is the one caller of check_speed: every layer below takes the operating point."""
     callers = set()
     for module, path in MODULES.items():
         tree = ast.parse(path.read_text())
         if any(isinstance(n, ast.Call) and getattr(n.func, "id", getattr(n.func, "attr", None)) == "check_speed"
                for n in ast.walk(tree)):
             callers.add(module)
-    assert callers == {"halfcar.case"}, callers
+    assert callers == {"halfcar.model.case"}, callers

@@ -22,19 +22,19 @@ import numpy as np
 import pytest
 import yaml
 
-from halfcar.case import Case as StudyCase, frequency_grid
-from halfcar.engine import ClosedLoop, SpectrumError
-from halfcar.evaluation import road_mode
+from halfcar.model.case import Case as StudyCase, frequency_grid
+from halfcar.analysis.engine import ClosedLoop, SpectrumError
+from halfcar.analysis.evaluation import road_mode
 from halfcar.glue import io
 from halfcar.glue.settings import DATA_FILE_KEYS, check_run_settings
-from halfcar.montecarlo import MonteCarloSettings
-from halfcar.params import InputError, Road, Vehicle, Weights, check_speed
-from halfcar.psd import spectra
-from halfcar.readings import Readings
-from halfcar.road import EXACT, INDEPENDENT, pade_road
-from halfcar.simulate import StepError, bump_response, check_step
-from halfcar.synthesis import SynthesisError, design, lqr
-from halfcar.systems import parse_table
+from halfcar.analysis.montecarlo import MonteCarloSettings
+from halfcar.model.params import InputError, Road, Vehicle, Weights, check_speed
+from halfcar.analysis.psd import spectra
+from halfcar.model.readings import Readings
+from halfcar.model.road import EXACT, INDEPENDENT, pade_road
+from halfcar.analysis.simulate import StepError, bump_response, check_step
+from halfcar.control.synthesis import SynthesisError, design, lqr
+from halfcar.model.systems import parse_table
 from halfcar.presentation.styles import UNSTYLED, Style, parse_styles, style
 
 from conftest import DATA, ROOT, copy_project, snakemake
@@ -135,7 +135,7 @@ DATA_CASES = [
 ]
 
 # Bad Monte Carlo settings: (what, the changed settings, the key named, a phrase of what is allowed); the start-up
-# check and halfcar.montecarlo.MonteCarloSettings refuse each with the same key, value and phrase.
+# check and halfcar.analysis.montecarlo.MonteCarloSettings refuse each with the same key, value and phrase.
 MONTE_CARLO_CASES = [
     ("non-positive record length", {"record_s": 0.0}, "record_s", "> 0"),
     ("record too short for the band's lower edge", {"record_s": 5.0}, "record_s", "1 / band_hz[0]"),
@@ -283,7 +283,7 @@ def test_numbers_given_as_text_on_the_command_line_are_numbers():
 
 
 def _case():
-    from halfcar.params import load_road, load_vehicle, load_weights
+    from halfcar.model.params import load_road, load_vehicle, load_weights
 
     return StudyCase(load_vehicle(DATA / "vehicle.yaml"), load_road(DATA / "road.yaml"), load_weights(DATA / "weights.yaml"))
 
@@ -301,7 +301,7 @@ def _spectra(speed, preview_time=0.0):
 
 
 def _bump(speed):
-    from halfcar.params import load_bump
+    from halfcar.model.params import load_bump
 
     return lambda: bump_response(_case().at(speed), load_bump(DATA / "bump.yaml"), 3.0)
 
@@ -416,7 +416,7 @@ def test_weights_with_no_riccati_solution_stop_at_the_preflight(scratch):
 
 # --- the systems table --------------------------------------------------------------------------------
 
-SYSTEM_ROWS = yaml.safe_load((ROOT / "src/halfcar/systems.yaml").read_text())
+SYSTEM_ROWS = yaml.safe_load((ROOT / "src/halfcar/model/systems.yaml").read_text())
 
 
 @pytest.mark.parametrize("change,key,value", [
@@ -460,7 +460,7 @@ def test_a_system_without_a_style_is_drawn_grey_and_dashed():
 @pytest.mark.workflow
 def test_a_bad_systems_row_stops_the_pipeline(tmp_path):
     project = copy_project(tmp_path / "systems")
-    table = project / "src/halfcar/systems.yaml"
+    table = project / "src/halfcar/model/systems.yaml"
     table.write_text(table.read_text().replace("plant: fully_active, wheelbase: exact, look_ahead: true",
                                                "plant: fully_active, wheelbase: delayed, look_ahead: true", 1))
     proc = snakemake(project, "-c1", "-n", check=False)
@@ -519,7 +519,7 @@ def test_ill_conditioned_eigenbasis_falls_back_to_solves():
 
 
 def test_solve_route_agrees_with_the_eigen_route(case, monkeypatch):
-    import halfcar.engine as engine
+    import halfcar.analysis.engine as engine
 
     d = design("fa_ic_crx_la", case.at(20.0))
     eig = spectra(case.at(20.0), EXACT, d, 0.2, method="eig")

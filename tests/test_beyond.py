@@ -4,22 +4,22 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from halfcar import eom
-from halfcar import montecarlo as mc
-from halfcar.augment import truth_model
-from halfcar.criteria import CRITERIA, scale
-from halfcar.engine import ClosedLoop
-from halfcar.evaluation import evaluate
-from halfcar.intervals import t_interval, wilson_interval
-from halfcar.moments import actuator_cost, lq_cost, spectral_actuator_cost
-from halfcar.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_table, halfwidth, replicate_seed, run_route,
+from halfcar.analysis import eom
+from halfcar.analysis import montecarlo as mc
+from halfcar.control.augment import truth_model
+from halfcar.model.criteria import CRITERIA, scale
+from halfcar.analysis.engine import ClosedLoop
+from halfcar.analysis.evaluation import evaluate
+from halfcar.analysis.intervals import t_interval, wilson_interval
+from halfcar.analysis.moments import actuator_cost, lq_cost, spectral_actuator_cost
+from halfcar.analysis.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_table, halfwidth, replicate_seed, run_route,
                                 seed_label)
-from halfcar.psd import system_loop
-from halfcar.case import frequency_grid
-from halfcar.readings import Readings
-from halfcar.road import EXACT
-from halfcar.synthesis import design
-from halfcar.wheelbase import pade_order_table
+from halfcar.analysis.psd import system_loop
+from halfcar.model.case import frequency_grid
+from halfcar.model.readings import Readings
+from halfcar.model.road import EXACT
+from halfcar.control.synthesis import design
+from halfcar.analysis.wheelbase import pade_order_table
 
 SPEED = 20.0
 
@@ -81,11 +81,11 @@ def test_the_actuators_power_ratio_by_a_second_route(case, designs):
 
 def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs):
     """The replication's finding, reversed by the exact delay: FA+IC+Cr+LA loses RTD on the exact road, Crx+LA does
-    not. Both RMS against the hand-typed implementation (tests/independent.py: its exact-preview law, and its Padé
+    not. Both RMS against the hand-typed implementation (tests/support/independent.py: its exact-preview law, and its Padé
     design on the exact road), so the finding rests on two codes."""
     from dataclasses import asdict
 
-    import independent as ind
+    from support import independent as ind
     from support import handmade
 
     cr = evaluate("fa_ic_cr_la", case.at(SPEED), 0.2, ("exact",), designs["fa_ic_cr_la"])["exact"].rms

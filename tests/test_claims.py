@@ -9,19 +9,19 @@ import pytest
 import yaml
 
 from conftest import DATA, snakemake
-from halfcar.case import Case
+from halfcar.model.case import Case
 from halfcar.evidence.calibration import best
 from halfcar.evidence.diagnosis import slow_active_claims
 from halfcar.evidence.robustness import evaluate_car
-from halfcar.params import load_bump
-from halfcar.case import RunSettings
+from halfcar.model.params import load_bump
+from halfcar.model.case import RunSettings
 from support import ledger_check
 from halfcar.evidence.claims import CHECKERS, CLAIM_COLUMNS, Tables, check_claims, verdict_counts
 from halfcar.evidence.claims_file import KINDS, check_document
 from halfcar.evidence.claims import frequency_range_case
 from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED, combine, combine_earlier, judge_cases, judge_value, load_rules
-from halfcar.params import InputError
-from halfcar.systems import load_systems
+from halfcar.model.params import InputError
+from halfcar.model.systems import load_systems
 
 DOCUMENT = yaml.safe_load((DATA / "claims.yaml").read_text())
 RULES = load_rules(DATA / "wording_rules.yaml")
@@ -280,8 +280,8 @@ def test_a_new_reported_metric_changes_no_claim_s_evidence(built_project, case, 
     """The claims read the paper's five criteria only: with one more reported metric (the body heave acceleration
     a_heave, m/s^2) in every table the ledger reads (the RMS table, the PSDs, the speed and preview sweeps, recomputed
     through the library and written as the pipeline writes them), the ledger is the pipeline's, row by row."""
-    from halfcar.criteria import CRITERIA, METRICS
-    from halfcar.evaluation import nominal_results, preview_sweep, speed_sweep
+    from halfcar.model.criteria import CRITERIA, METRICS
+    from halfcar.analysis.evaluation import nominal_results, preview_sweep, speed_sweep
     from halfcar.glue.dag import Plan
     from halfcar.glue.io import write_csv
 

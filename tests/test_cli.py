@@ -11,10 +11,10 @@ import pytest
 from click.testing import CliRunner
 
 from conftest import DATA, ROOT, copy_project
-from halfcar.criteria import CRITERIA
+from halfcar.model.criteria import CRITERIA
 from halfcar.glue.cli import cli, guess_kind, run_command
-from halfcar.systems import load_systems
-from project import ENV
+from halfcar.model.systems import load_systems
+from support.project import ENV
 
 
 def invoke(*args: str):

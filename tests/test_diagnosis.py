@@ -11,7 +11,7 @@ from conftest import DATA, ROOT, snakemake
 from halfcar.evidence.diagnosis import (BASE, EXPLAINED, UNEXPLAINED, Alternative, alternatives, apply, diagnose,
                                         joint_rho_r, matched_to_ledger, variant_name, variant_record, variants)
 from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED
-from halfcar.params import InputError
+from halfcar.model.params import InputError
 
 CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
 REGISTER = yaml.safe_load((DATA / "ambiguities.yaml").read_text())
@@ -73,7 +73,7 @@ def test_variants_are_singles_and_pairs_of_two_entries():
     alts = [A1, Alternative("A1", "weights.slow_active.rhoR", 3.0), A3]
     v = variants(alts)
     assert v[0] == () and len(v) == 1 + 3 + 2  # no pair of two rho_R values
-    case = apply(pytest.importorskip("halfcar.case").Case.from_files(DATA / "vehicle.yaml", DATA / "road.yaml", DATA / "weights.yaml"),
+    case = apply(pytest.importorskip("halfcar.model.case").Case.from_files(DATA / "vehicle.yaml", DATA / "road.yaml", DATA / "weights.yaml"),
                  (A1, A3))
     assert case.weights["slow_active"].rhoR == 1.0 and case.readings.weighted_acceleration == "a_d"
 

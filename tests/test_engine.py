@@ -1,12 +1,12 @@
-"""The frequency engine (halfcar.engine.ClosedLoop.response) and the closed loop it is given.
+"""The frequency engine (halfcar.analysis.engine.ClosedLoop.response) and the closed loop it is given.
 
 What each check covers:
 
 * ``test_engine_matches_the_hand_assembled_loop``: the closed-loop assembly
-  (``halfcar.psd.system_loop`` / ``halfcar.engine.closed_loop``: truth model,
+  (``halfcar.analysis.psd.system_loop`` / ``halfcar.analysis.engine.closed_loop``: truth model,
   ``A - B K1``, output rows, preview kernel, ``H = P D_c``, ``G = B K2``,
   ``C_r``, windows) and the engine together, against the loop rebuilt from
-  ``tests/independent.py``'s hand-typed models with only the design's ``K1``
+  ``tests/support/independent.py``'s hand-typed models with only the design's ``K1``
   and ``P`` taken over by state name (``engine_reference.handmade_response``),
   for every system of both plant families and every preview kind, outputs
   including the integrals and the inputs;
@@ -14,7 +14,7 @@ What each check covers:
   each other on the whole grid;
 * ``test_engine_matches_eq83_per_frequency`` and ``..._other_preview_times``:
   the engine against eq 83 evaluated literally at single frequencies (solve +
-  expm, the reference of the benchmark in tests/bench.py) on the package's own
+  expm, the reference of the benchmark in tests/support/bench.py) on the package's own
   loop matrices, so the frequency arithmetic only;
 * ``test_closed_form_preview_matches_quadrature``: the closed-form preview term
   against numerical quadrature of its integral;
@@ -29,10 +29,10 @@ import pytest
 import scipy.linalg as sla
 from scipy.integrate import simpson
 
-from engine_reference import control_response, handmade_response, max_relative_difference, naive_response
-from halfcar.psd import system_loop
-from halfcar.synthesis import design
-from halfcar.systems import load_systems
+from support.engine_reference import control_response, handmade_response, max_relative_difference, naive_response
+from halfcar.analysis.psd import system_loop
+from halfcar.control.synthesis import design
+from halfcar.model.systems import load_systems
 
 SPEED = 20.0
 PREVIEW_TIME = 0.2
@@ -41,7 +41,7 @@ QUADRATURE_TOLERANCE = 1e-8  # the quadrature's own error is far smaller
 SYSTEMS = load_systems()
 # Every system with a previewed channel: look-ahead, or the exact-delay wheelbase preview (listed, not derived from the code under test).
 PREVIEWING = ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la", "sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"]
-HAND_MADE = ["passive", "sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"] + PREVIEWING  # every system tests/independent.py models
+HAND_MADE = ["passive", "sa_ic", "sa_ic_cr", "fa_ic", "fa_ic_cr"] + PREVIEWING  # every system tests/support/independent.py models
 # Worst per-output disagreement with the hand-assembled loop (max over frequencies and channels of |Y - Y_hand|,
 # relative to the output's largest |Y_hand|), either engine route, on the 16 frequencies of the test: measured 3.9e-12
 # at the paper's car (sa_ic_crx; 6e-13 to 3e-12 for the others). Bound 2e-11, 5 times that. (Over 60 random cars,

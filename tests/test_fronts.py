@@ -11,14 +11,14 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_project, snakemake
-from halfcar.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
+from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
                             log_grid, on_front, questions)
 from halfcar.glue.fronts import PARETO_COLUMNS
 from halfcar.glue.studies import load_study
-from halfcar.moments import actuator_cost
-from halfcar.params import InputError
-from halfcar.synthesis import design
-from halfcar.systems import load_systems
+from halfcar.analysis.moments import actuator_cost
+from halfcar.model.params import InputError
+from halfcar.control.synthesis import design
+from halfcar.model.systems import load_systems
 
 CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
 SMOKE = yaml.safe_load((ROOT / "data/studies/fronts_smoke.yaml").read_text())

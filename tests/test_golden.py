@@ -11,14 +11,14 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from halfcar.criteria import CRITERIA
-from halfcar.evaluation import nominal_results
-from halfcar.models import passive
-from halfcar.psd import spectra
-from halfcar.road import EXACT
-from halfcar.simulate import bump_response, peak_table
-from halfcar.synthesis import design
-from halfcar.tables import table4, table5
+from halfcar.model.criteria import CRITERIA
+from halfcar.analysis.evaluation import nominal_results
+from halfcar.model.models import passive
+from halfcar.analysis.psd import spectra
+from halfcar.model.road import EXACT
+from halfcar.analysis.simulate import bump_response, peak_table
+from halfcar.control.synthesis import design
+from halfcar.analysis.tables import table4, table5
 
 TOLERANCES = yaml.safe_load((Path(__file__).parent / "golden_tolerances.yaml").read_text())
 SAMPLE_HZ = [0.1, 0.5, 1.0, 1.3, 2.0, 5.0, 10.0, 12.0, 20.0, 30.0]

@@ -1,4 +1,4 @@
-"""Cross-checks against an independent implementation (tests/independent.py: hand-typed from the paper's
+"""Cross-checks against an independent implementation (tests/support/independent.py: hand-typed from the paper's
 equations, importing nothing from halfcar), at 1e-6 relative on PSDs and RMS computed on the same grid."""
 
 from dataclasses import asdict
@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 import yaml
 
-import independent as ind
+from support import independent as ind
 from conftest import DATA
-from halfcar.criteria import CRITERIA
-from halfcar.modal import modes
-from halfcar.models import passive, slow_active
-from halfcar.psd import spectra
-from halfcar.road import EXACT
-from halfcar.synthesis import design
+from halfcar.model.criteria import CRITERIA
+from halfcar.model.modal import modes
+from halfcar.model.models import passive, slow_active
+from halfcar.analysis.psd import spectra
+from halfcar.model.road import EXACT
+from halfcar.control.synthesis import design
 
 SPEED, TP = 20.0, 0.2
 F_HZ = np.geomspace(0.1, 30.0, 2000)
@@ -118,7 +118,7 @@ def test_fully_active_design_agrees(vehicle, road, grid_case):
 def test_lq_cost_agrees(vehicle, road, case):
     """The performance index of eq 74 of SA+IC on the exact road: the package's covariance route against the
     hand-typed model's PSDs (the weighted signals and both inputs), integrated over a wide band."""
-    from halfcar.moments import lq_cost
+    from halfcar.analysis.moments import lq_cost
 
     A, B, D, rows, K1, P = _sa_ic(vehicle, road)
     wide = np.geomspace(1e-7, 1e5, 50000)  # the integral states p carry power down to very low frequencies

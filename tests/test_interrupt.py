@@ -23,8 +23,8 @@ from pathlib import Path
 import pytest
 
 from conftest import copy_project, snakemake
-from project import ENV as PROJECT_ENV
-from project import dry_run
+from support.project import ENV as PROJECT_ENV
+from support.project import dry_run
 
 ENV = {**os.environ, **PROJECT_ENV}
 COMPARED = ("report/tables/*.csv", "figures/*.png")

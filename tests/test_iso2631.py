@@ -10,12 +10,12 @@ import pytest
 import scipy.signal as ss
 import yaml
 
-import independent as ind
+from support import independent as ind
 from conftest import ROOT
-from halfcar.criteria import CRITERIA, METRICS
-from halfcar.iso2631 import third_octave_centres_hz, weight, weighting_table, wk
-from halfcar.psd import spectra
-from halfcar.road import EXACT
+from halfcar.model.criteria import CRITERIA, METRICS
+from halfcar.model.iso2631 import third_octave_centres_hz, weight, weighting_table, wk
+from halfcar.analysis.psd import spectra
+from halfcar.model.road import EXACT
 
 STANDARD = yaml.safe_load((ROOT / "data/standards/iso2631_wk.yaml").read_text())
 SPEED = 20.0
@@ -23,7 +23,7 @@ SPEED = 20.0
 
 def polynomial_wk():
     """Wk as one rational function in s, its numerator and denominator multiplied out from the factors of Annex A
-    (written here from the file's parameters, not through halfcar.iso2631), for scipy.signal.freqs."""
+    (written here from the file's parameters, not through halfcar.model.iso2631), for scipy.signal.freqs."""
     c = STANDARD
     w1, w2, w3, w4, w5, w6 = (2 * np.pi * c[f"f{k}_hz"] for k in (1, 2, 3, 4, 5, 6))
     r2 = np.sqrt(2.0)
@@ -71,7 +71,7 @@ def test_the_weighting_table_is_the_filter_at_the_nominal_centres():
 
 
 def test_wk_metric_against_an_independent_weighted_seat_acceleration(vehicle, road, case):
-    """WK of the passive car on the exact road: the hand-typed model's a_d PSD (tests/independent.py) times |Wk|^2 from
+    """WK of the passive car on the exact road: the hand-typed model's a_d PSD (tests/support/independent.py) times |Wk|^2 from
     the polynomials, Simpson in rad/s on the same grid, against halfcar's WK (measured 3e-15; tolerance 1e-9)."""
     p = asdict(vehicle)
     A, B, D, rows = ind.augmented(p, road.alpha, SPEED)

@@ -1,22 +1,22 @@
-"""The science behind each pipeline job (halfcar.replicate, halfcar.tables, halfcar.preflight), tested without the
+"""The science behind each pipeline job (halfcar.analysis.replicate, halfcar.analysis.tables, halfcar.control.preflight), tested without the
 pipeline: each job-level table against the routines it is made of, or against a physics invariant."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from halfcar.case import frequency_grid
-from halfcar.criteria import CRITERIA
-from halfcar.evaluation import designs_for, evaluate, nominal_results
-from halfcar.moments import actuator_cost, actuator_cost_table
-from halfcar.montecarlo import MonteCarloSettings
-from halfcar.params import InputError, read_yaml_document
-from halfcar.models import check_passive_stable
-from halfcar.preflight import check_designs, check_rho_r_candidates, preflight
-from halfcar.replicate import (bump_table, bump_tables, design_tables, exact_preview_table, monte_carlo_results,
+from halfcar.model.case import frequency_grid
+from halfcar.model.criteria import CRITERIA
+from halfcar.analysis.evaluation import designs_for, evaluate, nominal_results
+from halfcar.analysis.moments import actuator_cost, actuator_cost_table
+from halfcar.analysis.montecarlo import MonteCarloSettings
+from halfcar.model.params import InputError, read_yaml_document
+from halfcar.model.models import check_passive_stable
+from halfcar.control.preflight import check_designs, check_rho_r_candidates, preflight
+from halfcar.analysis.replicate import (bump_table, bump_tables, design_tables, exact_preview_table, monte_carlo_results,
                                nominal_tables)
-from halfcar.systems import find
-from halfcar.tables import passive_tables, table5
+from halfcar.model.systems import find
+from halfcar.analysis.tables import passive_tables, table5
 
 from conftest import DATA
 
@@ -99,7 +99,7 @@ def test_the_bump_job_is_its_routines(coarse, bump, systems):
 
 
 def _settings(speed, duration, tp):
-    from halfcar.case import RunSettings
+    from halfcar.model.case import RunSettings
 
     return RunSettings(20.0, 0.2, (20.0,), (0.2,), speed, tp, duration)
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from halfcar.augment import design_model
-from halfcar.linear import Lin, assemble
-from halfcar.models import fully_active, passive, slow_active
+from halfcar.control.augment import design_model
+from halfcar.model.linear import Lin, assemble
+from halfcar.model.models import fully_active, passive, slow_active
 
 
 def steady_state(model, inputs=None, road=(1.0, 1.0)):

@@ -8,14 +8,14 @@ actuator filter), and the invariants below must hold for every such car:
 * the Riccati solution of every design is symmetric positive semidefinite and
   its closed loop is stable;
 * the band RMS of every system in every evaluation mode agree with the
-  hand-typed models of ``tests/independent.py`` (their own LQR, preview vector
+  hand-typed models of ``tests/support/independent.py`` (their own LQR, preview vector
   and closed-loop PSD, through ``tests/support/handmade.py``) on the same car,
   speed, preview time and grid, to a measured tolerance; on the pipeline's grid
   the spectra guards, the convergence check included, pass;
 * on its own design model (the "paper" evaluation road of
-  :func:`halfcar.evaluation.road_mode`), look-ahead preview never increases
+  :func:`halfcar.analysis.evaluation.road_mode`), look-ahead preview never increases
   the cost ``J = E[x'Qx + u'Ru + 2x'Nu]`` the controller minimises. ``J``
-  comes from the exact covariance (:mod:`halfcar.covariance`); ``J(0)`` is
+  comes from the exact covariance (:mod:`halfcar.analysis.covariance`); ``J(0)`` is
   checked against its closed form ``W tr(D' P D)`` and ``J(t_p)`` against the
   closed form of LQ preview on the hand-typed design, itself checked at the
   paper's car against independent.py's wide-band PSD route, so that the
@@ -35,15 +35,15 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import DATA
-from halfcar.case import frequency_grid
-from halfcar.criteria import CRITERIA
-from halfcar.evaluation import evaluate, road_mode
-from halfcar.models import passive
-from halfcar.moments import lq_cost
-from halfcar.params import Vehicle
-from halfcar.road import INDEPENDENT
-from halfcar.synthesis import design
-import independent as ind
+from halfcar.model.case import frequency_grid
+from halfcar.model.criteria import CRITERIA
+from halfcar.analysis.evaluation import evaluate, road_mode
+from halfcar.model.models import passive
+from halfcar.analysis.moments import lq_cost
+from halfcar.model.params import Vehicle
+from halfcar.model.road import INDEPENDENT
+from halfcar.control.synthesis import design
+from support import independent as ind
 from support import handmade
 
 NOMINAL = yaml.safe_load((DATA / "vehicle.yaml").read_text())
@@ -84,7 +84,7 @@ def test_riccati_solution_is_symmetric_positive_semidefinite(case, car, speed, s
     assert np.linalg.eigvals(d.model.A - d.model.B @ d.K1).real.max() < 0
 
 
-# Every system the hand-typed models of tests/independent.py cover (the whole systems table at the default
+# Every system the hand-typed models of tests/support/independent.py cover (the whole systems table at the default
 # readings: Padé order 2, HPA weighted), listed here rather than read from the package.
 HAND_MADE = ["passive", "sa_ic", "sa_ic_la", "sa_ic_cr", "sa_ic_cr_la", "sa_ic_crx", "sa_ic_crx_la",
              "fa_ic", "fa_ic_la", "fa_ic_cr", "fa_ic_cr_la", "fa_ic_crx", "fa_ic_crx_la"]
@@ -101,7 +101,7 @@ RMS_TOLERANCE = 5e-11
 @settings(SETTINGS, max_examples=4)  # 4 per system, 52 in all: about 6 s
 @given(car=vehicles, speed=speeds, preview_time=st.floats(0.01, 0.5), mode=st.sampled_from(["paper", "pade", "exact"]))
 def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_time, sid, mode):
-    """Band RMS (0.1-30 Hz) of ``evaluate`` against tests/independent.py on the same car, speed and grid: the
+    """Band RMS (0.1-30 Hz) of ``evaluate`` against tests/support/independent.py on the same car, speed and grid: the
     hand-typed models, independent.py's LQR, its preview vector (expm per frequency) and closed-loop PSD on the
     road of the evaluation mode (tests/support/handmade.py). On the pipeline's grid the spectra guards, the
     convergence check included, must pass too."""
@@ -123,7 +123,7 @@ def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_ti
 # strategies, and over 300 corner cases (every factor 0.6 or 1.4, v = 5 or 30 m/s, t_p at the ends of its range):
 #   fa_ic_la, t_p <= 0.6 s: 6.7e-12 random, 2.8e-11 corners; bound 1e-10;
 #   sa_ic_la, t_p <= 0.2 s: 1.2e-8 random, 4.3e-7 corners; bound 2e-6.
-# The slow-active disagreement is the package's: halfcar.covariance carries the preview window with e^{-A_c' s}, whose
+# The slow-active disagreement is the package's: halfcar.analysis.covariance carries the preview window with e^{-A_c' s}, whose
 # rounding grows like e^{|lambda_min(A_c)| t_p} (about e^{32 t_p} at the paper's car). Past t_p = 0.2 s it grows fast
 # (6e-5 at 0.25 s on corner cars, J negative on some cars at 0.6 s), so the slow-active window stops at 0.2 s here and
 # test_slow_active_design_cost_over_a_long_window records the failure.
@@ -166,7 +166,7 @@ WIDE_TOLERANCE = 3e-8
 @pytest.mark.parametrize("sid", ["sa_ic_la", "fa_ic_la"])
 def test_design_cost_with_preview_agrees_with_the_wide_band_psd(case, sid):
     """J(t_p) of eq 74 with 0.2 s of preview: the package's covariance route, and the closed form used above, against
-    the frequency-domain route of tests/independent.py (closed_loop_psd of the weighted signals and both inputs with
+    the frequency-domain route of tests/support/independent.py (closed_loop_psd of the weighted signals and both inputs with
     the preview vector by expm per frequency, integrated by lq_cost over a wide band), on independent.py's design."""
     speed, tp = 20.0, 0.2
     d = design(sid, case.at(speed))

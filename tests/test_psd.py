@@ -4,18 +4,18 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from halfcar.case import frequency_grid
-from halfcar.criteria import CRITERIA, scale
-from halfcar.evaluation import evaluate, preview_sweep, road_mode
-from halfcar.moments import covariance_rms
-from halfcar.params import load_vehicle
-from halfcar.psd import spectra
-from halfcar.case import Case
-from halfcar.params import load_road, load_weights
-from halfcar.road import EXACT, INDEPENDENT, pade_road
-from halfcar.synthesis import design
-from halfcar.systems import load_systems
-from project import ROOT
+from halfcar.model.case import frequency_grid
+from halfcar.model.criteria import CRITERIA, scale
+from halfcar.analysis.evaluation import evaluate, preview_sweep, road_mode
+from halfcar.analysis.moments import covariance_rms
+from halfcar.model.params import load_vehicle
+from halfcar.analysis.psd import spectra
+from halfcar.model.case import Case
+from halfcar.model.params import load_road, load_weights
+from halfcar.model.road import EXACT, INDEPENDENT, pade_road
+from halfcar.control.synthesis import design
+from halfcar.model.systems import load_systems
+from support.project import ROOT
 
 WIDE = frequency_grid((1e-4, 1e5), 30000)
 
@@ -102,7 +102,7 @@ def test_evaluation_modes_pick_the_roads(systems):
 
 
 def test_bad_band_is_refused():
-    from halfcar.params import InputError
+    from halfcar.model.params import InputError
 
     with pytest.raises(InputError, match="band_hz"):
         frequency_grid((30.0, 0.1), 100)

@@ -47,7 +47,7 @@ import subprocess  # noqa: E402
 
 import pytest  # noqa: E402
 
-from project import ENV, copy_project  # noqa: E402
+from support.project import ENV, copy_project  # noqa: E402
 
 NEEDS_ACTIVATION = {"snakemake", "halfcar", "pytest", "python", "pip", "source"}
 

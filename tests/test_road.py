@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from scipy import integrate, signal
 
-from halfcar.params import Bump
-from halfcar.params import InputError
-from halfcar.road import (MAX_PADE_ORDER, bump_profile, bump_white_noise, check_pade_order, exact_delay_response, pade_response,
+from halfcar.model.params import Bump
+from halfcar.model.params import InputError
+from halfcar.model.road import (MAX_PADE_ORDER, bump_profile, bump_white_noise, check_pade_order, exact_delay_response, pade_response,
                           pade_sections, pade_state_space, road_psd)
 
 
@@ -93,7 +93,7 @@ def _road_file(tmp_path, text):
 def test_iso8608_line_is_the_spatial_psd_seen_at_speed():
     """Gd(n) in m^3 over n in cycles/m, at speed v: f = n v (Hz), omega = 2 pi f; the variance in a band of
     spatial frequencies is the same whether integrated over n or over omega."""
-    from halfcar.road import iso8608_psd
+    from halfcar.model.road import iso8608_psd
 
     Gd_n0, v, n0, (n1, n2) = 256e-6, 20.0, 0.1, (0.05, 2.0)
     spatial, _ = integrate.quad(lambda n: Gd_n0 * (n / n0) ** -2.0, n1, n2)
@@ -103,8 +103,8 @@ def test_iso8608_line_is_the_spatial_psd_seen_at_speed():
 
 @pytest.mark.parametrize("form,Gd_n0", [("iso8608_class: C", 256e-6), ("iso8608_class: D", 1024e-6), ("Gd_n0: 1.0e-4", 1e-4)])
 def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(case, tmp_path, form, Gd_n0):
-    from halfcar.params import load_road
-    from halfcar.road import road_psds
+    from halfcar.model.params import load_road
+    from halfcar.model.road import road_psds
 
     road = load_road(_road_file(tmp_path, f"alpha: 0.15\n{form}\n"))
     assert road.sigma2 == pytest.approx(np.pi**2 * Gd_n0 * 0.1**2 / 0.15, rel=1e-12)
@@ -119,14 +119,14 @@ def test_an_iso_road_is_the_paper_filter_that_meets_its_line_above_the_corner(ca
 
 
 def test_the_paper_road_is_about_iso_class_a(road):
-    from halfcar.params import iso8608_class_of
+    from halfcar.model.params import iso8608_class_of
 
     assert road.Gd_n0 == pytest.approx(road.sigma2 * road.alpha / (np.pi**2 * 0.01))
     assert iso8608_class_of(road.Gd_n0) == "A" and road.origin.endswith("(the paper's form)")
 
 
 def test_the_iso8608_classes_are_geometric_means_a_factor_4_apart():
-    from halfcar.params import iso8608_class_of, iso8608_classes
+    from halfcar.model.params import iso8608_class_of, iso8608_classes
 
     classes = iso8608_classes()
     assert list(classes) == list("ABCDEFGH")
@@ -149,7 +149,7 @@ def test_the_iso8608_classes_are_geometric_means_a_factor_4_apart():
     ("alpha: 0.15\niso_class: C\n", "iso_class", "C", "did you mean 'iso8608_class'?"),
 ])
 def test_a_bad_road_file_names_the_key_and_value(tmp_path, text, key, value, allowed):
-    from halfcar.params import load_road
+    from halfcar.model.params import load_road
 
     path = _road_file(tmp_path, text)
     with pytest.raises(InputError) as info:
@@ -159,8 +159,8 @@ def test_a_bad_road_file_names_the_key_and_value(tmp_path, text, key, value, all
 
 
 def test_road_tables_for_the_report(case, road):
-    from halfcar.case import frequency_grid
-    from halfcar.tables import road_tables
+    from halfcar.model.case import frequency_grid
+    from halfcar.analysis.tables import road_tables
 
     omega = frequency_grid((0.1, 30.0), 100)
     tables = road_tables(case.replace(road=road, omega=omega), 20.0)
@@ -172,10 +172,10 @@ def test_road_tables_for_the_report(case, road):
 
 
 def test_the_road_figure_is_drawn_in_named_runs_only(case, road):
-    from halfcar.case import frequency_grid
+    from halfcar.model.case import frequency_grid
     from halfcar.glue.dag import Plan
     from halfcar.presentation.figures import FIGURES
-    from halfcar.tables import road_tables
+    from halfcar.analysis.tables import road_tables
 
     import yaml
     from conftest import ROOT
@@ -194,8 +194,8 @@ def test_the_road_figure_is_drawn_in_named_runs_only(case, road):
 
 
 def test_a_road_mode_is_typed_and_carries_its_order():
-    from halfcar.road import EXACT, INDEPENDENT, PAPER_PADE_ORDER, RoadMode, pade_road
-    from halfcar.readings import Readings
+    from halfcar.model.road import EXACT, INDEPENDENT, PAPER_PADE_ORDER, RoadMode, pade_road
+    from halfcar.model.readings import Readings
 
     assert pade_road(3) == RoadMode("pade", 3) != pade_road(2) and str(pade_road(3)) == "Padé order 3"
     assert Readings().pade_order == PAPER_PADE_ORDER == 2  # eq 65: the one default
@@ -208,8 +208,8 @@ def test_a_road_mode_is_typed_and_carries_its_order():
 
 
 def test_the_case_road_of_a_kind_follows_the_readings(case):
-    from halfcar.readings import Readings
-    from halfcar.road import EXACT, pade_road
+    from halfcar.model.readings import Readings
+    from halfcar.model.road import EXACT, pade_road
 
     assert case.road_mode("pade") == pade_road(2) and case.road_mode("exact") == EXACT
     assert case.replace(readings=Readings(pade_order=4)).road_mode("pade") == pade_road(4)

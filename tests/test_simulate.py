@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from halfcar.psd import system_loop
-from halfcar.criteria import CRITERIA
-from halfcar.simulate import StepError, bump_response, check_step, foh_simulate, integrator_check, peak_table, preview_signal, rk4
-from halfcar.synthesis import design
+from halfcar.analysis.psd import system_loop
+from halfcar.model.criteria import CRITERIA
+from halfcar.analysis.simulate import StepError, bump_response, check_step, foh_simulate, integrator_check, peak_table, preview_signal, rk4
+from halfcar.control.synthesis import design
 
 
 @pytest.fixture(scope="module")

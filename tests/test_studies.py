@@ -10,14 +10,14 @@ import pytest
 import yaml
 
 from conftest import DATA, ROOT, copy_project, snakemake
-from halfcar.case import frequency_grid
+from halfcar.model.case import frequency_grid
 from halfcar.evidence.robustness import evaluate_cars, robustness
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import Plan
 from halfcar.glue.studies import chunk, load_study
-from halfcar.params import InputError, load_bump, load_vehicle
-from halfcar.population import TABLE1
-from halfcar.case import RunSettings
+from halfcar.model.params import InputError, load_bump, load_vehicle
+from halfcar.model.population import TABLE1
+from halfcar.model.case import RunSettings
 
 CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
 VEHICLE = DATA / "vehicle.yaml"

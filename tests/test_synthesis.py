@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from halfcar.readings import Readings
-import independent as ind
+from halfcar.model.readings import Readings
+from support import independent as ind
 from support import handmade
-from halfcar.synthesis import SynthesisError, design, designs_over_speeds, lqr
-from halfcar.systems import load_systems
+from halfcar.control.synthesis import SynthesisError, design, designs_over_speeds, lqr
+from halfcar.model.systems import load_systems
 
 CONTROLLED = [sid for sid, s in load_systems().items() if s.controlled]
 

@@ -14,14 +14,14 @@ import pandas as pd
 import pytest
 import yaml
 
-import independent as ind
+from support import independent as ind
 from conftest import ROOT, copy_project, snakemake
-from project import dry_run
+from support.project import dry_run
 from halfcar.evidence.claims import Tables, check_claims
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import sha256
-from halfcar.systems import parse_table
+from halfcar.model.systems import parse_table
 
 pytestmark = pytest.mark.workflow
 CONFIG = yaml.safe_load(Path("workflow/config.yaml").read_text()) if Path("workflow/config.yaml").exists() else None
@@ -80,9 +80,9 @@ def test_monte_carlo_intervals_hold_the_frequency_values(built_project):
 
 
 def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):
-    """exact_preview_v20.csv, fully active family (exact road), against tests/independent.py's exact-preview law
+    """exact_preview_v20.csv, fully active family (exact road), against tests/support/independent.py's exact-preview law
     (its own design and preview, 2000 points over 0.1-30 Hz against the pipeline's 4000): each RMS to 1e-6 relative.
-    Measured: about 1e-10 between the computations (halfcar.evaluation.evaluate against independent.exact_preview_rms)
+    Measured: about 1e-10 between the computations (halfcar.analysis.evaluation.evaluate against independent.exact_preview_rms)
     and at most 4e-10 from the table, whose 10 significant digits (FLOAT_FORMAT) round by up to 5e-10."""
     root = built_project
     car = yaml.safe_load((root / "data/paper/vehicle.yaml").read_text())
@@ -124,8 +124,8 @@ def test_no_op_rerun_does_nothing_and_solves_nothing(built_project, tmp_path):
     log = tmp_path / "riccati.log"
     env = {"PYTHONPATH": str(spy), "HALFCAR_RICCATI_LOG": str(log)}
     # The spy sees a solve when there is one: the package's design routine goes through it.
-    probe = ("import sys; sys.path.insert(0, 'tests'); from conftest import DATA; from halfcar.case import Case; "
-             "from halfcar.params import load_road, load_vehicle, load_weights; from halfcar.synthesis import design; "
+    probe = ("import sys; sys.path.insert(0, 'tests'); from conftest import DATA; from halfcar.model.case import Case; "
+             "from halfcar.model.params import load_road, load_vehicle, load_weights; from halfcar.control.synthesis import design; "
              "design('sa_ic', Case(load_vehicle(DATA / 'vehicle.yaml'), load_road(DATA / 'road.yaml'), "
              "load_weights(DATA / 'weights.yaml')).at(20.0))")
     subprocess.run([sys.executable, "-c", probe], cwd=ROOT, check=True,
@@ -148,7 +148,7 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
     """A new variant is one row of the systems table: it is designed and evaluated like the others, it is drawn
     in no figure until a figure row names it, and the paper's claims, which name their systems, stay as they are."""
     root = copy_project(tmp_path / "newrow")
-    table = root / "src/halfcar/systems.yaml"
+    table = root / "src/halfcar/model/systems.yaml"
     table.write_text(table.read_text() + "- {id: sa_ic_cr_copy, label: SA+IC+Cr (copy), plant: slow_active, wheelbase: pade, "
                      "look_ahead: false}\n")
     jobs, _ = dry_run(root, "figures/fig5_rms_improvements.png", "-c2")

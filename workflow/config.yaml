@@ -34,7 +34,7 @@ search_n_freq: 600
 
 # Beyond the paper: the Padé-order study and the time-domain Monte Carlo.
 pade_orders: [1, 2, 3, 4, 5, 6]
-monte_carlo:                # halfcar.montecarlo: two simulation routes per system (main and EOM), replicates of each
+monte_carlo:                # halfcar.analysis.montecarlo: two simulation routes per system (main and EOM), replicates of each
   seed: 20261214            # root of numpy.random.SeedSequence: system i (table order), route k, replicate r use spawn key (i, k, r)
   replicates: 8             # independent replicates at least, per system and route (the coverage table counts them)
   max_replicates: 400       # replicates are added until every pooled interval meets target_halfwidth, up to this many
@@ -50,6 +50,6 @@ monte_carlo:                # halfcar.montecarlo: two simulation routes per syst
 # sweep together in one job (2 cores: fewer job start-ups). The outputs are the same files.
 fanout: grouped
 
-# Overrides of the readings of the paper's ambiguities (halfcar.readings.Readings);
+# Overrides of the readings of the paper's ambiguities (halfcar.model.readings.Readings);
 # empty means the documented defaults.
 readings: {}

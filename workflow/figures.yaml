@@ -7,7 +7,7 @@
 #   file      figures/<file>.png and .pdf (paths figure_png, figure_pdf of workflow/paths.yaml)
 #   function  a name registered in halfcar.presentation.figures.FIGURES
 #   inputs    table keys of workflow/paths.yaml; sweeps are read for the figure's own systems
-#   systems   optional: the systems it shows (ids of src/halfcar/systems.yaml, drawn in that table's
+#   systems   optional: the systems it shows (ids of src/halfcar/model/systems.yaml, drawn in that table's
 #             order), or all; none by default. Colours and line styles: src/halfcar/presentation/styles.yaml
 #   params    passed to the function; "{speed}" etc. in a title take the run settings
 #   section   where the report shows it

@@ -9,7 +9,7 @@
 # WK, a reported metric beyond the paper (not a criterion of the paper's claims), is described on its own.
 
 columns:
-  system: {type: string, unit: "-", description: "system id of the systems table (`src/halfcar/systems.yaml`)"}
+  system: {type: string, unit: "-", description: "system id of the systems table (`src/halfcar/model/systems.yaml`)"}
   mode: {type: string, unit: "-", description: "evaluation mode: paper (each design on its own design road), pade (one Padé road) or exact (the exact-delay road)"}
   criterion: {type: string, unit: "-", description: "performance criterion: FTD, RTD, FSD, RSD or HPA"}
   signal: {type: string, unit: "-", description: "criterion the row describes"}

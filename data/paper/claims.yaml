@@ -8,7 +8,7 @@
 # rule (a key of wording_rules.yaml), and the kind's parameters. Claims whose
 # kind depends on the evaluation road give one row per mode (@paper, @pade, @exact).
 #
-# Systems are named by id (src/halfcar/systems.yaml), explicitly: a new row of
+# Systems are named by id (src/halfcar/model/systems.yaml), explicitly: a new row of
 # the systems table never joins a claim of the paper. Two lists of systems are
 # matched by position unless "pairs: all". The speeds, bands and preview times a
 # claim reads are written in the claim; the evidence code has none of its own.

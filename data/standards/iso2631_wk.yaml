@@ -10,7 +10,7 @@
 #   upward step               Hs(p) = (1 + p / (Q5 w5) + (p / w5)^2) / (1 + p / (Q6 w6) + (p / w6)^2) (w5 / w6)^2
 #
 # with w_i = 2 pi f_i, and Wk(p) = Hh Hl Ht Hs (gain 1 in the 5-8 Hz plateau, about 0.5 below 2 Hz).
-# halfcar.iso2631 realises it from these values; report/tables/iso2631_wk.csv evaluates it at the
+# halfcar.model.iso2631 realises it from these values; report/tables/iso2631_wk.csv evaluates it at the
 # nominal one-third-octave centres below.
 source: "ISO 2631-1:1997, Annex A (normative, mathematical definition of the frequency weightings): the transfer functions' parameters for the principal weighting Wk (f1-f6, Q1, Q2, Q4-Q6)"
 f1_hz: 0.4       # band-limiting high pass corner (Q1 = 1/sqrt(2))

@@ -26,22 +26,22 @@ from importlib import metadata as _metadata
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
 _EXPORTS = {
-    "case": ("Case", "OperatingPoint", "RunSettings", "frequency_grid"),
-    "covariance": ("output_covariance", "stationary_covariance"),
-    "criteria": ("CRITERIA", "GRAVITY"),
-    "engine": ("ClosedLoop", "SpectrumError", "closed_loop"),
-    "evaluation": ("EVALUATION_MODES", "evaluate", "improvement_pct", "nominal_results", "preview_sweep", "road_mode",
+    "model.case": ("Case", "OperatingPoint", "RunSettings", "frequency_grid"),
+    "analysis.covariance": ("output_covariance", "stationary_covariance"),
+    "model.criteria": ("CRITERIA", "GRAVITY"),
+    "analysis.engine": ("ClosedLoop", "SpectrumError", "closed_loop"),
+    "analysis.evaluation": ("EVALUATION_MODES", "evaluate", "improvement_pct", "nominal_results", "preview_sweep", "road_mode",
                    "speed_sweep"),
-    "linear": ("Lin", "StateSpace"),
-    "modal": ("Mode", "modes"),
-    "models": ("fully_active", "passive", "plant", "slow_active"),
-    "params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
-    "readings": ("Readings",),
-    "road": ("EXACT", "INDEPENDENT", "PAPER_PADE_ORDER", "RoadMode", "pade_road", "road_psds"),
-    "simulate": ("bump_response",),
-    "psd": ("Spectra", "spectra", "system_loop"),
-    "synthesis": ("Design", "SynthesisError", "design"),
-    "systems": ("System", "load_systems"),
+    "model.linear": ("Lin", "StateSpace"),
+    "model.modal": ("Mode", "modes"),
+    "model.models": ("fully_active", "passive", "plant", "slow_active"),
+    "model.params": ("Bump", "InputError", "Road", "Vehicle", "Weights", "load_bump", "load_road", "load_vehicle", "load_weights"),
+    "model.readings": ("Readings",),
+    "model.road": ("EXACT", "INDEPENDENT", "PAPER_PADE_ORDER", "RoadMode", "pade_road", "road_psds"),
+    "analysis.simulate": ("bump_response",),
+    "analysis.psd": ("Spectra", "spectra", "system_loop"),
+    "control.synthesis": ("Design", "SynthesisError", "design"),
+    "model.systems": ("System", "load_systems"),
 }
 _WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
 

@@ -1,4 +1,4 @@
-"""Closed loops of the systems of the systems table, assembled by hand from tests/independent.py.
+"""Closed loops of the systems of the systems table, assembled by hand from tests/support/independent.py.
 
 Nothing here imports halfcar: the models are independent.py's hand-typed
 matrices, the system ids are parsed here (``passive``, ``{sa,fa}_ic[_cr|_crx][_la]``),
@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-import independent as ind
+from . import independent as ind
 
 RIGID = ("theta", "theta_dot", "x", "x_dot", "x1", "x1_dot", "x2", "x2_dot")  # independent.rigid
 ACTUATOR = ("x3", "x3_dot", "x4", "x4_dot", "lpf1", "lpf1_dot", "lpf2", "lpf2_dot")  # x3.., u1', u1'_dot, u2', u2'_dot of eq 29
@@ -75,7 +75,7 @@ def state_names(s: Spec) -> tuple[str, ...]:
 
 
 def road_of(s: Spec, evaluation: str) -> str:
-    """independent.closed_loop_psd's road for an evaluation mode (paper, pade, exact) of halfcar.evaluation.
+    """independent.closed_loop_psd's road for an evaluation mode (paper, pade, exact) of halfcar.analysis.evaluation.
 
     paper: each design on its own design road (independent inputs without wheelbase preview, the Padé road
     for Padé designs, the exact road for the exact-delay law), the passive car on the Padé road."""

@@ -7,7 +7,7 @@ import shutil
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import git_state
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
-from halfcar.params import read_yaml_document
+from halfcar.model.params import read_yaml_document
 
 PLAN = Plan(config)
 LAYOUT = PLAN.layout
@@ -27,9 +27,10 @@ SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not
 # The code each wing runs, as rule inputs: editing the science reruns the computations,
 # editing the plotting reruns only the figures.
 LIB = "src/halfcar"
-# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.params.load_road,
-# halfcar.iso2631 read them).
-SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [f"{LIB}/systems.yaml"] + glob.glob(f"{LIB}/schemas/*.json")
+# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.model.params.load_road,
+# halfcar.model.iso2631 read them).
+SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [p for pkg in ("model", "control", "analysis") for p in glob.glob(f"{LIB}/{pkg}/*.py")]
+                      + [f"{LIB}/model/systems.yaml"] + glob.glob(f"{LIB}/model/schemas/*.json")
                       + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
 # (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
 GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/cli.py"))
@@ -38,8 +39,9 @@ EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
 COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
 # (A figure's row of workflow/figures.yaml reaches its job as params: editing one row reruns that figure only.)
 PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/presentation/styles.py",
-             f"{LIB}/presentation/styles.yaml", f"{LIB}/criteria.py", f"{LIB}/systems.py", f"{LIB}/systems.yaml",
-             f"{LIB}/params.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
+             f"{LIB}/presentation/styles.yaml", f"{LIB}/model/__init__.py", f"{LIB}/model/criteria.py",
+             f"{LIB}/model/systems.py", f"{LIB}/model/systems.yaml", f"{LIB}/model/params.py", f"{LIB}/glue/io.py",
+             f"{LIB}/glue/job.py"]
 REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 
 # The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.

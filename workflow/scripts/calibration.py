@@ -4,8 +4,8 @@ from halfcar.evidence.calibration import FIT, HELD_OUT, best, held_out_check, se
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import case_of, job
-from halfcar.params import read_yaml_document
-from halfcar.systems import load_systems
+from halfcar.model.params import read_yaml_document
+from halfcar.model.systems import load_systems
 
 
 def main(sm, log):

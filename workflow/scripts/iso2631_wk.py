@@ -1,7 +1,7 @@
 """ISO 2631-1's Wk weighting at the nominal one-third-octave centres 0.5-80 Hz (frequency_hz, weight)."""
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import job
-from halfcar.iso2631 import weighting_table
+from halfcar.model.iso2631 import weighting_table
 
 
 def main(sm, log):

@@ -5,9 +5,9 @@ import pandas as pd
 
 from halfcar.glue.io import write_tables
 from halfcar.glue.job import case_of, job
-from halfcar.montecarlo import MonteCarloSettings
-from halfcar.replicate import monte_carlo_results
-from halfcar.systems import load_systems
+from halfcar.analysis.montecarlo import MonteCarloSettings
+from halfcar.analysis.replicate import monte_carlo_results
+from halfcar.model.systems import load_systems
 
 
 def main(sm, log):

@@ -2,8 +2,8 @@
 and beyond the paper the Padé-order study and what the actuators cost."""
 from halfcar.glue.io import write_tables
 from halfcar.glue.job import case_of, job
-from halfcar.replicate import nominal_tables
-from halfcar.systems import load_systems
+from halfcar.analysis.replicate import nominal_tables
+from halfcar.model.systems import load_systems
 
 
 def main(sm, log):

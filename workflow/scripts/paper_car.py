@@ -1,7 +1,7 @@
 """The paper's car at this run's settings: Tables 4-5 and the RMS table, for a named run's comparison."""
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import case_of, job
-from halfcar.tables import paper_car_tables
+from halfcar.analysis.tables import paper_car_tables
 
 
 def main(sm, log):

@@ -1,9 +1,9 @@
 """The numerical preflight, Table 4, Table 5, the passive PSDs and the covariance cross-check."""
 from halfcar.glue.io import write_json, write_tables
 from halfcar.glue.job import case_of, job
-from halfcar.params import read_yaml_document
-from halfcar.preflight import preflight
-from halfcar.tables import passive_tables
+from halfcar.model.params import read_yaml_document
+from halfcar.control.preflight import preflight
+from halfcar.analysis.tables import passive_tables
 
 
 def main(sm, log):

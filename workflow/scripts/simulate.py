@@ -1,9 +1,9 @@
 """Sine-bump time histories, the peak table and the RK4 check against an exact discretisation."""
 from halfcar.glue.io import write_tables
 from halfcar.glue.job import case_of, job
-from halfcar.params import load_bump
-from halfcar.replicate import bump_tables
-from halfcar.systems import load_systems
+from halfcar.model.params import load_bump
+from halfcar.analysis.replicate import bump_tables
+from halfcar.model.systems import load_systems
 
 
 def main(sm, log):

@@ -1,8 +1,8 @@
 """Speed or preview-time sweeps of the rule's systems (params.systems), one output file each, in that order."""
-from halfcar.evaluation import preview_sweep, speed_sweep
+from halfcar.analysis.evaluation import preview_sweep, speed_sweep
 from halfcar.glue.io import write_csv
 from halfcar.glue.job import case_of, job
-from halfcar.systems import load_systems
+from halfcar.model.systems import load_systems
 
 
 def main(sm, log):

@@ -8,9 +8,9 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..case import Case
-from ..params import load_bump, read_yaml_document
-from ..systems import load_systems
+from ..model.case import Case
+from ..model.params import load_bump, read_yaml_document
+from ..model.systems import load_systems
 from .claims import Tables, check_claims
 from .diagnosis import matched_to_ledger
 from .register import Context, build_register

@@ -19,9 +19,9 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..case import Case
-from ..evaluation import EVALUATION_MODES, speed_sweep
-from ..systems import System
+from ..model.case import Case
+from ..analysis.evaluation import EVALUATION_MODES, speed_sweep
+from ..model.systems import System
 from .claims import Tables, check_claims
 from .claims_file import searched_calibration, swept_systems
 from .wording import Rules

@@ -19,9 +19,9 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..criteria import CRITERIA
-from ..road import EVALUATION_MODES
-from ..systems import System
+from ..model.criteria import CRITERIA
+from ..model.road import EVALUATION_MODES
+from ..model.systems import System
 from .claims_file import calibrations
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from typing import Any, Iterable, Mapping
 
-from ..criteria import CRITERIA
-from ..params import InputError, did_you_mean, unknown_key
-from ..systems import System
+from ..model.criteria import CRITERIA
+from ..model.params import InputError, did_you_mean, unknown_key
+from ..model.systems import System
 from .wording import RULE_PARAMETERS, Rules
 
 COMMON = {"id", "where", "claim", "kind", "rule"}

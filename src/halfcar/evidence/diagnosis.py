@@ -23,15 +23,15 @@ import math
 from dataclasses import dataclass, fields
 from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
-from ..params import FAMILIES, InputError, Weights, check_keys
-from ..readings import Readings
+from ..model.params import FAMILIES, InputError, Weights, check_keys
+from ..model.readings import Readings
 from .claims_file import SYSTEM_KEYS, calibrations
 from .wording import NOT, PARTLY, REPRODUCED
 
 if TYPE_CHECKING:  # the variants are generated at the pipeline's start: no numerics imported for them
     import pandas as pd
 
-    from ..case import Case
+    from ..model.case import Case
 
 BASE = "base"
 SEARCH_KEYS = {"reading", "weight", "value", "values", "plausible", "why"}
@@ -75,7 +75,7 @@ FAMILY_TEXT = {"slow_active": "slow-active", "fully_active": "fully active"}
 
 def alternative_text(target: str, value: Any) -> str:
     """An alternative in words: ``seat in front of the CG``, ``slow-active rho_R = 0.01 m^-2``."""
-    from ..readings import reading_text
+    from ..model.readings import reading_text
 
     if target.startswith("readings."):
         return reading_text(target.split(".", 1)[1], value)
@@ -372,7 +372,7 @@ def search_results(verdicts: pd.DataFrame, members: pd.DataFrame, document: Mapp
     (variant, entries, changes, size, status, reason): the diagnosis of every validated row, each variant's
     effect on the ledger, the rho_R profile and its joint fits, and a summary. ``settings``: the run's
     (vehicle, road and weights files, readings, rho_r_candidates)."""
-    from ..case import Case
+    from ..model.case import Case
 
     base = Case.from_files(settings["vehicle"], settings["road"], settings["weights"],
                            Readings.from_mapping(settings.get("readings"), "config"))

@@ -13,11 +13,11 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from ..case import Case
-from ..criteria import CRITERIA
-from ..params import Bump, InputError, table_rows
-from ..readings import reading_text
-from ..systems import System
+from ..model.case import Case
+from ..model.criteria import CRITERIA
+from ..model.params import Bump, InputError, table_rows
+from ..model.readings import reading_text
+from ..model.systems import System
 from .diagnosis import alternative_text
 
 REGISTER_COLUMNS = ["id", "paper_text", "reading_chosen", "alternatives", "effect"]
@@ -112,7 +112,7 @@ def _reading(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
         extra = ""
         if name == "driver_side":
             hpa = ctx.tables["hpa_readings"]
-            from ..road import EXACT
+            from ..model.road import EXACT
             from .sensitivity import HPA_ROADS, seat_road_text
 
             row = hpa[hpa.value == seat_road_text(alt, HPA_ROADS[EXACT], True)].iloc[0]
@@ -143,7 +143,7 @@ def _mode_shapes(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 @effect("hpa_gap")
 def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     hpa = ctx.tables["hpa_readings"]
-    from ..road import EXACT
+    from ..model.road import EXACT
     from .sensitivity import HPA_ROADS, seat_road_text
 
     chosen = hpa[hpa.value == seat_road_text(ctx.case.readings.driver_side, HPA_ROADS[EXACT], True)].iloc[0]
@@ -198,9 +198,9 @@ def _actuators(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 def _weighting(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     """The paper's HPA filter (eq 58, Muller et al.) against ISO 2631-1's Wk: their gains, and the passive and active
     HPA against WK on the exact road (from the RMS table)."""
-    from ..augment import HPA_FILTER
-    from ..criteria import GRAVITY
-    from ..iso2631 import wk
+    from ..control.augment import HPA_FILTER
+    from ..model.criteria import GRAVITY
+    from ..model.iso2631 import wk
 
     f = np.array(p.get("frequencies_hz", [1.0, 4.0, 8.0, 16.0]))
     s = 2j * np.pi * f

@@ -1,7 +1,7 @@
 """How robust the paper's conclusions are to the car: the ledger's verdicts over a population of cars.
 
 Each car of a study is evaluated with the same functions as the pipeline
-(:func:`halfcar.replicate.ledger_tables`) and judged by the same checker code
+(:func:`halfcar.analysis.replicate.ledger_tables`) and judged by the same checker code
 as the ledger (:func:`halfcar.evidence.claims.check_claims`); a car whose
 design fails (unstable or unsolvable) is recorded with its reason and does not
 stop the others.
@@ -13,16 +13,16 @@ from typing import Any, Callable, Mapping, Sequence
 
 import pandas as pd
 
-from ..case import Case
-from ..criteria import CRITERIA
-from ..engine import SpectrumError
-from ..intervals import wilson_interval
-from ..params import Bump, InputError
-from ..case import RunSettings
-from ..replicate import ledger_tables
-from ..simulate import StepError
-from ..synthesis import SynthesisError
-from ..systems import System
+from ..model.case import Case
+from ..model.criteria import CRITERIA
+from ..analysis.engine import SpectrumError
+from ..analysis.intervals import wilson_interval
+from ..model.params import Bump, InputError
+from ..model.case import RunSettings
+from ..analysis.replicate import ledger_tables
+from ..analysis.simulate import StepError
+from ..control.synthesis import SynthesisError
+from ..model.systems import System
 from .calibration import FIT, best, search
 from .claims import VALIDATED, Tables, check_claims
 from .claims_file import compared_systems, swept_systems
@@ -102,7 +102,7 @@ def study_tables(verdicts: pd.DataFrame, cars: pd.DataFrame, case: Case, documen
     (``robustness``), the cars (``cars``, an empty reason where a car did not fail), the headline improvements of
     the cars that were evaluated (``distributions``) and the study's frequency grid (``study_n_freq`` points)
     against the pipeline's (``n_freq``) on ``case``, the study's base car (``convergence``); m/s, s, Hz."""
-    from ..evaluation import grid_convergence
+    from ..analysis.evaluation import grid_convergence
 
     cars = cars.assign(reason=cars["reason"].astype(object).where(cars["reason"].notna(), ""))
     headline = [c for c in cars.columns if c.endswith("_impr_pct")]

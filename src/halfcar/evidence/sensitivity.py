@@ -7,14 +7,14 @@ from typing import Iterable, Mapping
 import numpy as np
 import pandas as pd
 
-from ..augment import HPA_FILTER
-from ..case import Case
-from ..criteria import CRITERIA, GRAVITY
-from ..evaluation import evaluate
-from ..psd import loop_response, psd_from_response, rms_from_psd, spectra, system_loop
-from ..road import EXACT, INDEPENDENT, RoadMode, channel_weights, pade_road
-from ..readings import reading_text
-from ..systems import System
+from ..control.augment import HPA_FILTER
+from ..model.case import Case
+from ..model.criteria import CRITERIA, GRAVITY
+from ..analysis.evaluation import evaluate
+from ..analysis.psd import loop_response, psd_from_response, rms_from_psd, spectra, system_loop
+from ..model.road import EXACT, INDEPENDENT, RoadMode, channel_weights, pade_road
+from ..model.readings import reading_text
+from ..model.systems import System
 
 HPA_ROADS = {EXACT: "exact delay", pade_road(2): "second-order Padé", pade_road(1): "first-order Padé (eq 62 as printed)",
              INDEPENDENT: "independent front/rear"}
@@ -104,8 +104,8 @@ def matching_pitch_inertia(case: Case, paper_wn: float) -> float:
     searched from half to twice the car's (NaN if none in range)."""
     from scipy.optimize import brentq
 
-    from ..modal import modes
-    from ..models import passive
+    from ..model.modal import modes
+    from ..model.models import passive
 
     def err(I):
         car = case.vehicle.replace(I=I)

@@ -16,7 +16,7 @@ from typing import Any, Sequence
 
 import click
 
-from ..params import InputError, did_you_mean, read_yaml_document
+from ..model.params import InputError, did_you_mean, read_yaml_document
 
 # The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
 CHECKOUT = Path(__file__).resolve().parents[3]
@@ -108,7 +108,7 @@ def cli():
 def systems():
     """The systems table: id, label, plant, wheelbase preview (none, pade: the paper's Padé delay model, exact: the
     exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel)."""
-    from ..systems import load_systems
+    from ..model.systems import load_systems
 
     rows = [{"id": s.id, "label": s.label, "plant": s.plant,
              "wheelbase": s.wheelbase if s.pade_order is None else f"{s.wheelbase} (order {s.pade_order})",
@@ -119,7 +119,7 @@ def systems():
 @cli.command(short_help="The criteria: name, meaning, unit.")
 def criteria():
     """The performance criteria (paper section 3.1, Table 5): name, meaning and the unit of their RMS."""
-    from ..criteria import TABLE
+    from ..model.criteria import TABLE
 
     click.echo(_table([{"name": c.name, "meaning": c.label, "unit": c.unit} for c in TABLE], ["name", "meaning", "unit"]))
 
@@ -128,7 +128,7 @@ def criteria():
 def modes():
     """The evaluation modes (paper, pade, exact) and the road each evaluates the systems on. The passive reference
     of every mode is on a correlated road (that is what reproduces Table 5)."""
-    from ..evaluation import MODE_MEANINGS
+    from ..analysis.evaluation import MODE_MEANINGS
 
     import textwrap
 
@@ -139,7 +139,7 @@ def modes():
 
 
 def _system(system_id: str):
-    from ..systems import load_systems
+    from ..model.systems import load_systems
 
     table = load_systems()
     if system_id not in table:
@@ -167,10 +167,10 @@ def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
     """RMS of SYSTEM (an id of `halfcar systems`) over 0.1-30 Hz at --speed on the road of --mode, and its
     improvement over the passive car in the same mode (%, positive is better). Table: criterion, value, unit,
     improvement_pct."""
-    from ..case import Case
-    from ..criteria import TABLE
-    from ..evaluation import evaluate as evaluate_system, improvement_pct
-    from ..params import ComputationError, check_preview_time
+    from ..model.case import Case
+    from ..model.criteria import TABLE
+    from ..analysis.evaluation import evaluate as evaluate_system, improvement_pct
+    from ..model.params import ComputationError, check_preview_time
 
     sys_row = _system(system)
     check_preview_time(preview, "--preview")
@@ -226,8 +226,8 @@ def guess_kind(path: Path, data: Any) -> str:
 
 def check_file(path: Path, kind: str | None = None) -> str:
     """Check one data file as the pipeline would; return its kind and what it holds (one line)."""
-    from ..params import load_bump, load_road, load_vehicle, load_weights
-    from ..models import check_passive_stable
+    from ..model.params import load_bump, load_road, load_vehicle, load_weights
+    from ..model.models import check_passive_stable
 
     kind = kind or guess_kind(path, read_yaml_document(path, "data"))
     if kind == "vehicle":

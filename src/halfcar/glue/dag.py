@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..evidence.claims_file import swept_systems
-from ..params import InputError, read_yaml_document, table_rows
-from ..systems import System, load_systems
+from ..model.params import InputError, read_yaml_document, table_rows
+from ..model.systems import System, load_systems
 from .settings import PAPER_RUN, Layout, speed_tag
 
 PATHS_FILE = "workflow/paths.yaml"

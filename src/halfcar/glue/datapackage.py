@@ -12,8 +12,8 @@ import re
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..criteria import CRITERIA
-from ..params import InputError, read_yaml_document
+from ..model.criteria import CRITERIA
+from ..model.params import InputError, read_yaml_document
 
 FIELD_KEYS = ("type", "unit", "description")
 TYPES = ("string", "number", "integer", "boolean")

@@ -6,7 +6,7 @@ values, ends included; a weight left out stays at its Table 6 value) and a grid 
 car's springs (k1, k2) and dampers (c1, c2). Its members are ``(system, weights)`` designs and passive cars;
 they fan out in chunks like the cars of a population (rule ``fronts_chunk``), each evaluated on the
 exact-delay road at the run's nominal speed (look-ahead at its nominal preview time) by
-:func:`halfcar.fronts.evaluate_member`, on the study's coarser grid (``n_freq``) or, for a design whose
+:func:`halfcar.analysis.fronts.evaluate_member`, on the study's coarser grid (``n_freq``) or, for a design whose
 spectrum has not converged there, on the pipeline's. The aggregation (:func:`write_fronts_report`) writes
 ``pareto_v<speed>.csv`` (every evaluated design, ``on_front`` by brute force), the paper's point designs
 (``points_v<speed>.csv``: Table 6's weights, Table 1's passive car), the grid's convergence against the
@@ -25,8 +25,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..fronts import PASSIVE_SCALES, POWER, WEIGHT_KEYS, evaluate_on_grids, log_grid, passive_members, weight_members
-from ..params import FAMILIES, InputError, check_keys, is_number, load_weights
+from ..analysis.fronts import PASSIVE_SCALES, POWER, WEIGHT_KEYS, evaluate_on_grids, log_grid, passive_members, weight_members
+from ..model.params import FAMILIES, InputError, check_keys, is_number, load_weights
 
 WEIGHTS = "weights"  # the population kind
 POPULATION_KEYS = {"kind", "systems", "grids", "passive"}
@@ -61,7 +61,7 @@ def grid_values(spec: Any, source: str, where: str) -> list[float]:
 
 def members(pop: Mapping[str, Any], source: str, config: Mapping[str, Any]) -> list[tuple[str, dict]]:
     """The checked population of a weights study, as ``(name, member)``: every system's designs, then the passive cars."""
-    from ..systems import load_systems
+    from ..model.systems import load_systems
 
     check_keys(pop, source, "population", POPULATION_KEYS, POPULATION_KEYS)
     systems = load_systems()
@@ -100,7 +100,7 @@ def members(pop: Mapping[str, Any], source: str, config: Mapping[str, Any]) -> l
 
 def grids_of(params: Mapping[str, Any], files: Mapping[str, str], n_freq: int):
     """The study's case (its coarser grid) and the pipeline's (``params["n_freq"]``), from the run's data files."""
-    from ..case import frequency_grid
+    from ..model.case import frequency_grid
     from .studies import base_case
 
     base = base_case({**params, **files})
@@ -148,14 +148,14 @@ def point_designs(systems, files: Mapping[str, str], params: Mapping[str, Any], 
 
 
 def _family(sid: str) -> str:
-    from ..systems import get
+    from ..model.systems import get
 
     return get(sid).plant
 
 
 def convergence(evaluated, points, files: Mapping[str, str], params: Mapping[str, Any], n_freq: int):
-    """The study's grid against the pipeline's (:func:`halfcar.fronts.grid_check`), on the run's files."""
-    from ..fronts import grid_check
+    """The study's grid against the pipeline's (:func:`halfcar.analysis.fronts.grid_check`), on the run's files."""
+    from ..analysis.fronts import grid_check
 
     case, fine = grids_of(params, files, n_freq)
     return grid_check(evaluated, points, case, fine, params["speed"], params["preview_time"])
@@ -164,7 +164,7 @@ def convergence(evaluated, points, files: Mapping[str, str], params: Mapping[str
 def pareto_table(designs):
     """The pareto table of the evaluated designs (:data:`PARETO_COLUMNS`, in the members' order; the passive rows have
     no weights and no power), and the evaluated members themselves with the same ``on_front``."""
-    from ..fronts import on_front
+    from ..analysis.fronts import on_front
 
     ok = designs[designs.status == "ok"].reset_index(drop=True)
     table = ok.reindex(columns=[c for c in PARETO_COLUMNS if c != "on_front"])
@@ -179,7 +179,7 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     from ..presentation.document import render
     from ..presentation.figures import FIGURES
     from ..presentation.fronts import fronts_context
-    from ..systems import load_systems
+    from ..model.systems import load_systems
     from .io import save_figure, write_csv, write_json, write_text
     from .reporting import study_record
     from .studies import load_study
@@ -211,13 +211,13 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
 
 def write_fair_comparison(inputs, outputs, log) -> None:
     """The paper run's fair comparison: the weights study's pareto table, point designs and grid check (from its tracked
-    snapshot) copied into the run's tables, and every question of :func:`halfcar.fronts.questions` answered from them, with the
+    snapshot) copied into the run's tables, and every question of :func:`halfcar.analysis.fronts.questions` answered from them, with the
     thresholds of the wording rules (the tie of 'better', 'significant', 'comparable')."""
     import pandas as pd
 
-    from ..fronts import answers
-    from ..params import read_yaml_document
-    from ..systems import load_systems
+    from ..analysis.fronts import answers
+    from ..model.params import read_yaml_document
+    from ..model.systems import load_systems
     from .io import write_csv
 
     pareto, points = pd.read_csv(inputs.pareto), pd.read_csv(inputs.points)

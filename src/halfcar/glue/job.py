@@ -56,13 +56,13 @@ def _label(snakemake) -> str:
 def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
     """Run ``body(snakemake, logger)`` with the checkout guard, a log file and timing.
 
-    Bad input (an :class:`halfcar.params.InputError`, say weights with no LQR
+    Bad input (an :class:`halfcar.model.params.InputError`, say weights with no LQR
     solution found by the preflight) is one message on stderr and exit status 1,
     without a traceback: the message names the file, the key and the value.
     Any other exception is a bug: its traceback is kept (in the log and on stderr).
     Snakemake removes the outputs of a failed job either way.
     """
-    from ..params import InputError
+    from ..model.params import InputError
 
     log_path = Path(snakemake.log[0])
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -97,9 +97,9 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
 
 
 def case_of(inputs, params, n_freq_key: str = "n_freq"):
-    """The :class:`halfcar.case.Case` of a rule: its vehicle, road and weights inputs, its readings and grid params."""
-    from ..case import Case
-    from ..readings import Readings
+    """The :class:`halfcar.model.case.Case` of a rule: its vehicle, road and weights inputs, its readings and grid params."""
+    from ..model.case import Case
+    from ..model.readings import Readings
 
     return Case.from_files(inputs.vehicle, inputs.road, inputs.weights, Readings.from_mapping(params.readings, "config"),
                            params.band_hz, params[n_freq_key])

@@ -16,10 +16,10 @@ import pandas as pd
 
 from ..evidence.claims import ledger_summary
 from ..evidence.diagnosis import label_text
-from ..params import load_weights, read_yaml_document
+from ..model.params import load_weights, read_yaml_document
 from ..presentation.document import render
 from ..presentation.report import caption_text, context
-from ..systems import load_systems
+from ..model.systems import load_systems
 from .datapackage import descriptor
 from .io import write_json, write_text
 from .provenance import provenance

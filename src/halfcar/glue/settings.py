@@ -6,7 +6,7 @@ cannot express, every data file it names is loaded and checked (the claims
 against the wording rules and the systems table), and the run name is
 checked, so a bad value stops the run with one message naming the file, the
 key and the value, and nothing is written. These checks are cheap: no model
-is solved at parse time. The numerical preflight (:mod:`halfcar.preflight`)
+is solved at parse time. The numerical preflight (:mod:`halfcar.control.preflight`)
 is a job of its own that every design job waits for.
 """
 
@@ -23,10 +23,10 @@ import yaml
 
 from ..evidence.claims_file import check_document, required_sweep_points
 from ..evidence.wording import load_rules
-from ..params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
+from ..model.params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
 from ..presentation.styles import load_styles
-from ..readings import Readings
-from ..systems import load_systems
+from ..model.readings import Readings
+from ..model.systems import load_systems
 
 MIN_POINTS_PER_DECADE = 100
 DATA_FILE_KEYS = ("vehicle", "road", "bump", "weights", "reference", "claims", "wording_rules", "ambiguities")
@@ -214,7 +214,7 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
 
 
 def _check_monte_carlo(mc: Mapping[str, Any], band_hz, source: str) -> None:
-    """The relations among the Monte Carlo settings and with the band (``halfcar.montecarlo.MonteCarloSettings``
+    """The relations among the Monte Carlo settings and with the band (``halfcar.analysis.montecarlo.MonteCarloSettings``
     checks the same when it runs; this module does not import the simulation at start-up)."""
     if mc["max_replicates"] < mc["replicates"]:
         raise InputError(source, "monte_carlo.max_replicates", mc["max_replicates"],

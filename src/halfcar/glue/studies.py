@@ -1,6 +1,6 @@
 """Study files (``data/studies/<name>.yaml``): checked before any job, cut into chunks for the jobs.
 
-A study is a population of cars around the run's car (:mod:`halfcar.population`),
+A study is a population of cars around the run's car (:mod:`halfcar.model.population`),
 evaluated car by car as the pipeline evaluates the paper's car, and judged by
 the ledger's code (:mod:`halfcar.evidence.robustness`). Its settings:
 
@@ -23,10 +23,10 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..case import Case
-from ..params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
-from ..population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
-from ..readings import Readings
+from ..model.case import Case
+from ..model.params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
+from ..model.population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
+from ..model.readings import Readings
 from .fronts import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
 from .settings import min_n_freq
 
@@ -148,12 +148,12 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
     key, ``params`` the run's settings (band_hz, n_freq, readings, speeds, ... as the rule passes them)."""
     import pandas as pd
 
-    from ..case import frequency_grid
+    from ..model.case import frequency_grid
     from ..evidence.robustness import evaluate_cars
     from ..evidence.wording import load_rules
-    from ..params import load_bump
-    from ..case import RunSettings
-    from ..systems import load_systems
+    from ..model.params import load_bump
+    from ..model.case import RunSettings
+    from ..model.systems import load_systems
     from .io import write_csv
     from .job import progress
 

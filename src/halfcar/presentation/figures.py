@@ -1,7 +1,7 @@
 """The figures: one registered function each, drawing generated tables.
 
 Every function takes ``data`` (the figure's input tables by key, pandas
-DataFrames), ``systems`` (the :class:`halfcar.systems.System` rows the figure
+DataFrames), ``systems`` (the :class:`halfcar.model.systems.System` rows the figure
 shows, in table order) and ``params`` (the figure table's parameters), and
 returns a matplotlib Figure. Only this module imports matplotlib. The layout is
 fixed (no layout engine runs), lines are thinned, and one style serves all.
@@ -18,8 +18,8 @@ import pandas as pd
 from matplotlib.figure import Figure  # not pyplot: no GUI backend to choose, no global figure registry
 from matplotlib.ticker import NullLocator
 
-from ..criteria import BY_NAME, CRITERIA
-from ..systems import System, find, load_systems
+from ..model.criteria import BY_NAME, CRITERIA
+from ..model.systems import System, find, load_systems
 from .styles import style
 
 STYLE = {
@@ -329,7 +329,7 @@ def pade_order(data, systems, params):
     return fig
 
 
-# The two Monte Carlo routes (halfcar.montecarlo): pooled estimate and interval columns, and how each is drawn.
+# The two Monte Carlo routes (halfcar.analysis.montecarlo): pooled estimate and interval columns, and how each is drawn.
 MC_ROUTES = (("rms_time", "ci_low", "ci_high", "main route (the PSD chain's closed loop)", "o", "#000000"),
              ("rms_eom", "eom_ci_low", "eom_ci_high", "EOM route (equations of motion written out)", "s", "#d62728"))
 
@@ -493,7 +493,7 @@ def fronts(data, systems, params):
     against RTD with RSD at most the passive car's (left), and against RSD with RTD at most the passive car's
     (right): one staircase per system of the weights study (the passive car's over its springs and dampers in
     every panel), the paper's point designs (Table 6's weights, Table 1's passive car) marked."""
-    from ..fronts import front_2d
+    from ..analysis.fronts import front_2d
 
     pareto, points = data["pareto"], data["pareto_points"].set_index("system")
     present = set(pareto.system)

@@ -2,7 +2,7 @@
 
 The numbers come from the study's tables (``pareto_v<speed>.csv``, ``points_v<speed>.csv``, ``convergence.csv``,
 ``designs.csv``) and, in the replication report, from ``fair_comparison_v<speed>.csv``, the answers the glue computed
-from the snapshot's tables with :func:`halfcar.fronts.answers`.
+from the snapshot's tables with :func:`halfcar.analysis.fronts.answers`.
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ def _shares(rows: pd.DataFrame) -> str:
 def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[str, Any] | None) -> dict | None:
     """The replication report's section "The fair comparison" (its computed answers, in two compact tables and a few
     numbers for the sentences) and its appendix, or ``None`` without the weights study's snapshot."""
-    from ..fronts import on_grid_edge
+    from ..analysis.fronts import on_grid_edge
 
     answers = tables.get("fair_comparison")
     if answers is None:

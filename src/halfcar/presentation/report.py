@@ -16,8 +16,8 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..criteria import BY_NAME, CRITERIA
-from ..systems import find
+from ..model.criteria import BY_NAME, CRITERIA
+from ..model.systems import find
 from .document import Column, Figure, Table
 
 VERDICT_SYMBOL = {"reproduced": "$\\checkmark$", "partly": "$\\sim$", "not reproduced": "$\\times$"}

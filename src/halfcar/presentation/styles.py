@@ -1,6 +1,6 @@
 """How figures draw each system: its colour and line style (``styles.yaml`` beside this module).
 
-Presentation only: the systems table (:mod:`halfcar.systems`) says what a system is, this table how it looks,
+Presentation only: the systems table (:mod:`halfcar.model.systems`) says what a system is, this table how it looks,
 so a colour edit reruns the figures and the report and no computation. A system without a row is drawn in
 grey, dashed, so a new system row needs no style to be drawn.
 """
@@ -13,7 +13,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..params import InputError, read_yaml_document, table_rows
+from ..model.params import InputError, read_yaml_document, table_rows
 
 STYLES_FILE = "styles.yaml"
 LINESTYLES = ("-", "--", "-.", ":")

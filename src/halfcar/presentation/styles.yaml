@@ -1,4 +1,4 @@
-# How figures draw each system of the systems table (src/halfcar/systems.yaml): presentation only.
+# How figures draw each system of the systems table (src/halfcar/model/systems.yaml): presentation only.
 # A colour or line style edit reruns the figures and the report, no computation. A system
 # without a row here is drawn in grey, dashed.
 #   id: the system; colour: "#rrggbb"; linestyle: one of "-", "--", "-.", ":"
