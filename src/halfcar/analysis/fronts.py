@@ -82,11 +82,11 @@ def evaluate_member(member: Mapping[str, Any], case: Case, speed: float, preview
     sys = get(member["system"])
     point = member_case(member, case).at(speed)
     if not sys.controlled:
-        return {**spectra(point.at(road)).rms, POWER: 0.0}
+        return {**spectra(point, road).rms, POWER: 0.0}
     d = design(sys, point)
     tp = sys.look_ahead_time(preview_time)
-    rms = spectra(point.at(road), d, tp).rms
-    power = sum(r[POWER] for r in actuator_cost(point.at(d), tp, road))
+    rms = spectra(point, road, d, tp).rms
+    power = sum(r[POWER] for r in actuator_cost(point, d, tp, road))
     return {**{m: rms[m] for m in METRICS}, POWER: float(power)}
 
 
