@@ -267,7 +267,7 @@ def test_a_changed_weight_changes_the_affected_verdicts(built_project, tmp_path)
     assert np.allclose(in_process.set_index("id").margin, after_table.set_index("id").margin.loc[in_process.id], rtol=1e-6, atol=1e-9)
     slow_active = set(slow_active_claims(DOCUMENT, load_systems()))
     assert changed and all(k.split("@")[0] in slow_active for k in changed)  # only the slow-active rows can move
-    from repro import compare_golden
+    from support.repro import compare_golden
 
     problems = compare_golden(root)
     assert problems and all("rms_v20.csv" in p or "bump_peaks.csv" in p for p in problems)
