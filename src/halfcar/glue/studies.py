@@ -10,7 +10,7 @@ the ledger's code (:mod:`halfcar.evidence.robustness`). Its settings:
                 the alternative readings of the ambiguity register, alone and in pairs (the reading search,
                 :mod:`halfcar.evidence.diagnosis`; ``pairs: false`` tries them one at a time only), or ``kind: weights``:
                 (system, weights) designs on log grids of the LQR weights and the passive car over its springs and
-                dampers, the trade-off fronts (:mod:`halfcar.glue.fronts`)
+                dampers, the trade-off fronts (:mod:`halfcar.glue.fronts`, population :mod:`halfcar.glue.weights_study`)
 ``rho_r``       ``fixed`` (the paper car's calibrated slow-active rho_R) or ``recalibrate`` (the calibration redone per car;
                 not for ``weights``, whose members give their own)
 ``chunk_size``  cars per job
@@ -27,7 +27,7 @@ from ..model.case import Case
 from ..model.params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
 from ..model.population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
 from ..model.readings import Readings
-from .fronts import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
+from .weights_study import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
 from .settings import min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
@@ -89,7 +89,7 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
             _need(isinstance(values, list) and values and all(is_number(v) for v in values), source,
                   f"population.parameters.{k}", values, "must be a non-empty list of numbers")
     elif weights:
-        pass  # checked as its members are generated (halfcar.glue.fronts.members)
+        pass  # checked as its members are generated (halfcar.glue.weights_study.members)
     elif pop["kind"] == READINGS:
         _need(isinstance(pop["pairs"], bool), source, "population.pairs", pop["pairs"], "must be true or false")
         register = read_yaml_document(config["ambiguities"], "ambiguity register")

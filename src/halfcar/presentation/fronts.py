@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from .document import Column, Figure, Table
-from .report import pct, provenance_tables, sig
+from .formats import pct, provenance_tables, sig
 
 QUESTION_WORDS = {
     "fa_buys_ride": "fully active against slow-active, the same preview",

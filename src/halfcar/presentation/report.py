@@ -9,7 +9,6 @@ every system named by its label from the systems table. One
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -19,6 +18,7 @@ import pandas as pd
 from ..model.criteria import BY_NAME, CRITERIA
 from ..model.systems import find
 from .document import Column, Figure, Table
+from .formats import pct, provenance_tables, sig  # noqa: F401  (the templates' formats, used here and by the studies)
 
 VERDICT_SYMBOL = {"reproduced": "$\\checkmark$", "partly": "$\\sim$", "not reproduced": "$\\times$"}
 HOLDS_WORDS = {"reproduced": "holds", "partly": "holds partly", "not reproduced": "does not hold"}
@@ -29,31 +29,6 @@ FRAGILE_FRACTION = 0.5  # and one that holds for fewer than this share, fragile
 
 
 # --------------------------------------------------------------------------- formatting
-
-
-def sig(x: Any, digits: int = 3) -> str:
-    """``x`` to ``digits`` significant digits, without an exponent for everyday magnitudes (markup)."""
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        return str(x)
-    if not np.isfinite(x):
-        return "–"
-    if x == 0:
-        return "0"
-    if 1e-4 <= abs(x) < 1e6:
-        decimals = max(0, digits - 1 - int(math.floor(math.log10(abs(x)))))
-        return f"{x:.{decimals}f}"
-    mantissa, exponent = f"{x:.{digits - 1}e}".split("e")
-    return f"${mantissa} \\times 10^{{{int(exponent)}}}$"
-
-
-def pct(x: Any, decimals: int = 1, sign: bool = True) -> str:
-    """``+12.3 %``."""
-    x = float(x)
-    if not np.isfinite(x):
-        return "–"
-    return f"{x:{'+' if sign else ''}.{decimals}f}\u00a0%"  # a no-break space: the number keeps its unit
 
 
 def caption_text(path: str | Path) -> str:
@@ -331,17 +306,6 @@ def data_dictionary_table(package: Mapping[str, Any]) -> Table:
         rows.append({"file": f"`{res['path']}`", "what": res.get("description", ""), "columns": cols})
     return Table(pd.DataFrame(rows), (Column("file", "file", width="3.2cm"), Column("what", "what it holds", width="3.6cm"),
                                       Column("columns", "columns: unit, meaning", width="9.4cm")), size="scriptsize")
-
-
-def provenance_tables(record: Mapping[str, Any]) -> dict:
-    files = pd.DataFrame([{"key": k, "path": f"`{v['path']}`", "sha": f"`{v['sha256'][:16]}…`"} for k, v in record["data_files"].items()])
-    settings = "; ".join(f"`{k}` = {v}" for k, v in record["settings"].items() if k != "readings") + \
-        "; readings: " + (", ".join(f"`{k}` = {v}" for k, v in record["settings"].get("readings", {}).items()) or "the defaults")
-    versions = ", ".join(f"{k} {v}" for k, v in record["versions"].items())
-    return {"files": Table(files, (Column("key", "data file"), Column("path", "path"), Column("sha", "SHA-256 (first 16 hex digits)")),
-                           size="footnotesize"),
-            "settings": settings, "versions": versions, "commit": record["git"].get("commit") or "(not a git checkout)",
-            "dirty": bool(record["git"].get("dirty"))}
 
 
 def figure_blocks(figures: Sequence[Mapping[str, Any]]) -> dict[str, Figure]:

@@ -11,7 +11,8 @@ from typing import Any, Mapping
 import pandas as pd
 
 from .document import Column, Figure, Table
-from .report import MODE_WORDS, pct, provenance_tables, sig
+from .formats import pct, provenance_tables, sig
+from .report import MODE_WORDS
 
 
 def study_context(name: str, study: Mapping[str, Any], robustness: pd.DataFrame, cars: pd.DataFrame, distributions: pd.DataFrame,
