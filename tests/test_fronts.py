@@ -12,7 +12,8 @@ import yaml
 
 from conftest import ROOT, copy_project, snakemake
 from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
-                            log_grid, on_front, questions)
+                                     on_front, questions)
+from halfcar.model.population import log_grid
 from halfcar.glue.fronts import PARETO_COLUMNS
 from halfcar.glue.studies import load_study
 from halfcar.analysis.moments import actuator_cost

@@ -8,7 +8,7 @@ import pytest
 from halfcar.model.case import frequency_grid
 from halfcar.model.criteria import CRITERIA
 from halfcar.analysis.evaluation import designs_for, evaluate, nominal_results
-from halfcar.analysis.moments import actuator_cost, actuator_cost_table
+from halfcar.analysis.moments import actuator_cost, actuator_cost_table, spectral_actuator_cost, wide_point
 from halfcar.analysis.montecarlo import MonteCarloSettings
 from halfcar.model.params import InputError, read_yaml_document
 from halfcar.model.models import check_passive_stable
@@ -78,15 +78,17 @@ def test_exact_preview_rows_are_evaluations(coarse, systems, nominal):
         assert row[c] == pytest.approx(direct[c], rel=1e-12)
 
 
-def test_the_actuator_table_holds_both_routes(coarse, systems):
-    designs = designs_for(["sa_ic_cr_la"], coarse.at(SPEED))
-    table = actuator_cost_table(coarse.at(SPEED), designs, TP)
-    cov = actuator_cost(coarse.at(SPEED), designs["sa_ic_cr_la"], TP)
-    assert list(table.actuator) == [row["actuator"] for row in cov]
-    for row, c in zip(table.itertuples(), cov):
+def test_the_actuator_table_agrees_with_the_cross_spectra_route(coarse, systems):
+    point = coarse.at(SPEED)
+    designs = designs_for(["sa_ic_cr_la"], point)
+    table = actuator_cost_table(point, designs, TP)
+    cov = actuator_cost(point, designs["sa_ic_cr_la"], TP)
+    spectral = spectral_actuator_cost(wide_point(point), designs["sa_ic_cr_la"], TP)
+    assert list(table.actuator) == [row["actuator"] for row in cov] == [row["actuator"] for row in spectral]
+    for row, c, s in zip(table.itertuples(), cov, spectral):
         assert row.power_mean_W == c["power_mean_W"]
-        assert row.force_rms_N_spectral == pytest.approx(row.force_rms_N, rel=1e-4)  # full band on the wide grid
-        assert row.power_rms_W_spectral == pytest.approx(row.power_rms_W, rel=1e-4)
+        assert s["force_rms_N"] == pytest.approx(row.force_rms_N, rel=1e-4)  # full band on the wide grid
+        assert s["power_rms_W"] == pytest.approx(row.power_rms_W, rel=1e-4)
 
 
 def test_the_bump_job_is_its_routines(coarse, bump, systems):

@@ -175,9 +175,6 @@ tables:
       power_mean_W: {type: number, unit: W, description: "mean delivered power (negative: the actuator absorbs)"}
       power_rms_W: {type: number, unit: W, description: "RMS delivered power"}
       power_abs_mean_W: {type: number, unit: W, description: "mean absolute power (an actuator that cannot regenerate)"}
-      power_mean_W_spectral: {type: number, unit: W, description: "mean power from the cross-spectra"}
-      power_rms_W_spectral: {type: number, unit: W, description: "RMS power from the cross-spectra"}
-      force_rms_N_spectral: {type: number, unit: N, description: "RMS force from the cross-spectra"}
   bump_peaks.csv:
     description: "the sine bump: peak, settling and residual of every signal of the bump systems"
     columns:

@@ -1,7 +1,7 @@
 rule nominal:
     """Every system at the nominal speed, in the three evaluation modes: designs (eqs 73-82) with their checks,
     RMS and PSDs, the exact-delay preview table and, beyond the paper, the Padé-order study and what the
-    actuators cost (covariance, with the cross-spectrum route)."""
+    actuators cost (covariance)."""
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:

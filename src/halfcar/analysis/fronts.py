@@ -29,37 +29,13 @@ import pandas as pd
 
 from ..model.case import Case
 from ..model.criteria import METRICS
-from ..model.params import ComputationError, InputError, Weights
+from ..model.params import ComputationError, InputError
+from ..model.population import PASSIVE_SCALES, WEIGHT_KEYS
 from ..model.road import EXACT, RoadMode
 from ..model.systems import System, get
 
 FRONT_CRITERIA = ("HPA", "RTD", "RSD")  # what on_front compares: ride, road holding, packaging at the rear
-WEIGHT_KEYS = ("rho1", "rho2", "rho3", "rho4", "rhoR")
-PASSIVE_SCALES = {"spring_scale": ("k1", "k2"), "damper_scale": ("c1", "c2")}
 POWER = "power_abs_mean_W"
-
-
-def log_grid(low: float, high: float, n: int) -> list[float]:
-    """``n`` values from ``low`` to ``high`` equally spaced in log (both ends included, the ends exact)."""
-    if n == 1:
-        return [float(low)]
-    values = np.geomspace(float(low), float(high), int(n))
-    values[0], values[-1] = float(low), float(high)
-    return [float(v) for v in values]
-
-
-def weight_members(system: System | str, base: Weights, grids: Mapping[str, Sequence[float]]) -> list[dict]:
-    """Every combination of the weights listed in ``grids`` (the others at ``base``), one member each:
-    ``{"system", "rho1", ..., "rhoR"}``, in the order of :data:`WEIGHT_KEYS` (the last key varies fastest)."""
-    sid = get(system).id
-    keys = [k for k in WEIGHT_KEYS if k in grids]
-    fixed = {k: float(getattr(base, k)) for k in WEIGHT_KEYS}
-    return [{"system": sid, **fixed, **dict(zip(keys, values))} for values in product(*(grids[k] for k in keys))]
-
-
-def passive_members(spring: Sequence[float], damper: Sequence[float]) -> list[dict]:
-    """The passive car with its springs (k1, k2) and dampers (c1, c2) scaled: every pair of factors."""
-    return [{"system": "passive", "spring_scale": float(s), "damper_scale": float(c)} for s, c in product(spring, damper)]
 
 
 def member_case(member: Mapping[str, Any], case: Case) -> Case:

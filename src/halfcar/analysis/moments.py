@@ -94,12 +94,14 @@ def spectral_actuator_cost(point: OperatingPoint, design: Design, preview_time: 
 
 def actuator_cost_table(point: OperatingPoint, designs: Mapping[str, Design], preview_time: float) -> pd.DataFrame:
     """What each design's actuators cost on the exact-delay road at ``point``, the look-ahead systems previewing
-    ``preview_time`` (s): :func:`actuator_cost` per actuator, with the power and force of the cross-spectra route
-    beside it (columns ``*_spectral``)."""
-    wide = point.case.replace(omega=frequency_grid(SPECTRAL_BAND_HZ, SPECTRAL_POINTS)).at(point.speed)
+    ``preview_time`` (s): :func:`actuator_cost` per actuator. (The cross-spectra route, :func:`spectral_actuator_cost`
+    on the wide grid :func:`wide_point`, checks it in the tests: a second of the build for a number no table shows.)"""
     rows = []
     for sid, d in designs.items():
-        tp = d.system.look_ahead_time(preview_time)
-        for cov, spec in zip(actuator_cost(point, d, tp), spectral_actuator_cost(wide, d, tp)):
-            rows.append({"system": sid, **cov, **{f"{k}_spectral": spec[k] for k in ("power_mean_W", "power_rms_W", "force_rms_N")}})
+        rows += [{"system": sid, **cov} for cov in actuator_cost(point, d, d.system.look_ahead_time(preview_time))]
     return pd.DataFrame(rows)
+
+
+def wide_point(point: OperatingPoint) -> OperatingPoint:
+    """``point`` on the wide grid the cross-spectra route integrates over (:data:`SPECTRAL_BAND_HZ`)."""
+    return point.case.replace(omega=frequency_grid(SPECTRAL_BAND_HZ, SPECTRAL_POINTS)).at(point.speed)

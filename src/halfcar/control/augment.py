@@ -17,6 +17,8 @@ State order follows eq 60 and 72: plant, road ``xo1, xo2`` (m), HPA filter
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from ..model.case import OperatingPoint
 from ..model.linear import Lin, StateSpace, assemble
 from ..model.models import plant as build_plant
@@ -54,9 +56,18 @@ def augmented(plant_kind: str, point: OperatingPoint, *, pade_order: int | None 
     ``truth``: build the evaluation model (rear road input kept as its own
     disturbance ``xi_r``) rather than the design model. The passive plant gets
     no integral states (it has no controller to use them).
+
+    A model depends on the vehicle, the readings, the road pole and the delay only, and a sweep or a search asks
+    for the same one many times: it is built once (:func:`_augmented`) and its matrices are read-only.
     """
-    readings = point.case.readings
-    base = build_plant(plant_kind, point.case.vehicle, readings.driver_side)
+    c = point.case
+    return _augmented(plant_kind, c.vehicle, c.readings, point.road_pole, point.delay, pade_order, truth)
+
+
+@lru_cache(maxsize=1024)
+def _augmented(plant_kind: str, vehicle, readings, road_pole: float, delay: float, pade_order: int | None,
+               truth: bool) -> StateSpace:
+    base = build_plant(plant_kind, vehicle, readings.driver_side)
     rates = dict(base.rates)
     signals = dict(base.signals)
     states = list(base.states) + list(ROAD_STATES) + list(HPA_STATES)
@@ -65,12 +76,12 @@ def augmented(plant_kind: str, point: OperatingPoint, *, pade_order: int | None 
     rear = L("xi_r")
     pade_states: tuple[str, ...] = ()
     if pade_order is not None:
-        pade_rates, delayed, pade_states = pade_block(point.delay, pade_order, L("xi_f"), PADE_PREFIX)
+        pade_rates, delayed, pade_states = pade_block(delay, pade_order, L("xi_f"), PADE_PREFIX)
         rates.update(pade_rates)
         if not truth:
             rear = delayed
             disturbances = ["xi_f"]
-    rates.update(road_block(point.road_pole, L("xi_f"), rear))
+    rates.update(road_block(road_pole, L("xi_f"), rear))
 
     hpa_rates, hpa_signal = hpa_block(signals["a_d"])
     rates.update(hpa_rates)
@@ -82,7 +93,7 @@ def augmented(plant_kind: str, point: OperatingPoint, *, pade_order: int | None 
             signals[p] = L(p)
         states += list(INTEGRAL_STATES)
     states += list(pade_states)
-    return assemble(rates, states, base.inputs, disturbances, signals)
+    return assemble(rates, states, base.inputs, disturbances, signals).frozen()
 
 
 def design_model(system: System, point: OperatingPoint) -> StateSpace:

@@ -26,8 +26,8 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..analysis.fronts import PASSIVE_SCALES, POWER, WEIGHT_KEYS, evaluate_on_grids
+from .weights_study import DATA_KEYS
 
-DATA_KEYS = ("vehicle", "road", "weights")  # the data files the study reads (its snapshot is stale when one changes)
 PARETO_COLUMNS = ["system", *WEIGHT_KEYS, "FTD", "RTD", "FSD", "RSD", "HPA", "WK", POWER, "on_front"]
 # designs.csv: every member, what it is and how its evaluation went (its numbers are in the pareto table)
 MEMBER_COLUMNS = ["design", "system", *WEIGHT_KEYS, *PASSIVE_SCALES, "status", "n_freq", "reason"]

@@ -8,9 +8,10 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..analysis.fronts import PASSIVE_SCALES, WEIGHT_KEYS, log_grid, passive_members, weight_members
+from ..model.population import PASSIVE_SCALES, WEIGHT_KEYS, log_grid, passive_members, weight_members
 from ..model.params import FAMILIES, InputError, check_keys, is_number, load_weights
 
+DATA_KEYS = ("vehicle", "road", "weights")  # the data files the study reads (its snapshot is stale when one changes)
 WEIGHTS = "weights"  # the population kind
 POPULATION_KEYS = {"kind", "systems", "grids", "passive"}
 GRID_KEYS = ({"decades", "n"}, {"factors", "n"})

@@ -87,6 +87,14 @@ class StateSpace:
     disturbances: tuple[str, ...]
     rates: Mapping[str, Lin] = field(repr=False)
     signals: Mapping[str, Lin] = field(default_factory=dict, repr=False)
+    # The rows of the signals asked for, by name (a signal's rows do not change: the matrices are the model's).
+    _rows: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def frozen(self) -> "StateSpace":
+        """This model with read-only matrices: safe to share (a cached model cannot be changed by a caller)."""
+        for array in (self.A, self.B, self.D):
+            array.setflags(write=False)
+        return self
 
     @property
     def n(self) -> int:
@@ -101,12 +109,20 @@ class StateSpace:
         Raises ``KeyError`` if the combination refers to a name the model does
         not have: a signal silently dropping a term would be a wrong result.
         """
-        lin = self.signals[name_or_lin] if isinstance(name_or_lin, str) else name_or_lin
+        named = isinstance(name_or_lin, str)
+        if named and name_or_lin in self._rows:
+            return self._rows[name_or_lin]
+        lin = self.signals[name_or_lin] if named else name_or_lin
         known = set(self.states) | set(self.inputs) | set(self.disturbances)
         unknown = lin.names() - known
         if unknown:
             raise KeyError(f"signal refers to unknown names {sorted(unknown)}")
-        return lin.vector(self.states), lin.vector(self.inputs), lin.vector(self.disturbances)
+        rows = tuple(lin.vector(names) for names in (self.states, self.inputs, self.disturbances))
+        for row in rows:
+            row.setflags(write=False)
+        if named:
+            self._rows[name_or_lin] = rows
+        return rows
 
     def output_matrices(self, names: Iterable[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         rows = [self.output(name) for name in names]

@@ -1,16 +1,20 @@
-"""Populations of cars around a base car (Table 1): random, on a grid, or named cases."""
+"""Populations around a base car (Table 1): cars drawn at random, on a grid, or named cases; and the weights
+study's members, designs on grids of the LQR weights (Table 6) and passive cars with scaled springs and dampers."""
 
 from __future__ import annotations
 
 from dataclasses import asdict, fields
 from itertools import product
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from .params import InputError, Vehicle
+from .params import InputError, Vehicle, Weights
+from .systems import System, get
 
 TABLE1 = tuple(f.name for f in fields(Vehicle))
+WEIGHT_KEYS = ("rho1", "rho2", "rho3", "rho4", "rhoR")
+PASSIVE_SCALES = {"spring_scale": ("k1", "k2"), "damper_scale": ("c1", "c2")}
 KINDS = ("monte_carlo", "grid", "cases")
 DISTRIBUTIONS = ("uniform", "normal")
 
@@ -61,3 +65,26 @@ def cars(base: Vehicle, spec: Mapping[str, Any], source: str = "study") -> list[
 def vehicle_of(values: Mapping[str, float]) -> Vehicle:
     """The :class:`Vehicle` of one car's values (checked)."""
     return Vehicle(**values)
+
+
+def log_grid(low: float, high: float, n: int) -> list[float]:
+    """``n`` values from ``low`` to ``high`` equally spaced in log (both ends included, the ends exact)."""
+    if n == 1:
+        return [float(low)]
+    values = np.geomspace(float(low), float(high), int(n))
+    values[0], values[-1] = float(low), float(high)
+    return [float(v) for v in values]
+
+
+def weight_members(system: System | str, base: Weights, grids: Mapping[str, Sequence[float]]) -> list[dict]:
+    """Every combination of the weights listed in ``grids`` (the others at ``base``), one member each:
+    ``{"system", "rho1", ..., "rhoR"}``, in the order of :data:`WEIGHT_KEYS` (the last key varies fastest)."""
+    sid = get(system).id
+    keys = [k for k in WEIGHT_KEYS if k in grids]
+    fixed = {k: float(getattr(base, k)) for k in WEIGHT_KEYS}
+    return [{"system": sid, **fixed, **dict(zip(keys, values))} for values in product(*(grids[k] for k in keys))]
+
+
+def passive_members(spring: Sequence[float], damper: Sequence[float]) -> list[dict]:
+    """The passive car with its springs (k1, k2) and dampers (c1, c2) scaled: every pair of factors."""
+    return [{"system": "passive", "spring_scale": float(s), "damper_scale": float(c)} for s, c in product(spring, damper)]
