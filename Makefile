@@ -56,8 +56,8 @@ $(STAMP): requirements.lock pyproject.toml $(if $(filter $(PYVER),$(shell cat $(
 	@$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	@$(PYTHON) -c 'import sys; print(sys.version.split()[0])' > $(STAMP)
 
-test: $(STAMP) ## run the test suite
-	$(BIN)/python -m pytest -q
+test: $(STAMP) ## run the test suite (two pytest processes side by side: tests/support/run_tests.py)
+	$(BIN)/python tests/support/run_tests.py
 
 repro: $(STAMP) ## two clean builds: byte-identical outputs, and the tables against the golden values
 	$(BIN)/python tests/support/repro.py

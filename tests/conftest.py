@@ -59,3 +59,14 @@ def built_project(tmp_path_factory) -> Path:
     dest = copy_project(tmp_path_factory.mktemp("built") / "project")
     snakemake(dest, "-c2", "--quiet", "all")
     return dest
+
+
+SHARED_BUILD = "shared_build"
+
+
+def pytest_collection_modifyitems(items):
+    """Mark the tests that read the session's build (``built_project``): ``make test`` runs them in one pytest
+    process and the rest in another, side by side (tests/support/run_tests.py), so the build is made once."""
+    for item in items:
+        if "built_project" in getattr(item, "fixturenames", ()):
+            item.add_marker(SHARED_BUILD)

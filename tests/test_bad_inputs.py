@@ -545,6 +545,20 @@ def test_check_step_bounds():
         check_step(A, 0.01, "test")
 
 
+@pytest.mark.parametrize("columns", [["text", "x", "n", "flag"], ["text"], ["mixed"], ["nullable"], ["x"], ["empty"]])
+def test_the_csv_writer_writes_what_pandas_writes(columns):
+    """The fast CSV writer against pandas' own, byte for byte: quoting, missing values, signed zero, tiny floats,
+    integers, booleans, a column of mixed objects and pandas' nullable integers (the last two handed to pandas)."""
+    import pandas as pd
+
+    frame = pd.DataFrame({
+        "text": ["a,b", 'say "x"', None, "", "two\nlines"], "x": [1.5, float("nan"), -0.0, 1e-300, 123456789.123456],
+        "n": [1, -2, 3, 4, 5], "flag": [True, False, True, True, False],
+        "mixed": pd.Series(["x", 1.5, None, "y", float("nan")], dtype=object),
+        "nullable": pd.array([1, None, 3, 4, 5], dtype="Int64"), "empty": ["", "", "a", "", ""]})[columns]
+    assert io.csv_text(frame) == frame.to_csv(index=False, float_format=io.FLOAT_FORMAT, lineterminator="\n")
+
+
 def test_tables_refuse_nan_and_leave_no_file(tmp_path):
     import pandas as pd
 

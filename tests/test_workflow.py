@@ -138,10 +138,14 @@ def test_no_op_rerun_does_nothing_and_solves_nothing(built_project, tmp_path):
     assert not log.exists(), f"a no-op run solved {log.read_text().count(chr(10))} Riccati equations"
 
 
-def test_one_figure_needs_only_its_inputs(tmp_path):
+def test_one_figure_needs_only_the_inputs_of_its_figure_job(tmp_path):
+    """Fig 6 is drawn by the sweeps' figure job (with Fig 8 and the exact-delay sweeps): it needs the sweeps and the
+    nominal RMS table (Fig 8's reference line), nothing else is computed."""
     root = copy_project(tmp_path / "fig6")
     jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
-    assert jobs == {"passive", "speed_sweeps", "figure"}, jobs
+    assert jobs == {"passive", "speed_sweeps", "preview_sweeps", "nominal", "figures_sweeps"}, jobs
+    jobs, _ = dry_run(root, "figures/fig9_bump_response.png", "-c2")
+    assert jobs == {"passive", "simulate", "nominal", "monte_carlo", "figures_time_domain"}, jobs
 
 
 def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built_project, tmp_path):
@@ -151,8 +155,8 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
     table = root / "src/halfcar/model/systems.yaml"
     table.write_text(table.read_text() + "- {id: sa_ic_cr_copy, label: SA+IC+Cr (copy), plant: slow_active, wheelbase: pade, "
                      "look_ahead: false}\n")
-    jobs, _ = dry_run(root, "figures/fig5_rms_improvements.png", "-c2")
-    assert jobs == {"passive", "nominal", "figure"}
+    jobs, _ = dry_run(root, "report/tables/rms_v20.csv", "-c2")
+    assert jobs == {"passive", "nominal"}
     snakemake(root, "report/tables/rms_v20.csv", "-c2")
     rms = pd.read_csv(root / "report/tables/rms_v20.csv").set_index(["system", "mode"])
     for mode in ("paper", "pade", "exact"):
@@ -177,7 +181,8 @@ def test_a_colour_edit_reruns_only_the_figures_and_the_report(built_project, tmp
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
     jobs, text = dry_run(root, "-c2")
-    assert jobs == {"figure", "report", "pdf", "all"} or jobs == {"figure", "report", "all"}, jobs
+    figure_jobs = {f"figures_{job}" for job in Plan(CONFIG, str(root / "workflow/figures.yaml")).figure_jobs()}
+    assert jobs - {"pdf"} == figure_jobs | {"report", "all"}, jobs
 
 
 POLE_MAP = '''
@@ -212,7 +217,7 @@ def test_a_new_figure_of_an_existing_table_is_three_files(built_project, tmp_pat
     assert changed == {Path("workflow/figures.yaml"), Path("src/halfcar/presentation/figures.py"),
                        Path("workflow/report/fig_pole_map.rst")}
     jobs, _ = dry_run(root, "figures/fig_pole_map.png", "-c2")
-    assert jobs == {"figure"}, jobs  # its table is there: nothing is computed again
+    assert jobs == {"figures_fig_pole_map"}, jobs  # its own figure job (no job given); its table is there
     snakemake(root, "figures/fig_pole_map.png", "-c2")
     assert (root / "figures/fig_pole_map.png").stat().st_size > 0 and (root / "figures/fig_pole_map.pdf").stat().st_size > 0
     # the report takes it up with the rest, in its section

@@ -63,14 +63,14 @@ monte_carlo: "{tables}/monte_carlo_v{v}.csv"
 monte_carlo_replicates: "{tables}/monte_carlo_replicates_v{v}.csv"
 monte_carlo_coverage: "{tables}/monte_carlo_coverage_v{v}.csv"
 actuator_mc: "{tables}/actuator_monte_carlo_v{v}.csv"
-# rule iso2631_wk
+# rule passive (ISO 2631-1 Wk at the one-third-octave centres)
 iso2631_wk: "{tables}/iso2631_wk.csv"
 # rule fair_comparison (the paper run, from the weights study's snapshot)
 pareto: "{tables}/pareto_v{v}.csv"
 pareto_points: "{tables}/pareto_points_v{v}.csv"
 pareto_convergence: "{tables}/pareto_convergence_v{v}.csv"
 fair_comparison: "{tables}/fair_comparison_v{v}.csv"
-# rule figure: one PNG and one PDF per row of workflow/figures.yaml
+# rules figures_<job>: one PNG and one PDF per row of workflow/figures.yaml
 figure_png: "{figures}/{name}.png"
 figure_pdf: "{figures}/{name}.pdf"
 # rules report, pdf

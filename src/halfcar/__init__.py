@@ -21,7 +21,6 @@ accelerations reported in g.
 """
 
 import importlib
-from importlib import metadata as _metadata
 
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
@@ -46,7 +45,20 @@ _EXPORTS = {
 _WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
 
 
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml), the one source of it."""
+    from importlib import metadata  # on first use: importlib.metadata costs every rule job 0.04 s
+
+    try:
+        return metadata.version("halfcar")
+    except metadata.PackageNotFoundError:  # a checkout used without installing it
+        return "unknown"
+
+
 def __getattr__(name):
+    if name == "__version__":
+        globals()[name] = value = _version()
+        return value
     if name in _WHERE:
         value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
         globals()[name] = value
@@ -55,13 +67,8 @@ def __getattr__(name):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
+    return sorted(set(globals()) | set(_WHERE) | {"__version__"})
 
-
-try:  # the installed distribution's version (pyproject.toml), the one source of it
-    __version__ = _metadata.version("halfcar")
-except _metadata.PackageNotFoundError:  # a checkout used without installing it
-    __version__ = "unknown"
 
 # What `help(halfcar)` documents and `from halfcar import *` gives: the main entry points (the rest resolve on use).
 __all__ = ["Case", "spectra", "design", "evaluate"]

@@ -14,7 +14,9 @@ beside its measurement.
     The speed and preview sweeps of the pipeline's systems in one process.
 ``pipeline``
     Snakemake in a scratch copy: a full rebuild without the PDF, a no-op, and one
-    figure after a plotting-only change.
+    figure after a plotting-only change; and the ratio of the rebuild's wall time
+    to the same jobs' scripts run one after another in one process (imports paid
+    once: what Snakemake, the job starts and the two cores add or save).
 ``study``
     Car evaluations per second of the first 200 cars of the 1,000-car study under
     Snakemake on 2 cores, at several chunk sizes, as a ratio to the same
@@ -188,18 +190,44 @@ def rule_bodies(project: Path) -> dict:
     return out
 
 
+# Runs the job scripts Snakemake wrote (--skip-script-cleanup) in the order it started them, in this one process.
+IN_PROCESS = """
+import os, runpy, sys, time
+scripts = sorted(sys.argv[1:], key=os.path.getmtime)
+start = time.perf_counter()
+for script in scripts:
+    runpy.run_path(script, run_name="__main__")
+print(time.perf_counter() - start)
+"""
+
+
+def in_process_seconds(project: Path) -> tuple[float, int]:
+    """The wall time of the last build's job scripts run in one process (its imports included), and their number."""
+    scripts = sorted(str(p) for p in (project / ".snakemake/scripts").glob("*.py"))
+    proc = subprocess.run([sys.executable, "-c", IN_PROCESS, *scripts], cwd=project, capture_output=True, text=True,
+                          env={**os.environ, **ENV, "PYTHONPATH": str(project / "src")})
+    if proc.returncode != 0:
+        raise RuntimeError(f"the job scripts in one process failed:\n{proc.stderr[-4000:]}")
+    return float(proc.stdout.split()[-1]), len(scripts)
+
+
 def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
     scratch = Path(tempfile.mkdtemp(prefix="halfcar-bench-"))
     project = copy_project(scratch / "project", root)
     core = f"-c{cores}"
     try:
-        full, noop, figure, jobs = [], [], [], []
+        full, noop, figure, jobs, one_process = [], [], [], [], []
         for turn in range(repeats):
             clean_outputs(project)
-            t, proc = snakemake(project, core, "--forceall", "--omit-from", "pdf")
+            shutil.rmtree(project / ".snakemake/scripts", ignore_errors=True)
+            t, proc = snakemake(project, core, "--forceall", "--omit-from", "pdf", "--skip-script-cleanup")
             full.append(t)
             jobs.append(steps(proc))
             bodies = rule_bodies(project)
+            t, scripts = in_process_seconds(project)
+            if scripts != jobs[-1]:
+                raise RuntimeError(f"{scripts} job scripts for {jobs[-1]} jobs")
+            one_process.append(t)
             t, proc = snakemake(project, core, "--omit-from", "pdf")
             if steps(proc):
                 raise RuntimeError(f"the rerun after a full build was not a no-op:\n{proc.stdout[-3000:]}")
@@ -210,11 +238,14 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
             figure.append(t)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    full_s, noop_s, fig_s = (float(np.median(x)) for x in (full, noop, figure))
+    full_s, noop_s, fig_s, one_s = (float(np.median(x)) for x in (full, noop, figure, one_process))
+    ratio = float(np.median(np.array(full) / np.array(one_process)))  # pair by pair: a drift of the load cancels
     return {
-        "summary": f"full rebuild without the PDF {full_s:.1f} s ({int(np.median(jobs))} jobs), no-op {noop_s:.2f} s, one figure "
-                   f"after a plotting-only change {fig_s:.2f} s (snakemake {core})",
+        "summary": f"full rebuild without the PDF {full_s:.1f} s ({int(np.median(jobs))} jobs; the same scripts in one process "
+                   f"{one_s:.1f} s, ratio {ratio:.2f}), no-op {noop_s:.2f} s, one figure after a plotting-only change "
+                   f"{fig_s:.2f} s (snakemake {core})",
         "full_rebuild": {**summary(full), "jobs": jobs}, "noop": summary(noop), "one_figure": summary(figure),
+        "one_process": summary(one_process), "rebuild_over_one_process": ratio,
         "rule_body_seconds": bodies, "rule_body_total_s": float(sum(bodies.values())),
         "goals": {"full_rebuild_s": goal("full_rebuild_s", full_s), "noop_s": goal("noop_s", noop_s),
                   "one_figure_s": goal("one_figure_s", fig_s),

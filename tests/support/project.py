@@ -61,7 +61,7 @@ def snakemake(cwd: Path, *args: str, timeout: float = 900, check: bool = True, e
 
 def dry_run(cwd: Path, *args: str, **kwargs) -> tuple[set[str], str]:
     """The rules a dry run schedules (read from its job-stats table), and its text. Every rule has a `message:`,
-    which Snakemake prints instead of the job's input and output lists: ``Job 3: figure fig6_rsd_vs_speed``."""
+    which Snakemake prints instead of the job's input and output lists: ``Job 3: figures fig6_rsd_vs_speed, fig_exact_preview_speed``."""
     proc = snakemake(cwd, "-n", "--quiet=host", *args, **kwargs)
     text = proc.stdout + proc.stderr
     stats = re.search(r"^job\s+count\n-+\s+-+\n(.*?)^total\s", text, flags=re.M | re.S)

@@ -2,6 +2,7 @@ rule monte_carlo:
     """Time-domain Monte Carlo of every system on a random exact-delay road by two routes (the PSD chain's closed
     loop and the equations of motion written out), replicates from seeds of one root: pooled RMS with confidence
     intervals, every replicate's interval and their coverage, and the actuators' power from the simulated signals."""
+    priority: 10  # on the longest chain (see rule nominal)
     message:
         "time-domain Monte Carlo (two routes)"
     input:

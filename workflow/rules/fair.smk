@@ -1,28 +1,10 @@
-# The fair comparison (beyond the paper): today's comfort standard, ISO 2631-1's Wk weighting.
-
-
-rule iso2631_wk:
-    """ISO 2631-1:1997's Wk weighting (data/standards/iso2631_wk.yaml) at the nominal one-third-octave centres."""
-    message:
-        "ISO 2631-1 Wk weighting at the one-third-octave centres"
-    input:
-        code=COMPUTE_CODE,
-        preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
-        standard="data/standards/iso2631_wk.yaml",
-    output:
-        REPORT_TABLES["iso2631_wk"],
-    log:
-        f"{LOGS}/iso2631_wk.log",
-    conda:
-        CONDA_ENV
-    script:
-        "../scripts/iso2631_wk.py"
-
+# The fair comparison (beyond the paper): the weights studies and their fronts (ISO 2631-1's Wk weighting
+# table is written by rule passive).
 
 # Weights studies (data/studies/<name>.yaml with population kind weights): (system, weights) designs and passive
 # cars, fanned out in chunks of chunk_size, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
 from halfcar.glue.dag import FRONTS_SNAPSHOT
-from halfcar.glue.fronts import DATA_KEYS as FRONTS_DATA_KEYS
+from halfcar.glue.weights_study import DATA_KEYS as FRONTS_DATA_KEYS
 
 WEIGHT_STUDIES = [name for name, s in STUDIES.items() if s["population"]["kind"] == WEIGHTS]
 FRONTS_DATA = {key: DATA[key] for key in FRONTS_DATA_KEYS}  # what a weights study reads: the car, the road, the weights

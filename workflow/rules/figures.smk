@@ -1,31 +1,42 @@
-# One rule over the figure table (workflow/figures.yaml): `snakemake -c2 figures/<file>.png`
-# rebuilds only that figure and what it needs. Each job writes the PNG and the PDF;
-# the caption is workflow/report/<file>.rst (the report templates read it too).
-from pathlib import Path
-
-FIGURE_FILES = [f.file for f in PLAN.figures]
+# One rule per figure job of the figure table (workflow/figures.yaml, column `job`): a job draws its figures
+# in one process (each job start costs about a second of Python and imports; a figure 0.2-0.5 s).
+# `snakemake -c2 figures/<file>.png` rebuilds that figure's job and what it needs. Each figure is a PNG and
+# a PDF; its caption is workflow/report/<file>.rst (the report templates read it too).
 
 
-rule figure:
-    message:
-        "figure {wildcards.name}"
-    input:
-        unpack(lambda wc: {"code": PLOT_CODE, **PLAN.figure_inputs(wc.name)}),
-    output:
-        png=report(PLAN.path("figure_png"), caption="../report/figure.rst", category="Figures"),
-        pdf=PLAN.path("figure_pdf"),
-    wildcard_constraints:
-        name="|".join(FIGURE_FILES),
-    params:
-        caption=lambda wc: Path(f"workflow/report/{wc.name}.rst").read_text(),  # shown by `snakemake --report`
-        function=lambda wc: PLAN.figure_by_file(wc.name).function,
-        tables=lambda wc: list(PLAN.figure_by_file(wc.name).inputs),
-        systems=lambda wc: list(PLAN.figure_by_file(wc.name).systems),
-        figure=lambda wc: dict(PLAN.figure_by_file(wc.name).params),
-        settings={**NOMINAL, **BUMP, "band_hz": config["band_hz"], "confidence": config["monte_carlo"]["confidence"]},
-    log:
-        f"{LOGS}/figure_{{name}}.log",
-    conda:
-        CONDA_ENV
-    script:
-        "../scripts/figure.py"
+def figure_job_inputs(figures):
+    """A figure job's inputs: each figure's tables under ``<figure id>__<path key>``."""
+    return {f"{f.id}__{key}": files for f in figures for key, files in PLAN.figure_inputs(f.file).items()}
+
+
+def figure_job_outputs(figures):
+    outputs = {}
+    for f in figures:
+        png, pdf = PLAN.figure_paths(f)
+        outputs[f"{f.id}__png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
+        outputs[f"{f.id}__pdf"] = pdf
+    return outputs
+
+
+for _job, _figures in PLAN.figure_jobs().items():
+
+    rule:
+        name:
+            f"figures_{_job}"
+        message:
+            "figures " + ", ".join(f.file for f in _figures)
+        input:
+            code=PLOT_CODE,
+            **figure_job_inputs(_figures),
+        output:
+            **figure_job_outputs(_figures),
+        params:
+            figures=[{"id": f.id, "function": f.function, "tables": list(f.inputs), "systems": list(f.systems),
+                      "params": dict(f.params)} for f in _figures],
+            settings={**NOMINAL, **BUMP, "band_hz": config["band_hz"], "confidence": config["monte_carlo"]["confidence"]},
+        log:
+            f"{LOGS}/figures_{_job}.log",
+        conda:
+            CONDA_ENV
+        script:
+            "../scripts/figure.py"

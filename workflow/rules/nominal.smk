@@ -2,6 +2,8 @@ rule nominal:
     """Every system at the nominal speed, in the three evaluation modes: designs (eqs 73-82) with their checks,
     RMS and PSDs, the exact-delay preview table and, beyond the paper, the Padé-order study and what the
     actuators cost (covariance)."""
+    # The head of the longest chain (nominal, Monte Carlo, its figures, the report): started first.
+    priority: 10
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:

@@ -1,14 +1,16 @@
 rule passive:
     """The numerical preflight every design job waits for, Table 4 (modes by shape), Table 5 (passive RMS),
-    the passive PSDs and the covariance cross-check: all cheap, all first."""
+    the passive PSDs, the covariance cross-check and ISO 2631-1's Wk weighting at the one-third-octave centres:
+    all cheap, all first (one job: a job start costs more than the Wk table)."""
     message:
-        "passive car: preflight, Tables 4-5, PSDs"
+        "passive car: preflight, Tables 4-5, PSDs, the Wk weighting"
     input:
         code=COMPUTE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],
         reference=DATA["reference"],
+        wk_standard="data/standards/iso2631_wk.yaml",
     output:
         preflight=PREFLIGHT,
         table4=report(REPORT_TABLES["table4"], caption="../report/table4.rst", category="Tables"),
@@ -20,6 +22,7 @@ rule passive:
         table5_compare=REPORT_TABLES["table5_compare"],
         psd=PLAN.path("passive_psd"),
         cross_check=REPORT_TABLES["cross_check"],
+        iso2631_wk=REPORT_TABLES["iso2631_wk"],
     params:
         **CASE,
         **settings("speed"),

@@ -1,14 +1,15 @@
-"""Draw one figure of the figure table (workflow/figures.yaml) from its input tables."""
+"""Draw the figures of one figure job (workflow/figures.yaml) from their input tables."""
 from halfcar.glue.io import read_tables, save_figure
 from halfcar.glue.job import job
 from halfcar.presentation.figures import draw_figure
 
 
 def main(sm, log):
-    p = sm.params
-    tables = {key: read_tables(sm.input[key]) for key in p.tables}
-    save_figure(draw_figure(p.function, tables, p.systems, p.figure, p.settings), [sm.output.png, sm.output.pdf])
-    log.info("wrote %s", list(sm.output))
+    for f in sm.params.figures:
+        tables = {key: read_tables(sm.input[f"{f['id']}__{key}"]) for key in f["tables"]}
+        paths = [sm.output[f"{f['id']}__png"], sm.output[f"{f['id']}__pdf"]]
+        save_figure(draw_figure(f["function"], tables, f["systems"], f["params"], sm.params.settings), paths)
+        log.info("wrote %s", paths)
 
 
 job(snakemake, main)  # noqa: F821

@@ -10,7 +10,7 @@ car, with the same functions (:func:`ledger_tables`).
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import pandas as pd
 
@@ -18,14 +18,15 @@ from ..model.case import Case, OperatingPoint, RunSettings
 from ..model.criteria import METRICS
 from .evaluation import designs_for, evaluate, nominal_results, preview_sweep, rms_row, speed_sweep
 from ..model.models import passive
-from .moments import actuator_cost_table
-from .montecarlo import MonteCarloSettings, monte_carlo_tables
-from ..model.params import Bump
-from .simulate import bump_response, integrator_check, peak_table
 from ..control.synthesis import Design, design, designs_over_speeds
 from ..model.systems import System
-from .tables import table4, table5
-from .wheelbase import pade_order_table
+
+if TYPE_CHECKING:
+    from ..model.params import Bump
+    from .montecarlo import MonteCarloSettings
+
+# Each rule job uses one or two of these entry points: the Monte Carlo, the bump simulation, the Padé-order
+# study and the modal tables (scipy.optimize) are imported where they are used.
 
 # The exact-preview table: wheelbase preview by the Padé model against the exact delay, on these roads.
 EXACT_PREVIEW_MODES = ("exact", "pade")
@@ -65,6 +66,8 @@ class Designs:
 def bump_table(case: Case, bump: Bump, settings: RunSettings, systems: Sequence[System],
                designs: Designs | None = None) -> tuple[pd.DataFrame, list]:
     """Peak table (and the responses) of ``systems`` over the bump."""
+    from .simulate import bump_response, peak_table
+
     designs = designs or Designs(case)
     point = designs.at(settings.bump_speed)
     responses = [bump_response(point, bump, settings.bump_duration, designs.get(s, settings.bump_speed),
@@ -81,6 +84,8 @@ def ledger_tables(case: Case, bump: Bump, settings: RunSettings, systems: Mappin
     nominal and bump speeds) serve the nominal tables, the preview sweep and
     the bump wherever the system and speed agree.
     """
+    from .tables import table4, table5
+
     designs = Designs(case)
     speed = {}
     for s in speed_systems:
@@ -135,6 +140,9 @@ def nominal_tables(case: Case, systems: Mapping[str, System], speed: float, prev
     """Every system at the nominal ``speed`` (m/s), look-ahead over ``preview_time`` (s): ``rms`` and ``psd`` in the
     three evaluation modes, the designs' ``eigenvalues`` and ``design_checks``, the ``exact_preview`` table, the
     Padé-order study over ``pade_orders`` (``pade_order``) and what the actuators cost (``actuator_cost``)."""
+    from .moments import actuator_cost_table
+    from .wheelbase import pade_order_table
+
     point = case.at(speed)
     designs = designs_for(systems.values(), point)
     rms, psd = nominal_results(systems.values(), point, preview_time, designs)
@@ -149,6 +157,8 @@ def bump_tables(case: Case, bump: Bump, systems: Sequence[System], speed: float,
                 preview_time: float) -> dict[str, pd.DataFrame]:
     """The sine bump at ``speed`` (m/s) for ``duration`` (s), look-ahead over ``preview_time`` (s): every system's
     time histories (``histories``), the peak table (``peaks``) and the RK4 check (``integrator``)."""
+    from .simulate import bump_response, integrator_check, peak_table
+
     point = case.at(speed)
     designs = designs_for(systems, point)
     responses, frames, checks = [], [], []
@@ -168,6 +178,8 @@ def monte_carlo_results(case: Case, systems: Mapping[str, System], speed: float,
                         settings: MonteCarloSettings, progress=None) -> dict[str, pd.DataFrame]:
     """The time-domain Monte Carlo of every system at ``speed`` (m/s) against the exact-road RMS of ``rms``
     (``rms_v<speed>.csv``): the tables of :func:`halfcar.analysis.montecarlo.monte_carlo_tables`."""
+    from .montecarlo import monte_carlo_tables
+
     exact = rms[rms["mode"] == "exact"].set_index("system")
     point = case.at(speed)
     return monte_carlo_tables(point, systems, designs_for(systems.values(), point), exact.to_dict("index"),

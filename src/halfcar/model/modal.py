@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from .linear import StateSpace
 from .params import Vehicle
@@ -57,6 +56,8 @@ def modes(model: StateSpace, vehicle: Vehicle) -> list[Mode]:
         energy = inertia * np.abs(V[rows, i]) ** 2
         shares.append(energy / energy.sum())
     shares = np.array(shares)  # (mode index, dof)
+    from scipy.optimize import linear_sum_assignment  # here: scipy.optimize costs every importer 0.1 s
+
     mode_idx, dof_idx = linear_sum_assignment(-shares)
     out = {}
     for mi, di in zip(mode_idx, dof_idx):
