@@ -34,7 +34,7 @@ TARGET_JOBS = {"passive", "nominal", "simulate", "monte_carlo", "figures_time_do
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
-UNAFFECTED_BY_BUMP = {"passive", "nominal", "speed_sweeps", "preview_sweeps", "calibration", "monte_carlo"}
+UNAFFECTED_BY_BUMP = {"passive", "nominal", "sweeps", "calibration", "monte_carlo"}
 # Jobs that read the bump (simulate: the time response; evidence: the bump-start register entry; report: its hash).
 READ_THE_BUMP = {"simulate", "evidence", "report"}
 DOWNSTREAM = {"figures_time_domain", "pdf", "all"}  # the bump's figure job (Fig 9, with the Monte Carlo's)

@@ -143,7 +143,7 @@ def test_one_figure_needs_only_the_inputs_of_its_figure_job(tmp_path):
     nominal RMS table (Fig 8's reference line), nothing else is computed."""
     root = copy_project(tmp_path / "fig6")
     jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
-    assert jobs == {"passive", "speed_sweeps", "preview_sweeps", "nominal", "figures_sweeps"}, jobs
+    assert jobs == {"passive", "sweeps", "nominal", "figures_sweeps"}, jobs
     jobs, _ = dry_run(root, "figures/fig9_bump_response.png", "-c2")
     assert jobs == {"passive", "simulate", "nominal", "monte_carlo", "figures_time_domain"}, jobs
 

@@ -1,5 +1,7 @@
 # Speed sweeps (Fig 6) and preview-time sweeps (Fig 8), vectorised over frequency inside each job.
-# fanout: per_system gives one job per system and sweep (a cluster); grouped one job per sweep.
+# fanout: per_system gives one job per system and sweep (a cluster, the SLURM profile); grouped one job for
+# all (each sweep job took about a second, and every reader of one, Fig 6's figure job and the ledger,
+# reads both). params.sweeps lists (kind, system) in the order of the outputs.
 SWEEP_INPUTS = dict(code=COMPUTE_CODE, preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
 
 if config["fanout"] == "per_system":
@@ -17,8 +19,7 @@ if config["fanout"] == "per_system":
         params:
             **CASE,
             **settings("speeds", "preview_time"),
-            sweep="speed",
-            systems=lambda wc: [wc.system],
+            sweeps=lambda wc: [("speed", wc.system)],
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
         conda:
@@ -39,8 +40,7 @@ if config["fanout"] == "per_system":
         params:
             **CASE,
             **settings("speed", "preview_times"),
-            sweep="preview",
-            systems=lambda wc: [wc.system],
+            sweeps=lambda wc: [("preview", wc.system)],
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
         conda:
@@ -50,41 +50,21 @@ if config["fanout"] == "per_system":
 
 else:
 
-    rule speed_sweeps:
-        """RMS of every swept system against speed, three modes; one design per system and speed."""
+    rule sweeps:
+        """RMS of every swept system against speed and of every look-ahead system against preview time, three
+        modes; one design per system and speed, the look-ahead gains independent of t_p."""
         message:
-            "speed sweeps"
+            "speed and preview-time sweeps"
         input:
             **SWEEP_INPUTS,
         output:
-            PLAN.files("speed_sweeps"),
+            PLAN.files("speed_sweeps") + PLAN.files("preview_sweeps"),
         params:
             **CASE,
-            **settings("speeds", "preview_time"),
-            sweep="speed",
-            systems=PLAN.speed_systems,
+            **settings("speed", "speeds", "preview_time", "preview_times"),
+            sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems],
         log:
-            f"{LOGS}/speed_sweeps.log",
-        conda:
-            CONDA_ENV
-        script:
-            "../scripts/sweeps.py"
-
-    rule preview_sweeps:
-        """RMS of every look-ahead system against preview time, three modes."""
-        message:
-            "preview-time sweeps"
-        input:
-            **SWEEP_INPUTS,
-        output:
-            PLAN.files("preview_sweeps"),
-        params:
-            **CASE,
-            **settings("speed", "preview_times"),
-            sweep="preview",
-            systems=PLAN.preview_systems,
-        log:
-            f"{LOGS}/preview_sweeps.log",
+            f"{LOGS}/sweeps.log",
         conda:
             CONDA_ENV
         script:
