@@ -1,5 +1,5 @@
 # One rule per figure job of the figure table (workflow/figures.yaml, column `job`): a job draws its figures
-# in one process (each job start costs about a second of Python and imports; a figure 0.2-0.5 s).
+# in one process (a job start costs 0.6-0.8 s of Python and imports; a figure 0.2-0.5 s).
 # `snakemake -c2 figures/<file>.png` rebuilds that figure's job and what it needs. Each figure is a PNG and
 # a PDF; its caption is workflow/report/<file>.rst (the report templates read it too).
 
