@@ -138,6 +138,15 @@ def test_no_op_rerun_does_nothing_and_solves_nothing(built_project, tmp_path):
     assert not log.exists(), f"a no-op run solved {log.read_text().count(chr(10))} Riccati equations"
 
 
+@pytest.mark.parametrize("config", [[], ["--config", "fanout=per_system"]])
+def test_snakemake_lint_is_clean(tmp_path, config):
+    """`snakemake --lint` finds nothing, for the local and the cluster fan-out (no absolute paths, the rules'
+    helpers in common.smk, ...)."""
+    root = copy_project(tmp_path / "lint")
+    proc = snakemake(root, "--lint", *config, check=False)
+    assert proc.returncode == 0 and "Congratulations" in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-3000:]
+
+
 def test_one_figure_needs_only_the_inputs_of_its_figure_job(tmp_path):
     """Fig 6 is drawn by the sweeps' figure job (with Fig 8 and the exact-delay sweeps): it needs the sweeps and the
     nominal RMS table (Fig 8's reference line), nothing else is computed."""

@@ -1,6 +1,7 @@
 # Shared names, paths and parameters of the rules (no rules here): every path comes from the run's plan
 # (halfcar.glue.dag.Plan), which reads it from the path table workflow/paths.yaml.
 import glob
+import os
 import sys
 import shutil
 
@@ -16,7 +17,7 @@ DATA = {key: config[key] for key in DATA_FILE_KEYS}
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
 
-# The config values a rule reads, as its params: a change of one reruns exactly the rules that read it.
+# The config values a rule reads, as its params (a change of one reruns exactly the rules that read it).
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
 CASE = settings("band_hz", "n_freq", "readings")
 NOMINAL = settings("speed", "preview_time")
@@ -24,8 +25,8 @@ BUMP = settings("bump_speed", "bump_preview_time", "bump_duration")
 # The run's settings as provenance records them; the job layout (LAYOUT_ONLY: run name, fan-out) is not one.
 SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not in LAYOUT_ONLY}
 
-# The code each wing runs, as rule inputs: editing the science reruns the computations,
-# editing the plotting reruns only the figures.
+# The code each wing runs, as the inputs of the rules (editing the science reruns the computations,
+# editing the plotting reruns only the figures).
 LIB = "src/halfcar"
 # The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.model.params.load_road,
 # halfcar.model.iso2631 read them).
@@ -33,7 +34,7 @@ SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [p for pkg in ("model", "contro
                       + [f"{LIB}/model/systems.yaml"] + glob.glob(f"{LIB}/model/schemas/*.json")
                       + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
 # (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
-GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if not p.endswith("/cli.py"))
+GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if os.path.basename(p) != "cli.py")
 EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
 # What every computing job runs of the glue: the job wrapper and the atomic writes.
 COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
@@ -69,3 +70,23 @@ CONDA_ENV = "../envs/halfcar.yaml"
 FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "fair_comparison")
                  } if PLAN.has_fronts else {}
 REPORT_TABLES.update(FRONTS_TABLES)
+
+
+# Helpers of the rules (kept here, apart from the rules: snakemake --lint).
+def figure_job_inputs(figures):
+    """A figure job's inputs: each figure's tables under ``<figure id>__<path key>``."""
+    return {f"{f.id}__{key}": files for f in figures for key, files in PLAN.figure_inputs(f.file).items()}
+
+
+def figure_job_outputs(figures):
+    outputs = {}
+    for f in figures:
+        png, pdf = PLAN.figure_paths(f)
+        outputs[f"{f.id}__png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
+        outputs[f"{f.id}__pdf"] = pdf
+    return outputs
+
+
+def study_chunks(name, what):
+    """The chunk files (``what``: a path key suffix, study_<what>) of study ``name``."""
+    return [PLAN.path(f"study_{what}", study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]

@@ -1,22 +1,8 @@
 # One rule per figure job of the figure table (workflow/figures.yaml, column `job`): a job draws its figures
 # in one process (a job start costs 0.6-0.8 s of Python and imports; a figure 0.2-0.5 s).
 # `snakemake -c2 figures/<file>.png` rebuilds that figure's job and what it needs. Each figure is a PNG and
-# a PDF; its caption is workflow/report/<file>.rst (the report templates read it too).
-
-
-def figure_job_inputs(figures):
-    """A figure job's inputs: each figure's tables under ``<figure id>__<path key>``."""
-    return {f"{f.id}__{key}": files for f in figures for key, files in PLAN.figure_inputs(f.file).items()}
-
-
-def figure_job_outputs(figures):
-    outputs = {}
-    for f in figures:
-        png, pdf = PLAN.figure_paths(f)
-        outputs[f"{f.id}__png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
-        outputs[f"{f.id}__pdf"] = pdf
-    return outputs
-
+# a PDF; its caption is workflow/report/<file>.rst (the report templates read it too). Inputs and outputs:
+# figure_job_inputs, figure_job_outputs (common.smk).
 
 for _job, _figures in PLAN.figure_jobs().items():
 

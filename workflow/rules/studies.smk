@@ -37,10 +37,6 @@ rule study_chunk:
         "../scripts/study_chunk.py"
 
 
-def study_chunks(name, what):
-    return [PLAN.path(f"study_{what}", study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
-
-
 for _name, _study in CAR_STUDIES.items():
     _folder = PLAN.path("study_folder", study=_name)
     if _study["population"]["kind"] == READINGS:
