@@ -84,19 +84,18 @@ TYPE_WORDS = {"number": "a number", "integer": "a whole number", "string": "text
               "array": "a list [a, b, ...]", "object": "a mapping of keys to values", "boolean": "true or false"}
 
 
+# How a bound or a list length is said: "must be > 0", "must be a list of at least 2 entries".
+BOUND_WORDS = {"exclusiveMinimum": ">", "minimum": ">=", "maximum": "<=", "exclusiveMaximum": "<"}
+LENGTH_WORDS = {"minItems": "at least", "maxItems": "at most"}
+
+
 def _describe(error) -> str:
     """Turn a jsonschema error into 'what is allowed', with the unit if known."""
     s = error.schema
     unit = f" ({s['description']})" if isinstance(s, dict) and "description" in s else ""
     v = error.validator
-    if v == "exclusiveMinimum":
-        return f"must be > {error.validator_value}{unit}"
-    if v == "minimum":
-        return f"must be >= {error.validator_value}{unit}"
-    if v == "maximum":
-        return f"must be <= {error.validator_value}{unit}"
-    if v == "exclusiveMaximum":
-        return f"must be < {error.validator_value}{unit}"
+    if v in BOUND_WORDS:
+        return f"must be {BOUND_WORDS[v]} {error.validator_value}{unit}"
     if v == "type":
         expected = error.validator_value
         hint = ""
@@ -105,14 +104,9 @@ def _describe(error) -> str:
             hint = "; this value is text, not a number (YAML reads 1e-4 as text: write 1.0e-4)"
         what = TYPE_WORDS.get(expected, f"of type {expected}") if isinstance(expected, str) else f"of type {expected}"
         return f"must be {what}{unit}{hint}"
-    if v == "minItems" and s.get("maxItems") == error.validator_value:
-        return f"must be a list of exactly {error.validator_value} entries{unit}"
-    if v == "maxItems" and s.get("minItems") == error.validator_value:
-        return f"must be a list of exactly {error.validator_value} entries{unit}"
-    if v == "minItems":
-        return f"must be a list of at least {error.validator_value} entries{unit}"
-    if v == "maxItems":
-        return f"must be a list of at most {error.validator_value} entries{unit}"
+    if v in LENGTH_WORDS:
+        exact = s.get("maxItems" if v == "minItems" else "minItems") == error.validator_value
+        return f"must be a list of {'exactly' if exact else LENGTH_WORDS[v]} {error.validator_value} entries{unit}"
     if v == "enum":
         return f"must be one of {error.validator_value}{unit}"
     return error.message
