@@ -429,11 +429,17 @@ SYSTEM_ROWS = yaml.safe_load((ROOT / "src/halfcar/model/systems.yaml").read_text
     ({"preview": True}, "row 2 (sa_ic).preview", True),
 ])
 def test_a_bad_systems_row_names_the_file_the_row_and_the_key(change, key, value):
-    rows = copy.deepcopy(SYSTEM_ROWS)
+    assert_row_refused(parse_table, SYSTEM_ROWS, "systems.yaml", change, key, value)
+
+
+def assert_row_refused(parse, rows, source, change, key, value):
+    """Row 2 of ``rows`` with ``change`` is refused by ``parse`` with one error naming the file, the row and key,
+    and the value."""
+    rows = copy.deepcopy(rows)
     rows[1].update(change)
     with pytest.raises(InputError) as info:
-        parse_table(rows, "systems.yaml")
-    assert info.value.source == "systems.yaml" and info.value.key == key and info.value.value == value
+        parse(rows, source)
+    assert info.value.source == source and info.value.key == key and info.value.value == value
 
 
 STYLE_ROWS = yaml.safe_load((ROOT / "src/halfcar/presentation/styles.yaml").read_text())
@@ -445,11 +451,7 @@ STYLE_ROWS = yaml.safe_load((ROOT / "src/halfcar/presentation/styles.yaml").read
     ({"width": 2}, "row 2 (sa_ic).width", 2),
 ])
 def test_a_bad_style_row_names_the_file_the_row_and_the_key(change, key, value):
-    rows = copy.deepcopy(STYLE_ROWS)
-    rows[1].update(change)
-    with pytest.raises(InputError) as info:
-        parse_styles(rows, "styles.yaml")
-    assert info.value.source == "styles.yaml" and info.value.key == key and info.value.value == value
+    assert_row_refused(parse_styles, STYLE_ROWS, "styles.yaml", change, key, value)
 
 
 def test_a_system_without_a_style_is_drawn_grey_and_dashed():
