@@ -14,7 +14,8 @@ from conftest import ROOT, copy_project, snakemake
 from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
                                      on_front, questions)
 from halfcar.model.population import log_grid
-from halfcar.glue.fronts import PARETO_COLUMNS
+from halfcar.evidence.wording import load_rules
+from halfcar.glue.fronts import PARETO_COLUMNS, fair_thresholds
 from halfcar.glue.studies import load_study
 from halfcar.analysis.moments import actuator_cost
 from halfcar.model.params import InputError
@@ -23,9 +24,13 @@ from halfcar.model.systems import load_systems
 
 CONFIG = yaml.safe_load((ROOT / "workflow/config.yaml").read_text())
 SMOKE = yaml.safe_load((ROOT / "data/studies/fronts_smoke.yaml").read_text())
-RULES = yaml.safe_load((ROOT / "data/paper/wording_rules.yaml").read_text())
+RULES = yaml.safe_load((ROOT / "data/paper/wording_rules.yaml").read_text())  # read here, not by the package's loader
 THRESHOLDS = {"better": RULES["tie_pct"], "significant": RULES["rules"]["significant"]["threshold_pct"],
               "comparable": RULES["rules"]["comparable"]["tolerance_pct"]}
+
+
+def test_the_fair_comparison_takes_its_thresholds_from_the_wording_rules():
+    assert fair_thresholds(load_rules(ROOT / "data/paper/wording_rules.yaml")) == THRESHOLDS
 
 
 def brute_force_front(rows: list[tuple[float, ...]]) -> list[bool]:

@@ -160,7 +160,7 @@ def test_a_bad_road_file_names_the_key_and_value(tmp_path, text, key, value, all
 
 def test_road_tables_for_the_report(case, road):
     from halfcar.model.case import frequency_grid
-    from halfcar.analysis.tables import road_tables
+    from halfcar.analysis.road_tables import road_tables
 
     omega = frequency_grid((0.1, 30.0), 100)
     tables = road_tables(case.replace(road=road, omega=omega), 20.0)
@@ -175,7 +175,7 @@ def test_the_road_figure_is_drawn_in_named_runs_only(case, road):
     from halfcar.model.case import frequency_grid
     from halfcar.glue.dag import Plan
     from halfcar.presentation.figures import FIGURES
-    from halfcar.analysis.tables import road_tables
+    from halfcar.analysis.road_tables import road_tables
 
     import yaml
     from conftest import ROOT

@@ -1,6 +1,8 @@
 # The reading search's tracked snapshot (make diagnosis): the paper run copies its diagnosis beside the ledger,
 # matched to today's verdicts. Named runs (another car) have no reading search of their own.
-READINGS_SNAPSHOT = "report/snapshots/study_readings"
+from halfcar.glue.snapshots import folder as snapshot_folder
+
+READINGS_SNAPSHOT = str(snapshot_folder("readings"))
 _have_diagnosis = LAYOUT.run == "paper" and os.path.isfile(f"{READINGS_SNAPSHOT}/provenance.json")
 DIAGNOSIS_SNAPSHOT = {key: ancient(f"{READINGS_SNAPSHOT}/{name}.csv") for key, name in
                       (("snap_diagnosis", "diagnosis"), ("snap_profile", "rho_r_profile"), ("snap_joint", "rho_r_joint"),

@@ -1,5 +1,5 @@
 # The tracked snapshot of the 1,000-car study (make study), quoted by the report when present.
-STUDY_SNAPSHOT = "report/snapshots/study_table1_pm10"
+STUDY_SNAPSHOT = str(snapshot_folder("table1_pm10"))  # snapshot_folder: evidence.smk
 
 
 rule report:

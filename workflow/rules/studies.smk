@@ -27,7 +27,6 @@ rule study_chunk:
         **NOMINAL,
         **settings("speeds", "preview_times", "rho_r_candidates"),
         **BUMP,
-        candidates=config["rho_r_candidates"],
         chunk=lambda wc: int(wc.chunk),
     log:
         f"{LOGS}/study_{{study}}_chunk_{{chunk}}.log",

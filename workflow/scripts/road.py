@@ -1,7 +1,7 @@
 """The road's PSD in both forms (paper filter, ISO 8608 line) and the road's table."""
 from halfcar.glue.io import write_tables
 from halfcar.glue.job import case_of, job
-from halfcar.analysis.tables import road_tables
+from halfcar.analysis.road_tables import road_tables
 
 
 def main(sm, log):

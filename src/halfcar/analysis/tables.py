@@ -1,4 +1,4 @@
-"""Tables 4 and 5 of the paper and the comparison against its values; the road's PSD in both forms."""
+"""Tables 4 and 5 of the paper and the comparison against its values (the road's tables: :mod:`.road_tables`)."""
 
 from __future__ import annotations
 
@@ -10,9 +10,8 @@ from ..model.criteria import CRITERIA, unit
 from ..model.linear import StateSpace
 from ..model.modal import modes
 from .moments import covariance_rms
-from ..model.params import Vehicle, iso8608_class_of
+from ..model.params import Vehicle
 from .psd import psd_frame, spectra
-from ..model.road import road_psds
 
 # The kinds of road (halfcar.model.road.ROAD_KINDS) of each table; a Padé road is of the reading's order.
 TABLE5_ROAD = "exact"
@@ -81,30 +80,6 @@ def compare_table5(table: pd.DataFrame, reference: dict) -> pd.DataFrame:
         rows.append({"criterion": crit, "unit": ref["unit"], "paper": ref["value"], "ours": ours[crit],
                      "err_pct": 100 * (ours[crit] / ref["value"] - 1)})
     return pd.DataFrame(rows)
-
-
-def road_psd_table(point: OperatingPoint, omega: np.ndarray) -> pd.DataFrame:
-    """The road's displacement PSD at ``point`` on ``omega`` (rad/s) in both forms (:func:`halfcar.model.road.road_psds`):
-    columns f_hz, omega_rad_s, paper, iso8608 (one-sided, m^2 s/rad)."""
-    psds = road_psds(point, omega)
-    return pd.DataFrame({"f_hz": omega / (2.0 * np.pi), "omega_rad_s": omega, **psds})
-
-
-def road_table(point: OperatingPoint) -> pd.DataFrame:
-    """What the road of ``point``'s case is (columns quantity, value, unit): alpha, sigma2, the ISO 8608 Gd(n0) the
-    filter approaches and its class, the filter's corner at the point's speed, and how the road was given."""
-    road, corner = point.case.road, point.road_pole
-    rows = [("alpha", road.alpha, "1/m"), ("sigma2", road.sigma2, "m^2"), ("Gd_n0", road.Gd_n0, "m^3"),
-            ("iso8608_class", iso8608_class_of(road.Gd_n0), "-"), ("corner_rad_s", corner, "rad/s"),
-            ("corner_hz", corner / (2.0 * np.pi), "Hz"), ("origin", road.origin or "-", "-")]
-    return pd.DataFrame([{"quantity": q, "value": v, "unit": u} for q, v, u in rows])
-
-
-def road_tables(case: Case, speed: float) -> dict[str, pd.DataFrame]:
-    """The road of ``case`` at ``speed`` (m/s): its displacement PSD in both forms on the case's grid (``psd``) and
-    what it is (``table``)."""
-    point = case.at(speed)
-    return {"psd": road_psd_table(point, case.omega), "table": road_table(point)}
 
 
 def passive_tables(case: Case, speed: float, reference: dict) -> dict[str, pd.DataFrame]:

@@ -22,7 +22,7 @@ import pandas as pd
 from ..model.criteria import CRITERIA
 from ..model.road import EVALUATION_MODES
 from ..model.systems import System
-from .claims_file import calibrations
+from .claims_file import calibrations, id_list
 from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
 
 # unit: of reproduced_value (empty when the value's text carries its units); margin_unit: of the margin, the rule's own
@@ -85,14 +85,9 @@ class Tables:
 # --------------------------------------------------------------------------- helpers
 
 
-def as_list(spec: str | Sequence[str]) -> list[str]:
-    """A claim's system (or criterion) list: one id or several."""
-    return [spec] if isinstance(spec, str) else list(spec)
-
-
 def pairs_of(claim: Mapping, systems: Mapping[str, System]) -> list[tuple[str, str]]:
     """The (better, than) pairs a sentence covers: every combination with ``pairs: all``, else matched by position."""
-    better, than = as_list(claim["better"]), as_list(claim["than"])
+    better, than = id_list(claim["better"]), id_list(claim["than"])
     if claim.get("pairs") == "all":
         return [(b, t) for b in better for t in than if b != t]
     if len(better) != len(than):
@@ -524,16 +519,15 @@ def verdict_counts(ledger: pd.DataFrame, basis: str | None = VALIDATED) -> dict:
 def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any], document: Mapping[str, Any],
                    diagnosis: pd.DataFrame | None = None) -> dict:
     """What the report says of the ledger: verdict counts by basis, under today's definition of "partly" and the
-    earlier one, the wording rules (``rules``: the parsed rules file) with their history, the calibrations of the
-    claims ``document``, and, with the reading search's ``diagnosis``, the three headline numbers and the
-    statements no reading tried reproduces."""
+    earlier one, the wording rules' "partly", tie and history (``rules``: the parsed rules file; the report tabulates
+    the rules themselves), the calibrations of the claims ``document``, and, with the reading search's
+    ``diagnosis``, the three headline numbers and the statements no reading tried reproduces."""
     validated = ledger[ledger.basis == VALIDATED]
     earlier = ledger.assign(verdict=ledger.verdict_earlier)
     out = {
         "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
         "validated_earlier": verdict_counts(earlier, VALIDATED),
         "n_validated": len(validated), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
-        "rules": pd.DataFrame([{"rule": k, "words": v["words"], "test": v["test"]} for k, v in rules["rules"].items()]),
         "partly": rules["partly"], "tie_pct": rules["tie_pct"], "history": list(rules.get("history", [])),
         "printed_tolerance_pct": 100.0 * rules["rules"]["printed_value"]["tolerance_rel"],
         "calibrations": calibrations(document), "diagnosis": None,

@@ -41,8 +41,9 @@ CALIBRATION_KEYS = {"entry", "parameter", "how", "fit", "held_out"}
 SEARCHED_PARAMETER = "slow_active.rhoR"  # the calibration the pipeline searches (the others were chosen by hand)
 
 
-def _names(value: Any) -> list[str]:
-    return [value] if isinstance(value, str) else list(value) if isinstance(value, list) else []
+def id_list(value: Any) -> list[str]:
+    """One id or a list of ids (a claim's systems or criteria) as a list; anything else (absent) as none."""
+    return [value] if isinstance(value, str) else list(value) if isinstance(value, (list, tuple)) else []
 
 
 def check_document(document: Any, rules: Rules, systems: Mapping[str, System], source: str) -> None:
@@ -88,11 +89,11 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         if "band" in claim and claim["band"] not in rules.bands:
             raise InputError(source, f"{cid}.band", claim["band"], f"must be a named band of {rules.source}: {sorted(rules.bands)}")
         for key in SYSTEM_KEYS:
-            for sid in _names(claim.get(key, [])):
+            for sid in id_list(claim.get(key, [])):
                 if sid not in systems:
                     raise InputError(source, f"{cid}.{key}", sid, f"is not a system of the systems table ({sorted(systems)})")
         for key in ("criterion", "criteria", "signals"):
-            for c in _names(claim.get(key, [])):
+            for c in id_list(claim.get(key, [])):
                 if c not in CRITERIA:
                     raise InputError(source, f"{cid}.{key}", c, f"must be one of the paper's criteria {list(CRITERIA)}")
     calibrations = document.get("calibrations", [])
@@ -145,7 +146,7 @@ def swept_systems(document: Mapping[str, Any], only: set[str] | None = None) -> 
     return {"speed": pick(("speed_metric",), ("reference", "baseline", "preview")),
             "preview": pick(("preview_gain", "preview_saturation"), ("system",)),
             "bump": list(dict.fromkeys(sid for c in _claims_of(document, ("bump",)) if only is None or c["id"] in only
-                                       for key in ("better", "than") for sid in _names(c[key])))}
+                                       for key in ("better", "than") for sid in id_list(c[key])))}
 
 
 def required_sweep_points(document: Mapping[str, Any]) -> dict[str, set[float]]:
@@ -163,4 +164,4 @@ def required_sweep_points(document: Mapping[str, Any]) -> dict[str, set[float]]:
 
 def compared_systems(document: Mapping[str, Any]) -> list[str]:
     """The systems the claims compare at the nominal speed (``rms_pairs``), in file order: a study's headline."""
-    return list(dict.fromkeys(sid for c in _claims_of(document, ("rms_pairs",)) for key in ("better", "than") for sid in _names(c[key])))
+    return list(dict.fromkeys(sid for c in _claims_of(document, ("rms_pairs",)) for key in ("better", "than") for sid in id_list(c[key])))

@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
 from ..model.params import FAMILIES, InputError, Weights, check_keys
 from ..model.readings import Readings
-from .claims_file import SYSTEM_KEYS, calibrations
+from .claims_file import SYSTEM_KEYS, calibrations, id_list
 from .wording import NOT, PARTLY, REPRODUCED
 
 if TYPE_CHECKING:  # the variants are generated at the pipeline's start: no numerics imported for them
@@ -38,7 +38,6 @@ SEARCH_KEYS = {"reading", "weight", "value", "values", "plausible", "why"}
 GRIDS = ("rho_r_candidates",)  # the run settings a search entry may take its values from
 MOVE_TOL = 1e-9  # relative change of a margin that counts as moving a row (rounding is far below it)
 EXPLAINED, UNEXPLAINED = "explained by a reading", "unexplained"
-CLASSES = (REPRODUCED, EXPLAINED, UNEXPLAINED)
 
 
 @dataclass(frozen=True, order=True)
@@ -310,7 +309,7 @@ def slow_active_claims(document: Mapping[str, Any], systems: Mapping[str, Any]) 
     """Ids of the claims that name a slow-active system."""
     out = []
     for c in document["claims"]:
-        named = [s for key in SYSTEM_KEYS for s in ([c[key]] if isinstance(c.get(key), str) else c.get(key, []))]
+        named = [s for key in SYSTEM_KEYS for s in id_list(c.get(key))]
         if any(systems[s].plant == "slow_active" for s in named if s in systems):
             out.append(c["id"])
     return out

@@ -19,6 +19,7 @@ from ..evidence.claims_file import swept_systems
 from ..model.params import InputError, read_yaml_document, table_rows
 from ..model.systems import System, load_systems
 from .settings import PAPER_RUN, Layout, speed_tag
+from .snapshots import folder as snapshot_folder
 
 PATHS_FILE = "workflow/paths.yaml"
 FIGURES_FILE = "workflow/figures.yaml"
@@ -34,7 +35,7 @@ FIGURE_RUNS = ("all", "named", "paper")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
 # Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
 # the weights study's fronts (make fronts).
-FRONTS_SNAPSHOT = "report/snapshots/study_fronts"
+FRONTS_SNAPSHOT = str(snapshot_folder("fronts"))
 SNAPSHOT_KEYS = {"pareto": "pareto_v{v}.csv", "pareto_points": "points_v{v}.csv"}
 
 

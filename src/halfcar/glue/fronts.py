@@ -67,12 +67,12 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
              int((table.n_freq > study["n_freq"]).sum()))
 
 
-def point_designs(systems, files: Mapping[str, str], params: Mapping[str, Any], n_freq: int):
+def point_designs(systems, case, fine, params: Mapping[str, Any]):
     """The paper's point designs: each system at the weights file's values (Table 6), the passive car at Table 1,
-    evaluated like the members (a DataFrame: system, rho1..rhoR, status, n_freq, metrics, power)."""
+    evaluated like the members on the study's grid ``case`` or the pipeline's ``fine`` (:func:`grids_of`; a
+    DataFrame: system, rho1..rhoR, status, n_freq, metrics, power)."""
     import pandas as pd
 
-    case, fine = grids_of(params, files, n_freq)
     rows = []
     for sid in ["passive", *systems]:
         member = ({"system": sid, "spring_scale": 1.0, "damper_scale": 1.0} if sid == "passive" else
@@ -88,11 +88,10 @@ def _family(sid: str) -> str:
     return get(sid).plant
 
 
-def convergence(evaluated, points, files: Mapping[str, str], params: Mapping[str, Any], n_freq: int):
-    """The study's grid against the pipeline's (:func:`halfcar.analysis.fronts.grid_check`), on the run's files."""
+def convergence(evaluated, points, case, fine, params: Mapping[str, Any]):
+    """The study's grid ``case`` against the pipeline's ``fine`` (:func:`halfcar.analysis.fronts.grid_check`)."""
     from ..analysis.fronts import grid_check
 
-    case, fine = grids_of(params, files, n_freq)
     return grid_check(evaluated, points, case, fine, params["speed"], params["preview_time"])
 
 
@@ -115,18 +114,19 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     from ..presentation.figures import FIGURES
     from ..presentation.fronts import fronts_context
     from ..model.systems import load_systems
-    from .io import save_figure, write_csv, write_json, write_text
+    from .io import read_tables, save_figure, write_csv, write_json, write_text
     from .reporting import study_record
     from .studies import load_study
 
     files = {k: inputs[k] for k in DATA_KEYS}
     study = load_study(inputs.study, {**params, **files})
-    designs = pd.concat([pd.read_csv(f) for f in inputs.chunks], ignore_index=True)
+    designs = read_tables(inputs.chunks)
     designs["reason"] = designs["reason"].astype(object).where(designs["reason"].notna(), "")
     pareto, evaluated = pareto_table(designs)
     chosen = study["population"]["systems"]
-    points = point_designs(chosen, files, params, study["n_freq"])
-    grid = convergence(evaluated, points, files, params, study["n_freq"])
+    case, fine = grids_of(params, files, study["n_freq"])  # the data files read and checked once
+    points = point_designs(chosen, case, fine, params)
+    grid = convergence(evaluated, points, case, fine, params)
     write_csv(outputs.designs, designs.reindex(columns=[c for c in MEMBER_COLUMNS if c in designs]), allow_missing=True)
     write_csv(outputs.pareto, pareto, allow_missing=True)
     write_csv(outputs.points, points, allow_missing=True)
@@ -144,6 +144,13 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     log.info("%d designs, %d on a front, %d failed", len(pareto), int(pareto.on_front.sum()), int((designs.status != "ok").sum()))
 
 
+def fair_thresholds(rules) -> dict[str, float]:
+    """The wording rules' thresholds the fair comparison's answers use (%, of :class:`~halfcar.evidence.wording.Rules`):
+    the tie of 'better', the threshold of 'significant', the tolerance of 'comparable'."""
+    return {"better": rules.tie_pct, "significant": rules["significant"]["threshold_pct"],
+            "comparable": rules["comparable"]["tolerance_pct"]}
+
+
 def write_fair_comparison(inputs, outputs, log) -> None:
     """The paper run's fair comparison: the weights study's pareto table, point designs and grid check (from its tracked
     snapshot) copied into the run's tables, and every question of :func:`halfcar.analysis.fronts.questions` answered from them, with the
@@ -151,15 +158,12 @@ def write_fair_comparison(inputs, outputs, log) -> None:
     import pandas as pd
 
     from ..analysis.fronts import answers
-    from ..model.params import read_yaml_document
+    from ..evidence.wording import load_rules
     from ..model.systems import load_systems
     from .io import write_csv
 
     pareto, points = pd.read_csv(inputs.pareto), pd.read_csv(inputs.points)
-    rules = read_yaml_document(inputs.wording_rules, "wording rules")
-    thresholds = {"better": rules["tie_pct"], "significant": rules["rules"]["significant"]["threshold_pct"],
-                  "comparable": rules["rules"]["comparable"]["tolerance_pct"]}
-    table = answers(pareto, points, thresholds, load_systems())
+    table = answers(pareto, points, fair_thresholds(load_rules(inputs.wording_rules)), load_systems())
     write_csv(outputs.pareto, pareto, allow_missing=True)
     write_csv(outputs.points, points, allow_missing=True)
     write_csv(outputs.convergence, pd.read_csv(inputs.convergence), allow_missing=True)

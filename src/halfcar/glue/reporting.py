@@ -21,9 +21,10 @@ from ..presentation.document import render
 from ..presentation.report import caption_text, context
 from ..model.systems import load_systems
 from .datapackage import descriptor
-from .io import write_json, write_text
+from .io import read_tables, write_json, write_text
 from .provenance import provenance
 from .snapshots import describe, statuses
+from .snapshots import folder as snapshot_folder
 
 PAPER_TITLE = 'halfcar-preview: a replication of "Preview Control of Slow-active Suspension Systems"'
 LATEX_PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
@@ -101,7 +102,7 @@ def write_report(inputs, params, outputs, log) -> None:
     if params.run != "paper":
         from ..presentation.report import run_context
 
-        verdicts = Path("report/snapshots/study_readings/verdicts.csv")
+        verdicts = snapshot_folder("readings") / "verdicts.csv"
         base = pd.read_csv(verdicts).query("variant == 'base'") if verdicts.is_file() else None
         ctx = run_context(tables, figures, params.settings, load_systems(), record, setting_differences(params.data, params.settings),
                           document, base)
@@ -137,8 +138,8 @@ def write_study_report(inputs, params, outputs, log) -> None:
     from .studies import load_study
 
     study = load_study(inputs.study, {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}})
-    tables = study_tables(pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True),
-                          pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True), case_of(inputs, params),
+    tables = study_tables(read_tables(inputs.verdicts),
+                          read_tables(inputs.cars), case_of(inputs, params),
                           read_yaml_document(inputs.claims, "claims"), params.speed, params.preview_time, study["n_freq"],
                           params.n_freq, tuple(params.band_hz))
     table, cars, dist, convergence = (tables[k] for k in ("robustness", "cars", "distributions", "convergence"))
@@ -166,8 +167,8 @@ def write_diagnosis_report(inputs, params, outputs, log) -> None:
     from .io import save_figure, write_csv
     from .studies import load_study
 
-    verdicts = pd.concat([pd.read_csv(f) for f in inputs.verdicts], ignore_index=True).rename(columns={"car": "variant"})
-    members = pd.concat([pd.read_csv(f) for f in inputs.cars], ignore_index=True).drop(columns="car")
+    verdicts = read_tables(inputs.verdicts).rename(columns={"car": "variant"})
+    members = read_tables(inputs.cars).drop(columns="car")
     settings = {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}}
     results = search_results(verdicts, members, read_yaml_document(inputs.claims, "claims"),
                              read_yaml_document(inputs.ambiguities, "ambiguity register"), inputs.ambiguities, settings, load_systems())

@@ -169,7 +169,7 @@ def evaluate_chunk(study_path: str, files: Mapping[str, str], params: Mapping[st
             invalid.append({"car": name, "status": "failed", "reason": f"InputError: {exc}"})
     verdicts, rows = evaluate_cars(cases, load_bump(files["bump"]), RunSettings.from_config(params), load_systems(),
                                    read_yaml_document(files["claims"], "claims"), load_rules(files["wording_rules"]),
-                                   rho_r=study["rho_r"], candidates=params["candidates"],
+                                   rho_r=study["rho_r"], candidates=params["rho_r_candidates"],
                                    progress=lambda done, total, name, status: live.info("%d of %d (%s) %s", done, total, name, status))
     members = pd.DataFrame([{"car": name, **member} for name, member in chunk(study, index)])
     table = members.merge(pd.concat([rows, pd.DataFrame(invalid)], ignore_index=True)[

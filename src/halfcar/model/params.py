@@ -380,7 +380,6 @@ class Road:
 # corner the filter flattens to 2 sigma2 / (pi alpha v) while the ISO line keeps rising.
 ISO8608_N0 = 0.1  # cycles/m
 ISO8608_TABLE = Path(__file__).resolve().parents[3] / "data" / "standards" / "iso8608.yaml"
-ROAD_FORMS = ("sigma2", "iso8608_class", "Gd_n0")
 
 
 def sigma2_from_Gd_n0(Gd_n0: float, alpha: float) -> float:

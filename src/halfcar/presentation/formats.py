@@ -11,6 +11,11 @@ import pandas as pd
 from .document import Column, Table
 
 
+def labeller(systems: Mapping[str, Any]):
+    """``sid -> label``: the systems table's label of a system id, the id itself for one the table lacks."""
+    return lambda sid: systems[sid].label if sid in systems else sid
+
+
 def sig(x: Any, digits: int = 3) -> str:
     """``x`` to ``digits`` significant digits, without an exponent for everyday magnitudes (markup)."""
     try:

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from .document import Column, Figure, Table
-from .formats import pct, provenance_tables, sig
+from .formats import labeller, pct, provenance_tables, sig
 
 QUESTION_WORDS = {
     "fa_buys_ride": "fully active against slow-active, the same preview",
@@ -156,7 +156,7 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
 def fronts_context(name: str, study: Mapping[str, Any], designs: pd.DataFrame, pareto: pd.DataFrame, points: pd.DataFrame,
                    grid: pd.DataFrame, record: Mapping[str, Any], systems: Mapping[str, Any]) -> dict:
     """The weights study's own report: the population, the fronts, the point designs, the grid check."""
-    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    label = labeller(systems)
     failed = designs[designs.status != "ok"][["design", "reason"]]
     counts = designs.groupby("system", sort=False).agg(designs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
                                                        fine=("n_freq", lambda n: int((n > study["n_freq"]).sum()))).reset_index()

@@ -18,7 +18,7 @@ import pandas as pd
 from ..model.criteria import BY_NAME, CRITERIA
 from ..model.systems import find
 from .document import Column, Figure, Table
-from .formats import pct, provenance_tables, sig  # noqa: F401  (the templates' formats, used here and by the studies)
+from .formats import labeller, pct, provenance_tables, sig  # noqa: F401  (the templates' formats, used here and by the studies)
 
 VERDICT_SYMBOL = {"reproduced": "$\\checkmark$", "partly": "$\\sim$", "not reproduced": "$\\times$"}
 HOLDS_WORDS = {"reproduced": "holds", "partly": "holds partly", "not reproduced": "does not hold"}
@@ -114,11 +114,6 @@ def ledger_table(claims: Sequence[dict]) -> Table:
                Column("m_paper", "paper mode", width="3.0cm"), Column("m_pade", "one Padé road", width="3.0cm"),
                Column("m_exact", "exact-delay road", width="3.0cm"))
     return Table(pd.DataFrame(rows), columns, size="scriptsize", anchor="ledger")
-
-
-def verdict_counts(ledger: pd.DataFrame, basis: str, column: str = "verdict") -> dict:
-    rows = ledger[ledger.basis == basis]
-    return {v: int((rows[column] == v).sum()) for v in VERDICT_SYMBOL}
 
 
 # --------------------------------------------------------------------------- tables of the body
@@ -326,7 +321,7 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
     wing; ``record``: the run's provenance; ``extras``: benchmarks, snapshots and the study summary;
     ``document``, ``rules``: the claims and wording-rules files; ``label_text``: the words of a reading label.
     """
-    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    label = labeller(systems)
     t = tables
     ledger = t["claims"]
     claims = ledger_claims(ledger, document)
@@ -434,7 +429,7 @@ def run_context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[st
                 document: Mapping[str, Any], paper_verdicts: pd.DataFrame | None) -> dict:
     """Everything a named run's report shows: what differs from the paper's settings, this car's numbers beside the
     paper car's, and which of the paper's conclusions hold for this car (the same rules, never "reproduced")."""
-    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    label = labeller(systems)
     t = tables
     t4 = t["table4"].merge(t["paper_table4"], on="mode", suffixes=("", "_paper"))
     t4["mode_name"] = t4["mode"].str.replace("_", " ")

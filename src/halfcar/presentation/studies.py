@@ -11,14 +11,14 @@ from typing import Any, Mapping
 import pandas as pd
 
 from .document import Column, Figure, Table
-from .formats import pct, provenance_tables, sig
+from .formats import labeller, pct, provenance_tables, sig
 from .report import MODE_WORDS
 
 
 def study_context(name: str, study: Mapping[str, Any], robustness: pd.DataFrame, cars: pd.DataFrame, distributions: pd.DataFrame,
                   convergence: pd.DataFrame, record: Mapping[str, Any], systems: Mapping[str, Any], n_freq: int) -> dict:
     """A population of cars: the share of cars for which each validated row holds, the headline spreads, the grid check."""
-    label = lambda sid: systems[sid].label if sid in systems else sid  # noqa: E731
+    label = labeller(systems)
     ok = cars[cars.status == "ok"]
     failed = cars[cars.status != "ok"][["car", "reason"]]
     r = robustness.copy()

@@ -36,18 +36,3 @@ def markdown_table(df: pd.DataFrame, columns: Iterable[str] | None = None, spec:
     for _, row in df.iterrows():
         lines.append("| " + " | ".join(format_cell(row[c], spec).replace("|", "/") for c in cols) + " |")
     return "\n".join(lines)
-
-
-def tex_table(df: pd.DataFrame, columns: Iterable[str] | None = None, spec: str = ".4g", headers: dict | None = None,
-              widths: dict | None = None, size: str = r"\small") -> str:
-    """A longtable; columns listed in ``widths`` wrap at the given width."""
-    cols = list(columns or df.columns)
-    headers = headers or {}
-    widths = widths or {}
-    colspec = "".join(f"p{{{widths[c]}}}" if c in widths else "l" for c in cols)
-    head = " & ".join(r"\textbf{" + tex_escape(headers.get(c, c)) + "}" for c in cols) + r" \\"
-    lines = [size, r"\begin{longtable}{" + colspec + "}", r"\toprule", head, r"\midrule", r"\endhead"]
-    for _, row in df.iterrows():
-        lines.append(" & ".join(tex_escape(format_cell(row[c], spec)) for c in cols) + r" \\")
-    lines += [r"\bottomrule", r"\end{longtable}", r"\normalsize"]
-    return "\n".join(lines)
