@@ -30,7 +30,6 @@ dependencies:
       - frictionless==5.21.0
       - gitdb==4.0.12
       - GitPython==3.2.1
-      - greenlet==3.5.6
       - humanfriendly==10.1
       - humanize==4.17.0
       - hypothesis==6.173.2
@@ -57,7 +56,7 @@ dependencies:
       - platformdirs==4.14.10
       - pluggy==1.7.0
       - psutil==7.2.2
-      - PuLP==3.3.2
+      - PuLP==3.2.2
       - pydantic==2.14.4
       - pydantic_core==2.50.5
       - Pygments==2.21.0
@@ -78,16 +77,13 @@ dependencies:
       - simpleeval==1.0.8
       - smart_open==7.7.1
       - smmap==5.0.3
-      - snakemake==9.27.1
+      - snakemake==9.9.0
       - snakemake-interface-common==1.23.0
       - snakemake-interface-executor-plugins==9.4.0
-      - snakemake-interface-logger-plugins==2.1.0
+      - snakemake-interface-logger-plugins==1.2.4
       - snakemake-interface-report-plugins==1.3.0
-      - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
       - sortedcontainers==2.4.0
-      - SQLAlchemy==2.0.59
-      - sqlmodel==0.0.37
       - tabulate==0.10.0
       - tenacity==9.2.1
       - text-unidecode==1.3
