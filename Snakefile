@@ -28,8 +28,12 @@ configfile: "workflow/config.yaml"
 report: "workflow/report/workflow.rst"
 
 
+from halfcar.glue.job import EXIT_AFTER_JOB
 from halfcar.glue.settings import check_run_settings
 from halfcar.model.params import InputError
+
+# A job that succeeded ends its process without the interpreter's teardown (0.1 s a job; halfcar.glue.job).
+os.environ.setdefault(EXIT_AFTER_JOB, "1")
 
 # Bad input (a data file, the config, the systems or figure table, a study file) ends in one message and exit
 # status 1, before any job: Snakemake would print the message with the traceback of the parse.

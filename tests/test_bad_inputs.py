@@ -14,6 +14,9 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import os
+import subprocess
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -631,3 +634,45 @@ def test_a_long_job_reports_progress_on_stderr_as_it_goes(tmp_path, capsys, monk
     assert "detail" not in capsys.readouterr().err
     text = (tmp_path / "chunk.log").read_text()
     assert "car 2 of 2" in text and "detail for the log file only" in text
+
+
+EXITING_JOB = """
+import sys
+from halfcar.glue.job import job
+
+class Job:
+    log, rule, wildcards = [sys.argv[1]], "demo", {}
+
+def body(sm, log):
+    with open(sys.argv[2], "w") as fh:
+        fh.write("complete\\n" * 1000)  # closed before the process ends
+    print("to stdout", end="")  # unflushed: the wrapper flushes it
+    log.info("to the log")
+    if sys.argv[3] == "fail":
+        raise ZeroDivisionError("a bug")
+
+job(Job(), body)
+print("after the job")  # never reached when the job ends its process
+"""
+
+
+@pytest.mark.parametrize("exit_after_job", ["1", "0"])
+def test_a_finished_job_ends_its_process_with_its_files_and_log_complete(tmp_path, exit_after_job):
+    """Under HALFCAR_EXIT_AFTER_JOB=1 (the Snakefile's setting for every job) a job that succeeded ends its process at
+    once with status 0: what it wrote, printed and logged is all there, and nothing after job() runs; with 0 the script
+    goes on. A failing job fails either way."""
+    from halfcar.glue.job import EXIT_AFTER_JOB
+
+    env = {**os.environ, EXIT_AFTER_JOB: exit_after_job, "PYTHONPATH": str(ROOT / "src")}
+    run = lambda outcome: subprocess.run(  # noqa: E731
+        [sys.executable, "-c", EXITING_JOB, str(tmp_path / "demo.log"), str(tmp_path / "out.txt"), outcome],
+        cwd=ROOT, env=env, capture_output=True, text=True)
+    proc = run("succeed")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == ("to stdout" if exit_after_job == "1" else "to stdoutafter the job\n")
+    assert (tmp_path / "out.txt").read_text() == "complete\n" * 1000
+    log = (tmp_path / "demo.log").read_text()
+    assert "INFO to the log" in log and "INFO elapsed" in log
+    proc = run("fail")
+    assert proc.returncode == 1 and "ZeroDivisionError: a bug" in proc.stderr
+    assert "after the job" not in proc.stdout

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_project, snakemake
-from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, evaluate_member, front_2d, gain_at,
+from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, dominated, dominated_2d, evaluate_member, front_2d, gain_at,
                                      on_front, questions)
 from halfcar.model.population import log_grid
 from halfcar.evidence.wording import load_rules
@@ -61,6 +61,20 @@ def test_dominated_against_brute_force_on_random_designs():
     values[10] = values[11]  # an exact tie: neither dominates the other
     values[20:25, 0] = values[19, 0]
     assert list(~dominated(values)) == brute_force_front([tuple(r) for r in values])
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_two_criteria_sweep_agrees_with_all_pairs(seed):
+    """dominated_2d (one sort) against dominated (all pairs) and the plain loops: values on a coarse grid (ties in
+    either criterion and whole duplicate rows), NaNs, infinities."""
+    rng = np.random.default_rng(seed)
+    values = rng.integers(0, 6 + 4 * seed, size=(120, 2)).astype(float)
+    values[rng.random(120) < 0.05, rng.integers(0, 2)] = np.nan
+    values[rng.random(120) < 0.03, 1] = np.inf
+    values[:3] = values[3]
+    expected = ~dominated(values)
+    assert list(~dominated_2d(values)) == list(expected) == brute_force_front([tuple(r) for r in values])
+    assert dominated_2d(np.empty((0, 2))).shape == (0,)
 
 
 def test_a_two_dimensional_front_is_a_falling_staircase():

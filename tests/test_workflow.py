@@ -184,14 +184,15 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
     assert list(ledger.verdict) == list(before.verdict) and list(ledger.reproduced_value.astype(str)) == list(before.reproduced_value.astype(str))
 
 
-def test_a_colour_edit_reruns_only_the_figures_and_the_report(built_project, tmp_path):
+def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):
+    """The figures and the PDF that shows them; not the report's Markdown, which names the figures' files only."""
     root = tmp_path / "colour"
     shutil.copytree(built_project, root, symlinks=True)
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
     jobs, text = dry_run(root, "-c2")
     figure_jobs = {f"figures_{job}" for job in Plan(CONFIG, str(root / "workflow/figures.yaml")).figure_jobs()}
-    assert jobs - {"pdf"} == figure_jobs | {"report", "all"}, jobs
+    assert jobs - {"pdf"} == figure_jobs | {"all"}, jobs
 
 
 POLE_MAP = '''

@@ -13,9 +13,9 @@
 #   section   where the report shows it
 #   job       optional: the figure job that draws it, by default its own (rule figures_<job>). Figures of one
 #             job are drawn in one process: a job start costs 0.6-0.8 s, a figure 0.2-0.5 s, and a job per
-#             figure made the figures half the CPU time of a rebuild. Here four jobs draw what a reader
-#             looks at together: the passive car (needing only the first job), the nominal speed (spectra,
-#             RMS, actuators, fronts), the sweeps (against speed and preview time) and the time domain (bump
+#             figure made the figures half the CPU time of a rebuild. Here three jobs draw what a reader
+#             looks at together: the nominal speed (the passive car, spectra, RMS, actuators, fronts; the
+#             road of a named run), the sweeps (against speed and preview time) and the time domain (bump
 #             and Monte Carlo). A one-figure target, `snakemake -c2 figures/fig6_rsd_vs_speed.png`, builds
 #             its job's figures and their tables.
 #   runs      optional: named draws it in named runs only (report/runs/<run>/), paper in the paper run only (when
@@ -23,14 +23,14 @@
 
 - id: fig_passive_psd
   file: fig_passive_psd
-  job: passive
+  job: nominal
   function: passive_psd
   inputs: [passive_psd]
   section: table5
   params: {title: "Passive half car: output PSDs at {speed:g} m/s, exact wheelbase delay against independent front and rear inputs"}
 - id: road_psd
   file: fig_road_psd
-  job: passive
+  job: nominal
   function: road_psd
   inputs: [road_psd, road]
   section: table5

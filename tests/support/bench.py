@@ -54,6 +54,7 @@ from halfcar.model.case import Case, frequency_grid  # noqa: E402
 from halfcar.analysis.engine import ClosedLoop  # noqa: E402
 from halfcar.analysis.evaluation import preview_sweep, speed_sweep  # noqa: E402
 from halfcar.glue.io import write_json  # noqa: E402
+from halfcar.glue.job import EXIT_AFTER_JOB  # noqa: E402
 from halfcar.analysis.psd import system_loop  # noqa: E402
 from halfcar.model.readings import Readings  # noqa: E402
 from halfcar.control.synthesis import design  # noqa: E402
@@ -205,7 +206,7 @@ def in_process_seconds(project: Path) -> tuple[float, int]:
     """The wall time of the last build's job scripts run in one process (its imports included), and their number."""
     scripts = sorted(str(p) for p in (project / ".snakemake/scripts").glob("*.py"))
     proc = subprocess.run([sys.executable, "-c", IN_PROCESS, *scripts], cwd=project, capture_output=True, text=True,
-                          env={**os.environ, **ENV, "PYTHONPATH": str(project / "src")})
+                          env={**os.environ, **ENV, "PYTHONPATH": str(project / "src"), EXIT_AFTER_JOB: "0"})
     if proc.returncode != 0:
         raise RuntimeError(f"the job scripts in one process failed:\n{proc.stderr[-4000:]}")
     return float(proc.stdout.split()[-1]), len(scripts)

@@ -4,14 +4,15 @@ STUDY_SNAPSHOT = str(snapshot_folder("table1_pm10"))  # snapshot_folder: evidenc
 
 rule report:
     """The Markdown and LaTeX report, every number read from generated files, and the run's provenance: every
-    data file with its SHA-256, the effective settings, the git commit and the versions."""
+    data file with its SHA-256, the effective settings, the git commit and the versions. The figures are not its
+    inputs: it names their files from the figure table and reads none of them, so it is written while the last
+    figure job draws (`all` and the PDF wait for the figures)."""
     message:
         "report (Markdown, LaTeX, provenance)"
     input:
         code=REPORT_CODE,
         **REPORT_TABLES,
         data=list(DATA.values()),
-        figures=PLAN.all_figures(),
         template="report/templates/report.j2",
         run_template="report/templates/run.j2",
         dictionary="workflow/tables.yaml",

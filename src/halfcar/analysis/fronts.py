@@ -132,6 +132,26 @@ def dominated(values: np.ndarray) -> np.ndarray:
     return out
 
 
+def dominated_2d(values: np.ndarray) -> np.ndarray:
+    """:func:`dominated` for two criteria by one sort instead of all pairs (n log n; the fair comparison's 84 fronts
+    took half a second pairwise): a row is dominated when a row of smaller first criterion is no worse on the
+    second, or a row of the same first criterion is better on it. A row with a NaN neither dominates nor is
+    dominated, as in :func:`dominated`."""
+    v = np.asarray(values, dtype=float)
+    out = np.zeros(len(v), dtype=bool)
+    rows = np.flatnonzero(~np.isnan(v).any(axis=1))
+    if rows.size == 0:
+        return out
+    order = np.lexsort((v[rows, 1], v[rows, 0]))
+    first, second = v[rows[order], 0], v[rows[order], 1]
+    starts = np.r_[True, first[1:] != first[:-1]]  # the first row of each run of equal first criterion: its least second
+    run = np.cumsum(starts) - 1
+    least_in_run = second[starts]
+    least_before = np.r_[np.inf, np.minimum.accumulate(least_in_run)[:-1]]
+    out[rows[order]] = (least_before[run] <= second) | (least_in_run[run] < second)
+    return out
+
+
 def on_front(table: pd.DataFrame, criteria: Sequence[str] = FRONT_CRITERIA, by: str = "system") -> pd.Series:
     """Whether each row of ``table`` is on its group's front: no row of the same ``by`` dominates it on ``criteria``."""
     flags = pd.Series(False, index=table.index)
@@ -147,7 +167,7 @@ def front_2d(table: pd.DataFrame, ride: str, axis: str, bound: tuple[str, float]
     rows = table if bound is None else table[table[bound[0]] <= bound[1]]
     if rows.empty:
         return rows
-    rows = rows[~dominated(rows[[axis, ride]].to_numpy())]
+    rows = rows[~dominated_2d(rows[[axis, ride]].to_numpy())]
     return rows.sort_values([axis, ride]).drop_duplicates([axis, ride])
 
 

@@ -8,11 +8,17 @@ log lines and any exception go to the rule's log file, and the job fails so
 Snakemake removes its outputs: bad input with one message, a bug with its
 traceback. :func:`progress` gives a long job a logger whose lines are also
 shown live on stderr.
+
+A job that succeeded ends its process at once when ``HALFCAR_EXIT_AFTER_JOB``
+is ``1`` (the Snakefile sets it for every job): its files are closed and its
+log is flushed by then, and the interpreter's teardown of numpy, scipy, pandas
+and matplotlib would cost 0.1 s of every job.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 import sys
 import time
 from pathlib import Path
@@ -38,6 +44,7 @@ def check_checkout(root: str | Path | None = None) -> Path:
 
 
 PROGRESS = "progress"
+EXIT_AFTER_JOB = "HALFCAR_EXIT_AFTER_JOB"
 
 
 def progress(log: logging.Logger) -> logging.Logger:
@@ -94,6 +101,16 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
         logger.info("elapsed %.3f s", time.perf_counter() - start)
         handler.close()
         live.removeHandler(stderr)
+    if os.environ.get(EXIT_AFTER_JOB) == "1":
+        end_process()
+
+
+def end_process() -> None:
+    """End a finished job's process without the interpreter's teardown (``os._exit``), its streams flushed first."""
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 def case_of(inputs, params, n_freq_key: str = "n_freq"):
