@@ -35,8 +35,8 @@ GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
 UNAFFECTED_BY_BUMP = {"passive", "nominal", "sweeps", "calibration", "monte_carlo"}
-# Jobs that read the bump (simulate: the time response; evidence: the bump-start register entry; report: its hash).
-READ_THE_BUMP = {"simulate", "evidence", "report"}
+# Jobs that read the bump (simulate: the time response; report: the bump-start register entry and the bump's hash).
+READ_THE_BUMP = {"simulate", "report"}
 DOWNSTREAM = {"figures_time_domain", "pdf", "all"}  # the bump's figure job (Fig 9, with the Monte Carlo's)
 
 

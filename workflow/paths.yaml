@@ -47,7 +47,7 @@ bump_integrator: "{tables}/bump_integrator_check.csv"
 rho_search: "{tables}/rho_r_search.csv"
 calibration_check: "{tables}/calibration_check.csv"
 calibration_rows: "{tables}/calibration_rows.csv"
-# rule evidence
+# rule report (the ledger and the register, written first)
 claims: "{tables}/claims.csv"
 claims_md: "{tables}/claims.md"
 ambiguities: "{tables}/ambiguities.csv"

@@ -4,11 +4,16 @@
 # a PDF; its caption is workflow/report/<file>.rst (the report templates read it too). Inputs and outputs:
 # figure_job_inputs, figure_job_outputs (common.smk).
 
+# The sweeps' figures are drawn as soon as their tables are there (on 2 cores, drawn last they left one core idle
+# at the end: a rebuild took 11.7 s against 10.9 s, paired medians); the other figure jobs when a core is free.
+FIGURE_JOB_PRIORITY = {"sweeps": 5}
+
 for _job, _figures in PLAN.figure_jobs().items():
 
     rule:
         name:
             f"figures_{_job}"
+        priority: FIGURE_JOB_PRIORITY.get(_job, 0)
         message:
             "figures " + ", ".join(f.file for f in _figures)
         input:

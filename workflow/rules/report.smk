@@ -1,17 +1,24 @@
 # The tracked snapshot of the 1,000-car study (make study), quoted by the report when present.
 STUDY_SNAPSHOT = str(snapshot_folder("table1_pm10"))  # snapshot_folder: evidence.smk
+# The report's tables that its own job writes first (the ledger's and the register's).
+LEDGER_PATHS = {str(path) for path in EVIDENCE_OUTPUTS.values()}
+# (Named apart from the ledger's inputs, some of which are the same files: the report reads params.tables.)
+REPORT_INPUT_TABLES = {f"table_{key}": path for key, path in REPORT_TABLES.items() if path not in LEDGER_PATHS}
 
 
 rule report:
-    """The Markdown and LaTeX report, every number read from generated files, and the run's provenance: every
-    data file with its SHA-256, the effective settings, the git commit and the versions. The figures are not its
-    inputs: it names their files from the figure table and reads none of them, so it is written while the last
-    figure job draws (`all` and the PDF wait for the figures)."""
+    """The claims ledger (our value and a computed verdict for every checkable statement of the paper) and the
+    ambiguity register (generated effects, the HPA readings, the sensitivity runs), then the Markdown and LaTeX
+    report, every number read from generated files, and the run's provenance: every data file with its SHA-256,
+    the effective settings, the git commit and the versions. One job: the report is the ledger's only reader and
+    a job start costs 0.4 s. The figures are not its inputs: it names their files from the figure table and
+    reads none of them, so it is written while the last figure job draws (`all` and the PDF wait for them)."""
     message:
-        "report (Markdown, LaTeX, provenance)"
+        "claims ledger, ambiguity register and the report (Markdown, LaTeX, provenance)"
     input:
-        code=REPORT_CODE,
-        **REPORT_TABLES,
+        code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + REPORT_CODE)),
+        **EVIDENCE_INPUTS,
+        **REPORT_INPUT_TABLES,
         data=list(DATA.values()),
         template="report/templates/report.j2",
         run_template="report/templates/run.j2",
@@ -20,18 +27,21 @@ rule report:
         bench=ancient(glob.glob("report/benchmarks/*.json")),
         study=ancient(glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv")),
         study_provenance=ancient(glob.glob(f"{STUDY_SNAPSHOT}/provenance.json")),
-        wording_rules=DATA["wording_rules"],
         claims_file=DATA["claims"],
         snapshots=ancient(glob.glob("report/snapshots/*/provenance.json")),
         **({"snap_figure": ancient(f"{READINGS_SNAPSHOT}/rho_r_profile.png")} if DIAGNOSIS_TABLES else {}),
     output:
+        **EVIDENCE_OUTPUTS,
         md=PLAN.path("report_md"),
         tex=PLAN.path("report_tex"),
         provenance=report(PLAN.path("provenance"), caption="../report/provenance.rst", category="Provenance"),
         datapackage=PLAN.path("datapackage"),
     params:
+        **CASE,
+        **NOMINAL,
+        **settings("bump_speed", "bump_preview_time"),
         figures=[{"id": f.id, "file": f.file, "png": PLAN.figure_paths(f)[0]} for f in PLAN.figures],
-        tables=list(REPORT_TABLES),
+        tables=REPORT_TABLES,
         data=DATA,
         run=config["run"],
         git=GIT,

@@ -55,6 +55,7 @@ else:
         modes; one design per system and speed, the look-ahead gains independent of t_p."""
         message:
             "speed and preview-time sweeps"
+        priority: 10  # started with rule nominal: the head of the other long chain (the sweeps' figures, the report)
         input:
             **SWEEP_INPUTS,
         output:
