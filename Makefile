@@ -45,7 +45,9 @@ check-python:
 # The stamp records the interpreter that built .venv: a .venv of another Python, or one
 # left half-built (no stamp), is removed and built again.
 PYVER := $(shell $(PYTHON) -c 'import sys; print(sys.version.split()[0])' 2>/dev/null)
-$(STAMP): requirements.lock pyproject.toml $(if $(filter $(PYVER),$(shell cat $(STAMP) 2>/dev/null)),,FORCE) | check-python
+# (check-python runs only when .venv is (re)built: each call of a pyenv shim costs 0.1 s of every `make`.)
+$(STAMP): requirements.lock pyproject.toml $(if $(filter $(PYVER),$(shell cat $(STAMP) 2>/dev/null)),,FORCE)
+	@$(MAKE) --no-print-directory check-python
 	@want="$$($(PYTHON) -c 'import sys; print(sys.version.split()[0])')"; \
 	 if [ -d $(VENV) ] && { [ ! -f $(STAMP) ] || [ "$$(cat $(STAMP) 2>/dev/null)" != "$$want" ] || \
 	      [ "$$($(BIN)/python -c 'import sys; print(sys.version.split()[0])' 2>/dev/null)" != "$$want" ]; }; then \
