@@ -110,7 +110,7 @@ def check_run_name(config: Mapping[str, Any], in_file: Mapping[str, Any] | None,
 
 def _file_values(source: str) -> Mapping[str, Any] | None:
     try:
-        data = yaml.safe_load(Path(source).read_text())
+        data = yaml.load(Path(source).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml: at every parse
     except (OSError, yaml.YAMLError):
         return None
     return data if isinstance(data, Mapping) else None
