@@ -93,3 +93,13 @@ def test_the_data_dictionary_describes_and_validates_every_table(built_project):
             assert field.to_descriptor().get("unit"), (resource.path, field.name)  # a unit, or "-" for dimensionless
     report = frictionless.validate(str(folder / "datapackage.json"))
     assert report.valid, report.flatten(["rowNumber", "fieldName", "type", "note"])[:10]
+
+
+def test_the_report_names_the_commit_its_benchmarks_were_measured_at():
+    from halfcar.presentation.report import bench_commit
+
+    at = lambda sha, dirty=False: {"environment": {"git": {"commit": sha, "dirty": dirty}}, "summary": "..."}  # noqa: E731
+    assert bench_commit({"engine": at("0123456789ab"), "pipeline": at("0123456789ab")}) == "commit 0123456"
+    assert bench_commit({"engine": at("0123456789ab", True)}) == "commit 0123456 with uncommitted changes"
+    assert bench_commit({"engine": at("0123456789ab"), "pipeline": at("fedcba987654")}) == "an unrecorded commit"
+    assert bench_commit({"engine": {"summary": "an older snapshot"}}) == bench_commit({}) == "an unrecorded commit"

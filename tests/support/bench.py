@@ -55,6 +55,7 @@ from halfcar.analysis.engine import ClosedLoop  # noqa: E402
 from halfcar.analysis.evaluation import preview_sweep, speed_sweep  # noqa: E402
 from halfcar.glue.io import write_json  # noqa: E402
 from halfcar.glue.job import EXIT_AFTER_JOB  # noqa: E402
+from halfcar.glue.provenance import git_state  # noqa: E402
 from halfcar.analysis.psd import system_loop  # noqa: E402
 from halfcar.model.readings import Readings  # noqa: E402
 from halfcar.control.synthesis import design  # noqa: E402
@@ -108,9 +109,12 @@ def summary(times: list[float]) -> dict:
 
 
 def environment() -> dict:
+    """The machine, the versions and the commit measured (``git``: its sha and whether tracked files differed)."""
     import scipy
+    from importlib import metadata
 
     return {"python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
+            "snakemake": metadata.version("snakemake"), "git": git_state(TESTS.parent),
             "machine": platform.machine(), "cpu_count": os.cpu_count(),
             "blas_threads": {k: os.environ.get(k) for k in BLAS_VARIABLES}, "load_average_start": list(os.getloadavg())}
 

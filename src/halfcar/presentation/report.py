@@ -394,8 +394,18 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
         "figures": figure_blocks(figures),
         "provenance": provenance_tables(record),
         "bench": {name: b.get("summary", "") for name, b in extras.get("bench", {}).items()},
+        "bench_commit": bench_commit(extras.get("bench", {})),
         "dictionary": data_dictionary_table(extras["datapackage"]) if extras.get("datapackage") else None,
     }
+
+
+def bench_commit(bench: Mapping[str, Mapping]) -> str:
+    """The commit the benchmark snapshot was measured at (``make bench`` records it), as the report says it."""
+    states = {(b.get("environment", {}).get("git") or {}).get("commit") for b in bench.values()} - {None}
+    dirty = any((b.get("environment", {}).get("git") or {}).get("dirty") for b in bench.values())
+    if len(states) != 1:
+        return "an unrecorded commit"
+    return f"commit {next(iter(states))[:7]}" + (" with uncommitted changes" if dirty else "")
 
 
 def pade_summary(po: pd.DataFrame, label) -> dict:
