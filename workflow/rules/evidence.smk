@@ -15,38 +15,6 @@ REPORT_TABLES.update(DIAGNOSIS_TABLES)
 
 
 EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
-# The ledger's and the register's inputs and tables: rule report (report.smk) writes them, then the report.
-EVIDENCE_INPUTS = dict(
-    preflight=PREFLIGHT,
-    vehicle=DATA["vehicle"],
-    road=DATA["road"],
-    weights=DATA["weights"],
-    bump=DATA["bump"],
-    reference=DATA["reference"],
-    entries=DATA["ambiguities"],
-    **EVIDENCE_FILES,
-    table4=REPORT_TABLES["table4"],
-    table5=REPORT_TABLES["table5"],
-    rms=REPORT_TABLES["rms"],
-    psd=PLAN.path("psd_nominal"),
-    speed=PLAN.files("speed_sweeps"),
-    preview=PLAN.files("preview_sweeps"),
-    bump_peaks=REPORT_TABLES["bump_peaks"],
-    rho_search=REPORT_TABLES["rho_search"],
-    calibration_check=REPORT_TABLES["calibration_check"],
-    shapes=REPORT_TABLES["shapes"],
-    actuator_cost=REPORT_TABLES["actuator_cost"],
-    **DIAGNOSIS_SNAPSHOT,
-)
-EVIDENCE_OUTPUTS = dict(
-    **DIAGNOSIS_TABLES,
-    claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
-    claims_md=PLAN.path("claims_md"),
-    register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
-    register_md=PLAN.path("ambiguities_md"),
-    hpa=REPORT_TABLES["hpa_readings"],
-    sensitivity=PLAN.path("sensitivity"),
-)
 
 
 rule calibration:

@@ -1,5 +1,38 @@
 # The tracked snapshot of the 1,000-car study (make study), quoted by the report when present.
 STUDY_SNAPSHOT = str(snapshot_folder("table1_pm10"))  # snapshot_folder: evidence.smk
+# What the ledger and the register read, and their tables: rule report writes them first, then the report.
+EVIDENCE_INPUTS = dict(
+    preflight=PREFLIGHT,
+    vehicle=DATA["vehicle"],
+    road=DATA["road"],
+    weights=DATA["weights"],
+    bump=DATA["bump"],
+    reference=DATA["reference"],
+    entries=DATA["ambiguities"],
+    **EVIDENCE_FILES,
+    table4=REPORT_TABLES["table4"],
+    table5=REPORT_TABLES["table5"],
+    rms=REPORT_TABLES["rms"],
+    psd=PLAN.path("psd_nominal"),
+    speed=PLAN.files("speed_sweeps"),
+    preview=PLAN.files("preview_sweeps"),
+    bump_peaks=REPORT_TABLES["bump_peaks"],
+    rho_search=REPORT_TABLES["rho_search"],
+    calibration_check=REPORT_TABLES["calibration_check"],
+    shapes=REPORT_TABLES["shapes"],
+    actuator_cost=REPORT_TABLES["actuator_cost"],
+    **DIAGNOSIS_SNAPSHOT,
+)
+EVIDENCE_OUTPUTS = dict(
+    **DIAGNOSIS_TABLES,
+    claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
+    claims_md=PLAN.path("claims_md"),
+    register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
+    register_md=PLAN.path("ambiguities_md"),
+    hpa=REPORT_TABLES["hpa_readings"],
+    sensitivity=PLAN.path("sensitivity"),
+)
+
 # The report's tables that its own job writes first (the ledger's and the register's).
 LEDGER_PATHS = {str(path) for path in EVIDENCE_OUTPUTS.values()}
 # (Named apart from the ledger's inputs, some of which are the same files: the report reads params.tables.)
@@ -27,7 +60,6 @@ rule report:
         bench=ancient(glob.glob("report/benchmarks/*.json")),
         study=ancient(glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv")),
         study_provenance=ancient(glob.glob(f"{STUDY_SNAPSHOT}/provenance.json")),
-        claims_file=DATA["claims"],
         snapshots=ancient(glob.glob("report/snapshots/*/provenance.json")),
         **({"snap_figure": ancient(f"{READINGS_SNAPSHOT}/rho_r_profile.png")} if DIAGNOSIS_TABLES else {}),
     output:

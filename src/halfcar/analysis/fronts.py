@@ -21,7 +21,6 @@ Lower is better for every criterion here.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import product
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np

@@ -82,7 +82,7 @@ def setting_differences(data: Mapping[str, str], settings: Mapping[str, Any], pa
 def write_report(inputs, params, outputs, log) -> None:
     """The report of the run: ``report.md``, ``report.tex``, ``provenance.json`` and ``tables/datapackage.json``."""
     tables = {key: pd.read_csv(path) for key, path in params.tables.items()}
-    document = read_yaml_document(inputs.claims_file, "claims")
+    document = read_yaml_document(inputs.claims, "claims")
     rules = read_yaml_document(inputs.wording_rules, "wording rules")
     evidence = ledger_summary(tables["claims"], rules, document, tables.get("diagnosis"))
     record = provenance(params.run, params.data, params.settings, params.git)

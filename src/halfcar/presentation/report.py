@@ -401,11 +401,11 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
 
 def bench_commit(bench: Mapping[str, Mapping]) -> str:
     """The commit the benchmark snapshot was measured at (``make bench`` records it), as the report says it."""
-    states = {(b.get("environment", {}).get("git") or {}).get("commit") for b in bench.values()} - {None}
-    dirty = any((b.get("environment", {}).get("git") or {}).get("dirty") for b in bench.values())
-    if len(states) != 1:
+    gits = [b.get("environment", {}).get("git") or {} for b in bench.values()]
+    commits = {g.get("commit") for g in gits} - {None}
+    if len(commits) != 1:
         return "an unrecorded commit"
-    return f"commit {next(iter(states))[:7]}" + (" with uncommitted changes" if dirty else "")
+    return f"commit {commits.pop()[:7]}" + (" with uncommitted changes" if any(g.get("dirty") for g in gits) else "")
 
 
 def pade_summary(po: pd.DataFrame, label) -> dict:
