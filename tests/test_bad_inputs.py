@@ -676,3 +676,56 @@ def test_a_finished_job_ends_its_process_with_its_files_and_log_complete(tmp_pat
     proc = run("fail")
     assert proc.returncode == 1 and "ZeroDivisionError: a bug" in proc.stderr
     assert "after the job" not in proc.stdout
+
+
+def test_a_job_in_the_snakemake_process_logs_like_a_script_job_and_leaves_nothing_behind(tmp_path, capsys, monkeypatch):
+    """A figure rule's `run:` block (halfcar.glue.drawing) runs in Snakemake's own process, job after job: each gets
+    its log with its timing, bad input is one message and JobFailed (not an exit of Snakemake's process), and no
+    job's log handler stays on to write into the next job's log."""
+    import logging
+
+    from halfcar.glue.job import JobFailed, job_in_process
+
+    monkeypatch.chdir(ROOT)
+
+    def good(sm, log):
+        log.info("drew %s", sm.output[0])
+
+    def bad(sm, log):
+        raise InputError("figures.yaml", "fig6.params", "x", "is bad")
+
+    for name in ("one", "two"):
+        job_in_process(f"figure_{name}", [], [f"{name}.png"], {}, [str(tmp_path / f"{name}.log")], {}, good)
+    assert (tmp_path / "one.log").read_text().splitlines()[0] == "INFO drew one.png"
+    assert "two" not in (tmp_path / "one.log").read_text() and "INFO elapsed" in (tmp_path / "two.log").read_text()
+    assert not logging.getLogger("halfcar.figure_one").handlers and not logging.getLogger("halfcar.figure_two").handlers
+    with pytest.raises(JobFailed, match="figures.yaml: fig6.params = 'x': is bad"):
+        job_in_process("figure_bad", [], [], {}, [str(tmp_path / "bad.log")], {}, bad)
+    assert capsys.readouterr().err.strip().splitlines() == ["halfcar: rule figure_bad: figures.yaml: fig6.params = 'x': is bad"]
+
+
+def test_only_snakemake_s_rescheduling_timers_are_cancelled():
+    """The Snakefile's onsuccess/onerror cancel the scheduler's pending 1 s wake-up timers (the process would wait for
+    them before it exits), and no other timer."""
+    import threading
+
+    from halfcar.glue.job import cancel_rescheduling_timers
+
+    class Scheduler:  # the shape of Snakemake's JobScheduler._schedule_reevalutation
+        def __init__(self):
+            self.woken = threading.Event()
+
+        def _schedule_reevalutation(self, delay):
+            timer = threading.Timer(delay, lambda: self.woken.set())
+            timer.start()
+            return timer
+
+    other_fired = threading.Event()
+    other = threading.Timer(0.2, other_fired.set)
+    other.start()
+    scheduler = Scheduler()
+    pending = scheduler._schedule_reevalutation(5.0)
+    assert cancel_rescheduling_timers() == 1
+    pending.join(timeout=1.0)
+    assert not pending.is_alive() and not scheduler.woken.is_set()
+    assert other_fired.wait(timeout=5.0)

@@ -1,8 +1,8 @@
 """No partial or stale outputs: an interrupted run resumes to the same bytes, and an edit reruns only what it affects.
 
-A scratch copy builds a small target, the time-domain figures (five jobs:
-the passive car, the nominal designs, the bump, the Monte Carlo, their figure
-job), and is interrupted (SIGTERM to the Snakemake process group, as a
+A scratch copy builds a small target, the time-domain figures (six jobs:
+the passive car, the nominal designs, the bump, the Monte Carlo, their two
+figure jobs), and is interrupted (SIGTERM to the Snakemake process group, as a
 scheduler or ``kill`` sends it) once the first outputs exist; what it leaves
 behind must be complete files only, each equal to the uninterrupted build's
 (the session fixture ``built_project``); a plain rerun completes it, byte for
@@ -29,15 +29,16 @@ from support.project import ENV as PROJECT_ENV
 from support.project import dry_run
 
 ENV = {**os.environ, **PROJECT_ENV}
-TARGET = "figures/fig9_bump_response.png"  # a small subgraph with compute and figure jobs, several at once on -c2
-TARGET_JOBS = {"passive", "nominal", "simulate", "monte_carlo", "figures_time_domain"}
+# A small subgraph with compute and figure jobs, several at once on -c2.
+TARGETS = ("figures/fig9_bump_response.png", "figures/fig_monte_carlo.png")
+TARGET_JOBS = {"passive", "nominal", "simulate", "monte_carlo", "figure_fig9", "figure_monte_carlo"}
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
 UNAFFECTED_BY_BUMP = {"passive", "nominal", "sweeps", "calibration", "monte_carlo"}
 # Jobs that read the bump (simulate: the time response; report: the bump-start register entry and the bump's hash).
 READ_THE_BUMP = {"simulate", "report"}
-DOWNSTREAM = {"figures_time_domain", "pdf", "all"}  # the bump's figure job (Fig 9, with the Monte Carlo's)
+DOWNSTREAM = {"figure_fig9", "pdf", "all"}  # the bump's figure (Fig 9)
 
 
 def generated_files(project: Path) -> list[Path]:
@@ -48,9 +49,9 @@ def generated_files(project: Path) -> list[Path]:
 
 
 def interrupt_after_first_outputs(project: Path, timeout: float = 300.0) -> int:
-    """Start ``snakemake -c2 TARGET``; SIGTERM its process group once a first job has finished; return its exit code."""
+    """Start ``snakemake -c2 TARGETS``; SIGTERM its process group once a first job has finished; return its exit code."""
     log = (project / "interrupted_run.log").open("w")
-    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2", "--workflow-profile", "workflow/profiles/default", TARGET],
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2", "--workflow-profile", "workflow/profiles/default", *TARGETS],
                             cwd=project, env=ENV, stdout=log,
                             stderr=subprocess.STDOUT, start_new_session=True)
     try:
@@ -89,17 +90,17 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     assert not any((project / ".snakemake" / "locks").glob("*")), "the interrupted run left its lock"
 
     # A plain rerun completes it: the same bytes as the uninterrupted build.
-    jobs, _ = dry_run(project, "-c1", TARGET)
+    jobs, _ = dry_run(project, "-c1", *TARGETS)
     assert jobs and jobs <= TARGET_JOBS, jobs
-    snakemake(project, TARGET, "-c2")
+    snakemake(project, *TARGETS, "-c2")
     done = generated_files(project)
-    assert len(done) > len(left) and (project / TARGET).is_file()
+    assert len(done) > len(left) and all((project / target).is_file() for target in TARGETS)
     for path in done:
         rel = path.relative_to(project)
         assert path.read_bytes() == (built_project / rel).read_bytes(), f"{rel} differs after the resumed run"
 
     # Nothing stale and nothing left to do.
-    again = snakemake(project, "-c1", "-n", TARGET)
+    again = snakemake(project, "-c1", "-n", *TARGETS)
     assert "Nothing to be done" in again.stdout + again.stderr, (again.stdout + again.stderr)[-2000:]
 
     # A changed bump reruns exactly the jobs that read it and their dependants (on a copy of the whole build).
@@ -108,9 +109,9 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     bump = project / "data" / "paper" / "bump.yaml"
     bump.write_text(bump.read_text().replace("h: 0.05 ", "h: 0.06 ", 1))
     jobs, dry = dry_run(project, "-c1")
-    assert {"simulate", "figures_time_domain"} <= jobs, jobs
+    assert {"simulate", "figure_fig9"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
-    # the figure jobs' messages: "figures <file>, <file>"; the bump's job also redraws the Monte Carlo's figure
-    figures = {f for line in re.findall(r"^Job \d+: figures (.+)$", dry, flags=re.M) for f in line.split(", ")}
-    assert figures == {"fig9_bump_response", "fig_monte_carlo"}, figures
+    # the figure jobs' messages: "figure <file>"
+    figures = set(re.findall(r"^Job \d+: figure (\S+)$", dry, flags=re.M))
+    assert figures == {"fig9_bump_response"}, figures

@@ -147,14 +147,14 @@ def test_snakemake_lint_is_clean(tmp_path, config):
     assert proc.returncode == 0 and "Congratulations" in proc.stdout + proc.stderr, (proc.stdout + proc.stderr)[-3000:]
 
 
-def test_one_figure_needs_only_the_inputs_of_its_figure_job(tmp_path):
-    """Fig 6 is drawn by the sweeps' figure job (with Fig 8 and the exact-delay sweeps): it needs the sweeps and the
-    nominal RMS table (Fig 8's reference line), nothing else is computed."""
+def test_one_figure_needs_only_its_own_inputs(tmp_path):
+    """A figure is a job of its own: Fig 6 needs the speed sweeps (their job also writes the preview sweeps) and what
+    they need, not Fig 8's RMS table; Fig 9 needs the bump simulation, not the Monte Carlo."""
     root = copy_project(tmp_path / "fig6")
     jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
-    assert jobs == {"passive", "sweeps", "nominal", "figures_sweeps"}, jobs
+    assert jobs == {"passive", "sweeps", "figure_fig6"}, jobs
     jobs, _ = dry_run(root, "figures/fig9_bump_response.png", "-c2")
-    assert jobs == {"passive", "simulate", "nominal", "monte_carlo", "figures_time_domain"}, jobs
+    assert jobs == {"passive", "simulate", "figure_fig9"}, jobs
 
 
 def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built_project, tmp_path):
@@ -191,7 +191,7 @@ def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
     jobs, text = dry_run(root, "-c2")
-    figure_jobs = {f"figures_{job}" for job in Plan(CONFIG, str(root / "workflow/figures.yaml")).figure_jobs()}
+    figure_jobs = {f"figure_{f.id}" for f in Plan(CONFIG, str(root / "workflow/figures.yaml")).figures}
     assert jobs - {"pdf"} == figure_jobs | {"all"}, jobs
 
 
@@ -227,7 +227,7 @@ def test_a_new_figure_of_an_existing_table_is_three_files(built_project, tmp_pat
     assert changed == {Path("workflow/figures.yaml"), Path("src/halfcar/presentation/figures.py"),
                        Path("workflow/report/fig_pole_map.rst")}
     jobs, _ = dry_run(root, "figures/fig_pole_map.png", "-c2")
-    assert jobs == {"figures_fig_pole_map"}, jobs  # its own figure job (no job given); its table is there
+    assert jobs == {"figure_poles"}, jobs  # its own figure job; its table is there
     snakemake(root, "figures/fig_pole_map.png", "-c2")
     assert (root / "figures/fig_pole_map.png").stat().st_size > 0 and (root / "figures/fig_pole_map.pdf").stat().st_size > 0
     # the report takes it up with the rest, in its section

@@ -11,26 +11,17 @@
 #             order), or all; none by default. Colours and line styles: src/halfcar/presentation/styles.yaml
 #   params    passed to the function; "{speed}" etc. in a title take the run settings
 #   section   where the report shows it
-#   job       optional: the figure job that draws it, by default its own (rule figures_<job>). Figures of one
-#             job are drawn in one process: a job start costs 0.6-0.8 s, a figure 0.2-0.5 s, and a job per
-#             figure made the figures half the CPU time of a rebuild. Here three jobs draw what a reader
-#             looks at together: the nominal speed (the passive car, spectra, RMS, actuators, fronts; the
-#             road of a named run), the sweeps (against speed and preview time) and the time domain (bump
-#             and Monte Carlo). A one-figure target, `snakemake -c2 figures/fig6_rsd_vs_speed.png`, builds
-#             its job's figures and their tables.
 #   runs      optional: named draws it in named runs only (report/runs/<run>/), paper in the paper run only (when
 #             the tracked snapshots it reads are there), all (the default) in every run
 
 - id: fig_passive_psd
   file: fig_passive_psd
-  job: nominal
   function: passive_psd
   inputs: [passive_psd]
   section: table5
   params: {title: "Passive half car: output PSDs at {speed:g} m/s, exact wheelbase delay against independent front and rear inputs"}
 - id: road_psd
   file: fig_road_psd
-  job: nominal
   function: road_psd
   inputs: [road_psd, road]
   section: table5
@@ -38,7 +29,6 @@
   params: {title: "The road of this run at {speed:g} m/s: the paper's first-order filter against ISO 8608's straight line of the same $G_d(n_0)$"}
 - id: fig4
   file: fig4_psd_passive_active
-  job: nominal
   function: psd_panels
   inputs: [psd_nominal]
   section: fig45
@@ -46,7 +36,6 @@
   params: {criteria: [FTD, FSD, HPA], title: "Fig 4: passive, slow-active and fully active PSDs at {speed:g} m/s (rows: evaluation modes)"}
 - id: fig5
   file: fig5_rms_improvements
-  job: nominal
   function: improvement_bars
   inputs: [rms]
   section: fig45
@@ -54,7 +43,6 @@
   params: {title: "Fig 5: RMS improvement of active systems over passive, {band}, at {speed:g} m/s"}
 - id: fig6
   file: fig6_rsd_vs_speed
-  job: sweeps
   function: improvement_vs_speed
   inputs: [speed_sweeps]
   section: fig6
@@ -62,7 +50,6 @@
   params: {criterion: RSD, shade: [[7, 10]], marks: [17], title: "Fig 6: rear suspension deflection against speed, wheelbase preview (shaded 7-10 m/s, dotted 17 m/s)"}
 - id: fig7
   file: fig7_psd_preview
-  job: nominal
   function: psd_panels
   inputs: [psd_nominal]
   section: fig78
@@ -70,7 +57,6 @@
   params: {criteria: [RTD, RSD, HPA], title: "Fig 7: slow-active with preview at {speed:g} m/s, $t_p$ = {preview_time:g} s (rows: evaluation modes)"}
 - id: fig8
   file: fig8_improvement_vs_preview_time
-  job: sweeps
   function: improvement_vs_preview
   inputs: [preview_sweeps, rms]
   section: fig78
@@ -78,7 +64,6 @@
   params: {title: "Fig 8: SA+IC+Cr+LA against preview time at {speed:g} m/s (solid: paper, dashed: Padé road, dotted: exact delay)"}
 - id: fig9
   file: fig9_bump_response
-  job: time_domain
   function: bump_histories
   inputs: [bump_histories]
   section: fig9
@@ -86,7 +71,6 @@
   params: {t_max: 3.0, title: "Fig 9: sine bump at {bump_speed:g} m/s, $t_p$ = {bump_preview_time:g} s (first 3 s of the run)"}
 - id: exact_speed
   file: fig_exact_preview_speed
-  job: sweeps
   function: improvement_vs_speed
   inputs: [speed_sweeps]
   section: beyond
@@ -94,7 +78,6 @@
   params: {criterion: RSD, modes: [pade, exact], title: "Beyond the paper: RSD against speed, Padé (Cr, solid) and exact-delay (Crx, dotted) wheelbase preview"}
 - id: exact_time
   file: fig_exact_preview_time
-  job: sweeps
   function: improvement_vs_preview
   inputs: [preview_sweeps, rms]
   section: beyond
@@ -102,14 +85,12 @@
   params: {modes: [pade, exact], title: "Beyond the paper: combined preview against preview time, Padé (solid) and exact-delay (dotted) wheelbase preview"}
 - id: pade_order
   file: fig_pade_order
-  job: nominal
   function: pade_order
   inputs: [pade_order]
   section: beyond
   params: {title: "Beyond the paper: RMS on the exact-delay road of the Padé designs of order 1-6, relative to the exact-delay design (dotted), {speed:g} m/s"}
 - id: monte_carlo
   file: fig_monte_carlo
-  job: time_domain
   function: monte_carlo
   inputs: [monte_carlo]
   section: beyond
@@ -117,7 +98,6 @@
   params: {title: "Beyond the paper: time-domain Monte Carlo RMS of two simulation routes against the frequency-domain RMS (exact road, {speed:g} m/s), pooled intervals at confidence {confidence}"}
 - id: actuators
   file: fig_actuator_cost
-  job: nominal
   function: actuator_cost
   inputs: [actuator_cost]
   section: beyond
@@ -125,7 +105,6 @@
   params: {title: "Beyond the paper: what the actuators cost at {speed:g} m/s on the exact-delay road (covariance)"}
 - id: fronts
   file: fig_fronts
-  job: nominal
   function: fronts
   inputs: [pareto, pareto_points]
   section: fair

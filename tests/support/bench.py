@@ -15,8 +15,9 @@ beside its measurement.
 ``pipeline``
     Snakemake in a scratch copy: a full rebuild without the PDF, a no-op, and one
     figure after a plotting-only change; and the ratio of the rebuild's wall time
-    to the same jobs' scripts run one after another in one process (imports paid
-    once: what Snakemake, the job starts and the two cores add or save).
+    to the same jobs run one after another in one process (their scripts, then the
+    figures; imports paid once: what Snakemake, the job starts and the two cores
+    add or save).
 ``study``
     Car evaluations per second of the first 200 cars of the 1,000-car study under
     Snakemake on 2 cores, at several chunk sizes, as a ratio to the same
@@ -195,25 +196,40 @@ def rule_bodies(project: Path) -> dict:
     return out
 
 
-# Runs the job scripts Snakemake wrote (--skip-script-cleanup) in the order it started them, in this one process.
+# Runs the job scripts Snakemake wrote (--skip-script-cleanup) in the order it started them, then draws every figure
+# (the figure jobs have no script: halfcar.glue.drawing), in this one process; prints the figures' count and the time.
 IN_PROCESS = """
 import os, runpy, sys, time
+import yaml
+from snakemake.io import Namedlist
 scripts = sorted(sys.argv[1:], key=os.path.getmtime)
 start = time.perf_counter()
 for script in scripts:
     runpy.run_path(script, run_name="__main__")
-print(time.perf_counter() - start)
+from halfcar.glue.dag import Plan
+from halfcar.glue.drawing import draw, figure_params, figure_settings
+from halfcar.glue.job import job_in_process
+config = yaml.safe_load(open("workflow/config.yaml"))
+plan = Plan(config)
+for f in plan.figures:
+    png, pdf = plan.figure_paths(f)
+    job_in_process(f"figure_{f.id}", Namedlist(fromdict=plan.figure_inputs(f.file)), Namedlist(fromdict={"png": png, "pdf": pdf}),
+                   Namedlist(fromdict={"figure": figure_params(f, figure_settings(config))}),
+                   [f"data/derived/logs/one_process_figure_{f.id}.log"], {}, draw)
+print(len(plan.figures), time.perf_counter() - start)
 """
 
 
 def in_process_seconds(project: Path) -> tuple[float, int]:
-    """The wall time of the last build's job scripts run in one process (its imports included), and their number."""
+    """The wall time of the last build's jobs run one after another in one process (its imports included: the job
+    scripts Snakemake kept, then the figures, which the build draws in its own process), and their number."""
     scripts = sorted(str(p) for p in (project / ".snakemake/scripts").glob("*.py"))
     proc = subprocess.run([sys.executable, "-c", IN_PROCESS, *scripts], cwd=project, capture_output=True, text=True,
                           env={**os.environ, **ENV, "PYTHONPATH": str(project / "src"), EXIT_AFTER_JOB: "0"})
     if proc.returncode != 0:
-        raise RuntimeError(f"the job scripts in one process failed:\n{proc.stderr[-4000:]}")
-    return float(proc.stdout.split()[-1]), len(scripts)
+        raise RuntimeError(f"the jobs in one process failed:\n{proc.stderr[-4000:]}")
+    figures, seconds = proc.stdout.split()[-2:]
+    return float(seconds), len(scripts) + int(figures)
 
 
 def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
@@ -229,9 +245,9 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
             full.append(t)
             jobs.append(steps(proc))
             bodies = rule_bodies(project)
-            t, scripts = in_process_seconds(project)
-            if scripts != jobs[-1]:
-                raise RuntimeError(f"{scripts} job scripts for {jobs[-1]} jobs")
+            t, ran = in_process_seconds(project)
+            if ran != jobs[-1]:
+                raise RuntimeError(f"{ran} jobs in one process for {jobs[-1]} jobs")
             one_process.append(t)
             t, proc = snakemake(project, core, "--omit-from", "pdf")
             if steps(proc):
@@ -246,7 +262,7 @@ def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:
     full_s, noop_s, fig_s, one_s = (float(np.median(x)) for x in (full, noop, figure, one_process))
     ratio = float(np.median(np.array(full) / np.array(one_process)))  # pair by pair: a drift of the load cancels
     return {
-        "summary": f"full rebuild without the PDF {full_s:.1f} s ({int(np.median(jobs))} jobs; the same scripts in one process "
+        "summary": f"full rebuild without the PDF {full_s:.1f} s ({int(np.median(jobs))} jobs; the same jobs in one process "
                    f"{one_s:.1f} s, ratio {ratio:.2f}), no-op {noop_s:.2f} s, one figure after a plotting-only change "
                    f"{fig_s:.2f} s (snakemake {core})",
         "full_rebuild": {**summary(full), "jobs": jobs}, "noop": summary(noop), "one_figure": summary(figure),

@@ -6,6 +6,7 @@ import sys
 import shutil
 
 from halfcar.glue.dag import Plan
+from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
 from halfcar.glue.provenance import git_state
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import read_yaml_document
@@ -42,7 +43,7 @@ COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f
 PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/presentation/styles.py",
              f"{LIB}/presentation/styles.yaml", f"{LIB}/model/__init__.py", f"{LIB}/model/criteria.py",
              f"{LIB}/model/systems.py", f"{LIB}/model/systems.yaml", f"{LIB}/model/params.py", f"{LIB}/glue/io.py",
-             f"{LIB}/glue/job.py"]
+             f"{LIB}/glue/job.py", f"{LIB}/glue/drawing.py"]
 REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 
 # The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.
@@ -73,18 +74,9 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
-def figure_job_inputs(figures):
-    """A figure job's inputs: each figure's tables under ``<figure id>__<path key>``."""
-    return {f"{f.id}__{key}": files for f in figures for key, files in PLAN.figure_inputs(f.file).items()}
-
-
-def figure_job_outputs(figures):
-    outputs = {}
-    for f in figures:
-        png, pdf = PLAN.figure_paths(f)
-        outputs[f"{f.id}__png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
-        outputs[f"{f.id}__pdf"] = pdf
-    return outputs
+def figure_outputs(figure):
+    png, pdf = PLAN.figure_paths(figure)
+    return {"png": report(png, caption=f"../report/{figure.file}.rst", category="Figures"), "pdf": pdf}
 
 
 def study_chunks(name, what):

@@ -45,7 +45,7 @@ rule report:
     report, every number read from generated files, and the run's provenance: every data file with its SHA-256,
     the effective settings, the git commit and the versions. One job: the report is the ledger's only reader and
     a job start costs 0.4 s. The figures are not its inputs: it names their files from the figure table and
-    reads none of them, so it is written while the last figure job draws (`all` and the PDF wait for them)."""
+    reads none of them, so it is written while the last figures are drawn (`all` and the PDF wait for them)."""
     message:
         "claims ledger, ambiguity register and the report (Markdown, LaTeX, provenance)"
     input:

@@ -28,9 +28,8 @@ WILDCARDS = ("system", "study", "chunk", "name")
 FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
 # Optional: runs: named draws the figure in named runs only (the paper run's outputs stay as they are); paper in the
 # paper run only, and only when the tracked snapshots its inputs read are in the checkout (SNAPSHOT_KEYS);
-# systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order;
-# job: the figure job that draws it (figures of one job are drawn in one process; by default its own).
-FIGURE_OPTIONAL = ("runs", "systems", "job")
+# systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order.
+FIGURE_OPTIONAL = ("runs", "systems")
 FIGURE_RUNS = ("all", "named", "paper")
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
 # Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
@@ -49,7 +48,6 @@ class Figure:
     params: Mapping[str, Any] = field(default_factory=dict)
     runs: str = "all"
     systems: tuple[str, ...] = ()
-    job: str = ""
 
 
 def load_paths(path: str | Path = PATHS_FILE) -> dict[str, str]:
@@ -89,11 +87,10 @@ def load_figures(path: str | Path, paths: Mapping[str, str], systems: Mapping[st
         if not isinstance(shown, list) or any(s not in systems for s in shown):
             raise InputError(source, f"{where}.systems", r.get("systems"),
                              f"must be all or a list of system ids of the systems table: {list(systems)}")
-        job = r.get("job", r["file"])
-        if not isinstance(job, str) or not job.isidentifier():
-            raise InputError(source, f"{where}.job", job, "must be a name of letters, digits and _ (a rule name)")
+        if not isinstance(r["id"], str) or not r["id"].isidentifier():
+            raise InputError(source, f"{where}.id", r["id"], "must be a name of letters, digits and _ (rule figure_<id>)")
         out.append(Figure(r["id"], r["file"], r["function"], tuple(r["inputs"]), r["section"], dict(r["params"] or {}),
-                          r.get("runs", "all"), tuple(s for s in systems if s in shown), job))
+                          r.get("runs", "all"), tuple(s for s in systems if s in shown)))
     return out
 
 
@@ -161,13 +158,6 @@ class Plan:
         """The input files of figure ``file``, by path key (sweeps: those of the systems it shows)."""
         f = self.figure_by_file(file)
         return {key: self.files(key, list(f.systems)) for key in f.inputs}
-
-    def figure_jobs(self) -> dict[str, list[Figure]]:
-        """The figures by the job that draws them (the figure table's ``job``), in the table's order."""
-        jobs: dict[str, list[Figure]] = {}
-        for f in self.figures:
-            jobs.setdefault(f.job, []).append(f)
-        return jobs
 
     def figure_by_file(self, file: str) -> Figure:
         for f in self.figures:

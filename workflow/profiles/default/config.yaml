@@ -9,3 +9,8 @@ latency-wait: 5
 # `message:`, instead of its input and output lists), no host or reasons; a failing job's log.
 quiet: [host, reason]
 show-failed-logs: true
+# The figure rules' `run:` blocks in Snakemake's own threads, not a new Snakemake process each (halfcar.glue.drawing),
+# one figure at a time.
+force-use-threads: true
+resources:
+  drawing: 1
