@@ -1,8 +1,8 @@
 """No partial or stale outputs: an interrupted run resumes to the same bytes, and an edit reruns only what it affects.
 
-A scratch copy builds a small target, the time-domain figures (six jobs:
-the passive car, the nominal designs, the bump, the Monte Carlo, their two
-figure jobs), and is interrupted (SIGTERM to the Snakemake process group, as a
+A scratch copy builds a small target, the passive car's and the bump's
+figures (four jobs: the passive car, the bump, their two figure jobs, the
+first drawn in Snakemake's process while the bump runs), and is interrupted (SIGTERM to the Snakemake process group, as a
 scheduler or ``kill`` sends it) once the first outputs exist; what it leaves
 behind must be complete files only, each equal to the uninterrupted build's
 (the session fixture ``built_project``); a plain rerun completes it, byte for
@@ -30,8 +30,8 @@ from support.project import dry_run
 
 ENV = {**os.environ, **PROJECT_ENV}
 # A small subgraph with compute and figure jobs, several at once on -c2.
-TARGETS = ("figures/fig9_bump_response.png", "figures/fig_monte_carlo.png")
-TARGET_JOBS = {"passive", "nominal", "simulate", "monte_carlo", "figure_fig9", "figure_monte_carlo"}
+TARGETS = ("figures/fig9_bump_response.png", "figures/fig_passive_psd.png")
+TARGET_JOBS = {"passive", "simulate", "figure_fig9", "figure_fig_passive_psd"}
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.

@@ -1,3 +1,6 @@
+MONTE_CARLO_PARAMS = dict(**CASE, **NOMINAL, monte_carlo=config["monte_carlo"])
+
+
 rule monte_carlo:
     """Time-domain Monte Carlo of every system on a random exact-delay road by two routes (the PSD chain's closed
     loop and the equations of motion written out), replicates from seeds of one root: pooled RMS with confidence
@@ -6,6 +9,7 @@ rule monte_carlo:
     message:
         "time-domain Monte Carlo (two routes)"
     input:
+        settings_record=rule_settings("monte_carlo", MONTE_CARLO_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
@@ -18,9 +22,7 @@ rule monte_carlo:
         coverage=REPORT_TABLES["monte_carlo_coverage"],
         actuators=REPORT_TABLES["actuator_mc"],
     params:
-        **CASE,
-        **NOMINAL,
-        monte_carlo=config["monte_carlo"],
+        **MONTE_CARLO_PARAMS,
     log:
         f"{LOGS}/monte_carlo.log",
     conda:

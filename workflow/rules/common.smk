@@ -8,6 +8,7 @@ import shutil
 from halfcar.glue.dag import Plan
 from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
 from halfcar.glue.provenance import git_state
+from halfcar.glue.rerun import settings_record
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import read_yaml_document
 
@@ -17,6 +18,7 @@ V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
+SETTINGS_RECORDS = PLAN.path("settings_records")
 
 # The config values a rule reads, as its params (a change of one reruns exactly the rules that read it).
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
@@ -74,6 +76,12 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
+def rule_settings(rule_name, params):
+    """The settings record that stands for a rule's params among its inputs: a setting it reads that changes
+    reruns it (halfcar.glue.rerun; the local profile leaves Snakemake's params trigger off)."""
+    return settings_record(SETTINGS_RECORDS, rule_name, params)
+
+
 def figure_outputs(figure):
     png, pdf = PLAN.figure_paths(figure)
     return {"png": report(png, caption=f"../report/{figure.file}.rst", category="Figures"), "pdf": pdf}

@@ -17,11 +17,15 @@ REPORT_TABLES.update(DIAGNOSIS_TABLES)
 EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
 
 
+CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_freq"), candidates=config["rho_r_candidates"])
+
+
 rule calibration:
     """Fit the slow-active rho_R to the calibration claims, and the held-out check (ambiguity A1)."""
     message:
         "rho_R calibration (ambiguity A1)"
     input:
+        settings_record=rule_settings("calibration", CALIBRATION_PARAMS),
         code=COMPUTE_CODE + EVIDENCE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
@@ -33,8 +37,7 @@ rule calibration:
         check=REPORT_TABLES["calibration_check"],
         rows=PLAN.path("calibration_rows"),
     params:
-        **settings("band_hz", "readings", "speeds", "search_n_freq"),
-        candidates=config["rho_r_candidates"],
+        **CALIBRATION_PARAMS,
     log:
         f"{LOGS}/calibration.log",
     conda:

@@ -10,11 +10,15 @@ WEIGHT_STUDIES = [name for name, s in STUDIES.items() if s["population"]["kind"]
 FRONTS_DATA = {key: DATA[key] for key in FRONTS_DATA_KEYS}  # what a weights study reads: the car, the road, the weights
 
 
+FRONTS_CHUNK_PARAMS = dict(**CASE, **NOMINAL)
+
+
 rule fronts_chunk:
     """One chunk of a weights study's designs: each evaluated on the exact-delay road (metrics and actuator power)."""
     message:
         "study {wildcards.study}: designs, chunk {wildcards.chunk}"
     input:
+        settings_record=rule_settings("fronts_chunk", FRONTS_CHUNK_PARAMS),
         code=sorted(set(COMPUTE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
         **FRONTS_DATA,
@@ -24,8 +28,7 @@ rule fronts_chunk:
         study="|".join(WEIGHT_STUDIES) or "none",
         chunk=r"\d+",
     params:
-        **CASE,
-        **NOMINAL,
+        **FRONTS_CHUNK_PARAMS,
         chunk=lambda wc: int(wc.chunk),
     log:
         f"{LOGS}/study_{{study}}_chunk_{{chunk}}.log",
@@ -37,6 +40,7 @@ rule fronts_chunk:
 
 for _name in WEIGHT_STUDIES:
     _folder = PLAN.path("study_folder", study=_name)
+    _params = dict(**CASE, **NOMINAL, name=_name, data_keys=list(FRONTS_DATA_KEYS), git=GIT, settings=SETTINGS)
 
     rule:
         name:
@@ -44,6 +48,7 @@ for _name in WEIGHT_STUDIES:
         message:
             f"study {_name}: the pareto table, the point designs, the grid check, the fronts figure and report"
         input:
+            settings_record=rule_settings(f"study_{_name}", _params),
             code=sorted(set(REPORT_CODE + COMPUTE_CODE)),
             study=f"data/studies/{_name}.yaml",
             chunks=study_chunks(_name, "designs"),
@@ -59,12 +64,7 @@ for _name in WEIGHT_STUDIES:
             md=f"{_folder}/report.md",
             provenance=f"{_folder}/provenance.json",
         params:
-            **CASE,
-            **NOMINAL,
-            name=_name,
-            data_keys=list(FRONTS_DATA_KEYS),
-            git=GIT,
-            settings=SETTINGS,
+            **_params,
         log:
             f"{LOGS}/study_{_name}.log",
         conda:

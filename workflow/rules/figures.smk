@@ -8,6 +8,7 @@
 FIGURE_SETTINGS = figure_settings(config)
 
 for _figure in PLAN.figures:
+    _params = {"figure": figure_params(_figure, FIGURE_SETTINGS)}
 
     rule:
         name:
@@ -15,12 +16,13 @@ for _figure in PLAN.figures:
         message:
             f"figure {_figure.file}"
         input:
+            settings_record=rule_settings(f"figure_{_figure.id}", _params),
             code=PLOT_CODE,
             **PLAN.figure_inputs(_figure.file),
         output:
             **figure_outputs(_figure),
         params:
-            figure=figure_params(_figure, FIGURE_SETTINGS),
+            **_params,
         log:
             f"{LOGS}/figure_{_figure.id}.log",
         resources:

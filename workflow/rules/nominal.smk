@@ -1,3 +1,6 @@
+NOMINAL_PARAMS = dict(**CASE, **NOMINAL, pade_orders=config["pade_orders"])
+
+
 rule nominal:
     """Every system at the nominal speed, in the three evaluation modes: designs (eqs 73-82) with their checks,
     RMS and PSDs, the exact-delay preview table and, beyond the paper, the Padé-order study and what the
@@ -7,6 +10,7 @@ rule nominal:
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:
+        settings_record=rule_settings("nominal", NOMINAL_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
@@ -22,9 +26,7 @@ rule nominal:
         pade_order=REPORT_TABLES["pade_order"],
         actuator_cost=report(REPORT_TABLES["actuator_cost"], caption="../report/actuator_cost.rst", category="Beyond the paper"),
     params:
-        **CASE,
-        **NOMINAL,
-        pade_orders=config["pade_orders"],
+        **NOMINAL_PARAMS,
     log:
         f"{LOGS}/nominal.log",
     conda:

@@ -1,3 +1,12 @@
+PASSIVE_PARAMS = dict(
+    **CASE,
+    **settings("speed"),
+    # every speed a design job designs at: the nominal and bump speeds and the ends of the sweep
+    design_speeds=sorted({config["speed"], config["bump_speed"], min(config["speeds"]), max(config["speeds"])}),
+    rho_r_candidates=config["rho_r_candidates"],
+)
+
+
 rule passive:
     """The numerical preflight every design job waits for, Table 4 (modes by shape), Table 5 (passive RMS),
     the passive PSDs, the covariance cross-check and ISO 2631-1's Wk weighting at the one-third-octave centres:
@@ -5,6 +14,7 @@ rule passive:
     message:
         "passive car: preflight, Tables 4-5, PSDs, the Wk weighting"
     input:
+        settings_record=rule_settings("passive", PASSIVE_PARAMS),
         code=COMPUTE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
@@ -24,11 +34,7 @@ rule passive:
         cross_check=REPORT_TABLES["cross_check"],
         iso2631_wk=REPORT_TABLES["iso2631_wk"],
     params:
-        **CASE,
-        **settings("speed"),
-        # every speed a design job designs at: the nominal and bump speeds and the ends of the sweep
-        design_speeds=sorted({config["speed"], config["bump_speed"], min(config["speeds"]), max(config["speeds"])}),
-        rho_r_candidates=config["rho_r_candidates"],
+        **PASSIVE_PARAMS,
     log:
         f"{LOGS}/passive.log",
     conda:

@@ -37,6 +37,18 @@ EVIDENCE_OUTPUTS = dict(
 LEDGER_PATHS = {str(path) for path in EVIDENCE_OUTPUTS.values()}
 # (Named apart from the ledger's inputs, some of which are the same files: the report reads params.tables.)
 REPORT_INPUT_TABLES = {f"table_{key}": path for key, path in REPORT_TABLES.items() if path not in LEDGER_PATHS}
+REPORT_PARAMS = dict(
+    **CASE,
+    **NOMINAL,
+    **settings("bump_speed", "bump_preview_time"),
+    figures=[{"id": f.id, "file": f.file, "png": PLAN.figure_paths(f)[0]} for f in PLAN.figures],
+    tables=REPORT_TABLES,
+    data=DATA,
+    run=config["run"],
+    git=GIT,
+    settings=SETTINGS,
+    layout=vars(LAYOUT),
+)
 
 
 rule report:
@@ -49,6 +61,7 @@ rule report:
     message:
         "claims ledger, ambiguity register and the report (Markdown, LaTeX, provenance)"
     input:
+        settings_record=rule_settings("report", REPORT_PARAMS),
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + REPORT_CODE)),
         **EVIDENCE_INPUTS,
         **REPORT_INPUT_TABLES,
@@ -69,16 +82,7 @@ rule report:
         provenance=report(PLAN.path("provenance"), caption="../report/provenance.rst", category="Provenance"),
         datapackage=PLAN.path("datapackage"),
     params:
-        **CASE,
-        **NOMINAL,
-        **settings("bump_speed", "bump_preview_time"),
-        figures=[{"id": f.id, "file": f.file, "png": PLAN.figure_paths(f)[0]} for f in PLAN.figures],
-        tables=REPORT_TABLES,
-        data=DATA,
-        run=config["run"],
-        git=GIT,
-        settings=SETTINGS,
-        layout=vars(LAYOUT),
+        **REPORT_PARAMS,
     log:
         f"{LOGS}/report.log",
     conda:

@@ -1,9 +1,13 @@
+ROAD_PARAMS = dict(**settings("speed", "band_hz", "readings"), n_freq=ROAD_PSD_POINTS)
+
+
 rule road:
     """The road's displacement PSD at the nominal speed in both forms (the paper's first-order filter and
     ISO 8608's straight line of the same Gd(n0)) and what the road is (alpha, sigma2, Gd(n0), ISO class, origin)."""
     message:
         "road PSD: paper filter and ISO 8608 line"
     input:
+        settings_record=rule_settings("road", ROAD_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         vehicle=DATA["vehicle"],
@@ -13,8 +17,7 @@ rule road:
         psd=PLAN.path("road_psd"),
         table=PLAN.path("road"),
     params:
-        **settings("speed", "band_hz", "readings"),
-        n_freq=ROAD_PSD_POINTS,
+        **ROAD_PARAMS,
     log:
         f"{LOGS}/road.log",
     conda:
@@ -29,11 +32,14 @@ if config["run"] != PAPER_RUN:
     REPORT_TABLES.update(paper_table4=PLAN.path("paper_table4"), paper_table5=PLAN.path("paper_table5"),
                          paper_rms=PLAN.path("paper_rms"))
 
+    PAPER_CAR_PARAMS = dict(**CASE, **NOMINAL)
+
     rule paper_car:
         """The paper's car at this run's settings (Tables 4-5 and the RMS table), for the named run's report."""
         message:
             "the paper's car at this run's settings, for comparison"
         input:
+            settings_record=rule_settings("paper_car", PAPER_CAR_PARAMS),
             code=COMPUTE_CODE,
             preflight=PREFLIGHT,
             **PAPER_FILES,
@@ -42,8 +48,7 @@ if config["run"] != PAPER_RUN:
             table5=REPORT_TABLES["paper_table5"],
             rms=REPORT_TABLES["paper_rms"],
         params:
-            **CASE,
-            **NOMINAL,
+            **PAPER_CAR_PARAMS,
         log:
             f"{LOGS}/paper_car.log",
         conda:

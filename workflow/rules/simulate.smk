@@ -1,8 +1,12 @@
+SIMULATE_PARAMS = dict(**CASE, **BUMP, systems=PLAN.bump_systems)
+
+
 rule simulate:
     """RK4 response to the sine bump (section 4.2), checked against an exact discretisation on a finer grid."""
     message:
         f"sine bump at {config['bump_speed']:g} m/s (RK4)"
     input:
+        settings_record=rule_settings("simulate", SIMULATE_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
@@ -14,9 +18,7 @@ rule simulate:
         peaks=REPORT_TABLES["bump_peaks"],
         integrator=REPORT_TABLES["bump_integrator"],
     params:
-        **CASE,
-        **BUMP,
-        systems=PLAN.bump_systems,
+        **SIMULATE_PARAMS,
     log:
         f"{LOGS}/simulate.log",
     conda:

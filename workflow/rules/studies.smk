@@ -8,11 +8,15 @@ CAR_STUDIES = {name: s for name, s in STUDIES.items() if s["population"]["kind"]
 STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
 
 
+STUDY_CHUNK_PARAMS = dict(**CASE, **NOMINAL, **settings("speeds", "preview_times", "rho_r_candidates"), **BUMP)
+
+
 rule study_chunk:
     """One chunk of a study's members: every member's ledger verdicts and headline improvements."""
     message:
         "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
+        settings_record=rule_settings("study_chunk", STUDY_CHUNK_PARAMS),
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
         **STUDY_DATA,
@@ -23,10 +27,7 @@ rule study_chunk:
         study="|".join(CAR_STUDIES) or "none",
         chunk=r"\d+",
     params:
-        **CASE,
-        **NOMINAL,
-        **settings("speeds", "preview_times", "rho_r_candidates"),
-        **BUMP,
+        **STUDY_CHUNK_PARAMS,
         chunk=lambda wc: int(wc.chunk),
     log:
         f"{LOGS}/study_{{study}}_chunk_{{chunk}}.log",
@@ -39,6 +40,7 @@ rule study_chunk:
 for _name, _study in CAR_STUDIES.items():
     _folder = PLAN.path("study_folder", study=_name)
     if _study["population"]["kind"] == READINGS:
+        _params = dict(**CASE, **settings("rho_r_candidates"), name=_name, data_keys=list(DATA), git=GIT, settings=SETTINGS)
 
         rule:
             name:
@@ -46,6 +48,7 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: the diagnosis of every failing row, the rho_R profile, figure and report"
             input:
+                settings_record=rule_settings(f"study_{_name}", _params),
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
@@ -64,12 +67,7 @@ for _name, _study in CAR_STUDIES.items():
                 md=f"{_folder}/report.md",
                 provenance=f"{_folder}/provenance.json",
             params:
-                **CASE,
-                **settings("rho_r_candidates"),
-                name=_name,
-                data_keys=list(DATA),
-                git=GIT,
-                settings=SETTINGS,
+                **_params,
             log:
                 f"{LOGS}/study_{_name}.log",
             conda:
@@ -78,6 +76,8 @@ for _name, _study in CAR_STUDIES.items():
                 "../scripts/study_diagnosis.py"
 
     else:
+        _params = dict(**CASE, **NOMINAL, **settings("rho_r_candidates"), name=_name, data_keys=list(DATA), git=GIT,
+                       settings=SETTINGS)
 
         rule:
             name:
@@ -85,6 +85,7 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: robustness table, figure and report"
             input:
+                settings_record=rule_settings(f"study_{_name}", _params),
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
@@ -103,13 +104,7 @@ for _name, _study in CAR_STUDIES.items():
                 md=f"{_folder}/report.md",
                 provenance=f"{_folder}/provenance.json",
             params:
-                **CASE,
-                **NOMINAL,
-                **settings("rho_r_candidates"),
-                name=_name,
-                data_keys=list(DATA),
-                git=GIT,
-                settings=SETTINGS,
+                **_params,
             log:
                 f"{LOGS}/study_{_name}.log",
             conda:

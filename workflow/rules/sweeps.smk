@@ -5,20 +5,22 @@
 SWEEP_INPUTS = dict(code=COMPUTE_CODE, preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
 
 if config["fanout"] == "per_system":
+    SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"))
+    PREVIEW_SWEEP_PARAMS = dict(**CASE, **settings("speed", "preview_times"))
 
     rule speed_sweep:
         """RMS of one system against speed, three modes; one design per speed."""
         message:
             "speed sweep of {wildcards.system}"
         input:
+            settings_record=rule_settings("speed_sweep", SPEED_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("speed_sweeps"),
         wildcard_constraints:
             system="|".join(PLAN.speed_systems),
         params:
-            **CASE,
-            **settings("speeds", "preview_time"),
+            **SPEED_SWEEP_PARAMS,
             sweeps=lambda wc: [("speed", wc.system)],
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
@@ -32,14 +34,14 @@ if config["fanout"] == "per_system":
         message:
             "preview-time sweep of {wildcards.system}"
         input:
+            settings_record=rule_settings("preview_sweep", PREVIEW_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("preview_sweeps"),
         wildcard_constraints:
             system="|".join(PLAN.preview_systems),
         params:
-            **CASE,
-            **settings("speed", "preview_times"),
+            **PREVIEW_SWEEP_PARAMS,
             sweeps=lambda wc: [("preview", wc.system)],
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
@@ -49,6 +51,8 @@ if config["fanout"] == "per_system":
             "../scripts/sweeps.py"
 
 else:
+    SWEEPS_PARAMS = dict(**CASE, **settings("speed", "speeds", "preview_time", "preview_times"),
+                         sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems])
 
     rule sweeps:
         """RMS of every swept system against speed and of every look-ahead system against preview time, three
@@ -57,13 +61,12 @@ else:
             "speed and preview-time sweeps"
         priority: 10  # started with rule nominal: the head of the other long chain (the sweeps' figures, the report)
         input:
+            settings_record=rule_settings("sweeps", SWEEPS_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.files("speed_sweeps") + PLAN.files("preview_sweeps"),
         params:
-            **CASE,
-            **settings("speed", "speeds", "preview_time", "preview_times"),
-            sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems],
+            **SWEEPS_PARAMS,
         log:
             f"{LOGS}/sweeps.log",
         conda:

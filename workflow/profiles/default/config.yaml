@@ -14,3 +14,6 @@ show-failed-logs: true
 force-use-threads: true
 resources:
   drawing: 1
+# A changed setting reruns the rules that read it through their settings records (halfcar.glue.rerun), not
+# through Snakemake's params trigger, which imports pandas in every run: a fifth of a no-op.
+rerun-triggers: [mtime, input, code, software-env]
