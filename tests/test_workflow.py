@@ -196,8 +196,9 @@ def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_proj
     jobs, _ = dry_run(root, "-c2")
     assert jobs - {"pdf"} == {"calibration", "report", "all"}, jobs
     folder = root / Plan(CONFIG, str(root / "workflow/figures.yaml")).path("settings_records")
-    records = sorted(folder.glob("calibration-*.json"))
-    assert len(records) == 2 and all(p.stat().st_mtime == 0 for p in records)
+    records = [p for p in folder.glob("*.json") if "search_n_freq" in json.loads(p.read_text())]  # the calibration's
+    assert sorted(json.loads(p.read_text())["search_n_freq"] for p in records) == [500, 600]
+    assert all(p.stat().st_mtime == 0 for p in records)
     # and back: the first record is there, dated 1970, and the rules are up to date again
     config.write_text(config.read_text().replace("search_n_freq: 500", "search_n_freq: 600", 1))
     jobs, text = dry_run(root, "-c2")
@@ -207,10 +208,11 @@ def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_proj
 def test_a_settings_record_is_canonical_and_leaves_out_what_wildcards_give(tmp_path):
     from halfcar.glue.rerun import settings_record, settings_text
 
-    first = settings_record(tmp_path, "demo", {"b": [1, 2], "a": {"y": 1.5, "x": None}, "chunk": lambda wc: int(wc.chunk)})
-    again = settings_record(tmp_path, "demo", {"a": {"x": None, "y": 1.5}, "b": [1, 2]})
-    other = settings_record(tmp_path, "demo", {"a": {"x": None, "y": 1.5}, "b": [1, 3]})
-    assert first == again != other and Path(first).name.startswith("demo-")
+    first = settings_record(tmp_path, {"b": [1, 2], "a": {"y": 1.5, "x": None}, "chunk": lambda wc: int(wc.chunk)})
+    again = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 2]})
+    other = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 3]})
+    assert first == again != other
+    assert Path(first).name == hashlib.sha256(Path(first).read_bytes()).hexdigest()[:16] + ".json"  # named by its content
     assert json.loads(Path(first).read_text()) == {"a": {"x": None, "y": 1.5}, "b": [1, 2]}
     assert settings_text({"b": 1, "a": 2}) == '{"a":2,"b":1}\n' and Path(other).stat().st_mtime == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted({Path(first).name, Path(other).name})  # no temporary left

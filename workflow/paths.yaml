@@ -9,7 +9,7 @@
 #
 # Every table under {tables} is described, column by column, in the data dictionary (workflow/tables.yaml).
 
-# every rule's settings record, <rule>-<digest>.json (halfcar.glue.rerun): what reruns a job when a setting changes;
+# every rule's settings record, <digest>.json (halfcar.glue.rerun): what reruns a job when a setting changes;
 # beside Snakemake's own records, not among the outputs (a run that stops on bad input leaves none of its files)
 settings_records: ".snakemake/halfcar/settings"
 

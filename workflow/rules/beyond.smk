@@ -9,7 +9,7 @@ rule monte_carlo:
     message:
         "time-domain Monte Carlo (two routes)"
     input:
-        settings_record=rule_settings("monte_carlo", MONTE_CARLO_PARAMS),
+        settings_record=rule_settings(MONTE_CARLO_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],

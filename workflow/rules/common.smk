@@ -20,7 +20,8 @@ LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
 SETTINGS_RECORDS = PLAN.path("settings_records")
 
-# The config values a rule reads, as its params (a change of one reruns exactly the rules that read it).
+# The config values a rule reads, as its params (a change of one reruns exactly the rules that read it, through
+# the rule's settings record: rule_settings).
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
 CASE = settings("band_hz", "n_freq", "readings")
 NOMINAL = settings("speed", "preview_time")
@@ -76,10 +77,10 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
-def rule_settings(rule_name, params):
+def rule_settings(params):
     """The settings record that stands for a rule's params among its inputs: a setting it reads that changes
     reruns it (halfcar.glue.rerun; the local profile leaves Snakemake's params trigger off)."""
-    return settings_record(SETTINGS_RECORDS, rule_name, params)
+    return settings_record(SETTINGS_RECORDS, params)
 
 
 def figure_outputs(figure):

@@ -16,7 +16,7 @@ for _figure in PLAN.figures:
         message:
             f"figure {_figure.file}"
         input:
-            settings_record=rule_settings(f"figure_{_figure.id}", _params),
+            settings_record=rule_settings(_params),
             code=PLOT_CODE,
             **PLAN.figure_inputs(_figure.file),
         output:

@@ -28,7 +28,7 @@ def figure_settings(config: Mapping[str, Any]) -> dict:
 
 def figure_params(figure: Figure, settings: Mapping[str, Any]) -> dict:
     """A figure job's params: its row of the figure table, and the run settings its titles may name."""
-    return {"id": figure.id, "function": figure.function, "tables": list(figure.inputs), "systems": list(figure.systems),
+    return {"function": figure.function, "tables": list(figure.inputs), "systems": list(figure.systems),
             "params": dict(figure.params), "settings": dict(settings)}
 
 

@@ -108,8 +108,6 @@ def pareto_table(designs):
 
 def write_fronts_report(inputs, params, outputs, log) -> None:
     """Aggregate a weights study: the pareto table, the point designs, the grid check, the members, figure, report."""
-    import pandas as pd
-
     from ..presentation.document import render
     from ..presentation.figures import FIGURES
     from ..presentation.fronts import fronts_context
