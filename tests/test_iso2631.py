@@ -92,8 +92,11 @@ def test_wk_metric_against_an_independent_weighted_seat_acceleration(vehicle, ro
 
 
 def test_adding_wk_changes_none_of_the_five(case):
-    """The five criteria are the same numbers with or without WK among the outputs (the same response, bit for bit)."""
+    """The five criteria are the same numbers with or without WK among the outputs, to rounding: the output count
+    changes the shapes BLAS multiplies, and with them its kernels' summation order on some processors (bit for bit
+    on an Intel Xeon; 1e-16 in an RMS and 5.4e-14 in a PSD on an AMD EPYC, 2026-12-23)."""
     five = spectra(case.at(SPEED), EXACT, outputs=CRITERIA)
     six = spectra(case.at(SPEED), EXACT)
-    assert all(five.rms[c] == six.rms[c] for c in CRITERIA)
-    assert np.array_equal(five.psd, six.psd[:, : len(CRITERIA)])
+    for c in CRITERIA:
+        assert five.rms[c] == pytest.approx(six.rms[c], rel=1e-13, abs=0.0)
+    np.testing.assert_allclose(five.psd, six.psd[:, : len(CRITERIA)], rtol=1e-12, atol=0.0)
