@@ -12,6 +12,10 @@
 # the systems table never joins a claim of the paper. Two lists of systems are
 # matched by position unless "pairs: all". The speeds, bands and preview times a
 # claim reads are written in the claim; the evidence code has none of its own.
+# A peak_count claim's band is the window revision 2 of the rules counted peaks in
+# (kept to state the previous verdicts); revision 3 counts over the analysis band,
+# only inside peaks_in where the sentence places the peaks, and with dominant: true
+# where it says the spectra are dominated by the peak.
 
 # Calibrations: choices the paper leaves open that were made knowing some of its
 # values. The claims a choice was fitted to ("fit") are "calibrated": shown, never
@@ -52,9 +56,9 @@ claims:
   - {id: F4b-low-travel, where: "Section 4.1, Fig 4(b)", claim: "Increased suspension travel at low frequencies is noticed [for the active systems]", kind: psd_band, rule: frequency_range, systems: [sa_ic, fa_ic], reference: passive, criterion: FSD, band: low_frequencies, relation: above}
   - {id: F4b-body-resonance, where: "Section 4.1, Fig 4(b)", claim: "... accompanied by decreased amplification around body resonance frequencies for the actively controlled vehicle", kind: psd_band, rule: frequency_range, systems: [sa_ic, fa_ic], reference: passive, criterion: FSD, band: body_resonance, relation: below}
   - {id: F4b-SA-as-FA, where: "Section 4.1, Fig 4(b)", claim: "The slow-active system is as effective in damping body resonances as the fully active system", kind: psd_band, rule: frequency_range, systems: [sa_ic], reference: fa_ic, criterion: FSD, band: body_resonance, relation: comparable}
-  - {id: F4c-two-peaks, where: "Section 4.1, Fig 4(c)", claim: "The passive system shows two sharp peaks [in the HPA spectrum] corresponding to the car body's natural frequencies", kind: peak_count, rule: peak_count, systems: [passive], criterion: HPA, band: below_wheel_hop, count: 2}
+  - {id: F4c-two-peaks, where: "Section 4.1, Fig 4(c)", claim: "The passive system shows two sharp peaks [in the HPA spectrum] corresponding to the car body's natural frequencies", kind: peak_count, rule: peak_count, systems: [passive], criterion: HPA, band: below_wheel_hop, peaks_in: body_resonance, count: 2}
   - {id: F4c-suppressed, where: "Section 4.1, Fig 4(c)", claim: "These peaks are suppressed significantly ... for the cases of using controlled suspensions", kind: band_rms, rule: significant, systems: [sa_ic, fa_ic], reference: passive, criterion: HPA, band: body_resonance}
-  - {id: F4c-one-peak, where: "Section 4.1, Fig 4(c)", claim: "... and the response spectra are dominated by a wide band peak for the cases of using controlled suspensions", kind: peak_count, rule: peak_count, systems: [sa_ic, fa_ic], criterion: HPA, band: below_wheel_hop, count: 1}
+  - {id: F4c-one-peak, where: "Section 4.1, Fig 4(c)", claim: "... and the response spectra are dominated by a wide band peak for the cases of using controlled suspensions", kind: peak_count, rule: peak_count, systems: [sa_ic, fa_ic], criterion: HPA, band: below_wheel_hop, dominant: true, count: 1}
   - {id: F4c-wheel-hop, where: "Section 4.1, Fig 4(c)", claim: "This is accomplished with negligible compromise of isolation at the wheel-hop frequency, compared with passive suspensions", kind: band_rms, rule: negligible, systems: [sa_ic, fa_ic], reference: passive, criterion: HPA, band: wheel_hop, one_sided: worse}
   - {id: F4-marginal, where: "Section 4.1, after Fig 4", claim: "The fully active systems have only marginally greater performance potential than the slow-active one", kind: rms_pairs, rule: marginally_greater, better: [fa_ic], than: [sa_ic], criteria: [FTD, RTD, FSD, RSD, HPA]}
 

@@ -33,8 +33,13 @@
 #   it counted a frequency range's coverage and each of its edges as separate cases,
 #   although the rule below makes them one test. Both made "partly" easier than this
 #   file said. The change only moves rows from "partly" to "not reproduced"; the
-#   report gives the counts under both definitions (claims.csv, verdict_earlier).
-#   No band or threshold was changed with it.
+#   report gave the counts under both definitions. No band or threshold was
+#   changed with it.
+# - On 2026-12-23 (revision 3) the plots were read as a reader reads them: the
+#   visible relation for frequency ranges, and peaks counted over the whole
+#   analysis band. Its reasons and what was known are in the history below; the
+#   report gives the counts under revisions 2 and 3 (claims.csv,
+#   verdict_previous) and every statement that moved.
 #
 # One meaning of "partly" for every row: a claim that fails as stated is
 # "partly" reproduced when the same test made half as demanding passes in every
@@ -49,8 +54,13 @@
 
 # The same history, for the report's method section.
 history:
-  - {date: "2026-12-14", change: "the rules and their bands written, from the words and the paper's own usage", known: "the earlier ledger's values and per-claim tolerances (rho_R = 1); the bands moved against those are listed in this file's header"}
-  - {date: "2026-12-16", change: "'partly' made strict: the half-as-demanding test must pass in every case, and a frequency range's coverage and edges are one case", known: "every verdict of the ledger; the change only moves rows from partly to not reproduced, and no band or threshold changed with it"}
+  - {date: "2026-12-14", revision: 1, change: "the rules and their bands written, from the words and the paper's own usage", known: "the earlier ledger's values and per-claim tolerances (rho_R = 1); the bands moved against those are listed in this file's header"}
+  - {date: "2026-12-16", revision: 2, change: "'partly' made strict: the half-as-demanding test must pass in every case, and a frequency range's coverage and edges are one case", known: "every verdict of the ledger; the change only moves rows from partly to not reproduced, and no band or threshold changed with it"}
+  - date: "2026-12-23"
+    revision: 3
+    change: "the plots read as a reader reads them. frequency_range: 'below' and 'above' hold where the two amplitude spectra differ visibly, by more than the negligible tolerance (2 %), or, where the sentence says 'significant' or 'remarkable', by the significant threshold (5 %); coverage and edges alike use that visible relation, so an edge is where the relation stops holding by more than the threshold. peak_count: peaks and their prominence are taken over the analysis band, the plots' whole frequency axis; a sentence that places its peaks (at the body's natural frequencies) counts only the peaks in that named band (the claim's peaks_in); one that says the spectra are 'dominated' by the peak needs that peak to be the highest point of the spectrum over the analysis band (dominant). The claim's band of a peak_count claim was revision 2's counting window; revision 3 does not read it"
+    why: "The paper's PSD figures are drawn on log axes, several decades high, with lines of ordinary width: two curves 0.3 % apart (a ratio of 0.997) or crossing by 1 % are one line to a reader, so an edge taken where a ratio crosses exactly 1 is not the edge a reader sees. The rules already name the resolution they grant the paper's figures: the negligible tolerance, 'below the resolution of the bar charts and curves' (applied to the amplitude, the square root of the PSD, as to an RMS); and a band said to gain 'significantly' ends where the gain stops being significant, the rules' own 5 %. A reader counts the peaks of a whole plot and sees which one dominates it: a window that stops at 7.28 Hz hides a peak at 8.95 Hz."
+    known: "every verdict of the ledger under revision 2, and the measurements that prompted the revision (issue 29, measured on 56701d6): F4a-SA-attenuates' lower edge at 0.1 Hz where the ratio is 0.997; F7b-LA-RSD's upper edge at 30 Hz after a 1 % near-crossing at 4 Hz; F7c-LA-HPA's edges without its significance threshold; F4c-one-peak's dominant peak in paper mode at 8.95 Hz, outside its window, while the Padé and exact roads pass on a bump 5 dB below it; F4c-two-peaks' second peak of 0.85 dB. Written down before the revised rules were run; applied to every row, the rows reproduced under revision 2 included, and the report gives the counts under both revisions with every statement that moved."
 
 partly: "fails as stated, but the same test made half as demanding (tolerances doubled, thresholds halved, ranges twice as wide, band fractions halved, edge factors squared) passes in every case the sentence covers"
 
@@ -133,12 +143,12 @@ rules:
     reason: "'Mainly' singles one criterion out among the five of Table 5."
   frequency_range:
     words: "in the frequency range f1 to f2 Hz; above f Hz; at low frequencies; around body resonance; at the wheel-hop frequency"
-    test: "one test per system, coverage and edges together: the relation holds on at least min_fraction of the band (log-spaced grid), and each stated edge inside the analysis band lies within a factor edge_factor of where the relation stops holding"
+    test: "one test per system, coverage and edges together: the relation holds visibly (below or above: the amplitude spectra differ by more than the negligible tolerance, or by the significant threshold where the sentence says significant; comparable: within the comparable tolerance) on at least min_fraction of the band (log-spaced grid), and each stated edge inside the analysis band lies within a factor edge_factor of where the relation stops holding visibly"
     min_fraction: 0.9
     edge_factor: 1.5
     reason: "The paper reads bands off log-frequency plots: 90 % of the band allows a crossing or two of nearly equal curves, and a factor 1.5 (about half an octave) is what an edge read off a small log plot is good to. Edges are tested so that a band much wider or narrower than stated does not pass."
   peak_count:
     words: "two sharp peaks; a wide band peak"
-    test: "the spectrum has exactly the stated number of peaks of at least min_prominence_db over the lowest point between them and any higher peak (or the band's end)"
+    test: "over the analysis band, the spectrum has exactly the stated number of peaks of at least min_prominence_db over the lowest point between them and any higher peak (or the band's end), counting only the peaks inside the named band where the sentence places them; where it says the spectrum is dominated by its peak, that peak is the spectrum's highest point over the analysis band"
     min_prominence_db: 3.0
     reason: "The half-power (3 dB) convention decides what counts as a peak."

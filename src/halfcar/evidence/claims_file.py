@@ -24,7 +24,7 @@ KINDS: dict[str, tuple[set[str], set[str]]] = {  # kind -> (required keys, optio
     "table_value": ({"table", "select", "column", "paper_value", "unit"}, set()),
     "psd_band": ({"systems", "reference", "criterion", "relation"}, BAND | {"strength"}),
     "band_rms": ({"systems", "reference", "criterion"}, BAND | {"one_sided"}),
-    "peak_count": ({"systems", "criterion", "count"}, BAND),
+    "peak_count": ({"systems", "criterion", "count"}, BAND | {"peaks_in", "dominant"}),
     "rms_pairs": ({"better", "than", "criteria"}, {"pairs"}),
     "rms_best_other": ({"system", "others", "criteria"}, {"one_sided"}),
     "speed_metric": ({"metric", "unit"} | WHEELBASE, {"paper_value", "range", "criterion", "criteria", "at_speed", "over_speeds"}),
@@ -86,8 +86,11 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
                     raise InputError(source, f"{cid}.{key}", "<missing>", f"the metric {metric} needs it")
         if BAND <= set(optional) and kind != "band_rms" and not (BAND & set(claim)):
             raise InputError(source, f"{cid}.band", "<missing>", "give band_hz: [low, high] or band: <named band>")
-        if "band" in claim and claim["band"] not in rules.bands:
-            raise InputError(source, f"{cid}.band", claim["band"], f"must be a named band of {rules.source}: {sorted(rules.bands)}")
+        for key in ("band", "peaks_in"):
+            if key in claim and claim[key] not in rules.bands:
+                raise InputError(source, f"{cid}.{key}", claim[key], f"must be a named band of {rules.source}: {sorted(rules.bands)}")
+        if "dominant" in claim and not isinstance(claim["dominant"], bool):
+            raise InputError(source, f"{cid}.dominant", claim["dominant"], "must be true or false")
         for key in SYSTEM_KEYS:
             for sid in id_list(claim.get(key, [])):
                 if sid not in systems:
