@@ -7,7 +7,11 @@
 # "search" lists the alternatives the reading search (halfcar.evidence.diagnosis,
 # the study data/studies/readings.yaml) tries on the whole ledger: only those a
 # reader of the text could hold (plausible: true); the others are listed with the
-# reason they are not tried. A reading is {reading: <Readings field>, value: ...};
+# reason they are not tried. Every alternative was reviewed against the text on
+# 2026-12-23: one the text contradicts is not plausible (A5, A6, A8). The
+# alternatives of a calibration (A1's rho_R, A2's seat side: the calibrations of
+# data/paper/claims.yaml) are tried to profile the calibration, never to explain
+# a statement. A reading is {reading: <Readings field>, value: ...};
 # a weight {weight: <family>.<key>, value: ...} or, for a grid from the run's
 # settings, {weight: ..., values: <config key>}. "not_searched" says why an entry
 # has nothing to try.
@@ -46,14 +50,14 @@
   alternatives: "The first-order form of eq 62, $(2 - \\tau s)/(2 + \\tau s)$."
   effect: {kind: reading, reading: pade_order, alternatives: [1], systems: [sa_ic_cr, fa_ic_cr]}
   search:
-    - {reading: pade_order, value: 1, plausible: true, why: "eq 62 as printed"}
+    - {reading: pade_order, value: 1, plausible: false, why: "contradicted by the text: section 2.5 calls it 'the second-order Padé approximation' and gives its constants for N = 2, a0 = 12/tau^2 and a1 = 6/tau (Athans and Falb); eq 62's first-order form is a misprint of the order-2 one (reviewed 2026-12-23)"}
 - id: A6
   paper_text: "Eq 32-33: $\\dot p = S x_s$, 'the integral of the suspension working space', with $S$ missing from the text."
   reading: "$S$ selects the suspension deflections, $\\dot p = (x_a - x_1, x_b - x_2)$ (eq 76's $\\Delta_s$), so the integral action levels the body on its suspension."
   alternatives: "$S$ selects the actuator strokes $x_a - x_3$, $x_b - x_4$ (slow-active only)."
   effect: {kind: reading, reading: integral_signal, alternatives: [actuator_stroke], systems: [sa_ic, sa_ic_cr]}
   search:
-    - {reading: integral_signal, value: actuator_stroke, plausible: true, why: "'suspension working space' may be the actuator's stroke"}
+    - {reading: integral_signal, value: actuator_stroke, plausible: false, why: "contradicted by the text: after eq 74, 'p_j are the suspension deflection integrals'; 'suspension working space' (eq 32) names the same suspension deflection (reviewed 2026-12-23)"}
 - id: A7
   paper_text: "Table 4 labels the 57.17 rad/s mode 'front wheel hop' and the 78.34 rad/s mode 'rear wheel hop'."
   reading: "Modes are named by their shape (kinetic-energy share of each degree of freedom): the 57 rad/s mode is the heavier rear wheel ($m_2$ = 54.43 kg), the 78 rad/s mode the lighter front wheel."
@@ -66,7 +70,7 @@
   alternatives: "The fully active $\\rho_1$ equal to the slow-active $7.5 \\times 10^{-3}$."
   effect: {kind: weights, family: fully_active, key: rho1, value_from: slow_active.rho1, systems: [fa_ic, fa_ic_cr]}
   search:
-    - {weight: fully_active.rho1, value: 7.5e-3, plausible: true, why: "the layout of Table 6 read with the slow-active rho_1 in both rows"}
+    - {weight: fully_active.rho1, value: 7.5e-3, plausible: false, why: "contradicted by the text: section 4 says 'the weighting factor, rho_1, is not applicable for fully active systems' (reviewed 2026-12-23)"}
 - id: A9
   paper_text: "Table 5: passive HPA RMS 0.02362 g; the text does not say which road, filter, seat or integration produced it."
   reading: "Exact-delay road, eq 58 filter, seat behind the CG (A2), Simpson's rule on a 4000-point log grid. The remaining gap is reported, not tuned away."
