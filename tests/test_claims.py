@@ -16,10 +16,11 @@ from halfcar.evidence.robustness import evaluate_car
 from halfcar.model.params import load_bump
 from halfcar.model.case import RunSettings
 from support import ledger_check
-from halfcar.evidence.claims import CHECKERS, CLAIM_COLUMNS, Tables, check_claims, verdict_counts
+from halfcar.evidence.claims import CHECKERS, CLAIM_COLUMNS, Tables, check_claims
 from halfcar.evidence.claims_file import KINDS, check_document
 from halfcar.evidence.claims import frequency_range_case
-from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED, combine, combine_earlier, judge_cases, judge_value, load_rules
+from halfcar.evidence.claims import check_peak_count, relation_holds
+from halfcar.evidence.wording import NOT, PARTLY, REPRODUCED, combine, judge_cases, judge_value, load_rules
 from halfcar.model.params import InputError
 from halfcar.model.systems import load_systems
 
@@ -73,10 +74,10 @@ def test_rule_examples(rule, value, paper, expected, margin):
 
 def test_partly_has_one_meaning_for_cases():
     """As the rules file says: partly when the half-as-demanding test passes in every case, never because
-    half of the cases pass as stated (the earlier definition, kept only for the report's before/after counts)."""
+    half of the cases pass as stated."""
     j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 5.0), ("c", -5.0), ("d", -5.0)])
     assert j.verdict == NOT and j.holding == "2 of 4"
-    assert j.earlier_verdict == PARTLY  # the earlier definition: at least half hold as stated
+    assert j.deciding().label in ("c", "d") and "needed more than 2 %" in j.deciding().need
     j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 1.5)])  # the tie threshold halved
     assert j.verdict == PARTLY and j.margin == pytest.approx(-0.5) and j.holding == "1 of 2"
     j = judge_cases(RULES, "better_than", [("a", 5.0), ("b", 0.5)])
@@ -85,7 +86,7 @@ def test_partly_has_one_meaning_for_cases():
 
 def test_a_frequency_range_is_one_test_of_coverage_and_edges():
     """The coverage of the band and its stated edges are one case (the rule's test): an edge far off makes the
-    case fail, however well the band is covered; the earlier definition counted them apart."""
+    case fail, however well the band is covered."""
     f = np.geomspace(0.1, 30.0, 2000)
     below = lambda lo, hi: ((f >= lo) & (f <= hi)).astype(float) * -0.5 + 1.0  # noqa: E731  (ratio < 1 inside [lo, hi])
     band = (0.6, 2.0)
@@ -93,9 +94,66 @@ def test_a_frequency_range_is_one_test_of_coverage_and_edges():
     assert right.verdict == REPRODUCED and len(right.parts) == 3
     far = frequency_range_case("S", f, below(0.1, 2.0) < 1, band, True, (0.1, 30.0), RULES)  # the 0.6 Hz edge at 0.1 Hz
     assert far.verdict == NOT and [p.verdict for p in far.parts] == [REPRODUCED, NOT, REPRODUCED]
-    assert combine([far])[0] == NOT and combine_earlier([far])[0] == PARTLY
+    assert combine([far])[0] == NOT and far.deciding().label == "S edge 0.6 Hz" and far.deciding().value == pytest.approx(0.1)
     near = frequency_range_case("S", f, below(0.35, 2.0) < 1, band, True, (0.1, 30.0), RULES)  # factor 1.7: within 1.5^2
     assert near.verdict == PARTLY
+
+
+def test_the_rules_apply_their_latest_revision_and_know_the_one_before():
+    raw = yaml.safe_load((DATA / "wording_rules.yaml").read_text())
+    assert RULES.revision == raw["history"][-1]["revision"] == 3 and RULES.previous().revision == 2
+    assert RULES.plots_as_read and not RULES.previous().plots_as_read
+    assert RULES.visibility_pct() == RULES["negligible"]["tolerance_pct"] == 2.0
+    assert RULES.visibility_pct(significant=True) == RULES["significant"]["threshold_pct"] == 5.0
+    assert RULES.previous().visibility_pct() == 0.0 == RULES.previous().visibility_pct(significant=True)
+    assert raw["history"][-1]["why"].strip() and raw["history"][-1]["known"].strip()
+
+
+def test_a_revision_number_out_of_order_is_refused(tmp_path):
+    raw = yaml.safe_load((DATA / "wording_rules.yaml").read_text())
+    raw["history"][-1]["revision"] = 5
+    path = tmp_path / "rules.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    with pytest.raises(InputError) as info:
+        load_rules(path)
+    assert info.value.key == "history[2].revision" and info.value.value == 5
+
+
+def test_the_visible_relation_ignores_a_difference_thinner_than_a_line():
+    """Revision 3: 'below' holds where the amplitude spectra differ by more than the negligible tolerance (2 %), or
+    the significant threshold (5 %) where the sentence says significant; revision 2 took any difference."""
+    ratio = np.array([0.997, 0.99, 0.95, 0.90, 1.003]) ** 2  # PSD ratios of these amplitude ratios
+    assert list(relation_holds(ratio, "below", RULES, "x", RULES.visibility_pct())) == [False, False, True, True, False]
+    assert list(relation_holds(ratio, "below", RULES, "x", RULES.visibility_pct(True))) == [False, False, False, True, False]
+    assert list(relation_holds(ratio, "below", RULES, "x", RULES.previous().visibility_pct())) == [True, True, True, True, False]
+    assert list(relation_holds(1 / ratio, "above", RULES, "x", RULES.visibility_pct())) == [False, False, True, True, False]
+
+
+def _peak_tables(f, spectra):
+    """Tables holding only PSDs (``spectra``: system -> HPA PSD on ``f``), for the peak-count checker."""
+    systems = load_systems()
+    rows = [{"system": sid, "mode": "paper", "f_hz": x, **{c: 1.0 for c in ("FTD", "RTD", "FSD", "RSD")}, "HPA": y}
+            for sid, psd in spectra.items() for x, y in zip(f, psd)]
+    return Tables.from_frames(systems, psd=pd.DataFrame(rows))
+
+
+def test_peaks_are_counted_over_the_analysis_band_and_dominance_is_read_off_the_whole_plot():
+    """Revision 3: a claim's window no longer hides a peak (revision 2 counted in the claim's band only); peaks_in
+    counts only the peaks where the sentence places them; dominant needs the counted peak to be the highest point."""
+    f = np.geomspace(0.1, 30.0, 3000)
+    bump = lambda fc, height, width: height * np.exp(-0.5 * (np.log(f / fc) / width) ** 2)  # noqa: E731
+    low_and_high = 1e-3 * (1.0 + bump(1.5, 30.0, 0.15) + bump(9.0, 300.0, 0.1))  # a peak at 1.5 Hz, a higher one at 9 Hz
+    tables = _peak_tables(f, {"sa_ic": low_and_high, "fa_ic": low_and_high, "passive": low_and_high})
+    one = {"id": "x", "where": "", "claim": "", "kind": "peak_count", "rule": "peak_count", "systems": ["sa_ic"], "criterion": "HPA",
+           "band": "below_wheel_hop", "count": 1}
+    assert check_peak_count(one, tables, RULES.previous(), "paper")["verdict"] == REPRODUCED  # only 1.5 Hz in the window
+    assert check_peak_count(one, tables, RULES, "paper")["verdict"] == NOT  # two peaks over the analysis band
+    placed = dict(one, peaks_in="body_resonance")
+    assert check_peak_count(placed, tables, RULES, "paper")["verdict"] == REPRODUCED  # one peak where the sentence puts it
+    dominant = dict(placed, dominant=True)
+    row = check_peak_count(dominant, tables, RULES, "paper")
+    assert row["verdict"] == NOT and "below the spectrum's highest point" in row["evidence"] and row["evidence_unit"] == "dB"
+    assert row["evidence_value"] == pytest.approx(10 * np.log10(301 / 31), abs=0.05)  # 9.9 dB under the 9 Hz peak
 
 
 def test_a_tie_is_not_an_order():
@@ -157,14 +215,21 @@ def test_ledger_columns_modes_and_bases(ledger):
 
 
 @pytest.mark.workflow
-def test_report_headline_counts_validated_rows_only(built_project, ledger):
-    text = (built_project / "report/report.md").read_text()
-    counts = verdict_counts(ledger, "validated")
-    n = int((ledger.basis == "validated").sum())
-    earlier = verdict_counts(ledger.assign(verdict=ledger.verdict_earlier), "validated")
-    assert f"Of the paper's {n} validated ledger rows, **{counts['reproduced']} are reproduced**" in text
-    assert (f"the rows are {counts['reproduced']} reproduced, {counts['partly']} partly and {counts['not reproduced']} not reproduced "
-            f"({earlier['reproduced']} / {earlier['partly']} / {earlier['not reproduced']} under the looser definition") in text
+def test_the_statements_are_the_claims_judged_in_paper_mode(built_project, ledger):
+    """One row per claim; its verdict the @paper row's (or the only row's); Pd and E the other roads; calibrated as the
+    claims file says; the verdict under the previous revision the paper-mode row's verdict_previous."""
+    st = pd.read_csv(built_project / "report/tables/statements.csv", keep_default_na=False).set_index("id")
+    rows = ledger.set_index("id")
+    assert list(st.index) == [c["id"] for c in DOCUMENT["claims"]]
+    for cid, r in st.iterrows():
+        main = rows.loc[f"{cid}@paper"] if f"{cid}@paper" in rows.index else rows.loc[cid]
+        assert (r.verdict, r.verdict_previous, r.evidence) == (main.verdict, main.verdict_previous, main.evidence), cid
+        for road in ("pade", "exact"):
+            assert r[f"verdict_{road}"] == (rows.loc[f"{cid}@{road}"].verdict if f"{cid}@{road}" in rows.index else ""), cid
+        assert (r["class"] == "calibrated") == (main.basis == "calibrated"), cid
+        assert (r["class"] == "reproduced") == (main.basis == "validated" and main.verdict == REPRODUCED), cid
+        if r["class"] != "reproduced":
+            assert r.evidence and r.evidence_unit is not None, cid
 
 
 @pytest.mark.workflow
@@ -308,7 +373,7 @@ def test_a_new_reported_metric_changes_no_claim_s_evidence(built_project, case, 
     ours = check_claims(DOCUMENT, tables, RULES).set_index("id")
     theirs = pd.read_csv(t / "claims.csv").set_index("id")
     assert list(ours.index) == list(theirs.index)
-    for column in ("verdict", "basis", "cases", "verdict_earlier"):
+    for column in ("verdict", "basis", "cases", "evidence"):
         assert (ours[column] == theirs[column]).all(), column
     # The margins to the tables' last digit: measured 4e-10 relative at most (one more output changes the response's
     # arithmetic at 1e-13, enough to round a table's tenth digit the other way now and then).

@@ -23,56 +23,68 @@ A5 = Alternative("A5", "readings.pade_order", 1)
 
 
 def ledger(variant, rows):
-    return [{"variant": variant, "id": rid, "verdict": v, "margin": m, "basis": "validated"} for rid, (v, m) in rows.items()]
+    return [{"variant": variant, "id": rid, "verdict": v, "margin": m, "basis": "calibrated" if rid.startswith("c") else "validated"}
+            for rid, (v, m) in rows.items()]
 
 
-def made_up():
-    """r1 fails and only the pair fixes it (both singles move it); r2 fails and A3 fixes it but breaks r3;
-    r4 fails and nothing moves it; r3 is reproduced."""
+def made_up(calibrated_row_breaks: bool = False):
+    """r1 fails and only the pair with the calibration A1 fixes it; r2 fails and A3 fixes it but breaks r3; r4 fails
+    and nothing moves it; r3 is reproduced; c1 is a calibrated row, reproduced, which A3 breaks if asked."""
     pair = (A1, A3)
+    c1_under_a3 = (NOT, -1.0) if calibrated_row_breaks else (REPRODUCED, 1.0)
     rows = {
-        BASE: {"r1": (NOT, -2.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0)},
-        variant_name((A1,)): {"r1": (NOT, -1.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0)},
-        variant_name((A3,)): {"r1": (PARTLY, -0.2), "r2": (REPRODUCED, 0.3), "r3": (NOT, -1.0), "r4": (NOT, -5.0)},
-        variant_name((A5,)): {"r1": (NOT, -2.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0)},
-        variant_name(pair): {"r1": (REPRODUCED, 0.1), "r2": (REPRODUCED, 0.2), "r3": (NOT, -1.0), "r4": (NOT, -5.0)},
+        BASE: {"r1": (NOT, -2.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0), "c1": (REPRODUCED, 1.0)},
+        variant_name((A1,)): {"r1": (NOT, -1.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0), "c1": (REPRODUCED, 1.0)},
+        variant_name((A3,)): {"r1": (PARTLY, -0.2), "r2": (REPRODUCED, 0.3), "r3": (NOT, -1.0), "r4": (NOT, -5.0), "c1": c1_under_a3},
+        variant_name((A5,)): {"r1": (NOT, -2.0), "r2": (PARTLY, -0.5), "r3": (REPRODUCED, 1.0), "r4": (NOT, -5.0), "c1": (REPRODUCED, 1.0)},
+        variant_name(pair): {"r1": (REPRODUCED, 0.1), "r2": (REPRODUCED, 0.2), "r3": (NOT, -1.0), "r4": (NOT, -5.0), "c1": (REPRODUCED, 1.0)},
     }
     verdicts = pd.DataFrame([r for name, rs in rows.items() for r in ledger(name, rs)])
     members = pd.DataFrame([variant_record(v) for v in ((), (A1,), (A3,), (A5,), pair)])
     return verdicts, members
 
 
-def test_every_failing_row_gets_a_class_and_its_readings_are_counted():
+def test_a_calibration_explains_nothing_and_a_reading_explains_only_without_making_the_ledger_worse():
     d = diagnose(*made_up(), DOC)
     rows = d.rows.set_index("id")
-    assert list(d.rows.id) == ["r1", "r2", "r3", "r4"]
-    assert rows.loc["r3", "class"] == REPRODUCED
-    # r1: fixed only by the pair of its two movers; 3 singles + 1 pair tried
-    assert rows.loc["r1", "class"] == EXPLAINED and rows.loc["r1", "readings_tried"] == 4
-    assert rows.loc["r1", "explained_by"] == "A1=slow_active.rhoR:1; A3=weighted_acceleration:a_d"
-    assert rows.loc["r1", "verdict_under_best"] == REPRODUCED and rows.loc["r1", "margin_under_best"] == 0.1
-    # r2: only A3 moves it, so no pair is tried for it; A3 explains it
-    assert rows.loc["r2", "class"] == EXPLAINED and rows.loc["r2", "readings_tried"] == 3
-    assert rows.loc["r2", "explained_by"] == "A3=weighted_acceleration:a_d" and rows.loc["r2", "best_net_rows"] == 0
-    # r4: nothing moves it
-    assert rows.loc["r4", "class"] == UNEXPLAINED and rows.loc["r4", "explained_by"] == "" and rows.loc["r4", "movers"] == 0
-    assert rows.loc["r1", "depends_on"] == "" and rows.loc["r2", "depends_on"] == ""  # A1 alone changes no verdict
+    assert list(d.rows.id) == ["r1", "r2", "r3", "r4"]  # the validated rows; c1 is calibrated
+    assert d.tried == 2 and (rows.readings_tried == 2).all()  # A3 and A5: A1 and its pair only profile the calibration
+    # r1: only the pair with the calibration reproduces it: unexplained, and no eligible reading passes it
+    assert rows.loc["r1", "class"] == UNEXPLAINED and rows.loc["r1", "passes_under"] == "" and rows.loc["r1", "explained_by"] == ""
+    # r2: A3 reproduces it and breaks r3: net 0, enough
+    assert rows.loc["r2", "class"] == EXPLAINED and rows.loc["r2", "explained_by"] == "A3=weighted_acceleration:a_d"
+    assert rows.loc["r2", "best_net_rows"] == 0 and rows.loc["r2", "passes_under"] == "A3=weighted_acceleration:a_d"
+    # r3 is reproduced but fragile: A3 turns it
+    assert rows.loc["r3", "class"] == REPRODUCED and rows.loc["r3", "flips_under"] == "A3=weighted_acceleration:a_d"
+    assert rows.loc["r4", "class"] == UNEXPLAINED and rows.loc["r4", "movers"] == 0
 
 
-def test_a_reading_that_explains_one_row_by_breaking_another_shows_it():
-    d = diagnose(*made_up(), DOC)
+def test_a_reading_that_breaks_a_calibrated_row_makes_the_ledger_worse():
+    """The net effect counts every row, the calibrated ones included: A3 now also breaks c1 (net -1), so it no longer
+    explains r2, although it still reproduces it."""
+    d = diagnose(*made_up(calibrated_row_breaks=True), DOC)
+    rows = d.rows.set_index("id")
     e = d.effects.set_index("variant")
     a3 = e.loc[variant_name((A3,))]
-    assert (a3.fixes, a3.breaks, a3.net) == ("r2", "r3", 0)
+    assert (a3.fixes, a3.breaks, a3.net, bool(a3.eligible)) == ("r2", "c1 r3", -1, True)
+    assert rows.loc["r2", "class"] == UNEXPLAINED and rows.loc["r2", "passes_under"] == "A3=weighted_acceleration:a_d"
+    assert not bool(e.loc[variant_name((A1,))].eligible) and not bool(e.loc[variant_name((A1, A3))].eligible)
+
+
+def test_the_best_joint_reading_is_an_eligible_one():
+    d = diagnose(*made_up(), DOC)
+    e = d.effects.set_index("variant")
     pair = e.loc[variant_name((A1, A3))]
-    assert (pair.fixes, pair.breaks, pair.net, pair.reproduced) == ("r1 r2", "r3", 1, 2)
-    assert d.joint["variant"] == variant_name((A1, A3)) and d.joint["reproduced"] == 2 and d.joint["base_reproduced"] == 1
+    assert (pair.fixes, pair.breaks, pair.net, pair.reproduced) == ("r1 r2", "r3", 1, 2)  # the best rows, but a calibration's
+    assert d.joint["variant"] in (BASE, variant_name((A3,)), variant_name((A5,)))
+    assert d.joint["statements_reproduced"] == int(e.loc[d.joint["variant"], "statements_reproduced"])
 
 
-def test_variants_are_singles_and_pairs_of_two_entries():
-    alts = [A1, Alternative("A1", "weights.slow_active.rhoR", 3.0), A3]
-    v = variants(alts)
-    assert v[0] == () and len(v) == 1 + 3 + 2  # no pair of two rho_R values
+def test_variants_are_singles_and_pairs_of_two_entries_none_of_a_calibration():
+    alts = [A1, Alternative("A1", "weights.slow_active.rhoR", 3.0), A3, A5]
+    v = variants(alts, {"A1"})
+    assert v[0] == () and len(v) == 1 + 4 + 1  # the singles, and only the pair A3, A5
+    assert variants(alts)[5:] == [(A1, A3), (A1, A5), (alts[1], A3), (alts[1], A5), (A3, A5)]  # without calibrations: every pair
     case = apply(pytest.importorskip("halfcar.model.case").Case.from_files(DATA / "vehicle.yaml", DATA / "road.yaml", DATA / "weights.yaml"),
                  (A1, A3))
     assert case.weights["slow_active"].rhoR == 1.0 and case.readings.weighted_acceleration == "a_d"
@@ -84,8 +96,11 @@ def test_the_register_lists_what_the_search_tries():
     tried, excluded = alternatives(REGISTER, "ambiguities.yaml", CONFIG, base_case(CONFIG))
     labels = {a.label for a in tried}
     assert "A2=driver_side:front" in labels and "A2=driver_side:eq56_literal" not in labels
-    assert [a.label for a in excluded] == ["A2=driver_side:eq56_literal"]
-    assert [a.text for a in excluded] == ["A2: eq 56 as printed (pitch plus d times heave)"]
+    # reviewed against the text: the first-order Padé model, the actuator stroke and a fully active rho_1 contradict it
+    assert [a.label for a in excluded] == ["A2=driver_side:eq56_literal", "A5=pade_order:1", "A6=integral_signal:actuator_stroke",
+                                           "A8=fully_active.rho1:0.0075"]
+    assert all("contradicted by the text" in a.why for a in excluded[1:])
+    assert excluded[0].text == "A2: eq 56 as printed (pitch plus d times heave)"
     in_use = yaml.safe_load((DATA / "weights.yaml").read_text())["slow_active"]["rhoR"]
     rho = [a.value for a in tried if a.key == "slow_active.rhoR"]
     assert sorted(rho) == sorted(v for v in CONFIG["rho_r_candidates"] if v != in_use)
@@ -135,7 +150,14 @@ def test_the_reading_search_runs_as_a_study(tmp_path):
     out = project / "report/studies/readings_smoke"
     variants_table = pd.read_csv(out / "variants.csv")
     assert list(variants_table["size"]) == [0, 1, 1, 2] and (variants_table.status == "ok").all()
-    diagnosis = pd.read_csv(out / "diagnosis.csv")
+    diagnosis = pd.read_csv(out / "diagnosis.csv", keep_default_na=False)
     assert set(diagnosis["class"]) <= {REPRODUCED, EXPLAINED, UNEXPLAINED}
     assert diagnosis[diagnosis.verdict != REPRODUCED]["class"].isin([EXPLAINED, UNEXPLAINED]).all()
-    assert (out / "rho_r_profile.png").stat().st_size > 0 and "reading search" in (out / "report.md").read_text()
+    assert (diagnosis.readings_tried == 3).all()  # A3, A4 and their pair, on every row
+    effects = pd.read_csv(out / "diagnosis_readings.csv", keep_default_na=False).set_index("variant")
+    for r in diagnosis[diagnosis["class"] == EXPLAINED].itertuples():  # explained only by a variant that does no harm
+        assert r.explained_by in r.passes_under.split(" | ")
+        assert effects.loc[r.explained_by, "net"] == r.best_net_rows >= 0 and effects.loc[r.explained_by, "eligible"] == "True"
+    with open(out / "rho_r_profile.png", "rb") as png:
+        assert png.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert "reading search" in (out / "report.md").read_text()

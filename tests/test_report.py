@@ -9,7 +9,9 @@ import subprocess
 
 import pandas as pd
 import pytest
+import yaml
 
+from conftest import ROOT
 from halfcar.presentation.document import Blocks, Column, Table, outline, parse, to_latex, to_markdown
 
 BODY_PAGES = 12
@@ -64,7 +66,7 @@ def test_the_pdf_has_a_summary_page_a_short_body_and_no_overfull_lines(built_pro
             break
         pages.append(proc.stdout)
     first = pages[0]
-    assert "Headline." in first and "Verdicts by evaluation road" in first and "T5-HPA" in first and "F4a-SA-attenuates" in first
+    assert "Headline." in first and "Abbreviations." in first and "SA: slow-active" in first and "Main findings." in first
     appendix = next(k for k, text in enumerate(pages, 1) if re.search(r"^A\s+The claims ledger", text, flags=re.M))
     assert appendix - 1 <= BODY_PAGES, f"the body runs to page {appendix - 1}"
 
@@ -79,6 +81,46 @@ def test_no_internal_id_in_the_prose(built_project):
                     r"driver_side", r"slow_active\.", r"\bnan\b"):
         hits = re.findall(pattern, prose)
         assert not hits, (pattern, hits[:5])
+
+
+def body_prose(md: str) -> str:
+    """The report's sentences before the appendices: its paragraphs and bullets, no table rows, anchors or figures."""
+    body = md.split('<a id="ledger"></a>')[0]
+    return "\n".join(line for line in body.splitlines() if not line.startswith(("|", "<a id", "![")))
+
+
+@pytest.mark.workflow
+def test_no_claim_id_or_commit_hash_in_the_body_prose(built_project):
+    md = (built_project / "report/report.md").read_text()
+    prose = body_prose(md)
+    ids = [c["id"] for c in yaml.safe_load((ROOT / "data/paper/claims.yaml").read_text())["claims"]]
+    assert not [i for i in ids if re.search(rf"(?<![\w-]){re.escape(i)}(?![\w-])", prose)]
+    assert "@paper" not in prose and "@exact" not in prose
+    hashes = [h for h in re.findall(r"\b[0-9a-f]{7,40}\b", prose) if re.search(r"[a-f]", h) and re.search(r"[0-9]", h)]
+    assert not hashes, hashes
+    assert md.count("](#claim-") >= len(ids)  # every statement's name links to its ledger row
+
+
+@pytest.mark.workflow
+def test_the_summary_s_numbers_are_the_tables(built_project):
+    """The headline counts statements as statements.csv classes them; the readings tried for the HPA gap are the same
+    number on page 1 and in the register."""
+    md = (built_project / "report/report.md").read_text()
+    st = pd.read_csv(built_project / "report/tables/statements.csv", keep_default_na=False)
+    counted = st[st["class"] != "calibrated"]
+    n = {c.split()[0]: int((counted["class"] == c).sum()) for c in ("reproduced", "ambiguous", "contradicts the paper's model")}
+    assert (f"**{n['reproduced']} of the paper's {len(counted)} checkable statements are reproduced**, **{n['ambiguous']} are "
+            f"ambiguous**") in md
+    assert f"**{n['contradicts']} contradict the paper's own model**" in md
+    assert f"{int((st['class'] == 'calibrated').sum())} more are calibrated" in md
+    reproduced = counted[counted["class"] == "reproduced"]
+    roads = reproduced[reproduced.verdict_exact != ""]
+    assert (f"{int((roads.verdict_exact == 'reproduced').sum())} of the {len(roads)} reproduced statements that depend on the road "
+            "still hold") in md
+    hpa = pd.read_csv(built_project / "report/tables/hpa_readings.csv")
+    tried = int((hpa.reading != "seat distance").sum())
+    register = pd.read_csv(built_project / "report/tables/ambiguities.csv").set_index("id")
+    assert f"none of the {tried} readings tried" in md and f"Of {tried} readings tried" in register.loc["A9", "effect"]
 
 
 @pytest.mark.workflow

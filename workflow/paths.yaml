@@ -53,6 +53,7 @@ calibration_check: "{tables}/calibration_check.csv"
 calibration_rows: "{tables}/calibration_rows.csv"
 # rule report (the ledger and the register, written first)
 claims: "{tables}/claims.csv"
+statements: "{tables}/statements.csv"
 claims_md: "{tables}/claims.md"
 ambiguities: "{tables}/ambiguities.csv"
 ambiguities_md: "{tables}/ambiguities.md"

@@ -38,7 +38,10 @@ columns:
   tolerance: {type: string, unit: "per row: margin_unit", description: "the rule's reproduced band"}
   note: {type: string, unit: "-", description: "where the statement is, and the cases behind the value"}
   cases: {type: string, unit: "-", description: "k of n: cases of the statement that pass as stated"}
-  verdict_earlier: {type: string, unit: "-", description: "verdict under the definition of partly used before the rules were applied as written (for the before/after counts)"}
+  verdict_previous: {type: string, unit: "-", description: "verdict under the wording rules' previous revision (the before of the latest revision's before and after)"}
+  evidence: {type: string, unit: "-", description: "the case that decides the verdict, in words, with what the rule needs of it"}
+  evidence_value: {type: number, unit: "per row: evidence_unit", description: "the deciding case's value"}
+  evidence_unit: {type: string, unit: "-", description: "unit of evidence_value"}
   states: {type: integer, unit: "-", description: "states of the design model"}
 
 tables:
@@ -207,7 +210,21 @@ tables:
       fitted_on: {type: string, unit: "-", description: "the subset rho_R was fitted on"}
       role: {type: string, unit: "-", description: "fitted or predicted"}
   claims.csv:
-    description: "the claims ledger: every checkable statement of the paper, our value and its verdict"
+    description: "the claims ledger: the cases behind each statement of the paper, one row per claim and evaluation road, our value and its verdict"
+  statements.csv:
+    description: "the judgement: one row per statement of the paper, its verdict on the paper's own method (paper mode), the other roads as robustness, its class and the evidence that decides it"
+    columns:
+      id: {type: string, unit: "-", description: "claim id of `data/paper/claims.yaml` (no road suffix)"}
+      name: {type: string, unit: "-", description: "the statement's short readable name"}
+      section: {type: string, unit: "-", description: "where the paper says it (section, figure, table, conclusion)"}
+      sentence: {type: string, unit: "-", description: "the paper's sentence, shortened where marked ..."}
+      verdict: {type: string, unit: "-", description: "reproduced, partly or not reproduced in paper mode (each design on its own design road, eqs 84-88), or of the statement's only row where the road does not matter"}
+      verdict_pade: {type: string, unit: "-", description: "the verdict on one Padé-correlated road (empty where the road does not matter)"}
+      verdict_exact: {type: string, unit: "-", description: "the verdict on the exact-delay road (empty where the road does not matter)"}
+      class: {type: string, unit: "-", description: "reproduced; ambiguous (a plausible reading the text does not contradict reproduces it without making the ledger worse); contradicts the paper's model (no such reading does; the evidence says by how much); calibrated (not counted); or not diagnosed (the reading search's snapshot predates the verdict)"}
+      verdict_previous: {type: string, unit: "-", description: "the verdict (paper mode) under the wording rules' previous revision"}
+      fragile_under: {type: string, unit: "-", description: "a reproduced statement: the plausible readings (entry=reading, separated by |) that turn its verdict; empty: robust"}
+      explained_by: {type: string, unit: "-", description: "an ambiguous statement: the reading that reproduces it"}
   ambiguities.csv:
     description: "the ambiguity register: each unclear passage, the reading taken and the computed effect"
     columns:
@@ -281,12 +298,14 @@ tables:
   diagnosis.csv:
     description: "the reading search's diagnosis of every validated row (from the snapshot `report/snapshots/study_readings`)"
     columns:
-      class: {type: string, unit: "-", description: "reproduced, explained by a reading, unexplained (or not diagnosed: the snapshot predates the verdict)"}
+      class: {type: string, unit: "-", description: "reproduced, explained by a reading (an eligible variant reproduces it and its net effect on the ledger is at least zero), unexplained (or not diagnosed: the snapshot predates the verdict)"}
       explained_by: {type: string, unit: "-", description: "entry=reading list of the best explaining variant"}
+      flips_under: {type: string, unit: "-", description: "a reproduced row: the eligible variants that turn it (separated by |); empty: robust"}
+      passes_under: {type: string, unit: "-", description: "a failing row: the eligible variants that reproduce it, whatever their net effect (separated by |)"}
       verdict_under_best: {type: string, unit: "-", description: "the row's verdict under the best variant tried"}
       margin_under_best: {type: number, unit: "per ledger row: margin_unit", description: "its margin there"}
-      best_net_rows: {type: integer, unit: "-", description: "validated rows the explaining variant turns reproduced minus those it breaks"}
-      readings_tried: {type: integer, unit: "-", description: "variants the row's diagnosis looked at"}
+      best_net_rows: {type: integer, unit: "-", description: "rows (calibrated ones included) the explaining variant turns reproduced minus those it turns away from reproduced"}
+      readings_tried: {type: integer, unit: "-", description: "eligible variants the row's diagnosis looked at: plausible readings the text does not contradict, no calibration, alone and in pairs"}
       movers: {type: integer, unit: "-", description: "single readings that move the row's margin"}
       depends_on: {type: string, unit: "-", description: "calibrations whose other values change the row's verdict"}
       best_reading: {type: string, unit: "-", description: "the best variant tried"}
@@ -296,11 +315,15 @@ tables:
       variant: {type: string, unit: "-", description: "entry=reading list (base: the readings in use)"}
       entries: {type: string, unit: "-", description: "register entries changed"}
       size: {type: integer, unit: "-", description: "number of readings changed"}
+      eligible: {type: boolean, unit: "-", description: "whether the variant may explain a statement: plausible readings only, no calibration"}
       reproduced: {type: integer, unit: "-", description: "validated rows reproduced"}
+      statements_reproduced: {type: integer, unit: "-", description: "validated statements reproduced (paper mode, or the statement's only row)"}
+      statements_partly: {type: integer, unit: "-", description: "validated statements partly"}
+      statements_not_reproduced: {type: integer, unit: "-", description: "validated statements not reproduced"}
       partly: {type: integer, unit: "-", description: "validated rows partly"}
       not_reproduced: {type: integer, unit: "-", description: "validated rows not reproduced"}
-      fixes_n: {type: integer, unit: "-", description: "rows it turns reproduced"}
-      breaks_n: {type: integer, unit: "-", description: "reproduced rows it breaks"}
+      fixes_n: {type: integer, unit: "-", description: "rows it turns reproduced, over every row, the calibrated ones included"}
+      breaks_n: {type: integer, unit: "-", description: "reproduced rows it turns away from reproduced, the calibrated ones included"}
       net: {type: integer, unit: "-", description: "fixes minus breaks"}
       fixes: {type: string, unit: "-", description: "the rows it turns reproduced"}
       breaks: {type: string, unit: "-", description: "the rows it breaks"}

@@ -21,6 +21,14 @@ class Rules:
         self.p = raw["rules"]
         self.tie = float(raw["tie_pct"])
         self.bands = {k: tuple(v) for k, v in raw["named_bands_hz"].items()}
+        # Revision 3 (2026-12-23) reads a frequency range by the visible relation: the amplitude spectra apart by more
+        # than the negligible tolerance, or the significant threshold where the sentence says significant.
+        self.revision = max(h["revision"] for h in raw["history"])
+
+    def visible(self, significant):
+        if self.revision < 3:
+            return 0.0
+        return float(self.p["significant"]["threshold_pct"] if significant else self.p["negligible"]["tolerance_pct"])
 
 
 def verdict_of(passes: bool, passes_half: bool) -> str:
@@ -93,13 +101,14 @@ def edge_found(f, holds, edge, upper):
     return f[i]
 
 
-def frequency_range(rules, f, ratio, relation, band, stated, analysis):
-    """One case: coverage and stated edges together."""
+def frequency_range(rules, f, ratio, relation, band, stated, analysis, significant=False):
+    """One case: coverage and stated edges together, on the visible relation."""
     p = rules.p["frequency_range"]
+    gap = rules.visible(significant) / 100.0
     if relation == "below":
-        holds = ratio < 1
+        holds = np.sqrt(ratio) < 1 - gap
     elif relation == "above":
-        holds = ratio > 1
+        holds = np.sqrt(ratio) > 1 + gap
     else:
         holds = np.abs(np.sqrt(ratio) - 1) <= rules.p["comparable"]["tolerance_pct"] / 100
     inside = (f >= band[0]) & (f <= band[1])
@@ -130,7 +139,8 @@ def psd_band(rules, claim, psd, mode, analysis):
     for sid in claim["systems"]:
         sub = psd[(psd.system == sid) & (psd["mode"] == mode)]
         f = sub.f_hz.to_numpy()
-        cases.append(frequency_range(rules, f, sub[c].to_numpy() / ref[c].to_numpy(), claim["relation"], band, "band_hz" in claim, analysis))
+        cases.append(frequency_range(rules, f, sub[c].to_numpy() / ref[c].to_numpy(), claim["relation"], band, "band_hz" in claim, analysis,
+                                     claim.get("strength") == "significant"))
         if claim.get("strength") == "significant":
             cases.append(at_least(band_rms_improvement(f, sub[c].to_numpy(), ref[c].to_numpy(), band), rules.p["significant"]["threshold_pct"]))
     return sentence(cases)

@@ -52,7 +52,7 @@ REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 # The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.
 REPORT_TABLES = {key: PLAN.path(key) for key in (
     "table4", "table4_compare", "shapes", "table5", "table5_compare", "cross_check", "rms", "design_checks",
-    "exact_preview", "bump_peaks", "bump_integrator", "rho_search", "calibration_check", "claims", "ambiguities",
+    "exact_preview", "bump_peaks", "bump_integrator", "rho_search", "calibration_check", "claims", "statements", "ambiguities",
     "hpa_readings", "pade_order", "actuator_cost", "monte_carlo", "monte_carlo_replicates", "monte_carlo_coverage",
     "actuator_mc", "iso2631_wk")}
 # The paper replication's settings and data files (workflow/config.yaml as written), which a named run compares with.

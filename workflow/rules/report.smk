@@ -27,6 +27,7 @@ EVIDENCE_OUTPUTS = dict(
     **DIAGNOSIS_TABLES,
     claims=report(REPORT_TABLES["claims"], caption="../report/claims.rst", category="Claims ledger"),
     claims_md=PLAN.path("claims_md"),
+    statements=report(REPORT_TABLES["statements"], caption="../report/statements.rst", category="Claims ledger"),
     register=report(REPORT_TABLES["ambiguities"], caption="../report/ambiguities.rst", category="Ambiguity register"),
     register_md=PLAN.path("ambiguities_md"),
     hpa=REPORT_TABLES["hpa_readings"],

@@ -11,8 +11,9 @@ import pandas as pd
 from ..model.case import Case
 from ..model.params import load_bump, read_yaml_document
 from ..model.systems import load_systems
-from .claims import Tables, check_claims
+from .claims import Tables, check_claims_and_previous
 from .diagnosis import matched_to_ledger
+from .statements import statements
 from .register import Context, build_register
 from .sensitivity import hpa_readings
 from .wording import load_rules
@@ -25,14 +26,16 @@ SNAPSHOT_TABLES = {"snap_profile": "rho_r_profile", "snap_joint": "rho_r_joint",
 
 def evidence_tables(files: Mapping[str, Any], case: Case, speed: float, preview_time: float, bump_speed: float,
                     bump_preview_time: float) -> dict[str, pd.DataFrame]:
-    """The ledger (``claims``), the register (``register``, ``sensitivity``, ``hpa``) and, when ``files`` holds the
-    reading search's snapshot (``snap_diagnosis`` ...), the diagnosis tables. ``files``: the evidence rule's inputs
+    """The ledger (``claims``, with each row's verdict under the rules' previous revision), the statements
+    (``statements``: one row per statement of the paper), the register (``register``, ``sensitivity``, ``hpa``)
+    and, when ``files`` holds the reading search's snapshot (``snap_diagnosis`` ...), the diagnosis tables. ``files``: the evidence rule's inputs
     by name (``table4``, ``rms``, ``speed`` and ``preview`` lists of sweep files, ``claims``, ``entries`` ...);
     speeds in m/s, preview times in s."""
     systems = load_systems()
     tables = Tables.from_files(systems, files["table4"], files["table5"], files["rms"], files["psd"], list(files["speed"]),
                                list(files["preview"]), files["bump_peaks"])
-    ledger = check_claims(read_yaml_document(files["claims"], "claims"), tables, load_rules(files["wording_rules"]))
+    document = read_yaml_document(files["claims"], "claims")
+    ledger = check_claims_and_previous(document, tables, load_rules(files["wording_rules"]))
     reference = read_yaml_document(files["reference"], "reference")
     paper_pitch = next(m["wn_rad_s"] for m in reference["table4"]["modes"] if m["mode"] == "body_pitch")
     hpa = hpa_readings(case, speed, reference["table5"]["rms"]["HPA"]["value"], paper_pitch)
@@ -44,4 +47,5 @@ def evidence_tables(files: Mapping[str, Any], case: Case, speed: float, preview_
     if "snap_diagnosis" in files.keys():
         out["diagnosis"] = matched_to_ledger(pd.read_csv(files["snap_diagnosis"]), ledger)
         out.update({table: pd.read_csv(files[snap]) for snap, table in SNAPSHOT_TABLES.items()})
+    out["statements"] = statements(ledger, document, out.get("diagnosis"))
     return out

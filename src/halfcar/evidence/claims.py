@@ -13,7 +13,7 @@ and preview time a checker reads comes from its claim.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
@@ -23,11 +23,13 @@ from ..model.criteria import CRITERIA
 from ..model.road import EVALUATION_MODES
 from ..model.systems import System
 from .claims_file import calibrations, id_list
-from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value
+from .wording import NOT, PARTLY, REPRODUCED, VERDICTS, Case, Judgement, Rules, combine, fmt, judge_cases, judge_value, requirement
 
 # unit: of reproduced_value (empty when the value's text carries its units); margin_unit: of the margin, the rule's own
+# evidence: the case that decides the verdict in words, with what the rule needs of it; evidence_value its value in
+# evidence_unit; verdict_previous: the verdict under the rules' previous revision (the report's before and after)
 CLAIM_COLUMNS = ["id", "claim", "paper_value", "reproduced_value", "unit", "tolerance", "verdict", "basis", "margin", "margin_unit",
-                 "note", "rule", "cases", "verdict_earlier"]
+                 "note", "rule", "cases", "evidence", "evidence_value", "evidence_unit", "verdict_previous"]
 DIMENSIONLESS = "-"  # the claims file's word for a ratio without unit
 CALIBRATED, VALIDATED = "calibrated", "validated"
 
@@ -114,13 +116,25 @@ def band_mean_square(f: np.ndarray, S: np.ndarray, band: tuple[float, float]) ->
 
 
 def row(claim: Mapping, suffix: str, j: Judgement, unit: str, note: str, value_unit: str | None = None) -> dict:
-    """One ledger row; ``unit`` is the margin's (the rule's own), ``value_unit`` the value's when it differs."""
+    """One ledger row; ``unit`` is the margin's (the rule's own), ``value_unit`` the value's when it differs. Its
+    evidence is the judgement's deciding case (:meth:`~halfcar.evidence.wording.Judgement.deciding`)."""
     value_unit = unit if value_unit is None else value_unit
+    deciding = j.deciding()
+    evidence = {"evidence": f"{deciding.text}; {deciding.need}" if deciding.need else deciding.text,
+                "evidence_value": deciding.value, "evidence_unit": "" if deciding.unit == DIMENSIONLESS else deciding.unit} \
+        if deciding is not None else {"evidence": "", "evidence_value": math.nan, "evidence_unit": ""}
     return {"id": claim["id"] + suffix, "claim": claim["claim"], "paper_value": j.paper, "reproduced_value": j.value,
             "unit": "" if value_unit == DIMENSIONLESS else value_unit, "tolerance": j.tolerance, "verdict": j.verdict, "basis": "",
             "margin": j.margin, "margin_unit": "" if unit == DIMENSIONLESS else unit,
-            "note": f"{claim.get('where', '')}. {note}".strip(), "rule": claim["rule"], "cases": j.holding,
-            "verdict_earlier": j.earlier_verdict}
+            "note": f"{claim.get('where', '')}. {note}".strip(), "rule": claim["rule"], "cases": j.holding, **evidence,
+            "verdict_previous": ""}
+
+
+def single(rules: Rules, rule: str, value: float, paper, label: str, text: str, unit: str, one_sided: str | None = None) -> Judgement:
+    """The judgement of a claim with one value (``unit`` the value's): one case, worded ``text``."""
+    verdict, margin, tolerance, paper_text = judge_value(rules, rule, value, paper, one_sided)
+    case = Case(label, value, verdict, margin, text, need=requirement(rules, rule, paper, one_sided, unit), unit=unit)
+    return Judgement(verdict, margin, tolerance, paper_text, fmt(value), [case])
 
 
 def case_note(j: Judgement) -> str:
@@ -142,9 +156,11 @@ def check_table_value(claim, T: Tables, rules: Rules, mode=None) -> dict:
     if len(sel) != 1:
         raise KeyError(f"claim {claim['id']}: selection {claim['select']} matches {len(sel)} rows of {claim['table']}")
     value = float(sel[claim["column"]].iloc[0])
-    verdict, margin, tol, paper = judge_value(rules, claim["rule"], value, claim["paper_value"])
-    j = Judgement(verdict, margin, tol, f"{claim['paper_value']:g}", fmt(value))
-    return row(claim, "", j, claim["unit"], f"error {100 * (value / claim['paper_value'] - 1):+.2f} %")
+    unit = "" if claim["unit"] == DIMENSIONLESS else f" {claim['unit']}"
+    error = 100 * (value / claim["paper_value"] - 1)
+    j = single(rules, claim["rule"], value, claim["paper_value"], claim["id"],
+               f"ours {fmt(value)}{unit} against the paper's {claim['paper_value']:g}{unit} ({error:+.2f} %)", claim["unit"])
+    return row(claim, "", replace(j, paper=f"{claim['paper_value']:g}"), claim["unit"], f"error {error:+.2f} %")
 
 
 def _transition(f: np.ndarray, holds: np.ndarray, edge: float, upward: bool) -> float:
@@ -162,15 +178,17 @@ def _transition(f: np.ndarray, holds: np.ndarray, edge: float, upward: bool) -> 
     return float(f[i])
 
 
-def relation_holds(ratio: np.ndarray, relation: str, rules: Rules, cid: str) -> np.ndarray:
-    """Where a PSD ratio (system / reference) satisfies the claim's relation: below, above or comparable
+def relation_holds(ratio: np.ndarray, relation: str, rules: Rules, cid: str, visible_pct: float = 0.0) -> np.ndarray:
+    """Where a PSD ratio (system / reference) satisfies the claim's relation: below or above, the amplitude
+    spectra (square roots of the PSDs) apart by more than ``visible_pct`` (%; 0: any difference), or comparable
     (the amplitude spectra within the ``comparable`` tolerance)."""
+    amplitude = np.sqrt(ratio)
     if relation == "below":
-        return ratio < 1.0
+        return amplitude < 1.0 - visible_pct / 100.0
     if relation == "above":
-        return ratio > 1.0
+        return amplitude > 1.0 + visible_pct / 100.0
     if relation == "comparable":
-        return np.abs(np.sqrt(ratio) - 1.0) <= rules["comparable"]["tolerance_pct"] / 100.0
+        return np.abs(amplitude - 1.0) <= rules["comparable"]["tolerance_pct"] / 100.0
     raise ValueError(f"claim {cid}: relation {relation!r} is not below, above or comparable")
 
 
@@ -189,7 +207,7 @@ def frequency_range_case(who: str, f: np.ndarray, holds: np.ndarray, band: tuple
     frac = 100.0 * float(holds[inside].mean())
     need = 100.0 * p["min_fraction"]
     coverage = Case(f"{who} coverage", frac, REPRODUCED if frac >= need else PARTLY if frac >= need / 2 else NOT, frac - need,
-                    f"holds on {frac:.0f} % of {f1:g}-{f2:g} Hz")
+                    f"{who}: holds on {frac:.0f} % of {f1:g}-{f2:g} Hz", need=f"needed at least {need:.0f} %", unit="% of band")
     octaves = math.log2(f2 / f1)
     allowed = math.log2(p["edge_factor"])
     parts = [coverage]
@@ -199,29 +217,35 @@ def frequency_range_case(who: str, f: np.ndarray, holds: np.ndarray, band: tuple
         g = _transition(f, holds, edge, upward)
         off = abs(math.log2(g / edge))
         verdict = REPRODUCED if off <= allowed else PARTLY if off <= 2 * allowed else NOT
+        lo, hi = edge / p["edge_factor"], edge * p["edge_factor"]
         parts.append(Case(f"{who} edge {edge:g} Hz", g, verdict, 100.0 * (allowed - off) / octaves,
-                          f"edge {edge:g} Hz found at {g:.3g} Hz"))
+                          f"{who}: the edge stated at {edge:g} Hz is at {g:.3g} Hz", need=f"needed {lo:.3g} to {hi:.3g} Hz", unit="Hz"))
     verdict, margin = combine(parts)
-    return Case(who, frac, verdict, margin, f"{who}: " + "; ".join(c.text for c in parts), tuple(parts))
+    return Case(who, frac, verdict, margin, f"{who}: " + "; ".join(c.text.split(": ", 1)[1] for c in parts), tuple(parts),
+                unit="% of band")
 
 
 def check_psd_band(claim, T: Tables, rules: Rules, mode) -> dict:
     p = rules["frequency_range"]
     band, stated = band_of(claim, rules)
     c, rel = claim["criterion"], claim["relation"]
+    significant = claim.get("strength") == "significant"  # "remarkable", "significant": a second rule's test, its own case
+    visible = rules.visibility_pct(significant)
     cases = []
     for sid in claim["systems"]:
         f, S = T.psd[(sid, mode)]
         _, R = T.psd[(claim["reference"], mode)]
-        holds = relation_holds(S[c] / R[c], rel, rules, claim["id"])
+        holds = relation_holds(S[c] / R[c], rel, rules, claim["id"], visible)
         who = label(sid, T.systems)
         cases.append(frequency_range_case(who, f, holds, band, stated, T.band_hz, rules))
-        if claim.get("strength") == "significant":  # "remarkable", "significant": a second rule's test, its own case
+        if significant:
             impr = 100.0 * (1.0 - math.sqrt(band_mean_square(f, S[c], band) / band_mean_square(f, R[c], band)))
             v, m, _, _ = judge_value(rules, "significant", impr)
-            cases.append(Case(f"{who} band RMS", impr, v, m, f"{who}: band RMS {impr:+.1f} % vs {label(claim['reference'], T.systems)}"))
+            cases.append(Case(f"{who} band RMS", impr, v, m, f"{who}: band RMS {impr:+.1f} % vs {label(claim['reference'], T.systems)}",
+                              need=requirement(rules, "significant", unit="%"), unit="%"))
     verdict, margin = combine(cases)
-    j = Judgement(verdict, margin, f">= {100 * p['min_fraction']:.0f} % of band, edges within x{p['edge_factor']:g}",
+    seen = f", apart by more than {visible:g} %" if visible and rel != "comparable" else ""
+    j = Judgement(verdict, margin, f">= {100 * p['min_fraction']:.0f} % of band, edges within x{p['edge_factor']:g}{seen}",
                   f"{rel} {band[0]:g}-{band[1]:g} Hz", "; ".join(cs.text for cs in cases), cases)
     return row(claim, suffix(mode), j, "% of band", "; ".join(cs.text + f" ({cs.verdict})" for cs in cases), value_unit="")
 
@@ -243,42 +267,87 @@ def check_band_rms(claim, T: Tables, rules: Rules, mode) -> dict:
                else f"band RMS {what} over {band[0]:g}-{band[1]:g} Hz")
 
 
-def peak_prominences(y: np.ndarray) -> np.ndarray:
-    """Topographic prominence of each interior local maximum of ``y`` (same units), descending."""
-    peaks = [i for i in range(1, y.size - 1) if y[i] > y[i - 1] and y[i] >= y[i + 1]]
+def peaks(y: np.ndarray) -> list[tuple[int, float]]:
+    """Every interior local maximum of ``y`` with its topographic prominence (same units), most prominent first:
+    the height above the higher of the lowest points between it and the nearest higher point on each side
+    (or the end of ``y``)."""
+    found = [i for i in range(1, y.size - 1) if y[i] > y[i - 1] and y[i] >= y[i + 1]]
     out = []
-    for i in peaks:
+    for i in found:
         left = y[:i][::-1]
         higher = np.nonzero(left > y[i])[0]
         lmin = left[: higher[0]].min() if higher.size else left.min()
         right = y[i + 1:]
         higher = np.nonzero(right > y[i])[0]
         rmin = right[: higher[0]].min() if higher.size else right.min()
-        out.append(y[i] - max(lmin, rmin))
-    return np.sort(np.array(out))[::-1] if out else np.array([])
+        out.append((i, float(y[i] - max(lmin, rmin))))
+    return sorted(out, key=lambda p: -p[1])
+
+
+ORDINALS = ("first", "second", "third", "fourth", "fifth")
+
+
+def _peak_case(who: str, f: np.ndarray, y: np.ndarray, found: list[tuple[int, float]], k: int, need: float,
+               dominant: bool) -> Case:
+    """One spectrum's peak count: exactly ``k`` peaks of at least ``need`` dB among ``found`` (index, prominence);
+    with ``dominant``, the most prominent of them the highest point of ``y`` (dB) as well. Half as demanding: the
+    count with the threshold halved. The deciding number is the prominence nearest the threshold on the wrong side:
+    the k-th peak's when it is too low, the next one's when it is too high."""
+    prom = [p for _, p in found]
+    count = sum(p >= need for p in prom)
+    half = sum(p >= need / 2 for p in prom)
+    kth = prom[k - 1] if len(prom) >= k else 0.0  # a missing peak is a whole threshold short
+    margin = kth - need if len(prom) <= k else min(kth - need, need - prom[k])
+    verdict = REPRODUCED if count == k else (PARTLY if half == k else NOT)
+    shown = ", ".join(f"{p:.2f} dB at {f[i]:.3g} Hz" for i, p in found[: k + 1])
+    if len(prom) > k and need - prom[k] < kth - need:
+        text, value = f"{who}: a {ORDINALS[k]} peak of {prom[k]:.2f} dB at {f[found[k][0]]:.3g} Hz", prom[k]
+        wanted = f"needed below {need:g} dB, exactly {k} peak{'s' if k > 1 else ''}"
+    else:
+        at = f" at {f[found[k - 1][0]]:.3g} Hz" if len(prom) >= k else ""
+        text, value = f"{who}: the {ORDINALS[k - 1]} peak {kth:.2f} dB{at}", kth
+        wanted = f"needed at least {need:g} dB"
+    count_case = Case(f"{who} count", value, verdict, margin, text + f" (peaks: {shown or 'none'})", need=wanted, unit="dB")
+    if not dominant or not found:
+        return count_case if found or not dominant else replace(count_case, verdict=NOT)
+    top = found[0][0]
+    below = float(y.max() - y[top])  # dB under the spectrum's highest point
+    dominance = Case(f"{who} dominance", below, REPRODUCED if below <= 0.0 else NOT, -below,
+                     f"{who}: the peak at {f[top]:.3g} Hz is {below:.2f} dB below the spectrum's highest point (at {f[int(np.argmax(y))]:.3g} Hz)",
+                     need="needed: the highest point", unit="dB")
+    parts = (count_case, dominance)
+    verdict, margin = combine(parts)
+    return Case(who, float(count), verdict, margin, "; ".join(c.text for c in parts), parts, unit="dB")
 
 
 def check_peak_count(claim, T: Tables, rules: Rules, mode) -> dict:
-    band, _ = band_of(claim, rules)
+    """Revision 3 counts the peaks over the analysis band (only those inside ``peaks_in`` where the sentence places
+    them; the highest point with ``dominant``); revision 2 counted them in the claim's ``band``."""
     need = rules["peak_count"]["min_prominence_db"]
     k = int(claim["count"])
-    cases = []
+    cases, counts = [], []
     for sid in claim["systems"]:
         f, S = T.psd[(sid, mode)]
-        inside = (f >= band[0]) & (f <= band[1])
-        prom = peak_prominences(10.0 * np.log10(S[claim["criterion"]][inside]))
-        count = int((prom >= need).sum())
-        half = int((prom >= need / 2).sum())
-        kth = prom[k - 1] if prom.size >= k else 0.0  # a missing peak is a whole threshold short
-        margin = kth - need if prom.size <= k else min(kth - need, need - prom[k])
-        verdict = REPRODUCED if count == k else (PARTLY if half == k else NOT)
-        shown = ", ".join(f"{x:.1f}" for x in prom[: k + 1])
-        cases.append(Case(label(sid, T.systems), count, verdict, margin,
-                          f"{label(sid, T.systems)}: {count} peak(s) of >= {need:g} dB (prominences {shown} dB)"))
+        y = 10.0 * np.log10(S[claim["criterion"]])
+        if rules.plots_as_read:
+            window = T.band_hz
+            found = peaks(y)
+            if "peaks_in" in claim:
+                lo, hi = rules.bands[claim["peaks_in"]]
+                found = [(i, p) for i, p in found if lo <= f[i] <= hi]
+            dominant = bool(claim.get("dominant", False))
+        else:
+            window, _ = band_of(claim, rules)
+            inside = (f >= window[0]) & (f <= window[1])
+            f, y = f[inside], y[inside]
+            found, dominant = peaks(y), False
+        cases.append(_peak_case(label(sid, T.systems), f, y, found, k, need, dominant))
+        counts.append(sum(p >= need for _, p in found))
     verdict, margin = combine(cases)
-    j = Judgement(verdict, margin, f"exactly {k} of >= {need:g} dB", f"{k} peak{'s' if k > 1 else ''}",
-                  ", ".join(str(int(c.value)) for c in cases), cases)
-    return row(claim, suffix(mode), j, "dB", f"{band[0]:g}-{band[1]:g} Hz: " + "; ".join(c.text + f" ({c.verdict})" for c in cases),
+    where = f", in the {claim['peaks_in'].replace('_', ' ')} band" if rules.plots_as_read and "peaks_in" in claim else ""
+    j = Judgement(verdict, margin, f"exactly {k} of >= {need:g} dB{where}", f"{k} peak{'s' if k > 1 else ''}",
+                  ", ".join(map(str, counts)), cases)
+    return row(claim, suffix(mode), j, "dB", f"{window[0]:g}-{window[1]:g} Hz: " + "; ".join(c.text + f" ({c.verdict})" for c in cases),
                value_unit="peaks")
 
 
@@ -310,7 +379,7 @@ def check_rms_best_other(claim, T: Tables, rules: Rules, mode) -> dict:
     values = []
     for c in claim["criteria"]:
         best = min(T.rms[(o, mode)][c] for o in claim["others"])
-        values.append((c, 100.0 * (1.0 - T.rms[(claim["system"], mode)][c] / best)))
+        values.append((f"{c} gain of {label(claim['system'], T.systems)} over the best other", 100.0 * (1.0 - T.rms[(claim["system"], mode)][c] / best)))
     j = judge_cases(rules, claim["rule"], values, one_sided=claim.get("one_sided"))
     others = ", ".join(label(o, T.systems) for o in claim["others"])
     return row(claim, suffix(mode), j, "%", f"gain of {label(claim['system'], T.systems)} over the best of {others}: " + case_note(j))
@@ -397,22 +466,23 @@ def check_speed_metric(claim, T: Tables, rules: Rules, mode) -> dict:
     pre, base, _ = w.names
     if metric == "change_at_speed":
         i = w.at(claim["at_speed"], claim["id"])
-        j = judge_cases(rules, rule, [(c, -float(w.gain(c)[i])) for c in claim["criteria"]])
+        j = judge_cases(rules, rule, [(f"{c} change of {pre} against {base} at {claim['at_speed']:g} m/s", -float(w.gain(c)[i]))
+                                      for c in claim["criteria"]])
         return row(claim, suffix(mode), j, claim["unit"], f"{pre} against {base} at {claim['at_speed']:g} m/s: " + case_note(j))
     if metric == "lead_at_speed":
         i = w.at(claim["at_speed"], claim["id"])
         gains = {c: float(w.gain(c)[i]) for c in CRITERIA}
         named = claim["criterion"]
         lead = gains[named] - max(v for c, v in gains.items() if c != named)
-        verdict, margin, tol, _ = judge_value(rules, rule, lead)
         shown = ", ".join(f"{c} {v:+.1f}" for c, v in gains.items())
-        j = Judgement(verdict, margin, tol, f"mainly {named}", f"{lead:+.1f}")
+        j = replace(single(rules, rule, lead, None, named, f"{named}'s gain ahead of the next criterion's by {lead:+.1f} pp", "pp"),
+                    paper=f"mainly {named}", value=f"{lead:+.1f}")
         return row(claim, suffix(mode), j, claim["unit"],
                    f"gains of {pre} over {base} at {claim['at_speed']:g} m/s: {shown} %; lead of {named} {lead:+.1f} pp")
     value, note = _value_metric(claim, w, rules)
     paper = claim.get("range", claim.get("paper_value"))
-    verdict, margin, tol, paper_text = judge_value(rules, rule, value, paper)
-    j = Judgement(verdict, margin, tol, paper_text, fmt(value))
+    unit = "" if claim["unit"] == DIMENSIONLESS else f" {claim['unit']}"
+    j = single(rules, rule, value, paper, metric, f"{fmt(value)}{unit} ({note})" if note else f"{fmt(value)}{unit}", claim["unit"])
     return row(claim, suffix(mode), j, claim["unit"], note)
 
 
@@ -431,14 +501,16 @@ def check_preview_gain(claim, T: Tables, rules: Rules, mode) -> dict:
     _, rms, i = _preview_curve(T, claim, mode, claim["preview_s"])
     base = T.rms[(claim["baseline"], mode)]
     impr = {c: 100.0 * (1.0 - rms[c][i] / base[c]) for c in claim["criteria"]}
-    j = judge_cases(rules, claim["rule"], list(impr.items()), claim.get("paper_value"))
+    who = f"{label(claim['system'], T.systems)} over {label(claim['baseline'], T.systems)} at t_p = {claim['preview_s']:g} s"
+    j = judge_cases(rules, claim["rule"], [(f"{c} gain of {who}", v) for c, v in impr.items()], claim.get("paper_value"))
     return row(claim, suffix(mode), j, "%", f"{label(claim['system'], T.systems)} over {label(claim['baseline'], T.systems)} "
                f"at t_p = {claim['preview_s']:g} s: " + ", ".join(f"{c} {v:+.1f} %" for c, v in impr.items()))
 
 
 def check_preview_saturation(claim, T: Tables, rules: Rules, mode) -> dict:
     times, rms, i = _preview_curve(T, claim, mode, claim["from_s"])
-    gains = [(c, 100.0 * (1.0 - rms[c][-1] / rms[c][i])) for c in claim["criteria"]]
+    span = f"from {claim['from_s']:g} s to {times[-1]:g} s"
+    gains = [(f"{c} gain {span}", 100.0 * (1.0 - rms[c][-1] / rms[c][i])) for c in claim["criteria"]]
     j = judge_cases(rules, claim["rule"], gains, one_sided=claim.get("one_sided"))
     return row(claim, suffix(mode), j, "%", f"further gain from {claim['from_s']:g} s to {times[-1]:g} s: " + case_note(j))
 
@@ -510,38 +582,28 @@ def check_claims(document: Mapping[str, Any], tables: Tables, rules: Rules, mode
     return pd.DataFrame(rows, columns=CLAIM_COLUMNS)
 
 
+def check_claims_and_previous(document: Mapping[str, Any], tables: Tables, rules: Rules) -> pd.DataFrame:
+    """The ledger under the rules' latest revision, with each row's verdict under the previous one
+    (``verdict_previous``): what the latest revision moved, row by row."""
+    ledger = check_claims(document, tables, rules)
+    previous = check_claims(document, tables, rules.previous())
+    return ledger.assign(verdict_previous=previous.set_index("id").verdict.reindex(ledger.id).to_numpy())
+
+
 def verdict_counts(ledger: pd.DataFrame, basis: str | None = VALIDATED) -> dict:
     """``{verdict: count}`` of the rows of ``basis`` (``None``: all rows)."""
     rows = ledger if basis is None else ledger[ledger.basis == basis]
     return {v: int((rows.verdict == v).sum()) for v in VERDICTS}
 
 
-def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any], document: Mapping[str, Any],
-                   diagnosis: pd.DataFrame | None = None) -> dict:
-    """What the report says of the ledger: verdict counts by basis, under today's definition of "partly" and the
-    earlier one, the wording rules' "partly", tie and history (``rules``: the parsed rules file; the report tabulates
-    the rules themselves), the calibrations of the claims ``document``, and, with the reading search's
-    ``diagnosis``, the three headline numbers and the statements no reading tried reproduces."""
-    validated = ledger[ledger.basis == VALIDATED]
-    earlier = ledger.assign(verdict=ledger.verdict_earlier)
-    out = {
+def ledger_summary(ledger: pd.DataFrame, rules: Mapping[str, Any], document: Mapping[str, Any]) -> dict:
+    """What the report says of the ledger's rows and rules: verdict counts by basis, the wording rules' "partly",
+    tie and history (``rules``: the parsed rules file; the report tabulates the rules themselves) and the
+    calibrations of the claims ``document``. The statements' counts are :func:`halfcar.evidence.statements.summary`'s."""
+    return {
         "validated": verdict_counts(ledger, VALIDATED), "calibrated": verdict_counts(ledger, CALIBRATED),
-        "validated_earlier": verdict_counts(earlier, VALIDATED),
-        "n_validated": len(validated), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
+        "n_validated": int((ledger.basis == VALIDATED).sum()), "n_calibrated": int((ledger.basis == CALIBRATED).sum()),
         "partly": rules["partly"], "tie_pct": rules["tie_pct"], "history": list(rules.get("history", [])),
         "printed_tolerance_pct": 100.0 * rules["rules"]["printed_value"]["tolerance_rel"],
-        "calibrations": calibrations(document), "diagnosis": None,
+        "calibrations": calibrations(document),
     }
-    if diagnosis is not None:
-        classes = diagnosis["class"].value_counts()
-        unexplained = diagnosis[diagnosis["class"] == "unexplained"].id.str.split("@").str[0]
-        sentences = {c["id"]: c for c in document["claims"]}
-        out["diagnosis"] = {
-            "counts": {k: int(classes.get(k, 0)) for k in ("reproduced", "explained by a reading", "unexplained", "not diagnosed")},
-            "unexplained": [{"id": cid, "where": sentences[cid].get("where", ""), "claim": sentences[cid]["claim"],
-                             "modes": " ".join(i.split("@")[1] for i in diagnosis[diagnosis["class"] == "unexplained"].id
-                                               if i.split("@")[0] == cid and "@" in i)}
-                            for cid in dict.fromkeys(unexplained)],
-        }
-    return out
-

@@ -17,7 +17,7 @@ from ..model.params import InputError, did_you_mean, unknown_key
 from ..model.systems import System
 from .wording import RULE_PARAMETERS, Rules
 
-COMMON = {"id", "where", "claim", "kind", "rule"}
+COMMON = {"id", "name", "where", "claim", "kind", "rule"}
 BAND = {"band_hz", "band"}
 WHEELBASE = {"preview", "baseline", "reference"}  # the speed claims: the design with Cr, the one without, the passive car
 KINDS: dict[str, tuple[set[str], set[str]]] = {  # kind -> (required keys, optional keys)

@@ -1,18 +1,21 @@
-"""Why a claim fails: the reading search over the ambiguity register.
+"""Why a statement fails, and how firmly one holds: the reading search over the ambiguity register.
 
-Every validated ledger row that is not reproduced gets a class: ``explained by a reading`` when some
-alternative reading the register lists as plausible, alone or paired with another entry's, makes it
-reproduced, and ``unexplained`` otherwise. Many readings tried are many chances to pass, so the search is
-bounded and counted:
+Trying many readings until one passes is not evidence, so the search is bounded, counted and judged on
+the whole ledger:
 
-* the register's plausible alternatives (``search`` of each entry of ``data/paper/ambiguities.yaml``; the
-  slow-active rho_R over the run's candidate grid) are tried one at a time on the whole ledger;
-* for a failing row, the pairs tried are those of two single readings from different entries that both
-  move that row (change its margin); every other pair is evaluated (the study is one pass) but not used
-  for that row;
-* each row's ``readings_tried`` is the number of variants its diagnosis looked at.
+* the alternatives tried are those the register lists as plausible (``search`` of each entry of
+  ``data/paper/ambiguities.yaml``), each reviewed against the text: one the text contradicts is not
+  plausible;
+* the alternatives of a calibration (the claims file's ``calibrations``: the slow-active rho_R over the
+  run's candidate grid, the seat side) are tried one at a time to *profile* the calibration, never to
+  explain a statement: they are not *eligible*;
+* the eligible variants are every eligible alternative alone and every pair of two entries' ones;
+* a reading *explains* a failing row when it reproduces it and its net effect on the whole ledger (rows it
+  turns reproduced minus rows it turns away from reproduced, over every row, the calibrated ones included)
+  is at least zero; a failing row no eligible variant explains is ``unexplained``;
+* a reproduced row is *fragile* when some eligible variant turns it (``flips_under``): the base rate
+  against which an explanation is read.
 
-An explaining reading is judged on the whole ledger too: the rows it turns reproduced and the rows it breaks.
 The search runs as a study (``data/studies/readings.yaml``): its variants fan out in chunks like cars.
 """
 
@@ -163,11 +166,24 @@ def alternatives(entries: Sequence[Mapping[str, Any]], source: str, settings: Ma
 Variant = tuple[Alternative, ...]
 
 
-def variants(tried: Sequence[Alternative]) -> list[Variant]:
-    """The base (no change), every single alternative, and every pair of alternatives of two different entries."""
+def variants(tried: Sequence[Alternative], calibration_entries: Iterable[str] = ()) -> list[Variant]:
+    """The base (no change), every single alternative, and every pair of alternatives of two different entries
+    that are no calibration's (a calibration's alternatives profile it alone: :func:`eligible`)."""
+    profiled = set(calibration_entries)
     singles = [(a,) for a in tried]
-    pairs = [(a, b) for a, b in itertools.combinations(tried, 2) if a.entry != b.entry]
+    pairs = [(a, b) for a, b in itertools.combinations(tried, 2) if a.entry != b.entry and not {a.entry, b.entry} & profiled]
     return [()] + singles + pairs
+
+
+def eligible(entries: Sequence[str], calibration_entries: Iterable[str]) -> bool:
+    """Whether a variant (its register entries) may explain a statement: it changes something, and no
+    calibration (a calibration re-fitted explains nothing)."""
+    return bool(entries) and not set(entries) & set(calibration_entries)
+
+
+def calibration_entries(document: Mapping[str, Any]) -> set[str]:
+    """The register entries the claims ``document`` declares calibrations of (A1's rho_R, A2's seat side)."""
+    return {c["entry"] for c in calibrations(document)}
 
 
 def variant_name(variant: Variant) -> str:
@@ -225,81 +241,109 @@ def _moves(base_margin: float, margin: float, base_verdict: str, verdict: str) -
 
 @dataclass(frozen=True)
 class Diagnosis:
-    """The search's results: per failing row, per variant's whole-ledger effect, the best joint reading."""
+    """The search's results: per validated row, per variant's whole-ledger effect, the best joint reading."""
 
     rows: pd.DataFrame  # diagnosis.csv
     effects: pd.DataFrame  # diagnosis_readings.csv
     joint: Mapping[str, Any]
-    tried: int
+    tried: int  # eligible variants, tried on every row
     excluded: int  # alternatives the register lists as not plausible, not tried
+
+
+FLIPS_SEPARATOR = " | "  # between variants in flips_under and passes_under (a pair's name holds "; ")
+
+
+def is_statement_row(rid: str) -> bool:
+    """Whether a ledger row is its statement's verdict: the paper-mode row, or the only row of a claim without a road."""
+    return "@" not in rid or rid.endswith("@paper")
 
 
 def diagnose(verdicts: pd.DataFrame, variant_rows: pd.DataFrame, document: Mapping[str, Any], excluded: int = 0) -> Diagnosis:
     """Classify every validated row of the base ledger (variant ``base``) from the search's long verdict table
-    (columns variant, id, verdict, margin, basis) and the variants table (variant, entries, size)."""
+    (columns variant, id, verdict, margin, basis) and the variants table (variant, entries, size): a failing row
+    explained by an eligible variant of net effect at least zero, or unexplained; a reproduced row with the
+    eligible variants that turn it."""
     v = _frame(verdicts)
     entries = dict(zip(variant_rows.variant, variant_rows.entries.fillna("").str.split()))
     base = v.loc[BASE]
-    validated = base[base.basis == "validated"].index
+    profiled = calibration_entries(document)
     singles = [n for n, e in entries.items() if len(e) == 1]
-    pairs = [n for n, e in entries.items() if len(e) == 2]
-    single_parts = {n: set(n.split("; ")) for n in pairs}
-    effects = _effects(v, base, validated, entries)
+    tried = [n for n, e in entries.items() if eligible(e, profiled) and n in v.index.get_level_values(0)]
+    effects = _effects(v, base, entries, profiled)
     net = effects.set_index("variant")["net"]
-    calibrated_entries = {c["entry"] for c in calibrations(document)}
     rows = []
     for rid in dict.fromkeys(verdicts[verdicts.variant == BASE].id):  # in ledger order
         b = base.loc[rid]
-        movers = [n for n in singles if (n, rid) in v.index and _moves(b.margin, v.loc[(n, rid), "margin"], b.verdict, v.loc[(n, rid), "verdict"])]
-        depends = sorted({entries[n][0] for n in movers if entries[n][0] in calibrated_entries
-                          and v.loc[(n, rid), "verdict"] != b.verdict})
         if b.basis != "validated":
             continue
-        tried = singles + [p for p in pairs if single_parts[p] <= set(movers)]
+        movers = [n for n in singles if (n, rid) in v.index and _moves(b.margin, v.loc[(n, rid), "margin"], b.verdict, v.loc[(n, rid), "verdict"])]
+        depends = sorted({entries[n][0] for n in movers if entries[n][0] in profiled and v.loc[(n, rid), "verdict"] != b.verdict})
+        under = [(n, v.loc[(n, rid)]) for n in tried if (n, rid) in v.index]
         record = {"id": rid, "verdict": b.verdict, "margin": b.margin, "class": REPRODUCED, "explained_by": "",
-                  "verdict_under_best": b.verdict, "margin_under_best": b.margin, "best_net_rows": 0,
-                  "readings_tried": len(tried), "movers": len(movers), "depends_on": " ".join(depends)}
-        if b.verdict != REPRODUCED:
-            under = [(n, v.loc[(n, rid)]) for n in tried if (n, rid) in v.index]
-            explaining = [(n, r) for n, r in under if r.verdict == REPRODUCED]
+                  "verdict_under_best": b.verdict, "margin_under_best": b.margin, "best_net_rows": 0, "best_reading": "",
+                  "readings_tried": len(tried), "movers": len(movers), "depends_on": " ".join(depends),
+                  "flips_under": "", "passes_under": ""}
+        if b.verdict == REPRODUCED:
+            record["flips_under"] = FLIPS_SEPARATOR.join(n for n, r in under if r.verdict != REPRODUCED)
+        else:
+            passing = [(n, r) for n, r in under if r.verdict == REPRODUCED]
+            explaining = [(n, r) for n, r in passing if net[n] >= 0]
+            record["passes_under"] = FLIPS_SEPARATOR.join(n for n, _ in passing)
             if explaining:
                 name, best = max(explaining, key=lambda nr: (net[nr[0]], -len(entries[nr[0]]), nr[1].margin))
-                record.update({"class": EXPLAINED, "explained_by": name})
-            else:
+                record.update({"class": EXPLAINED, "explained_by": name, "best_net_rows": int(net[name])})
+            elif under:
                 name, best = max(under, key=lambda nr: (nr[1].margin, -len(entries[nr[0]])))
-                record.update({"class": UNEXPLAINED})
-            record.update({"verdict_under_best": best.verdict, "margin_under_best": best.margin,
-                           "best_net_rows": int(net[name]) if record["class"] == EXPLAINED else 0,
-                           "best_reading": name})
+                record["class"] = UNEXPLAINED
+            else:
+                name, best = "", b
+                record["class"] = UNEXPLAINED
+            record.update({"verdict_under_best": best.verdict, "margin_under_best": best.margin, "best_reading": name})
         rows.append(record)
     import pandas as pd
 
     table = pd.DataFrame(rows)
-    if "best_reading" not in table:
-        table["best_reading"] = ""
-    table["best_reading"] = table["best_reading"].fillna("")
-    # the most validated rows reproduced; among equals the smaller change, then the better net effect, then file order
-    best_joint = effects.sort_values(["reproduced", "size", "net"], ascending=[False, True, False], kind="stable").iloc[0]
+    # among the eligible variants: the most statements reproduced, then the most rows; among equals the smaller
+    # change, then the better net effect, then file order
+    pool = effects[effects.eligible | (effects.variant == BASE)]
+    best_joint = pool.sort_values(["statements_reproduced", "reproduced", "size", "net"], ascending=[False, False, True, False],
+                                  kind="stable").iloc[0]
+    at_base = effects.set_index("variant").loc[BASE]
     joint = {"variant": best_joint.variant, "reproduced": int(best_joint.reproduced), "partly": int(best_joint.partly),
-             "not_reproduced": int(best_joint.not_reproduced), "base_reproduced": int(effects.set_index("variant").loc[BASE, "reproduced"]),
-             "fixes": best_joint.fixes, "breaks": best_joint.breaks}
-    return Diagnosis(table, effects, joint, tried=len(singles) + len(pairs), excluded=excluded)
+             "not_reproduced": int(best_joint.not_reproduced), "base_reproduced": int(at_base.reproduced),
+             "statements_reproduced": int(best_joint.statements_reproduced),
+             "statements_partly": int(best_joint.statements_partly),
+             "statements_not_reproduced": int(best_joint.statements_not_reproduced),
+             "base_statements_reproduced": int(at_base.statements_reproduced),
+             "fixes": best_joint.fixes, "breaks": best_joint.breaks, "net": int(best_joint.net)}
+    return Diagnosis(table, effects, joint, tried=len(tried), excluded=excluded)
 
 
-def _effects(v: pd.DataFrame, base: pd.DataFrame, validated, entries: Mapping[str, list]) -> pd.DataFrame:
-    """Each variant's effect on the validated rows: counts, the rows it turns reproduced and those it breaks."""
+def _effects(v: pd.DataFrame, base: pd.DataFrame, entries: Mapping[str, list], profiled: set[str]) -> pd.DataFrame:
+    """Each variant's effect on the ledger: its verdict counts over the validated rows and over the validated
+    statements (paper-mode and road-free rows), and the rows it turns reproduced (``fixes``) and away from
+    reproduced (``breaks``) over every row, the calibrated ones included; ``net`` is their difference, and
+    ``eligible`` whether the variant may explain a statement (:func:`eligible`)."""
     import pandas as pd
 
     out = []
-    base_ok = set(base.loc[validated][base.loc[validated].verdict == REPRODUCED].index)
+    every = base.index
+    validated = base[base.basis == "validated"].index
+    statements = [r for r in validated if is_statement_row(r)]
+    base_ok = set(base[base.verdict == REPRODUCED].index)
     for name, e in entries.items():
         if name not in v.index.get_level_values(0):
             continue  # a variant whose evaluation failed: no verdicts
-        rows = v.loc[name].reindex(validated)
+        rows = v.loc[name].reindex(every)
         ok = set(rows[rows.verdict == REPRODUCED].index)
         fixes, breaks = sorted(ok - base_ok), sorted(base_ok - ok)
-        out.append({"variant": name, "entries": " ".join(e), "size": len(e), "reproduced": len(ok),
-                    "partly": int((rows.verdict == PARTLY).sum()), "not_reproduced": int((rows.verdict == NOT).sum()),
+        counted, said = rows.loc[validated], rows.loc[statements]
+        out.append({"variant": name, "entries": " ".join(e), "size": len(e), "eligible": eligible(e, profiled),
+                    "reproduced": int((counted.verdict == REPRODUCED).sum()), "partly": int((counted.verdict == PARTLY).sum()),
+                    "not_reproduced": int((counted.verdict == NOT).sum()),
+                    "statements_reproduced": int((said.verdict == REPRODUCED).sum()),
+                    "statements_partly": int((said.verdict == PARTLY).sum()),
+                    "statements_not_reproduced": int((said.verdict == NOT).sum()),
                     "fixes_n": len(fixes), "breaks_n": len(breaks), "net": len(fixes) - len(breaks),
                     "fixes": " ".join(fixes), "breaks": " ".join(breaks)})
     return pd.DataFrame(out)
@@ -384,12 +428,15 @@ def search_results(verdicts: pd.DataFrame, members: pd.DataFrame, document: Mapp
     profile = rho_r_profile(verdicts, ok, document, systems, base.weights["slow_active"].rhoR)
     joint = joint_rho_r(profile, calibration_groups(document))
     rows = d.rows
-    validated = rows[rows.verdict != REPRODUCED]
+    failing = rows[rows.verdict != REPRODUCED]
+    reproduced = rows[rows["class"] == REPRODUCED]
     summary = {"variants": len(members), "failed": int((members.status != "ok").sum()), "alternatives": int((members["size"] == 1).sum()),
-               "excluded": [f"{a.text} ({a.why})" for a in excluded],
-               "validated": len(rows), "reproduced": int((rows["class"] == REPRODUCED).sum()),
+               "eligible": d.tried, "excluded": [f"{a.text} ({a.why})" for a in excluded],
+               "validated": len(rows), "reproduced": len(reproduced),
+               "fragile": int((reproduced.flips_under.fillna("") != "").sum()),
                "explained": int((rows["class"] == EXPLAINED).sum()), "unexplained": int((rows["class"] == UNEXPLAINED).sum()),
-               "failing": len(validated), "joint": dict(d.joint), "rho_in_use": float(base.weights["slow_active"].rhoR)}
+               "passing_under_some": int((failing.passes_under.fillna("") != "").sum()),
+               "failing": len(failing), "joint": dict(d.joint), "rho_in_use": float(base.weights["slow_active"].rhoR)}
     return {"diagnosis": rows, "effects": d.effects, "profile": profile, "joint": joint, "variants": members,
             "verdicts": verdicts, "summary": summary}
 

@@ -144,12 +144,12 @@ def _mode_shapes(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
 def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     hpa = ctx.tables["hpa_readings"]
     from ..model.road import EXACT
-    from .sensitivity import HPA_ROADS, seat_road_text
+    from .sensitivity import FITTED_READING, HPA_ROADS, coherent_readings, seat_road_text
 
     chosen = hpa[hpa.value == seat_road_text(ctx.case.readings.driver_side, HPA_ROADS[EXACT], True)].iloc[0]
-    coherent = hpa[hpa.reading != "seat distance"]
+    coherent = coherent_readings(hpa)
     near = coherent.iloc[int(np.argmin(np.abs(coherent.err_pct)))]
-    seats = hpa[hpa.reading == "seat distance"]
+    seats = hpa[hpa.reading == FITTED_READING]
     # Another road, car or weights than the paper's may leave no seat distance (0-2 m) or pitch inertia
     # (half to twice the car's) that matches the paper's values: hpa_readings leaves those rows out.
     seat = (f"Only {seats.iloc[0].value} would match." if len(seats) else
@@ -158,7 +158,7 @@ def _hpa_gap(ctx: Context, eid: str, p: Mapping[str, Any]) -> str:
     if not (hpa.reading == "pitch inertia").any():
         seat += " No pitch inertia from half to twice the car's gives Table 4's pitch mode, so that reading is not computed."
     within = hpa[(hpa.err_pct.abs() <= 2.0) & (hpa.other_criteria_change_pct <= 2.0)]
-    others = ", ".join(f"{r.value}: {r.err_pct:+.1f} %" for r in hpa[~hpa.reading.isin(["seat and road", "seat distance"])].itertuples())
+    others = ", ".join(f"{r.value}: {r.err_pct:+.1f} %" for r in hpa[~hpa.reading.isin(["seat and road", FITTED_READING])].itertuples())
     return (f"Chosen reading {chosen.hpa_g:.5f} g ({chosen.err_pct:+.1f} % against {p['paper_value']:g} g). Of {len(coherent)} readings "
             f"tried the nearest is {near.value}: {near.hpa_g:.5f} g ({near.err_pct:+.1f} %). The readings added here: {others}. "
             f"{seat} {len(within)} reading(s) put HPA within 2 % with FTD-RSD kept within 2 %. "

@@ -89,9 +89,18 @@ def hpa_readings(case: Case, speed: float, paper_value: float, paper_pitch_wn: f
     add("eq 58 filter", "filter coefficients read in Hz ($s = 2\\pi j f$ read as $j f$)", passive_hpa(case, speed, filt=hz))
     d = matching_seat_distance(case, speed, paper_value)
     if np.isfinite(d):  # on another road or car no seat distance in range may match: the row is left out
-        add("seat distance", f"$d$ = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
+        add(FITTED_READING, f"$d$ = {d:.3f} m behind the CG (matches Table 5; Table 1 gives {case.vehicle.d:g} m)",
             passive_hpa(case.replace(vehicle=case.vehicle.replace(d=d)), speed))
     return pd.DataFrame(rows)
+
+
+FITTED_READING = "seat distance"  # the row of hpa_readings that is fitted to Table 5, not a reading of the text
+
+
+def coherent_readings(hpa: pd.DataFrame) -> pd.DataFrame:
+    """The rows of :func:`hpa_readings` that are readings of the paper, not the seat distance fitted to match it:
+    what "the readings tried" counts, wherever the report says it."""
+    return hpa[hpa.reading != FITTED_READING]
 
 
 def seat_road_text(side: str, road: str, filtered: bool) -> str:

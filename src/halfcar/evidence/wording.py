@@ -8,12 +8,15 @@ file: the claim fails as stated, but the same test made half as demanding
 passes in every case the sentence covers (:func:`combine`). A case is one
 application of the rule's test: one pair of systems and one criterion, or, for
 ``frequency_range``, one system's coverage of the band together with its edges.
+
+The rules file's ``history`` numbers its revisions; :class:`Rules` applies the latest, and
+:meth:`Rules.previous` the one before, so that a revision's effect on every row can be stated.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -40,20 +43,64 @@ RULE_PARAMETERS = {
     "peak_count": {"min_prominence_db"},
 }
 TOP_KEYS = {"partly", "tie_pct", "named_bands_hz", "rules", "history"}
+HISTORY_KEYS = {"date", "revision", "change", "known", "why"}
+# The revision from which the plots are read as a reader reads them: the visible relation of frequency_range,
+# peaks counted over the analysis band (the rules file's history, 2026-12-23).
+PLOTS_AS_READ = 3
 
 
 @dataclass(frozen=True)
 class Rules:
-    """The rules file, checked: parameters by rule, the tie tolerance (%) and the named bands (Hz)."""
+    """The rules file, checked: parameters by rule, the tie tolerance (%), the named bands (Hz) and the revision
+    applied (the latest of the file's history, or an earlier one: :meth:`previous`)."""
 
     params: Mapping[str, Mapping[str, Any]]
     tie_pct: float
     bands: Mapping[str, tuple[float, float]]
     partly: str
     source: str = ""
+    revision: int = PLOTS_AS_READ
 
     def __getitem__(self, rule: str) -> Mapping[str, Any]:
         return self.params[rule]
+
+    def previous(self) -> "Rules":
+        """The same file under the revision before the one applied (its verdicts state what a revision moved)."""
+        return replace(self, revision=self.revision - 1)
+
+    @property
+    def plots_as_read(self) -> bool:
+        """Whether the revision reads the plots as a reader does (revision 3 and later)."""
+        return self.revision >= PLOTS_AS_READ
+
+    def visibility_pct(self, significant: bool = False) -> float:
+        """How far apart two amplitude spectra must be for a reader to see one below or above the other (%): the
+        negligible tolerance, or the significant threshold where the sentence says significant; 0 before revision 3."""
+        if not self.plots_as_read:
+            return 0.0
+        return self.params["significant"]["threshold_pct"] if significant else self.params["negligible"]["tolerance_pct"]
+
+
+def _history(entries: Any, source: str) -> int:
+    """The latest revision of a checked history (entries with a date, a whole revision number, rising, and the change)."""
+    if not (isinstance(entries, list) and entries):
+        raise InputError(source, "history", entries, "must list the rules' revisions, each {date, revision, change, known}")
+    last = 0
+    for i, entry in enumerate(entries):
+        where = f"history[{i}]"
+        if not isinstance(entry, Mapping):
+            raise InputError(source, where, entry, "must be a mapping {date, revision, change, known}")
+        for key in entry:
+            if key not in HISTORY_KEYS:
+                raise InputError(source, f"{where}.{key}", entry[key], unknown_key(key, HISTORY_KEYS))
+        for key in ("date", "revision", "change", "known"):
+            if key not in entry:
+                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
+        revision = entry["revision"]
+        if not (isinstance(revision, int) and not isinstance(revision, bool) and revision == last + 1):
+            raise InputError(source, f"{where}.revision", revision, f"must be {last + 1}: revisions are numbered 1, 2, ... in order")
+        last = revision
+    return last
 
 
 def load_rules(path: str | Path) -> Rules:
@@ -98,16 +145,16 @@ def load_rules(path: str | Path) -> Rules:
     tie = data["tie_pct"]
     if not (isinstance(tie, (int, float)) and not isinstance(tie, bool) and tie >= 0):
         raise InputError(source, "tie_pct", tie, "must be a number >= 0 (%)")
-    return Rules(params, float(tie), bands, str(data["partly"]), source)
+    return Rules(params, float(tie), bands, str(data["partly"]), source, _history(data["history"], source))
 
 
 @dataclass(frozen=True)
 class Case:
-    """One case a sentence covers: a label, our value and its verdict and margin under the rule.
+    """One case a sentence covers: a label, our value (in ``unit``), its verdict and margin under the rule, the
+    case in words (``text``, its value included) and what the rule needs of it (``need``).
 
     ``parts`` are the sub-tests of a case whose rule joins several tests into one (``frequency_range``: the
-    band coverage and each stated edge); the definition of "partly" used before this one counted them as
-    cases of their own (:func:`combine_earlier`).
+    band coverage and each stated edge).
     """
 
     label: str
@@ -116,6 +163,12 @@ class Case:
     margin: float
     text: str = ""
     parts: tuple["Case", ...] = ()
+    need: str = ""
+    unit: str = ""
+
+    def deciding(self) -> "Case":
+        """The sub-test that decides the case: its worst part (the case itself when it has none)."""
+        return min(self.parts, key=lambda p: p.margin) if self.parts else self
 
 
 @dataclass(frozen=True)
@@ -135,10 +188,10 @@ class Judgement:
         cases = self.cases or [Case("", math.nan, self.verdict, self.margin)]
         return f"{sum(c.verdict == REPRODUCED for c in cases)} of {len(cases)}"
 
-    @property
-    def earlier_verdict(self) -> str:
-        """The verdict under the definition of "partly" used before the strict one (:func:`combine_earlier`)."""
-        return combine_earlier(self.cases)[0] if self.cases else self.verdict
+    def deciding(self) -> Case | None:
+        """The case that decides the verdict, the one nearest to failing (or furthest from passing): the worst
+        margin, down to its worst part."""
+        return min(self.cases, key=lambda c: c.margin).deciding() if self.cases else None
 
 
 def band_verdict(value: float, low: float, high: float, low2: float, high2: float) -> tuple[str, float]:
@@ -160,20 +213,6 @@ def combine(cases: Sequence[Case]) -> tuple[str, float]:
     if all(v == REPRODUCED for v in verdicts):
         return REPRODUCED, margin
     if all(v != NOT for v in verdicts):
-        return PARTLY, margin
-    return NOT, margin
-
-
-def combine_earlier(cases: Sequence[Case]) -> tuple[str, float]:
-    """The definition of "partly" this project used until 2026-12-16, kept only so the report can state the
-    counts before and after the change: the sub-tests of a case (``parts``) counted as cases of their own, and
-    a sentence was "partly" when every case was at least partly, or when at least half of them passed."""
-    flat = [p for c in cases for p in (c.parts or (c,))]
-    verdicts = [c.verdict for c in flat]
-    margin = min(c.margin for c in flat)
-    if all(v == REPRODUCED for v in verdicts):
-        return REPRODUCED, margin
-    if all(v != NOT for v in verdicts) or 2 * sum(v == REPRODUCED for v in verdicts) >= len(verdicts):
         return PARTLY, margin
     return NOT, margin
 
@@ -235,14 +274,41 @@ def judge_value(rules: Rules, rule: str, value: float, paper: float | Sequence[f
     raise ValueError(f"rule {rule!r} does not judge a single value")
 
 
+def requirement(rules: Rules, rule: str, paper: float | Sequence[float] | None = None, one_sided: str | None = None,
+                unit: str = "") -> str:
+    """What a numeric rule needs of a value, in words (``needed 8.8 to 13.2 %``), ``unit`` the value's."""
+    u = f" {unit}" if unit and unit != "-" else ""
+    p = rules.params.get(rule, {})
+    if rule in ("printed_value", "about", "up_to", "limited_to"):
+        low, high, *_ = _interval_rule(rules, rule, float(paper))
+        return f"needed {low:.4g} to {high:.4g}{u}"
+    if rule == "in_range":
+        return f"needed {float(paper[0]):g} to {float(paper[1]):g}{u}"
+    if rule == "more_than":
+        return f"needed more than {float(paper):g}{u}"
+    if rule == "significant":
+        return f"needed at least {p['threshold_pct']:g}{u}"
+    if rule in ("negligible", "comparable"):
+        t = p["tolerance_pct"]
+        return f"needed at most +{t:g}{u}" if one_sided in ("worse", "better") else f"needed within +-{t:g}{u}"
+    if rule in ("better_than", "better_than_all", "mainly"):
+        return f"needed more than {rules.tie_pct:g}{u} (a tie below)"
+    if rule == "marginally_greater":
+        return f"needed {rules.tie_pct:g} to {p['tolerance_pct']:g}{u}"
+    raise ValueError(f"rule {rule!r} does not judge a single value")
+
+
 def judge_cases(rules: Rules, rule: str, cases: Sequence[tuple[str, float]], paper=None, one_sided: str | None = None,
-                value_spec: str = "+.1f") -> Judgement:
-    """A sentence covering several cases (pairs of systems, criteria): each judged, then combined."""
+                value_spec: str = "+.1f", unit: str = "%") -> Judgement:
+    """A sentence covering several cases (pairs of systems, criteria): each judged, then combined; ``unit``: the
+    values' (percent for every relative difference)."""
     judged = []
     tolerance, paper_text = "", ""
+    need = requirement(rules, rule, paper, one_sided, unit)
+    u = f" {unit}" if unit and unit != "-" else ""
     for label, value in cases:
         verdict, margin, tolerance, paper_text = judge_value(rules, rule, value, paper, one_sided)
-        judged.append(Case(label, value, verdict, margin, f"{label} {fmt(value, value_spec)}"))
+        judged.append(Case(label, value, verdict, margin, f"{label} {fmt(value, value_spec)}{u}", need=need, unit=unit))
     verdict, margin = combine(judged)
     value = ", ".join(fmt(c.value, value_spec) for c in judged)
     return Judgement(verdict, margin, tolerance, paper_text, value, judged)

@@ -16,6 +16,9 @@ import pandas as pd
 
 from ..evidence.claims import ledger_summary
 from ..evidence.diagnosis import label_text
+from ..evidence.sensitivity import coherent_readings
+from ..evidence.statements import readable
+from ..evidence.statements import summary as statement_summary
 from ..model.params import load_weights, read_yaml_document
 from ..presentation.document import render
 from ..presentation.report import caption_text, context
@@ -84,14 +87,16 @@ def write_report(inputs, params, outputs, log) -> None:
     tables = {key: pd.read_csv(path) for key, path in params.tables.items()}
     document = read_yaml_document(inputs.claims, "claims")
     rules = read_yaml_document(inputs.wording_rules, "wording rules")
-    evidence = ledger_summary(tables["claims"], rules, document, tables.get("diagnosis"))
+    tables["statements"] = readable(tables["statements"])
+    evidence = {**ledger_summary(tables["claims"], rules, document), "statements": statement_summary(tables["statements"]),
+                "hpa_tried": len(coherent_readings(tables["hpa_readings"]))}
     record = provenance(params.run, params.data, params.settings, params.git)
     write_json(outputs.provenance, record)
     package = descriptor(Path(outputs.datapackage).parent, inputs.dictionary)
     write_json(outputs.datapackage, package)
     extras: dict[str, Any] = {
         "bench": {p.stem: json.loads(p.read_text()) for p in map(Path, inputs.bench)},
-        "snapshots": {s["name"]: {**s, "text": describe(s)} for s in statuses()},
+        "snapshots": {s["name"]: {**s, "text": describe(s, commit=False), "with_commit": describe(s)} for s in statuses()},
         "study": pd.read_csv(inputs.study[0]) if inputs.study else None,
         "study_settings": json.loads(Path(inputs.study_provenance[0]).read_text())["settings"].get("study")
         if inputs.study_provenance else None,
@@ -169,7 +174,7 @@ def write_diagnosis_report(inputs, params, outputs, log) -> None:
 
     verdicts = read_tables(inputs.verdicts).rename(columns={"car": "variant"})
     members = read_tables(inputs.cars).drop(columns="car")
-    settings = {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities")}}
+    settings = {**params, **{k: inputs[k] for k in ("vehicle", "road", "weights", "ambiguities", "claims")}}
     results = search_results(verdicts, members, read_yaml_document(inputs.claims, "claims"),
                              read_yaml_document(inputs.ambiguities, "ambiguity register"), inputs.ambiguities, settings, load_systems())
     for key in ("diagnosis", "effects", "profile", "joint", "variants", "verdicts"):

@@ -58,11 +58,12 @@ def statuses(root: Path = Path(".")) -> list[dict[str, Any]]:
     return [status(p, root) for p in sorted(base.glob("study_*")) if (p / "provenance.json").is_file()]
 
 
-def describe(s: Mapping[str, Any]) -> str:
-    """One sentence for the report: where the snapshot comes from and whether it is current."""
-    commit = (s["commit"] or "an unknown commit")[:10]
+def describe(s: Mapping[str, Any], commit: bool = True) -> str:
+    """One sentence for the report: where the snapshot comes from and whether it is current (``commit``: naming
+    the commit; the report's body leaves it to the provenance appendix)."""
+    at = f" at commit {(s['commit'] or 'an unknown commit')[:10]}" if commit else ""
     if s["current"]:
-        return f"made at commit {commit} from a clean tree; its input files are today's"
+        return f"made{at} from a clean tree; its input files are today's"
     why = []
     if s["dirty"]:
         why.append("it was made from a tree with uncommitted changes")
@@ -70,7 +71,7 @@ def describe(s: Mapping[str, Any]) -> str:
         why.append("these inputs have changed since: " + ", ".join(s["changed"]))
     if s["missing"]:
         why.append("these inputs are gone: " + ", ".join(s["missing"]))
-    return f"STALE (made at commit {commit}; " + "; ".join(why) + ")"
+    return f"STALE (made{at}; " + "; ".join(why) + ")"
 
 
 def make(name: str, cores: int = 2, python: str = sys.executable, root: Path = Path(".")) -> Path:

@@ -117,13 +117,15 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
 
 def reading_variants(config: Mapping[str, Any], pairs: bool = True, entries=None) -> list[tuple[str, dict]]:
     """The reading search's members: the base case, every plausible alternative of the register (of ``entries``
-    only, if given), and (``pairs``) every pair of alternatives of two entries, as ``(name, record)``."""
-    from ..evidence.diagnosis import alternatives, variant_record, variants
+    only, if given), and (``pairs``) every pair of alternatives of two entries that are no calibration's, as
+    ``(name, record)``."""
+    from ..evidence.diagnosis import alternatives, calibration_entries, variant_record, variants
 
     register = read_yaml_document(config["ambiguities"], "ambiguity register")
     register = [e for e in register if entries is None or e["id"] in entries]
     tried, _ = alternatives(register, config["ambiguities"], config, base_case(config))
-    chosen = variants(tried) if pairs else variants(tried)[: len(tried) + 1]
+    profiled = calibration_entries(read_yaml_document(config["claims"], "claims"))
+    chosen = variants(tried, profiled) if pairs else variants(tried, profiled)[: len(tried) + 1]
     return [(r["variant"], r) for r in map(variant_record, chosen)]
 
 

@@ -77,10 +77,15 @@ class Table:
     size: str = "small"
     blocks: int = 1
     anchor: str = ""
+    row_anchor: str = ""  # the frame's column naming each row's anchor (a link target, ``[text](#anchor)``)
 
     def cells(self) -> list[list[str]]:
         """The cell texts, formatted (inline markup), row by row."""
         return [[cell_text(row[c.key], c.spec) for c in self.columns] for _, row in self.frame.iterrows()]
+
+    def anchors(self) -> list[str]:
+        """Each row's anchor (empty where the table names none)."""
+        return [str(a) for a in self.frame[self.row_anchor]] if self.row_anchor else [""] * len(self.frame)
 
 
 @dataclass(frozen=True)
@@ -241,7 +246,8 @@ def inline_md(text: str) -> str:
 def _md_table(t: Table) -> list[str]:
     head = "| " + " | ".join(inline_md(c.header) for c in t.columns) + " |"
     rule = "|" + "|".join("---:" if _is_numeric(t, c) else "---" for c in t.columns) + "|"
-    rows = ["| " + " | ".join(cell.replace("|", "\\|") for cell in row) + " |" for row in t.cells()]
+    rows = ["| " + (f'<a id="{anchor}"></a>' if anchor else "") + " | ".join(cell.replace("|", "\\|") for cell in row) + " |"
+            for row, anchor in zip(t.cells(), t.anchors())]
     out = ([f"*{t.caption}*", ""] if t.caption else []) + [head, rule, *rows]
     return ([f'<a id="{t.anchor}"></a>', ""] if t.anchor else []) + out
 
@@ -313,7 +319,8 @@ def _tex_table(t: Table) -> list[str]:
         return [x for x in lines if x]
     lines += [r"\begin{longtable}{" + spec + "}", r"\toprule", head + r" \\", r"\midrule", r"\endhead",
               r"\bottomrule", r"\endfoot"]
-    lines += [" & ".join(_cell_tex(x) for x in row) + r" \\" for row in cells]
+    lines += [(r"\phantomsection\label{" + anchor + "}" if anchor else "") + " & ".join(_cell_tex(x) for x in row) + r" \\"
+              for row, anchor in zip(cells, t.anchors())]
     lines += [r"\end{longtable}", r"\normalsize"]
     return [x for x in lines if x]
 

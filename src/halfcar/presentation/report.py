@@ -9,6 +9,7 @@ every system named by its label from the systems table. One
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -71,22 +72,60 @@ def ledger_claims(ledger: pd.DataFrame, document: Mapping[str, Any]) -> list[dic
         if single is None and not per_mode:
             continue
         first = single if single is not None else next(iter(per_mode.values()))
-        out.append({"id": cid, "where": claim.get("where", ""), "claim": claim["claim"], "rule": claim["rule"],
-                    "basis": first.basis, "paper": str(first.paper_value), "modes": per_mode, "single": single})
+        out.append({"id": cid, "name": claim.get("name", cid), "where": claim.get("where", ""), "claim": claim["claim"],
+                    "rule": claim["rule"], "basis": first.basis, "paper": str(first.paper_value), "modes": per_mode, "single": single})
     return out
 
 
-def verdict_matrix(claims: Sequence[dict]) -> Table:
-    """Page 1: one row per claim and its verdict in each evaluation mode (a claim without a mode in the last column)."""
+def claim_anchor(cid: str) -> str:
+    """The link target of a statement's row in the ledger (letters, digits and hyphens: both formats' labels)."""
+    return "claim-" + re.sub(r"[^A-Za-z0-9-]+", "-", cid)
+
+
+def statement_link(row: Mapping[str, Any]) -> str:
+    """A statement by its readable name, linked to its ledger row; a calibrated one marked."""
+    mark = "$^{c}$" if row["class"] == CALIBRATED_CLASS else ""
+    return f"[{row['name']}](#{claim_anchor(row['id'])}){mark}"
+
+
+CALIBRATED_CLASS = "calibrated"
+CLASS_SHORT = {"reproduced": "reproduced", "ambiguous": "ambiguous", "contradicts the paper's model": "contradicts",
+               "calibrated": "calibrated", "not diagnosed": "not diagnosed"}
+
+
+def statement_matrix(statements: pd.DataFrame) -> Table:
+    """Page 1: one row per statement, its verdict on each road (a statement without a road in the paper-mode
+    column) and its class."""
     rows = []
-    for c in claims:
-        cells = {m: VERDICT_SYMBOL[c["modes"][m].verdict] if m in c["modes"] else "" for m in MODES}
-        if c["single"] is not None:
-            cells["exact"] = VERDICT_SYMBOL[c["single"].verdict]
-        rows.append({"claim": c["id"] + ("$^{c}$" if c["basis"] == "calibrated" else ""), **cells})
-    columns = (Column("claim", "claim", width="2.9cm"), Column("paper", "P", numeric=False), Column("pade", "Pd", numeric=False),
-               Column("exact", "E", numeric=False))
-    return Table(pd.DataFrame(rows), columns, size="scriptsize", blocks=3)
+    for r in statements.to_dict("records"):
+        rows.append({"statement": statement_link(r), "paper": VERDICT_SYMBOL[r["verdict"]],
+                     "pade": VERDICT_SYMBOL.get(r["verdict_pade"] or "", "·"), "exact": VERDICT_SYMBOL.get(r["verdict_exact"] or "", "·"),
+                     "class": CLASS_SHORT[r["class"]]})
+    columns = (Column("statement", "statement", width="11.2cm"), Column("paper", "P", numeric=False), Column("pade", "Pd", numeric=False),
+               Column("exact", "E", numeric=False), Column("class", "class", width="1.9cm"))
+    return Table(pd.DataFrame(rows), columns, size="scriptsize")
+
+
+def failing_table(statements: pd.DataFrame, label_text) -> Table:
+    """Every counted statement that is not reproduced (paper mode), with the number that decides it and, for an
+    ambiguous one, the reading that reproduces it."""
+    t = statements[statements["class"].isin(["ambiguous", "contradicts the paper's model", "not diagnosed"])]
+    rows = [{"statement": statement_link(r), "v": VERDICT_SYMBOL[r["verdict"]], "class": CLASS_SHORT[r["class"]],
+             "evidence": r["evidence"] + (f". Reproduced under {label_text(r['explained_by'])}" if r["explained_by"] else "")}
+            for r in t.to_dict("records")]
+    return Table(pd.DataFrame(rows, columns=["statement", "v", "class", "evidence"]),
+                 (Column("statement", "statement", width="5.0cm"), Column("v", "P", numeric=False), Column("class", "class", width="1.6cm"),
+                  Column("evidence", "what decides it", width="8.6cm")), size="scriptsize")
+
+
+def moved_text(rows: Sequence[Mapping[str, Any]]) -> str:
+    """Statements whose verdict a rules revision moved, as ``name (before to after); ...``, or ``none``."""
+    return "; ".join(f"{statement_link(r)} ({r['verdict_previous']} to {r['verdict']})" for r in rows) or "none"
+
+
+def first_sentence(text: str) -> str:
+    """A rules revision's change as the body states it: up to its first full stop or colon."""
+    return re.split(r"[.:](?:\s|$)", text, maxsplit=1)[0]
 
 
 def value_text(row) -> str:
@@ -108,12 +147,12 @@ def ledger_table(claims: Sequence[dict]) -> Table:
         if c["single"] is not None:
             cells["m_exact"] = mode_cell(c["single"]) + " (no road mode)"
         basis = " *Calibrated*: not counted." if c["basis"] == "calibrated" else ""
-        rows.append({"claim": f"**{c['id']}** ({c['where']}; rule: {c['rule'].replace('_', ' ')}). {c['claim']}.{basis}",
-                     "paper_value": c["paper"], **cells})
+        rows.append({"claim": f"**{c['name']}** (`{c['id']}`; {c['where']}; rule: {c['rule'].replace('_', ' ')}). {c['claim']}.{basis}",
+                     "paper_value": c["paper"], "anchor": claim_anchor(c["id"]), **cells})
     columns = (Column("claim", "claim", width="5.1cm"), Column("paper_value", "paper", width="1.6cm"),
                Column("m_paper", "paper mode", width="3.0cm"), Column("m_pade", "one Padé road", width="3.0cm"),
                Column("m_exact", "exact-delay road", width="3.0cm"))
-    return Table(pd.DataFrame(rows), columns, size="scriptsize", anchor="ledger")
+    return Table(pd.DataFrame(rows), columns, size="scriptsize", anchor="ledger", row_anchor="anchor")
 
 
 # --------------------------------------------------------------------------- tables of the body
@@ -175,38 +214,35 @@ def bump_table(peaks: pd.DataFrame, label) -> Table:
 
 CLASS_WORDS = {"reproduced": "reproduced", "explained by a reading": "a reading", "unexplained": "unexplained",
                "not diagnosed": "not diagnosed"}
+FLIPS_SEPARATOR = " | "  # halfcar.evidence.diagnosis.FLIPS_SEPARATOR, between variants
+
+
+def words(value: Any) -> str:
+    """A text cell as read back from a CSV file: a missing one is empty."""
+    return value if isinstance(value, str) else ""
+
+
+def variants_text(value: Any, label_text) -> str:
+    """A list of variants (separated by |) in words, or a dash."""
+    names = [n for n in words(value).split(FLIPS_SEPARATOR) if n]
+    return "; or ".join(label_text(n) for n in names) if names else "–"
 
 
 def diagnosis_table(diagnosis: pd.DataFrame, label_text) -> Table:
-    """Appendix: every validated row that is not reproduced, its class and the best reading tried."""
+    """Appendix: every validated row that is not reproduced, its class, the eligible variants that reproduce it and
+    the best of them with its net effect on the ledger, and the calibrations whose other values change its verdict."""
     t = diagnosis[diagnosis["class"] != "reproduced"].copy()
     t["v"] = t.verdict.map(VERDICT_SYMBOL)
     t["what"] = t["class"].map(CLASS_WORDS)
-    best = t.explained_by.fillna("")
-    t["reading"] = [label_text(e) if e else "–" for e in best]
-    t["under"] = [VERDICT_SYMBOL.get(v, "–") for v in t.verdict_under_best.fillna("")]
+    t["reading"] = [label_text(e) if words(e) else "–" for e in t.explained_by]
+    t["passes"] = [variants_text(p, label_text) for p in t.get("passes_under", pd.Series("", index=t.index))]
     t["net"] = [f"{int(n):+d}" if c == "explained by a reading" else "–" for n, c in zip(t.best_net_rows.fillna(0), t["class"])]
     t["calibration"] = t.depends_on.fillna("").replace("", "–")
-    columns = (Column("id", "row", width="3.4cm"), Column("v", "now", numeric=False), Column("what", "explained by", width="1.6cm"),
-               Column("reading", "the best reading tried", width="6.4cm"), Column("under", "then", numeric=False),
-               Column("net", "net rows", numeric=True), Column("readings_tried", "tried", ".0f"),
-               Column("calibration", "moved by", width="1.1cm"))
+    columns = (Column("id", "row", width="3.0cm"), Column("v", "now", numeric=False), Column("what", "explained by", width="1.4cm"),
+               Column("reading", "the explaining reading", width="3.2cm"), Column("net", "net rows", numeric=True),
+               Column("passes", "every reading that passes it", width="4.2cm"), Column("readings_tried", "tried", ".0f"),
+               Column("calibration", "moved by", width="1.0cm"))
     return Table(t, columns, size="scriptsize")
-
-
-def explained_claims(diagnosis: pd.DataFrame, label_text) -> list[dict]:
-    """The claims some of whose rows a reading explains, each with its rows' best readings (modes with the same
-    reading together) and their net effect on the ledger."""
-    t = diagnosis[diagnosis["class"] == "explained by a reading"]
-    out = []
-    for cid, sub in t.groupby(t.id.str.split("@").str[0], sort=False):
-        parts = []
-        for reading, rows in sub.groupby("explained_by", sort=False):
-            modes = [i.split("@")[1] for i in rows.id if "@" in i]
-            net = int(rows.best_net_rows.iloc[0])
-            parts.append(f"{label_text(reading)} (net {net:+d} rows{'; ' + ', '.join(MODE_WORDS[m] for m in modes) if modes else ''})")
-        out.append({"id": cid, "readings": "; or ".join(parts)})
-    return out
 
 
 def joint_table(joint: pd.DataFrame) -> Table:
@@ -271,14 +307,19 @@ def actuator_summary(cost: pd.DataFrame, sa: str, fa: str, label) -> dict:
             "f_sa": sig(by.force_rms_N.max()[sa], 3), "f_fa": sig(by.force_rms_N.max()[fa], 3)}
 
 
-def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame, settings: Mapping[str, Any] | None) -> dict | None:
+def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame, settings: Mapping[str, Any] | None,
+                  statements: pd.DataFrame | None = None) -> dict | None:
     """The robustness study beside the paper car's verdicts: which of the paper car's reproduced conclusions (rows
-    judged by a rule other than ``printed_value``) hold for most cars, and which do not."""
+    judged by a rule other than ``printed_value``) hold for most cars, and which do not (named by their
+    statements' names, with the road)."""
     if study is None:
         return None
     table = study.merge(ledger[["id", "verdict"]].rename(columns={"verdict": "paper_car"}), on="id", how="left")
     conclusions = table[(table.rule != "printed_value") & (table.paper_car == "reproduced")]
     fragile = conclusions[conclusions.fraction < FRAGILE_FRACTION]
+    names = dict(zip(statements.id, statements.name)) if statements is not None else {}
+    shown = [f"{names.get(i.split('@')[0], i.split('@')[0])}" + (f", {MODE_WORDS[i.split('@')[1]]}" if "@" in i else "")
+             for i in fragile.id]
     t = table[table.rule != "printed_value"].copy()
     t["share"] = [pct(100 * f, 1, False) for f in t.fraction]
     has_ci = "ci_low" in t
@@ -287,7 +328,7 @@ def study_summary(study: pd.DataFrame | None, ledger: pd.DataFrame, settings: Ma
                Column("holds", "holds", ".0f"), Column("share", "share", numeric=True), Column("interval", "Wilson 95 %", numeric=True))
     return {"cars": int(table.n.max()), "description": (settings or {}).get("description", ""), "conclusions": len(conclusions),
             "robust": int((conclusions.fraction >= ROBUST_FRACTION).sum()), "robust_pct": f"{100 * ROBUST_FRACTION:.0f} %",
-            "fragile": ", ".join(fragile.id), "fragile_n": len(fragile), "fragile_pct": f"{100 * FRAGILE_FRACTION:.0f} %",
+            "fragile": "; ".join(shown), "fragile_n": len(fragile), "fragile_pct": f"{100 * FRAGILE_FRACTION:.0f} %",
             "values_median": sig(table[table.rule == "printed_value"].fraction.median(), 2),
             "table": Table(t, columns, size="scriptsize")}
 
@@ -308,6 +349,70 @@ def figure_blocks(figures: Sequence[Mapping[str, Any]]) -> dict[str, Figure]:
     return {f["id"]: Figure(f["path"], f["path"][:-4] + ".pdf", f["caption"], anchor=f"fig-{f['id']}") for f in figures}
 
 
+def explained_rows(diagnosis: pd.DataFrame, label_text) -> list[dict]:
+    """The rows a reading explains, with the reading and its net effect on the ledger (rows)."""
+    t = diagnosis[diagnosis["class"] == "explained by a reading"]
+    return [{"id": r.id, "reading": label_text(r.explained_by), "net": f"{int(r.best_net_rows):+d}"} for r in t.itertuples()]
+
+
+def statement_row_ids(statements: pd.DataFrame, ledger: pd.DataFrame) -> dict[str, str]:
+    """Each statement's verdict row in the ledger: its paper-mode row, or its only row."""
+    ids = set(ledger.id)
+    return {sid: f"{sid}@paper" if f"{sid}@paper" in ids else sid for sid in statements.id}
+
+
+def search_summary(statements: pd.DataFrame, ledger: pd.DataFrame, diagnosis: pd.DataFrame | None,
+                   effects: pd.DataFrame | None, label_text) -> dict | None:
+    """What the reading search says of the statements (paper mode): the eligible variants tried, how many
+    reproduced statements some of them turn (the base rate), how many failing ones some of them reproduce,
+    and how many of those a variant explains (it reproduces them with a net effect on the ledger of at least
+    zero); and the best joint reading."""
+    if diagnosis is None or effects is None or "statements_reproduced" not in effects:
+        return None  # no reading search, or a snapshot older than its statement counts
+    main = statement_row_ids(statements, ledger)
+    d = diagnosis.set_index("id")
+    counted = statements[statements.basis != CALIBRATED_CLASS]
+    reproduced = counted[counted["class"] == "reproduced"]
+    failing = counted[counted["class"] != "reproduced"]
+    passes = [sid for sid in failing.id if main[sid] in d.index and words(d.loc[main[sid]].get("passes_under", ""))]
+    eligible = effects[effects.eligible.astype(str).str.lower() == "true"] if "eligible" in effects else effects.iloc[:0]
+    profiled = effects[(effects["size"] > 0) & ~effects.variant.isin(eligible.variant)]
+    pool = pd.concat([effects[effects.variant == "base"], eligible])
+    best = pool.sort_values(["statements_reproduced", "reproduced", "size", "net"], ascending=[False, False, True, False],
+                            kind="stable").iloc[0]
+    base = effects[effects.variant == "base"].iloc[0]
+    return {"eligible": len(eligible), "profiled": len(profiled),
+            "readings": sum(1 for n in eligible.variant if "; " not in n), "pairs": sum(1 for n in eligible.variant if "; " in n),
+            "reproduced": len(reproduced), "fragile": int((reproduced.fragile_under != "").sum()),
+            "fragile_pct": pct(100 * (reproduced.fragile_under != "").mean(), 0, False) if len(reproduced) else "–",
+            "failing": len(failing), "passes": len(passes),
+            "passes_pct": pct(100 * len(passes) / len(failing), 0, False) if len(failing) else "–",
+            "explained": int((counted["class"] == "ambiguous").sum()),
+            "best": "the readings in use" if best.variant == "base" else label_text(best.variant),
+            "best_is_base": best.variant == "base",
+            "best_counts": {"reproduced": int(best.statements_reproduced), "partly": int(best.statements_partly),
+                            "not": int(best.statements_not_reproduced), "net": f"{int(best.net):+d}"},
+            "base_counts": {"reproduced": int(base.statements_reproduced), "partly": int(base.statements_partly),
+                            "not": int(base.statements_not_reproduced)},
+            "fragile_list": [f"{statement_link(r)} (under {variants_text(r['fragile_under'], label_text)})"
+                             for r in reproduced[reproduced.fragile_under != ""].to_dict("records")]}
+
+
+def road_finding(rms: pd.DataFrame, systems: Mapping[str, Any], label) -> dict:
+    """The largest drop from paper mode to the exact-delay road (:func:`largest_mode_shift`), beside the same
+    plant and look-ahead without wheelbase preview in paper mode: how much of the paper-mode gain is the Padé
+    model's."""
+    shift = largest_mode_shift(rms, label)
+    shifted = systems[shift["sid"]]
+    alone = find(systems, plant=shifted.plant, look_ahead=shifted.look_ahead, wheelbase="none")
+    paper = rms[rms["mode"] == "paper"].set_index("system")
+    out = {**shift, "paper": pct(shift["paper"]), "exact": pct(shift["exact"]), "alone": None}
+    if alone is not None and alone.id != shift["sid"]:
+        value = paper.loc[alone.id, f"{shift['criterion']}_impr_pct"]
+        out["alone"] = {"system": label(alone.id), "value": pct(value), "added": f"{shift['paper'] - value:+.1f}\u00a0percentage points"}
+    return out
+
+
 # --------------------------------------------------------------------------- the paper replication's report
 
 
@@ -325,20 +430,21 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
     t = tables
     ledger = t["claims"]
     claims = ledger_claims(ledger, document)
+    st_table = t["statements"]
+    st = evidence["statements"]
     t4, t5 = t["table4_compare"], t["table5_compare"]
     hpa = t5[t5.criterion == "HPA"].iloc[0]
     others = t5[t5.criterion != "HPA"]
     rms = t["rms"]
-    shift = largest_mode_shift(rms, label)
+    road = road_finding(rms, systems, label)
     fig5_systems = list(dict.fromkeys(s for c in document["claims"] if c["id"].startswith("F5-") for k in ("better", "than")
                                       for s in c.get(k, [])))
     ep = t["exact_preview"]
-    shifted = systems[shift["sid"]]
+    shifted = systems[road["sid"]]
     twin = find(systems, plant=shifted.plant, look_ahead=shifted.look_ahead, wheelbase="exact")
     twin = twin.id if twin else None  # the same design with the exact delay instead of the Padé model
     crx = ep[(ep["mode"] == "exact") & (ep.system == twin)] if twin else ep.iloc[:0]
     best_crx = crx.loc[crx.preview_s.idxmax()] if len(crx) else None
-    diag = evidence.get("diagnosis")
     joint = t.get("rho_r_joint")
     joint_both = None
     if joint is not None:
@@ -351,40 +457,45 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
     integ = t["bump_integrator"]
     snapshots = extras.get("snapshots", {})
     readings_snapshot = snapshots.get("study_readings")
-    study = study_summary(extras.get("study"), ledger, extras.get("study_settings"))
+    study = study_summary(extras.get("study"), ledger, extras.get("study_settings"), st_table)
     from .fronts import fair_summary  # (it formats with this module's helpers)
 
     sa_ic, fa_ic = (find(systems, plant=plant, wheelbase="none", look_ahead=False).id for plant in ("slow_active", "fully_active"))
+    history = evidence["history"]
     return {
         "run": record["run"], "speed": f"{settings['speed']:g}", "preview_time": f"{settings['preview_time']:g}",
         "band": f"{settings['band_hz'][0]:g}-{settings['band_hz'][1]:g} Hz", "n_freq": str(settings["n_freq"]),
         "bump_speed": f"{settings['bump_speed']:g}", "bump_preview": f"{settings['bump_preview_time']:g}",
         "bump_duration": f"{settings['bump_duration']:g}",
-        "counts": evidence["validated"], "counts_earlier": evidence["validated_earlier"], "n_validated": evidence["n_validated"],
+        "st": st, "counts": evidence["validated"], "n_validated": evidence["n_validated"],
         "calibrated": evidence["calibrated"], "n_calibrated": evidence["n_calibrated"], "calibrations": evidence["calibrations"],
-        "diagnosis": diag, "history": evidence["history"], "partly": evidence["partly"], "tie": sig(evidence["tie_pct"], 2),
-        "matrix": verdict_matrix(claims), "ledger": ledger_table(claims), "rules": rules_table(rules),
+        "history": history, "revision": {**history[-1], "short": first_sentence(history[-1]["change"])},
+        "previous_revision": history[-2] if len(history) > 1 else None,
+        "partly": evidence["partly"], "tie": sig(evidence["tie_pct"], 2),
+        "matrix": statement_matrix(st_table), "failing": failing_table(st_table, label_text),
+        "moved_up": moved_text(st["moved_up"]), "moved_down": moved_text(st["moved_down"]),
+        "ledger": ledger_table(claims), "rules": rules_table(rules),
         "table4": table4(t4), "table5": table5(t5),
         "modal_ok": int((t4[["wn_err_pct", "zeta_err_pct"]].abs() <= evidence["printed_tolerance_pct"]).all(axis=1).sum()),
         "modes_n": len(t4), "printed_tol": pct(evidence["printed_tolerance_pct"], 0, False),
         "t5_others": pct(others.err_pct.abs().max(), 2, False), "t5_hpa": sig(hpa.ours, 4), "t5_hpa_paper": sig(hpa.paper, 4),
-        "t5_hpa_err": pct(hpa.err_pct, 1), "hpa_tried": len(t["hpa_readings"]),
-        "shift": {**shift, "paper": pct(shift["paper"]), "exact": pct(shift["exact"])},
-        "crx": None if best_crx is None else {"system": label(best_crx.system), "criterion": shift["criterion"],
-                                              "value": pct(best_crx[f"{shift['criterion']}_impr_pct"]), "HPA": pct(best_crx.HPA_impr_pct)},
+        "t5_hpa_err": pct(hpa.err_pct, 1), "hpa_tried": evidence["hpa_tried"],
+        "shift": road,
+        "crx": None if best_crx is None else {"system": label(best_crx.system), "criterion": road["criterion"],
+                                              "value": pct(best_crx[f"{road['criterion']}_impr_pct"]), "HPA": pct(best_crx.HPA_impr_pct)},
         "improvements": improvements(rms, fig5_systems, label, ("paper", "exact")),
         "rms_tables": [rms_table(rms, m, label) for m in MODES],
         "bump": bump_table(t["bump_peaks"], label),
+        "search": search_summary(st_table, ledger, t.get("diagnosis"), t.get("diagnosis_readings"), label_text),
         "diagnosis_table": diagnosis_table(t["diagnosis"], label_text) if "diagnosis" in t else None,
-        "explained": explained_claims(t["diagnosis"], label_text) if "diagnosis" in t else [],
         "readings_snapshot": readings_snapshot["text"] if readings_snapshot else "",
         "joint": joint_table(joint) if joint is not None else None, "joint_both": joint_both,
         "rho_in_use": f"{extras['rho_in_use']:g}" if extras.get("rho_in_use") is not None else "",
-        "unexplained": [{**u, "modes": ", ".join(MODE_WORDS[m] for m in u["modes"].split())} for u in (diag or {}).get("unexplained", [])],
         "exact_preview": exact_preview_table(ep, label),
         "pade": pade_summary(t["pade_order"], label),
         "mc": mc, "actuators": actuator_summary(t["actuator_cost"], sa_ic, fa_ic, label),
         "study": study, "study_snapshot": snapshots.get("study_table1_pm10", {}).get("text", ""),
+        "snapshots": [{"name": name, "text": s_.get("with_commit", s_["text"])} for name, s_ in snapshots.items()],
         "fair": fair_summary(t, label, snapshots.get("study_fronts")),
         "checks": {"residual": sig(checks.riccati_residual.max(), 2), "max_real": sig(checks.max_real_closed_loop.max(), 3),
                    "cross": sig(t["cross_check"].wide_vs_covariance_rel.abs().max(), 2), "rk4": sig(integ.max_abs_diff_rel.max(), 2),

@@ -47,16 +47,19 @@ def study_context(name: str, study: Mapping[str, Any], robustness: pd.DataFrame,
 
 
 def diagnosis_context(name: str, results: Mapping[str, Any], record: Mapping[str, Any], label_text) -> dict:
-    """The reading search: the classes of the failing rows, the best joint reading, whether one rho_R meets both groups."""
-    from .report import diagnosis_table, explained_claims, joint_table
+    """The reading search: what was tried, the base rate, the explained rows, the best joint reading, whether one
+    rho_R meets both groups."""
+    from .report import diagnosis_table, explained_rows, joint_table
 
     s = results["summary"]
     j = s["joint"]
-    return {"name": name, "variants": s["variants"], "alternatives": s["alternatives"], "failed": s["failed"],
-            "validated": s["validated"], "reproduced": s["reproduced"], "explained": s["explained"], "unexplained": s["unexplained"],
+    return {"name": name, "variants": s["variants"], "alternatives": s["alternatives"], "failed": s["failed"], "eligible": s["eligible"],
+            "validated": s["validated"], "reproduced": s["reproduced"], "fragile": s["fragile"], "failing": s["failing"],
+            "passing": s["passing_under_some"], "explained": s["explained"], "unexplained": s["unexplained"],
             "excluded": s["excluded"], "joint_variant": "the readings in use" if j["variant"] == "base" else label_text(j["variant"]),
-            "joint_reproduced": j["reproduced"], "base_reproduced": j["base_reproduced"],
-            "rows": diagnosis_table(results["diagnosis"], label_text), "explained_claims": explained_claims(results["diagnosis"], label_text),
+            "joint_statements": j["statements_reproduced"], "base_statements": j["base_statements_reproduced"],
+            "joint_reproduced": j["reproduced"], "base_reproduced": j["base_reproduced"], "joint_net": f"{j['net']:+d}",
+            "rows": diagnosis_table(results["diagnosis"], label_text), "explained_rows": explained_rows(results["diagnosis"], label_text),
             "joint": joint_table(results["joint"]), "rho_in_use": sig(s["rho_in_use"], 3),
             "profile": Figure("rho_r_profile.png", "rho_r_profile.pdf", "The verdict of every slow-active claim at each candidate of the "
                               "slow-active $\\rho_R$ (m$^{-2}$), one column of panels per evaluation road; the value in use is outlined."),
