@@ -149,8 +149,10 @@ def test_the_shipped_weights_studies_hold_table_6_and_enough_designs():
     for sid, sub in members[members.system != "passive"].groupby("system"):
         table6 = weights[systems[sid].plant]
         assert ((sub[list(table6)[:5]] == pd.Series({k: table6[k] for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")})).all(axis=1)).sum() == 1
-        assert (sub.rho4 == table6["rho4"]).all()
-        assert (sub.rho1 == 0).all() if systems[sid].plant == "fully_active" else sub.rho1.nunique() > 1
+        assert (sub.rho4 == table6["rho4"]).all() and (sub.rhoR == table6["rhoR"]).all()  # one rule for both families
+        assert sub.rho1.nunique() >= 10 and sub.rho2.nunique() >= 10 and sub.rho3.nunique() >= 10
+        if systems[sid].plant == "fully_active":  # its ride weight swept too, from Table 6's 0
+            assert sub.rho1.min() == 0 and sub.rho1.max() >= 1e4
     passive = members[members.system == "passive"]
     assert ((passive.spring_scale == 1.0) & (passive.damper_scale == 1.0)).sum() == 1
 
@@ -177,7 +179,8 @@ def test_the_smoke_study_runs_quickly_and_writes_its_outputs(smoke_study):
     pareto = pd.read_csv(out / "pareto_v20.csv")
     assert list(pareto.columns) == PARETO_COLUMNS
     sizes = pareto.groupby("system").size()
-    assert (sizes[[s for s in sizes.index if s.startswith("sa_")]] == 8).all() and (sizes[[s for s in sizes.index if s.startswith("fa_")]] == 4).all()
+    assert (sizes[[s for s in sizes.index if s.startswith("sa_")]] == 4).all() and (sizes[[s for s in sizes.index if s.startswith("fa_")]] == 6).all()
+    assert set(pareto[pareto.system == "fa_ic"].rho1) == {0.0, 100.0, 1000.0}
     passive = pareto[pareto.system == "passive"]
     assert len(passive) == 4 and (passive[POWER] == 0).all() and passive[["rho1", "rhoR"]].isna().all().all()
     assert (pareto[pareto.system != "passive"][POWER] > 0).all()
@@ -221,15 +224,74 @@ def test_the_answers_against_brute_force(smoke_study):
     systems = load_systems()
     table = answers(pareto, points, THRESHOLDS, systems)
     assert len(table) == len(questions(systems, list(dict.fromkeys(pareto.system)))) > 20
-    assert set(table.question) == {"fa_buys_ride", "preview_buys", "comparable", "rear_station"}
+    assert set(table.question) == {"fa_buys_ride", "preview_buys", "comparable", "rear_station", "power"}
     pts = points.set_index("system")
     for r in table.itertuples(index=False):
-        limit = pts.loc["passive", r.bound]
+        power = r.question == "power"  # road holding at most the reference design's, packaging at most the passive car's
+        limit = pts.loc[r.reference if power else "passive", r.bound]
         x = pts.loc[r.reference, r.axis]
-        a = brute_force_best(pareto[pareto.system == r.candidate], r.criterion, r.axis, r.bound, limit, x)
-        b = brute_force_best(pareto[pareto.system == r.reference], r.criterion, r.axis, r.bound, limit, x)
+        rows = pareto[pareto.RSD <= pts.loc["passive", "RSD"]] if power else pareto
+        a = brute_force_best(rows[rows.system == r.candidate], r.criterion, r.axis, r.bound, limit, x)
+        b = brute_force_best(rows[rows.system == r.reference], r.criterion, r.axis, r.bound, limit, x)
         expected = 100 * (1 - a / b)
         assert (np.isnan(r.gain_at_point_pct) and np.isnan(expected)) or r.gain_at_point_pct == pytest.approx(expected), r
         assert r.gain_points_pct == pytest.approx(100 * (1 - pts.loc[r.candidate, r.criterion] / pts.loc[r.reference, r.criterion]))
         if np.isfinite(r.gain_min_pct):
             assert r.gain_min_pct <= r.gain_median_pct <= r.gain_max_pct and 0 <= r.holds_share <= 1
+
+
+def test_scaling_every_weight_by_one_factor_changes_no_controller(case):
+    """Why the weights study holds rhoR at Table 6: J scaled by c has the same minimiser, so K1 (and K2 r, with P
+    scaled by c and K2 by 1/c) stay the same, and so does every RMS; sweeping rho1-rho3 against a fixed rhoR sweeps
+    rhoR too."""
+    from halfcar.analysis.psd import spectra
+    from halfcar.model.road import EXACT
+
+    for sid in ("sa_ic_la", "fa_ic_crx"):
+        family = load_systems()[sid].plant
+        w = case.weights[family]
+        scaled = case.with_weight(family, **{k: 37.0 * getattr(w, k) for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")})
+        a, b = design(sid, case.at(20.0)), design(sid, scaled.at(20.0))
+        assert np.allclose(a.K1, b.K1, rtol=1e-7, atol=1e-9 * np.abs(a.K1).max()), sid
+        assert np.allclose(a.P * 37.0, b.P, rtol=1e-7, atol=1e-9 * np.abs(b.P).max()), sid
+        ra, rb = spectra(case.at(20.0), EXACT, a, 0.2).rms, spectra(scaled.at(20.0), EXACT, b, 0.2).rms
+        assert all(ra[m] == pytest.approx(rb[m], rel=1e-8) for m in ("FTD", "RTD", "FSD", "RSD", "HPA")), sid
+
+
+def test_half_step_neighbours_lie_between_the_grid_values():
+    from halfcar.analysis.fronts import neighbours
+
+    grids = {"rho1": [0.0, 1.0, 10.0, 100.0], "rho2": [1.0, 100.0]}
+    near = neighbours({"system": "fa_ic", "rho1": 0.0, "rho2": 1.0, "rho3": 5.0, "rho4": 1.0, "rhoR": 1.0}, grids)
+    assert sorted({m["rho1"] for m in near}) == pytest.approx([0.0, 1.0 / np.sqrt(10.0)])  # below 1: the step above it, halved
+    assert sorted({m["rho2"] for m in near}) == pytest.approx([1.0, 10.0])
+    assert len(near) == 3 and all(m["rho3"] == 5.0 for m in near)  # the design itself left out
+    inner = neighbours({"system": "fa_ic", "rho1": 10.0, "rho2": 100.0, "rho3": 5.0, "rho4": 1.0, "rhoR": 1.0}, grids)
+    assert sorted({m["rho1"] for m in inner}) == pytest.approx([np.sqrt(10.0), 10.0, np.sqrt(1000.0)])
+
+
+EXACT_MODEL = {"sa_ic": "fa_ic", "sa_ic_la": "fa_ic_la", "sa_ic_crx": "fa_ic_crx"}  # the pairs whose design model is exact
+
+
+@pytest.mark.workflow
+def test_where_its_model_is_exact_fully_active_rides_at_least_as_well(built_project):
+    """An ideal force actuator with full-state feedback can realise the slow-active closed loop, so where the design
+    model is exact on the evaluation road (IC, LA, Crx) the fully active front lies at or below the slow-active one: at
+    the slow-active point design's RTD (RSD at most the passive car's) its least HPA is at most the slow-active
+    front's, within the grid's measured resolution there (pareto_resolution: how much the half-step neighbours of
+    the deciding designs lower either front). Recomputed here from the pareto table by a loop."""
+    tables = built_project / "report/tables"
+    if not (tables / "pareto_v20.csv").is_file():
+        pytest.skip("no weights-study snapshot in this checkout (make fronts)")
+    pareto, points = pd.read_csv(tables / "pareto_v20.csv"), pd.read_csv(tables / "pareto_points_v20.csv").set_index("system")
+    finer = pd.read_csv(tables / "pareto_resolution_v20.csv").set_index("system")
+    bound = points.loc["passive", "RSD"]
+    for sa, fa in EXACT_MODEL.items():
+        at = points.loc[sa, "RTD"]
+        sa_front = brute_force_best(pareto[pareto.system == sa], "HPA", "RTD", "RSD", bound, at)
+        fa_front = brute_force_best(pareto[pareto.system == fa], "HPA", "RTD", "RSD", bound, at)
+        assert finer.loc[sa, "grid"] == pytest.approx(sa_front) and finer.loc[fa, "grid"] == pytest.approx(fa_front)
+        resolution = max(finer.loc[sa, "resolution_pct"], finer.loc[fa, "resolution_pct"], 0.0) / 100.0
+        assert fa_front <= sa_front * (1.0 + resolution), (sa, fa_front, sa_front, resolution)
+        # and with the rear weighted apart (which the shared weights include), fully active reaches below slow-active
+        assert finer.loc[fa, "apart"] <= min(finer.loc[sa, "apart"], finer.loc[sa, "search"]), (sa, finer.loc[[sa, fa]])

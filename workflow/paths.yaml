@@ -74,6 +74,7 @@ iso2631_wk: "{tables}/iso2631_wk.csv"
 pareto: "{tables}/pareto_v{v}.csv"
 pareto_points: "{tables}/pareto_points_v{v}.csv"
 pareto_convergence: "{tables}/pareto_convergence_v{v}.csv"
+pareto_resolution: "{tables}/pareto_resolution_v{v}.csv"
 fair_comparison: "{tables}/fair_comparison_v{v}.csv"
 # rules figure_<id>: one PNG and one PDF per row of workflow/figures.yaml
 figure_png: "{figures}/{name}.png"

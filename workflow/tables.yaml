@@ -125,25 +125,44 @@ tables:
   fair_comparison_v{v}.csv:
     description: "the fair comparison's answers: for each question a candidate system's front against a reference's, the candidate's gain along their common range, at the reference's point design and between the Table 6 point designs, and where the wording rule's test holds"
     columns:
-      question: {type: string, unit: "-", description: "fa_buys_ride (fully active against slow-active, same preview), preview_buys (a preview against none, same plant), comparable (conclusion 1), rear_station (wheelbase preview and the rear wheel station)"}
+      question: {type: string, unit: "-", description: "fa_buys_ride (fully active against slow-active, same preview), preview_buys (a preview against none, same plant), comparable (conclusion 1), rear_station (wheelbase preview and the rear wheel station), power (fully active against slow-active: HPA at equal mean absolute actuator power, RTD at most the slow-active point design's, RSD at most the passive car's)"}
       candidate: {type: string, unit: "-", description: "system id of the candidate"}
       reference: {type: string, unit: "-", description: "system id of the reference"}
       criterion: {type: string, unit: "-", description: "the criterion compared (HPA, WK, RSD or RTD)"}
-      axis: {type: string, unit: "-", description: "the criterion held equal along the fronts"}
-      bound: {type: string, unit: "-", description: "the third criterion, bounded by the passive car's value"}
-      bound_value: {type: number, unit: m, description: "the passive car's value of the bound"}
+      axis: {type: string, unit: "-", description: "the criterion held equal along the fronts (power_abs_mean_W: the actuators' mean absolute power, W)"}
+      bound: {type: string, unit: "-", description: "the third criterion, bounded by the passive car's value (power: by the reference's point design's)"}
+      bound_value: {type: number, unit: m, description: "the bound's value"}
       test: {type: string, unit: "-", description: "the wording rule's test of the gain: better (beyond the tie), significant or comparable"}
       threshold_pct: {type: number, unit: "%", description: "the test's threshold, from `data/paper/wording_rules.yaml`"}
-      point_axis: {type: number, unit: "m (HPA: g)", description: "the reference's point design's value of the axis"}
+      point_axis: {type: number, unit: "per row: axis (m, HPA g, power W)", description: "the reference's point design's value of the axis"}
       gain_at_point_pct: {type: number, unit: "%", description: "the candidate front's gain over the reference front at point_axis, 100 (1 - candidate / reference)"}
       gain_points_pct: {type: number, unit: "%", description: "the candidate's Table 6 point design's gain over the reference's"}
       gain_min_pct: {type: number, unit: "%", description: "the least gain along the common range of the fronts"}
       gain_median_pct: {type: number, unit: "%", description: "the median gain along the common range (in log of the axis)"}
       gain_max_pct: {type: number, unit: "%", description: "the largest gain along the common range"}
-      range_lo: {type: number, unit: "m (HPA: g)", description: "start of the common range of the axis: where both fronts have begun"}
-      range_hi: {type: number, unit: "m (HPA: g)", description: "end of the common range: where the later front ends"}
+      range_lo: {type: number, unit: "per row: axis (m, HPA g, power W)", description: "start of the common range of the axis: where both fronts have begun"}
+      range_hi: {type: number, unit: "per row: axis (m, HPA g, power W)", description: "end of the common range: where the later front ends"}
       holds_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the test holds"}
       holds_at_weights: {type: boolean, unit: "-", description: "whether the test holds between the Table 6 point designs"}
+      at_most_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the candidate's front lies on or below the reference's (gain >= 0)"}
+  pareto_resolution_v{v}.csv:
+    description: "how far a finer search moves the fully active and slow-active fronts where the fair comparison reads them: the least HPA at the slow-active point design's RTD, RSD at most the passive car's"
+    columns:
+      pair: {type: string, unit: "-", description: "the slow-active system of the pair (the same preview)"}
+      role: {type: string, unit: "-", description: "candidate (fully active) or reference (slow-active)"}
+      axis: {type: string, unit: "-", description: "the criterion held at most at: RTD"}
+      at: {type: number, unit: m, description: "the slow-active point design's RTD"}
+      bound: {type: string, unit: "-", description: "the criterion bounded: RSD"}
+      bound_value: {type: number, unit: m, description: "the passive car's RSD"}
+      grid: {type: number, unit: g, description: "the front's HPA there on the study's grid"}
+      neighbours: {type: number, unit: g, description: "the same with every design half a grid step from the deciding one added"}
+      search: {type: number, unit: g, description: "the same by a Nelder-Mead search over the family's swept weights (the least of it and neighbours)"}
+      apart: {type: number, unit: g, description: "the same with the rear tyre and suspension weighted apart from the front ones (the least of both searches)"}
+      apart_FTD: {type: number, unit: m, description: "the front tyre deflection of that design"}
+      apart_FSD: {type: number, unit: m, description: "the front suspension deflection of that design"}
+      apart_weights: {type: string, unit: "-", description: "its weights (rho2_front ... rho3_rear: the tyres and suspensions apart)"}
+      resolution_pct: {type: number, unit: "%", description: "the grid's measured resolution there: how much the half-step neighbours lower the front, 100 (1 - neighbours / grid)"}
+      evaluations: {type: integer, unit: "-", description: "designs evaluated for the row"}
   iso2631_wk.csv:
     description: "ISO 2631-1:1997's frequency weighting Wk (vertical, seated; its Annex A: `data/standards/iso2631_wk.yaml`) at the nominal one-third-octave centres of its Table 3, 0.5-80 Hz"
     columns:

@@ -1,6 +1,6 @@
-# The test-sized weights study: two factors on two or three weights a family, four passive cars.
+# The test-sized weights study: two or three values of two weights a family, four passive cars.
 #   snakemake -c2 study_fronts_smoke        -> report/studies/fronts_smoke/
-description: "a test-sized weights study: 8 designs a slow-active system, 4 a fully active one, 4 passive cars"
+description: "a test-sized weights study: 4 designs a slow-active system, 6 a fully active one, 4 passive cars"
 population:
   kind: weights
   systems: [sa_ic, sa_ic_cr, sa_ic_la, sa_ic_crx, fa_ic, fa_ic_cr, fa_ic_la, fa_ic_crx]
@@ -8,10 +8,9 @@ population:
     slow_active:
       rho1: {decades: [0, 1], n: 2}
       rho2: {decades: [-1, 0], n: 2}
-      rhoR: {decades: [-1, 0], n: 2}
     fully_active:
+      rho1: {values: [0.0, 100.0, 1000.0]}
       rho2: {decades: [0, 1], n: 2}
-      rhoR: {decades: [-1, 0], n: 2}
   passive:
     spring_scale: {factors: [0.8, 1.0], n: 2}
     damper_scale: {factors: [1.0, 2.0], n: 2}

@@ -71,7 +71,7 @@ GIT = git_state(workflow.basedir)
 CONDA_ENV = "../envs/halfcar.yaml"
 # The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into
 # its tables (rule fair_comparison) and answers the fair comparison from them; without the snapshot there is none.
-FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "fair_comparison")
+FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "pareto_resolution", "fair_comparison")
                  } if PLAN.has_fronts else {}
 REPORT_TABLES.update(FRONTS_TABLES)
 

@@ -59,6 +59,7 @@ for _name in WEIGHT_STUDIES:
             points=f"{_folder}/points_v{V}.csv",
             designs=f"{_folder}/designs.csv",
             convergence=f"{_folder}/convergence.csv",
+            resolution=f"{_folder}/resolution.csv",
             png=f"{_folder}/fronts.png",
             pdf=f"{_folder}/fronts.pdf",
             md=f"{_folder}/report.md",
@@ -86,12 +87,14 @@ if FRONTS_TABLES:
             pareto=ancient(PLAN.snapshot_file("pareto")),
             points=ancient(PLAN.snapshot_file("pareto_points")),
             convergence=ancient(f"{FRONTS_SNAPSHOT}/convergence.csv"),
+            resolution=ancient(f"{FRONTS_SNAPSHOT}/resolution.csv"),
             provenance=ancient(f"{FRONTS_SNAPSHOT}/provenance.json"),
             wording_rules=DATA["wording_rules"],
         output:
             pareto=FRONTS_TABLES["pareto"],
             points=FRONTS_TABLES["pareto_points"],
             convergence=FRONTS_TABLES["pareto_convergence"],
+            resolution=FRONTS_TABLES["pareto_resolution"],
             answers=FRONTS_TABLES["fair_comparison"],
         log:
             f"{LOGS}/fair_comparison.log",

@@ -35,6 +35,9 @@ from ..model.systems import System, get
 
 FRONT_CRITERIA = ("HPA", "RTD", "RSD")  # what on_front compares: ride, road holding, packaging at the rear
 POWER = "power_abs_mean_W"
+# Beyond the family's shared weights: a member may weight each tyre and each suspension apart (the signal of
+# halfcar.control.synthesis.weighted_signals each key replaces).
+APART = {"rho2_front": "FTD", "rho2_rear": "RTD", "rho3_front": "FSD", "rho3_rear": "RSD"}
 
 
 def member_case(member: Mapping[str, Any], case: Case) -> Case:
@@ -58,7 +61,8 @@ def evaluate_member(member: Mapping[str, Any], case: Case, speed: float, preview
     point = member_case(member, case).at(speed)
     if not sys.controlled:
         return {**spectra(point, road).rms, POWER: 0.0}
-    d = design(sys, point)
+    apart = {signal: float(member[key]) for key, signal in APART.items() if key in member and np.isfinite(float(member[key]))}
+    d = design(sys, point, apart or None)
     tp = sys.look_ahead_time(preview_time)
     rms = spectra(point, road, d, tp).rms
     power = sum(r[POWER] for r in actuator_cost(point, d, tp, road))
@@ -251,7 +255,7 @@ TESTS: dict[str, Callable[[np.ndarray, float], np.ndarray]] = {
 }
 ANSWER_COLUMNS = ["question", "candidate", "reference", "criterion", "axis", "bound", "bound_value", "test", "threshold_pct",
                   "point_axis", "gain_at_point_pct", "gain_points_pct", "gain_min_pct", "gain_median_pct", "gain_max_pct",
-                  "range_lo", "range_hi", "holds_share", "holds_at_weights"]
+                  "range_lo", "range_hi", "holds_share", "holds_at_weights", "at_most_share"]
 
 
 def questions(systems: Mapping[str, System], present: Sequence[str]) -> list[dict]:
@@ -262,7 +266,10 @@ def questions(systems: Mapping[str, System], present: Sequence[str]) -> list[dic
     * ``fa_buys_ride``: fully active against slow-active with the same preview, ride (HPA, WK) at equal road holding;
     * ``preview_buys``: each preview against the same plant without preview, HPA at equal RTD, at equal RSD, and WK;
     * ``comparable``: conclusion 1, the slow-active ride within 'comparable' of the fully active one's;
-    * ``rear_station``: wheelbase preview (Padé and exact delay) against none, RSD and RTD at equal HPA ("significantly").
+    * ``rear_station``: wheelbase preview (Padé and exact delay) against none, RSD and RTD at equal HPA ("significantly");
+    * ``power``: what the ride costs in power, the paper's own case for slow-active: fully active against slow-active,
+      HPA at equal mean absolute actuator power, both at most the slow-active point design's RTD (``bound_at``:
+      the reference's point design) and the passive car's RSD.
     """
     rows = [systems[s] for s in present if s in systems and systems[s].controlled]
     by = {(s.plant, s.wheelbase, s.look_ahead): s.id for s in rows}
@@ -276,6 +283,8 @@ def questions(systems: Mapping[str, System], present: Sequence[str]) -> list[dic
                 out.append(dict(question="fa_buys_ride", candidate=fa, reference=sa, criterion=metric, axis="RTD", bound="RSD", test="better"))
             out.append(dict(question="comparable", candidate=sa, reference=fa, criterion="HPA", axis="RTD", bound="RSD", test="comparable"))
             out.append(dict(question="comparable", candidate=sa, reference=fa, criterion="HPA", axis="RSD", bound="RTD", test="comparable"))
+            out.append(dict(question="power", candidate=fa, reference=sa, criterion="HPA", axis=POWER, bound="RTD", test="better",
+                            bound_at="reference"))
     for plant in ("slow_active", "fully_active"):
         base = plain[plant]
         for kind in previews:
@@ -297,19 +306,23 @@ def answer(pareto: pd.DataFrame, points: pd.DataFrame, q: Mapping[str, str], thr
     fronts (extremes, median, the share of the range where the test holds), at the reference's point design's value
     of the axis, and between the two point designs (Table 6's weights)."""
     pts = points.set_index("system")
-    bound_value = float(pts.loc["passive", q["bound"]])
-    fronts = {k: front_2d(pareto[pareto.system == q[k]], q["criterion"], q["axis"], (q["bound"], bound_value))
+    at_reference = q.get("bound_at") == "reference"
+    bound_value = float(pts.loc[q["reference"] if at_reference else "passive", q["bound"]])
+    rows = pareto
+    if at_reference:  # the power front: road holding at most the reference design's, and packaging at most the passive car's
+        rows = pareto[pareto.RSD <= float(pts.loc["passive", "RSD"])]
+    fronts = {k: front_2d(rows[rows.system == q[k]], q["criterion"], q["axis"], (q["bound"], bound_value))
               for k in ("candidate", "reference")}
     c = compare(fronts["candidate"], fronts["reference"], q["criterion"], q["axis"])
     test = TESTS[q["test"]]
     at = float(pts.loc[q["reference"], q["axis"]])
     points_gain = 100.0 * (1.0 - pts.loc[q["candidate"], q["criterion"]] / pts.loc[q["reference"], q["criterion"]])
     lo, hi = c.extremes()
-    return {**q, "bound_value": bound_value, "threshold_pct": float(threshold), "point_axis": at,
-            "gain_at_point_pct": gain_at(fronts["candidate"], fronts["reference"], q["criterion"], q["axis"], at),
+    return {**{k: v for k, v in q.items() if k != "bound_at"}, "bound_value": bound_value, "threshold_pct": float(threshold),
+            "point_axis": at, "gain_at_point_pct": gain_at(fronts["candidate"], fronts["reference"], q["criterion"], q["axis"], at),
             "gain_points_pct": float(points_gain), "gain_min_pct": lo, "gain_median_pct": c.median(), "gain_max_pct": hi,
             "range_lo": c.lo, "range_hi": c.hi, "holds_share": c.share(lambda g: test(g, threshold)),
-            "holds_at_weights": bool(test(points_gain, threshold))}
+            "holds_at_weights": bool(test(points_gain, threshold)), "at_most_share": c.share(lambda g: np.asarray(g) >= 0.0)}
 
 
 def answers(pareto: pd.DataFrame, points: pd.DataFrame, thresholds: Mapping[str, float], systems: Mapping[str, System]) -> pd.DataFrame:
@@ -320,11 +333,145 @@ def answers(pareto: pd.DataFrame, points: pd.DataFrame, thresholds: Mapping[str,
 
 def on_grid_edge(table: pd.DataFrame, keys: Sequence[str] = WEIGHT_KEYS, by: str = "system") -> pd.Series:
     """Whether each controlled design has a weight at an end of its system's grid (a weight that varies there at
-    its least or largest value): where a front meets the grid's edge, a wider grid would move it."""
+    its least or largest value; a weight of 0 is no edge, nothing lies below it): where a front meets the grid's
+    edge, a wider grid would move it."""
     edge = pd.Series(False, index=table.index)
     for _, sub in table.groupby(by, sort=False):
         for k in keys:
             values = sub[k]
             if values.notna().all() and values.nunique() > 1:
-                edge.loc[sub.index] |= (values == values.min()) | (values == values.max())
+                edge.loc[sub.index] |= ((values == values.min()) & (values.min() > 0)) | (values == values.max())
     return edge
+
+
+# --------------------------------------------------------------------------- how far a finer search moves a front
+
+def front_at(table: pd.DataFrame, ride: str, axis: str, at: float, bounds: Mapping[str, float]) -> tuple[float, pd.Series | None]:
+    """The least ``ride`` of the designs of ``table`` whose ``axis`` is at most ``at`` and whose criteria of
+    ``bounds`` are at most their bounds: a front's value at one point, with the design that reaches it."""
+    rows = table[(table[axis] <= at) & np.logical_and.reduce([table[k] <= v for k, v in bounds.items()] or [True])]
+    if rows.empty:
+        return np.nan, None
+    best = rows.loc[rows[ride].idxmin()]
+    return float(best[ride]), best
+
+
+def neighbours(design: Mapping[str, Any], grids: Mapping[str, Sequence[float]]) -> list[dict]:
+    """The designs half a grid step from ``design`` in every swept weight (``grids``: each swept weight's grid
+    values, sorted): every combination of its value and the geometric midpoints to the grid values on either
+    side (a weight of 0 has the midpoint below the next value, the next value over the step after it)."""
+    from itertools import product
+
+    options = {}
+    for key, grid in grids.items():
+        grid = sorted(float(g) for g in grid)
+        v = float(design[key])
+        i = int(np.argmin(np.abs(np.asarray(grid) - v)))
+        near = [v]
+        for j in (i - 1, i + 1):
+            if 0 <= j < len(grid):
+                a, b = sorted((grid[j], v))
+                if a > 0:
+                    near.append(float(np.sqrt(a * b)))
+                elif len(grid) > 2:  # below the first positive value b: as far below as the grid steps above it
+                    near.append(float(b / np.sqrt(grid[2] / grid[1])))
+        options[key] = sorted(set(near))
+    base = {k: design[k] for k in ("system", *WEIGHT_KEYS)}
+    return [{**base, **dict(zip(options, values))} for values in product(*options.values()) if dict(zip(options, values)) != {k: float(design[k]) for k in options}]
+
+
+def refine_point(design: Mapping[str, Any], swept: Sequence[str], case: Case, speed: float, preview_time: float, ride: str,
+                 axis: str, at: float, bounds: Mapping[str, float], box: Mapping[str, tuple[float, float]], apart: bool = False,
+                 evaluations: int = 300) -> dict:
+    """A front's value at one point found by a search instead of a grid: the least ``ride`` with ``axis`` at most ``at``
+    and the criteria of ``bounds`` at most theirs, by Nelder-Mead over the logarithms of the ``swept`` weights within
+    ``box`` (each weight's range), from ``design`` (a weight of 0 starts at its box's low end); with ``apart``, the rear
+    tyre and suspension are weighted apart from the front ones (:data:`APART`). A design outside the bounds counts as
+    its ride times 1 + 100 times its relative excess. Returns the ride, the weights and the metrics found."""
+    from scipy.optimize import minimize
+
+    keys = list(swept) + ([k for k in APART] if apart else [])
+    shared = {"rho2_front": "rho2", "rho2_rear": "rho2", "rho3_front": "rho3", "rho3_rear": "rho3"}
+    lo_hi = [box[shared.get(k, k)] for k in keys]
+    start = np.array([np.log10(min(max(float(design[shared.get(k, k)]), lo), hi)) for k, (lo, hi) in zip(keys, lo_hi)])
+    limits = [(np.log10(lo), np.log10(hi)) for lo, hi in lo_hi]
+    seen: dict[tuple, dict] = {}
+
+    def metrics(x):
+        key = tuple(np.round(x, 12))
+        if key not in seen:
+            member = {**{k: design[k] for k in ("system", *WEIGHT_KEYS)}, **{k: float(10.0 ** v) for k, v in zip(keys, x)}}
+            try:
+                seen[key] = {**member, **evaluate_member(member, case, speed, preview_time)}
+            except (ComputationError, np.linalg.LinAlgError, ValueError):
+                seen[key] = {**member, ride: np.inf}
+        return seen[key]
+
+    def penalised(x):
+        m = metrics(x)
+        excess = sum(max(0.0, m.get(k, np.inf) / v - 1.0) for k, v in {axis: at, **bounds}.items()) if np.isfinite(m[ride]) else np.inf
+        return m[ride] * (1.0 + 100.0 * excess) if np.isfinite(excess) else 1e9
+
+    simplex = [start] + [np.clip(start + 0.5 * np.eye(len(start))[i], *np.array(limits).T) for i in range(len(start))]
+    result = minimize(penalised, start, method="Nelder-Mead", bounds=limits,
+                      options={"initial_simplex": np.array(simplex), "maxfev": evaluations, "xatol": 0.01, "fatol": 1e-9})
+    feasible = [m for m in seen.values() if np.isfinite(m[ride]) and m[axis] <= at and all(m[k] <= v for k, v in bounds.items())]
+    best = min(feasible, key=lambda m: m[ride]) if feasible else metrics(result.x)
+    return {**best, "evaluations": len(seen)}
+
+
+RESOLUTION_COLUMNS = ["pair", "system", "role", "axis", "at", "bound", "bound_value", "grid", "neighbours", "search", "apart",
+                      "apart_FTD", "apart_FSD", "apart_weights", "resolution_pct", "evaluations"]
+
+
+def resolution(pareto: pd.DataFrame, points: pd.DataFrame, systems: Mapping[str, System], case: Case, speed: float,
+               preview_time: float, evaluations: int = 0) -> pd.DataFrame:
+    """How far a finer search moves each fully active and slow-active front where the fair comparison reads it: the
+    least HPA at the slow-active point design's RTD, RSD at most the passive car's (:data:`RESOLUTION_COLUMNS`).
+
+    ``grid``: the front's value on the study's grid; ``neighbours``: with every design half a grid step from the
+    deciding one added (:func:`neighbours`), whose relative gain is ``resolution_pct``, the grid's measured
+    resolution there; ``search``: a Nelder-Mead search over the same weights (:func:`refine_point`); ``apart``: the
+    same search with the rear tyre and suspension weighted apart from the front ones, and that design's FTD and FSD
+    (m); each search evaluates at most ``evaluations`` designs (0: no search). Rows per pair of the same preview (``pair``: the slow-active system's id), candidate (fully active) and
+    reference (slow-active)."""
+    rows = []
+    pts = points.set_index("system")
+    bound_value = float(pts.loc["passive", "RSD"])
+    for q in questions(systems, list(dict.fromkeys(pareto.system))):
+        if q["question"] != "fa_buys_ride" or q["criterion"] != "HPA":
+            continue
+        at = float(pts.loc[q["reference"], "RTD"])
+        for role in ("candidate", "reference"):
+            sid = q[role]
+            table = pareto[pareto.system == sid]
+            grid_value, best = front_at(table, "HPA", "RTD", at, {"RSD": bound_value})
+            row = {"pair": q["reference"], "system": sid, "role": role, "axis": "RTD", "at": at, "bound": "RSD",
+                   "bound_value": bound_value, "grid": grid_value}
+            if best is None:
+                rows.append(row)
+                continue
+            swept = [k for k in WEIGHT_KEYS if table[k].nunique() > 1]
+            grids = {k: sorted(table[k].unique()) for k in swept}
+            extra = []
+            for member in neighbours(best, grids):
+                try:
+                    extra.append({**member, **evaluate_member(member, case, speed, preview_time)})
+                except (ComputationError, np.linalg.LinAlgError):
+                    continue
+            near, nearest = front_at(pd.concat([table, pd.DataFrame(extra)], ignore_index=True), "HPA", "RTD", at, {"RSD": bound_value})
+            row.update(neighbours=near, resolution_pct=100.0 * (1.0 - near / grid_value), evaluations=len(extra))
+            if evaluations:
+                box = {k: (min(v for v in grids[k] if v > 0), max(grids[k])) for k in swept}
+                start = nearest.to_dict()
+                found = refine_point(start, swept, case, speed, preview_time, "HPA", "RTD", at, {"RSD": bound_value}, box,
+                                     evaluations=evaluations)
+                split = refine_point(start, swept, case, speed, preview_time, "HPA", "RTD", at, {"RSD": bound_value}, box, apart=True,
+                                     evaluations=evaluations)
+                # weights apart include weights shared (equal front and rear): the better of the two searches
+                chosen = min((split, found, start), key=lambda m: m["HPA"])
+                row.update(search=min(found["HPA"], near), apart=chosen["HPA"], apart_FTD=chosen["FTD"], apart_FSD=chosen["FSD"],
+                           apart_weights="; ".join(f"{k} = {chosen[k]:.4g}" for k in (*swept, *APART) if k in chosen),
+                           evaluations=len(extra) + found["evaluations"] + split["evaluations"])
+            rows.append(row)
+    return pd.DataFrame(rows, columns=RESOLUTION_COLUMNS)

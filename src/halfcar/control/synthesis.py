@@ -9,7 +9,7 @@ equation with the cross term through scipy and checks the answer.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 import scipy.linalg as sla
@@ -40,11 +40,14 @@ def weighted_signals(weights: Weights, readings: Readings) -> list[tuple[str, fl
     ]
 
 
-def cost_matrices(model: StateSpace, weights: Weights, readings: Readings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``Q, R, N`` of eq 77 with ``J = E[x'Qx + u'Ru + 2x'Nu]``."""
+def cost_matrices(model: StateSpace, weights: Weights, readings: Readings,
+                  apart: Mapping[str, float] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``Q, R, N`` of eq 77 with ``J = E[x'Qx + u'Ru + 2x'Nu]``; ``apart``: weights of single signals (``{"RTD": ...}``)
+    in place of their family's shared one (beyond the paper: the front and rear weighted apart)."""
     n, m = model.n, len(model.inputs)
     Q, N, R = np.zeros((n, n)), np.zeros((n, m)), weights.rhoR * np.eye(m)
     for name, rho in weighted_signals(weights, readings):
+        rho = (apart or {}).get(name, rho)
         cx, cu, cw = model.output(name)
         if np.any(cw):
             raise SynthesisError(f"weighted signal {name} depends on the white noise directly")
@@ -166,15 +169,16 @@ class Design:
         return np.linalg.eigvals(self.Ac)
 
 
-def design(system: System | str, point: OperatingPoint) -> Design:
-    """Synthesise the controller of ``system`` at ``point`` (its case's vehicle, road, weights and readings, its speed)."""
+def design(system: System | str, point: OperatingPoint, apart: Mapping[str, float] | None = None) -> Design:
+    """Synthesise the controller of ``system`` at ``point`` (its case's vehicle, road, weights and readings, its speed);
+    ``apart``: single signals weighted apart from their pair (:func:`cost_matrices`)."""
     sys = get(system)
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
     readings = point.case.readings
     w = point.case.weights[sys.plant]
     model = design_model(sys, point)
-    Q, R, N = cost_matrices(model, w, readings)
+    Q, R, N = cost_matrices(model, w, readings, apart)
     context = f"{sys.id} at {point.speed:g} m/s"
     sol = lqr(model.A, model.B, Q, R, N, context=context)
     K2 = np.linalg.solve(R, model.B.T)

@@ -35,7 +35,7 @@ SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
 # Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
 # the weights study's fronts (make fronts).
 FRONTS_SNAPSHOT = str(snapshot_folder("fronts"))
-SNAPSHOT_KEYS = {"pareto": "pareto_v{v}.csv", "pareto_points": "points_v{v}.csv"}
+SNAPSHOT_KEYS = {"pareto": "pareto_v{v}.csv", "pareto_points": "points_v{v}.csv", "pareto_resolution": "resolution.csv"}
 
 
 @dataclass(frozen=True)

@@ -125,6 +125,11 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     case, fine = grids_of(params, files, study["n_freq"])  # the data files read and checked once
     points = point_designs(chosen, case, fine, params)
     grid = convergence(evaluated, points, case, fine, params)
+    from ..analysis.fronts import resolution
+
+    finer = resolution(pareto, points, load_systems(), case, params["speed"], params["preview_time"],
+                       study["population"].get("search_evaluations", 0))
+    write_csv(outputs.resolution, finer, allow_missing=True)
     write_csv(outputs.designs, designs.reindex(columns=[c for c in MEMBER_COLUMNS if c in designs]), allow_missing=True)
     write_csv(outputs.pareto, pareto, allow_missing=True)
     write_csv(outputs.points, points, allow_missing=True)
@@ -136,7 +141,7 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     save_figure(fig, [outputs.png, outputs.pdf])
     record = study_record(params.name, inputs, params, study)
     write_json(outputs.provenance, record)
-    doc = render(inputs.template, fronts_context(params.name, study, designs, pareto, points, grid, record, systems),
+    doc = render(inputs.template, fronts_context(params.name, study, designs, pareto, points, grid, record, systems, finer),
                  f"halfcar-preview study {params.name}")
     write_text(outputs.md, doc.markdown())
     log.info("%d designs, %d on a front, %d failed", len(pareto), int(pareto.on_front.sum()), int((designs.status != "ok").sum()))
@@ -165,5 +170,6 @@ def write_fair_comparison(inputs, outputs, log) -> None:
     write_csv(outputs.pareto, pareto, allow_missing=True)
     write_csv(outputs.points, points, allow_missing=True)
     write_csv(outputs.convergence, pd.read_csv(inputs.convergence), allow_missing=True)
+    write_csv(outputs.resolution, pd.read_csv(inputs.resolution), allow_missing=True)
     write_csv(outputs.answers, table, allow_missing=True)
     log.info("%d designs, %d questions", len(pareto), len(table))

@@ -27,7 +27,7 @@ from ..model.case import Case
 from ..model.params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
 from ..model.population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
 from ..model.readings import Readings
-from .weights_study import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
+from .weights_study import OPTIONAL_KEYS as WEIGHTS_OPTIONAL, POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
 from .settings import min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
@@ -69,7 +69,7 @@ def load_study(path: str | Path, config: Mapping[str, Any]) -> dict:
     kinds = (*KINDS, READINGS, WEIGHTS)
     _need(isinstance(pop, Mapping) and pop.get("kind") in kinds, source, "population.kind",
           pop.get("kind") if isinstance(pop, Mapping) else pop, f"must be one of {list(kinds)}")
-    check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]] - {"entries"})
+    check_keys(pop, source, "population", POPULATION_KEYS[pop["kind"]], POPULATION_KEYS[pop["kind"]] - {"entries", *WEIGHTS_OPTIONAL})
     if pop["kind"] == "monte_carlo":
         n = pop["n"]
         _need(isinstance(n, int) and not isinstance(n, bool) and n >= 1, source, "population.n", n, "must be a whole number >= 1 (cars)")

@@ -153,9 +153,23 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
     }
 
 
+def resolution_table(finer: pd.DataFrame, label) -> Table:
+    """How far a finer search moves each front where the fair comparison reads it (HPA in g at the slow-active point
+    design's RTD): on the grid, with the half-step neighbours, by a search, and with the rear weighted apart."""
+    t = finer.copy()
+    t["label"] = t.system.map(label)
+    t["at_mm"] = 1e3 * t["at"]
+    t["ftd_mm"], t["fsd_mm"] = 1e3 * t.apart_FTD, 1e3 * t.apart_FSD
+    return Table(t, (Column("label", "system", width="2.6cm"), Column("at_mm", "at RTD, mm", ".3g"), Column("grid", "grid, g", ".4g"),
+                     Column("neighbours", "half steps, g", ".4g"), Column("resolution_pct", "resolution, %", ".2g"),
+                     Column("search", "search, g", ".4g"), Column("apart", "rear apart, g", ".4g"),
+                     Column("ftd_mm", "its FTD, mm", ".3g"), Column("fsd_mm", "its FSD, mm", ".3g")), size="scriptsize")
+
+
 def fronts_context(name: str, study: Mapping[str, Any], designs: pd.DataFrame, pareto: pd.DataFrame, points: pd.DataFrame,
-                   grid: pd.DataFrame, record: Mapping[str, Any], systems: Mapping[str, Any]) -> dict:
-    """The weights study's own report: the population, the fronts, the point designs, the grid check."""
+                   grid: pd.DataFrame, record: Mapping[str, Any], systems: Mapping[str, Any], finer: pd.DataFrame | None = None) -> dict:
+    """The weights study's own report: the population, the fronts, the point designs, the grid check and how far a
+    finer search moves the fronts where the fair comparison reads them."""
     label = labeller(systems)
     failed = designs[designs.status != "ok"][["design", "reason"]]
     counts = designs.groupby("system", sort=False).agg(designs=("status", "size"), ok=("status", lambda s: int((s == "ok").sum())),
@@ -178,4 +192,5 @@ def fronts_context(name: str, study: Mapping[str, Any], designs: pd.DataFrame, p
             "failed": Table(failed, (Column("design", "design"), Column("reason", "why", width="12cm")), size="footnotesize")
             if len(failed) else None,
             "fronts_figure": Figure("fronts.png", "fronts.pdf", "The two-dimensional fronts of every system, the point designs marked."),
+            "resolution": resolution_table(finer, label) if finer is not None and len(finer) else None,
             "provenance": provenance_tables(record)}
