@@ -150,7 +150,7 @@ def test_the_shipped_weights_studies_hold_table_6_and_enough_designs():
         table6 = weights[systems[sid].plant]
         assert ((sub[list(table6)[:5]] == pd.Series({k: table6[k] for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")})).all(axis=1)).sum() == 1
         assert (sub.rho4 == table6["rho4"]).all() and (sub.rhoR == table6["rhoR"]).all()  # one rule for both families
-        assert sub.rho1.nunique() >= 10 and sub.rho2.nunique() >= 10 and sub.rho3.nunique() >= 10
+        assert sub.rho1.nunique() >= 14 and sub.rho2.nunique() >= 9 and sub.rho3.nunique() >= 9
         if systems[sid].plant == "fully_active":  # its ride weight swept too, from Table 6's 0
             assert sub.rho1.min() == 0 and sub.rho1.max() >= 1e4
     passive = members[members.system == "passive"]

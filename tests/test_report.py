@@ -109,9 +109,10 @@ def test_the_summary_s_numbers_are_the_tables(built_project):
     st = pd.read_csv(built_project / "report/tables/statements.csv", keep_default_na=False)
     counted = st[st["class"] != "calibrated"]
     n = {c.split()[0]: int((counted["class"] == c).sum()) for c in ("reproduced", "ambiguous", "contradicts the paper's model")}
-    assert (f"**{n['reproduced']} of the paper's {len(counted)} checkable statements are reproduced**, **{n['ambiguous']} are "
-            f"ambiguous**") in md
-    assert f"**{n['contradicts']} contradict the paper's own model**" in md
+    are = lambda k, verb: f"{verb if k == 1 else {'is': 'are', 'contradicts': 'contradict'}[verb]}"  # noqa: E731
+    assert (f"**{n['reproduced']} of the paper's {len(counted)} checkable statements are reproduced**, **{n['ambiguous']} "
+            f"{are(n['ambiguous'], 'is')} ambiguous**") in md.replace("\n", " ")
+    assert f"**{n['contradicts']} {are(n['contradicts'], 'contradicts')} the paper's own model**" in md.replace("\n", " ")
     assert f"{int((st['class'] == 'calibrated').sum())} more are calibrated" in md
     reproduced = counted[counted["class"] == "reproduced"]
     roads = reproduced[reproduced.verdict_exact != ""]

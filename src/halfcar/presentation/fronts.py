@@ -20,6 +20,7 @@ QUESTION_WORDS = {
     "preview_buys": "a preview against the same plant without",
     "comparable": "conclusion 1: slow-active comparable to fully active",
     "rear_station": "wheelbase preview and the rear wheel station",
+    "power": "what the ride costs in power, fully active against slow-active",
 }
 TEST_WORDS = {"better": "better by", "significant": "significant at", "comparable": "comparable within"}
 
@@ -68,6 +69,50 @@ def _shares(rows: pd.DataFrame) -> str:
     return " / ".join(share_text(x) for x in rows.holds_share) if len(rows) else "–"
 
 
+def least_power(pareto: pd.DataFrame, system: str, points: pd.DataFrame, reference: str) -> float:
+    """The least mean absolute actuator power (W) with which ``system`` rides at least as well as ``reference``'s point
+    design at its road holding: HPA and RTD at most the point design's, RSD at most the passive car's (NaN: never)."""
+    p = points.loc[reference]
+    rows = pareto[(pareto.system == system) & (pareto.HPA <= p.HPA) & (pareto.RTD <= p.RTD) & (pareto.RSD <= points.loc["passive", "RSD"])]
+    return float(rows[POWER_COLUMN].min()) if len(rows) else np.nan
+
+
+POWER_COLUMN = "power_abs_mean_W"
+EXACT_MODEL = ("none", "exact")  # wheelbase previews whose design model is the road the fronts are judged on
+
+
+def resolution_summary(finer: pd.DataFrame, ride: pd.DataFrame, label) -> dict:
+    """The physics check of the fair comparison: per pair of the same preview, the fully active and slow-active
+    fronts at the slow-active point design's RTD on the grid, with the grid's measured resolution, by a search, and
+    with the rear weighted apart; the share of the common RTD range on which the fully active front lies on or
+    below the slow-active one."""
+    t = finer.set_index(["pair", "role"])
+    shares = ride[ride.criterion == "HPA"].set_index("reference").at_most_share
+    rows = []
+    for pair in dict.fromkeys(finer.pair):
+        fa, sa = t.loc[(pair, "candidate")], t.loc[(pair, "reference")]
+        resolution = max(fa.resolution_pct, sa.resolution_pct, 0.0)
+        rows.append({"pair": f"{label(fa.system)} vs {label(sa.system)}", "fa": fa.grid, "sa": sa.grid, "resolution": resolution,
+                     "holds": bool(fa.grid <= sa.grid * (1 + resolution / 100)), "fa_search": fa.search, "sa_search": sa.search,
+                     "fa_apart": fa.apart, "sa_apart": sa.apart, "fa_ftd": 1e3 * fa.apart_FTD, "below_x": float(shares.get(pair, np.nan)),
+                     "below": share_text(shares.get(pair, np.nan)),
+                     "exact": not pair.endswith("_cr")})
+    t = pd.DataFrame(rows)
+    exact = t[t.exact]
+    return {"table": Table(t, (Column("pair", "fully active vs slow-active", width="3.3cm"), Column("fa", "FA, g", ".4g"),
+                                Column("sa", "SA, g", ".4g"), Column("resolution", "resolution, %", ".2g"),
+                                Column("fa_search", "FA search, g", ".4g"), Column("sa_search", "SA search, g", ".4g"),
+                                Column("fa_apart", "FA rear apart, g", ".4g"), Column("sa_apart", "SA rear apart, g", ".4g"),
+                                Column("fa_ftd", "its FTD, mm", ".3g"), Column("below", "FA on or below on", numeric=True)),
+                           size="scriptsize"),
+            "exact_n": len(exact), "exact_holds": int(exact.holds.sum()),
+            "apart_holds": int((exact.fa_apart <= exact[["sa_apart", "sa_search"]].min(axis=1)).sum()),
+            "search_holds": int((exact.fa_search <= exact.sa_search).sum()),
+            "resolution_max": sig(exact.resolution.max(), 2) + "\u00a0%" if len(exact) else "–",
+            "below_range": (f"{share_text(exact.below_x.min())} to {share_text(exact.below_x.max())}" if len(exact) else "–"),
+            "cr": t[~t.exact].to_dict("records")}
+
+
 def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[str, Any] | None) -> dict | None:
     """The replication report's section "The fair comparison" (its computed answers, in two compact tables and a few
     numbers for the sentences) and its appendix, or ``None`` without the weights study's snapshot."""
@@ -106,6 +151,14 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
                          "points": x.gain_points_pct,
                          "rear": (" / ".join(share_text(rear[rear.criterion == c].holds_share.iloc[0]) for c in ("RSD", "RTD"))
                                   if len(rear) else "–")})
+    power = []
+    for x in q["power"].itertuples(index=False):
+        need = {role: least_power(pareto, getattr(x, role), points, x.reference) for role in ("candidate", "reference")}
+        power.append({"pair": f"{label(x.candidate)} vs {label(x.reference)}", "watts": x.point_axis, "hpa": x.gain_at_point_pct,
+                      "along": _span(x.gain_min_pct, x.gain_max_pct), "below": share_text(x.at_most_share),
+                      "fa_w": need["candidate"], "sa_w": need["reference"]})
+    finer = tables.get("pareto_resolution")
+    physics = resolution_summary(finer, q["fa_buys_ride"], label) if finer is not None else None
     comp, rs = q["comparable"], q["rear_station"]
     pade = rs[rs.candidate.map(lambda sid: "crx" not in sid)]  # Padé (Cr) against the exact delay (Crx)
     exact = rs[rs.candidate.map(lambda sid: "crx" in sid)]
@@ -119,6 +172,7 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
         "snapshot": snapshot["text"] if snapshot else "",
         "designs": f"{len(pareto):,}", "systems": int(pareto.system.nunique()),
         "passive_rtd": sig(1e3 * points.loc["passive", "RTD"], 3), "passive_rsd": sig(1e3 * points.loc["passive", "RSD"], 3),
+        "passive_ftd": sig(1e3 * points.loc["passive", "FTD"], 3),
         "ride": Table(pd.DataFrame(ride), (Column("pair", "fully active vs slow-active", width="3.8cm"),
                                            Column("rtd", "SA's RTD, mm", ".3g"), pct_col("hpa", "HPA there"), pct_col("wk", "WK there"),
                                            Column("along", "HPA along", numeric=True), Column("wk_along", "WK along", numeric=True),
@@ -129,6 +183,13 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
                                                    Column("rsd", "HPA at equal RSD", numeric=True), pct_col("points", "Table 6"),
                                                    Column("rear", "rear station on", numeric=True)),
                           size="scriptsize"),
+        "power": Table(pd.DataFrame(power, columns=["pair", "watts", "hpa", "along", "below", "fa_w", "sa_w"]),
+                       (Column("pair", "fully active vs slow-active", width="3.8cm"), Column("watts", "SA's power, W", ".3g"),
+                        pct_col("hpa", "HPA there"), Column("along", "HPA along", numeric=True),
+                        Column("below", "FA on or below on", numeric=True), Column("fa_w", "FA needs, W", ".3g"),
+                        Column("sa_w", "SA needs, W", ".3g")), size="scriptsize"),
+        "physics": physics,
+        "power_first": power[0] if power else None,  # the pair without preview, for page 1
         "fa_better_at_point": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_at_point_pct > 0).sum()),
         "fa_better_points": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_points_pct > 0).sum()),
         "fa_median": _span(q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_median_pct.min(),

@@ -238,8 +238,8 @@ def diagnosis_table(diagnosis: pd.DataFrame, label_text) -> Table:
     t["passes"] = [variants_text(p, label_text) for p in t.get("passes_under", pd.Series("", index=t.index))]
     t["net"] = [f"{int(n):+d}" if c == "explained by a reading" else "–" for n, c in zip(t.best_net_rows.fillna(0), t["class"])]
     t["calibration"] = t.depends_on.fillna("").replace("", "–")
-    columns = (Column("id", "row", width="3.0cm"), Column("v", "now", numeric=False), Column("what", "explained by", width="1.4cm"),
-               Column("reading", "the explaining reading", width="3.2cm"), Column("net", "net rows", numeric=True),
+    columns = (Column("id", "row", width="3.0cm"), Column("v", "now", numeric=False), Column("what", "explained by", width="1.6cm"),
+               Column("reading", "the explaining reading", width="3.0cm"), Column("net", "net rows", numeric=True),
                Column("passes", "every reading that passes it", width="4.2cm"), Column("readings_tried", "tried", ".0f"),
                Column("calibration", "moved by", width="1.0cm"))
     return Table(t, columns, size="scriptsize")
