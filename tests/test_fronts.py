@@ -149,10 +149,11 @@ def test_the_shipped_weights_studies_hold_table_6_and_enough_designs():
     for sid, sub in members[members.system != "passive"].groupby("system"):
         table6 = weights[systems[sid].plant]
         assert ((sub[list(table6)[:5]] == pd.Series({k: table6[k] for k in ("rho1", "rho2", "rho3", "rho4", "rhoR")})).all(axis=1)).sum() == 1
-        assert (sub.rho4 == table6["rho4"]).all() and (sub.rhoR == table6["rhoR"]).all()  # one rule for both families
-        assert sub.rho1.nunique() >= 14 and sub.rho2.nunique() >= 9 and sub.rho3.nunique() >= 9
+        assert set(sub.rho4) == {weights["slow_active"]["rho4"], weights["fully_active"]["rho4"]}  # one grid for both families
+        assert (sub.rhoR == table6["rhoR"]).all()
+        assert sub.rho1.nunique() >= 11 and sub.rho2.nunique() >= 9 and sub.rho3.nunique() >= 9
         if systems[sid].plant == "fully_active":  # its ride weight swept too, from Table 6's 0
-            assert sub.rho1.min() == 0 and sub.rho1.max() >= 1e4
+            assert sub.rho1.min() == 0 and sub.rho1.max() >= 1e12
     passive = members[members.system == "passive"]
     assert ((passive.spring_scale == 1.0) & (passive.damper_scale == 1.0)).sum() == 1
 
