@@ -46,23 +46,33 @@ def answers_table(answers: pd.DataFrame, label, questions: tuple[str, ...] | Non
     t = t.copy()
     t["pair"] = [f"{label(c)} vs {label(r)}" for c, r in zip(t.candidate, t.reference)]
     t["what"] = [f"{c} at {a}" for c, a in zip(t.criterion, t.axis)]
-    t["range"] = [f"{lo * (1e3 if a != 'HPA' else 1):.3g}-{hi * (1e3 if a != 'HPA' else 1):.3g}" + (" mm" if a != "HPA" else " g")
+    scale = {"HPA": (1.0, " g"), POWER_COLUMN: (1.0, " W")}  # the deflections in mm
+    t["range"] = [f"{lo * scale.get(a, (1e3,))[0]:.3g}-{hi * scale.get(a, (1e3,))[0]:.3g}" + scale.get(a, (1e3, " mm"))[1]
                   if np.isfinite(lo) else "–" for lo, hi, a in zip(t.range_lo, t.range_hi, t.axis)]
     t["test_words"] = [f"{TEST_WORDS[x]} {sig(v, 2)} %" for x, v in zip(t.test, t.threshold_pct)]
     t["share"] = t.holds_share.map(share_text)
     t["weights"] = t.holds_at_weights.map({True: "holds", False: "fails"})
-    columns = (Column("pair", "candidate vs reference", width="3.1cm"), Column("what", "gain in", width="1.2cm"),
-               Column("gain_min_pct", "least", "+.1f"), Column("gain_median_pct", "median", "+.1f"),
-               Column("gain_max_pct", "most", "+.1f"), Column("range", "over", width="2.0cm"),
-               Column("gain_at_point_pct", "at point", "+.1f"), Column("gain_points_pct", "Table 6", "+.1f"),
+    for key in ("gain_min_pct", "gain_median_pct", "gain_max_pct", "gain_at_point_pct"):
+        t[f"{key}_text"] = [_gain(x) if np.isfinite(x) else "–" for x in t[key]]
+    columns = (Column("pair", "candidate vs reference", width="2.7cm"), Column("what", "gain in", width="1.2cm"),
+               Column("gain_min_pct_text", "least", width="1.0cm"), Column("gain_median_pct_text", "median", width="1.0cm"),
+               Column("gain_max_pct_text", "most", width="0.9cm"), Column("range", "over", width="1.8cm"),
+               Column("gain_at_point_pct_text", "at point", numeric=True), Column("gain_points_pct", "Table 6", "+.1f"),
                Column("test_words", "test", width="1.9cm"), Column("share", "holds on", numeric=True),
                Column("weights", "Table 6", numeric=False))
     return Table(t, columns, size=size)
 
 
+GAIN_FLOOR = -999.0  # %: a reference front near perfect isolation makes a gain run to millions; shown as "< -999"
+
+
+def _gain(x: float) -> str:
+    return f"< {GAIN_FLOOR:+.0f}" if x < GAIN_FLOOR else f"{x:+.1f}"
+
+
 def _span(lo: float, hi: float) -> str:
     """``-70.2 to +11.2`` (%), or a dash where the fronts share no range."""
-    return "–" if not (np.isfinite(lo) and np.isfinite(hi)) else f"{lo:+.1f} to {hi:+.1f}"
+    return "–" if not (np.isfinite(lo) and np.isfinite(hi)) else f"{_gain(lo)} to {_gain(hi)}"
 
 
 def _shares(rows: pd.DataFrame) -> str:
@@ -99,12 +109,15 @@ def resolution_summary(finer: pd.DataFrame, ride: pd.DataFrame, label) -> dict:
                      "exact": not pair.endswith("_cr")})
     t = pd.DataFrame(rows)
     exact = t[t.exact]
-    return {"table": Table(t, (Column("pair", "fully active vs slow-active", width="3.3cm"), Column("fa", "FA, g", ".4g"),
-                                Column("sa", "SA, g", ".4g"), Column("resolution", "resolution, %", ".2g"),
-                                Column("fa_search", "FA search, g", ".4g"), Column("sa_search", "SA search, g", ".4g"),
-                                Column("fa_apart", "FA rear apart, g", ".4g"), Column("sa_apart", "SA rear apart, g", ".4g"),
-                                Column("fa_ftd", "its FTD, mm", ".3g"), Column("below", "FA on or below on", numeric=True)),
-                           size="scriptsize"),
+    return {"table": Table(t, (Column("pair", "fully active vs slow-active", width="2.9cm"), Column("fa", "FA", ".4g"),
+                                Column("sa", "SA", ".4g"), Column("resolution", "res., %", ".2g"),
+                                Column("fa_search", "FA sought", ".4g"), Column("sa_search", "SA sought", ".4g"),
+                                Column("fa_apart", "FA apart", ".4g"), Column("sa_apart", "SA apart", ".4g"),
+                                Column("fa_ftd", "its FTD, mm", ".3g"), Column("below", "FA below on", numeric=True)),
+                           caption="HPA (g) at the slow-active point design's RTD: on the grid, the grid's resolution there, by a "
+                                   "search over the same weights, and with the rear weighted apart; the front tyre deflection of "
+                                   "that fully active design; and the share of the common RTD range where the fully active front "
+                                   "lies on or below the slow-active one.", size="scriptsize"),
             "exact_n": len(exact), "exact_holds": int(exact.holds.sum()),
             "apart_holds": int((exact.fa_apart <= exact[["sa_apart", "sa_search"]].min(axis=1)).sum()),
             "search_holds": int((exact.fa_search <= exact.sa_search).sum()),
