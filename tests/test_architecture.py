@@ -100,12 +100,53 @@ def test_nothing_imports_the_entry_point():
     assert imported("halfcar.__main__", MODULES["halfcar.__main__"]) == {"halfcar.glue.cli"}
 
 
-def test_the_eom_route_shares_no_model_assembly_with_the_psd_chain():
-    """halfcar.analysis.eom writes the equations of motion itself: it imports none of the modules that assemble the PSD
-    chain's closed loop (design objects and parameters come in as values)."""
-    assembly = {"halfcar.model.linear", "halfcar.model.models", "halfcar.control.augment", "halfcar.analysis.engine",
-                "halfcar.analysis.psd"}
-    assert not imported("halfcar.analysis.eom", MODULES["halfcar.analysis.eom"]) & assembly
+def reachable(module: str, modules=None) -> set[str]:
+    """Every module of the package that importing ``module`` runs, transitively (its packages' ``__init__`` too)."""
+    modules = MODULES if modules is None else modules
+    seen, todo = set(), [module]
+    while todo:
+        name = todo.pop()
+        parts = name.split(".")
+        for k in range(1, len(parts) + 1):  # importing a.b.c runs a and a.b first
+            parent = ".".join(parts[:k])
+            if parent in modules and parent not in seen:
+                seen.add(parent)
+                todo += [t for t in imported(parent, modules[parent]) if t.startswith("halfcar")]
+    return seen
+
+
+# The modules the Monte Carlo's second route may not reach (issue 32): the chain's model assembly and the rest of
+# halfcar.analysis.
+CHAIN = {"halfcar.model.road", "halfcar.model.linear", "halfcar.model.models", "halfcar.model.readings",
+         "halfcar.control.augment"} | {m for m in MODULES if m.startswith("halfcar.analysis.") and m != "halfcar.analysis.eom"}
+
+
+def test_the_second_monte_carlo_route_imports_nothing_of_the_chain():
+    """halfcar.analysis.eom writes the equations of motion itself: importing it runs no module of halfcar but itself
+    and its two packages (whose __init__ import nothing), so none of the chain's modules, transitively."""
+    assert reachable("halfcar.analysis.eom") == {"halfcar", "halfcar.analysis", "halfcar.analysis.eom"}
+    assert not reachable("halfcar.analysis.eom") & CHAIN and "halfcar.analysis.montecarlo" in CHAIN
+    third_party = {t.split(".")[0] for t in imported("halfcar.analysis.eom", MODULES["halfcar.analysis.eom"])}
+    assert third_party <= {"__future__", "math", "dataclasses", "typing", "numpy", "scipy"}, third_party
+
+
+def test_the_reachability_check_sees_an_indirect_import(tmp_path):
+    """Not vacuous: a module importing only the case reaches the road model through it (case -> readings -> road)."""
+    bad = tmp_path / "halfcar" / "analysis" / "eom.py"
+    bad.parent.mkdir(parents=True)
+    bad.write_text("from ..model.case import OperatingPoint\n")
+    modules = {**MODULES, "halfcar.analysis.eom": bad}
+    assert {"halfcar.model.readings", "halfcar.model.road", "halfcar.model.models"} <= reachable("halfcar.analysis.eom", modules)
+
+
+def test_the_second_route_runs_in_an_interpreter_that_loads_nothing_else_of_halfcar():
+    """The same check at run time: a fresh interpreter that imports the route has loaded no other halfcar module."""
+    import subprocess
+    import sys
+
+    code = "import sys, halfcar.analysis.eom; print(sorted(m for m in sys.modules if m.split('.')[0] == 'halfcar'))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == str(["halfcar", "halfcar.analysis", "halfcar.analysis.eom"])
 
 
 # The modules that design controllers or assemble closed loops: the glue calls the science's entry points

@@ -146,6 +146,8 @@ MONTE_CARLO_CASES = [
     ("confidence level of 0", {"confidence": 0.0}, "confidence", "> 0"),
     ("negative time step", {"dt": -0.001}, "dt", "> 0"),
     ("time step too coarse for the band", {"dt": 0.02}, "dt", "Nyquist"),
+    ("negative RK4 step of the second route", {"eom_dt": -0.005}, "eom_dt", "> 0"),
+    ("RK4 step too coarse for the band", {"eom_dt": 0.02}, "eom_dt", "Nyquist"),
     ("fewer than eight replicates", {"replicates": 4}, "replicates", ">= 8"),
     ("fractional replicate count", {"replicates": 8.5}, "replicates", "whole number"),
     ("at most fewer replicates than at least", {"replicates": 12, "max_replicates": 10}, "max_replicates", "replicates"),

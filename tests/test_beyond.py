@@ -12,8 +12,8 @@ from halfcar.analysis.engine import ClosedLoop
 from halfcar.analysis.evaluation import evaluate
 from halfcar.analysis.intervals import t_interval, wilson_interval
 from halfcar.analysis.moments import actuator_cost, lq_cost, spectral_actuator_cost
-from halfcar.analysis.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_table, halfwidth, replicate_seed, run_route,
-                                seed_label)
+from halfcar.analysis.montecarlo import (ROUTES, MonteCarloSettings, Throttled, coverage_table, halfwidth, replicate_seed,
+                                         run_eom_route, run_route, seed_label)
 from halfcar.analysis.psd import system_loop
 from halfcar.model.case import frequency_grid
 from halfcar.model.readings import Readings
@@ -103,16 +103,19 @@ def test_exact_delay_preview_beats_the_pade_one_on_the_exact_road(case, designs)
 
 # ----------------------------------------------------------------------------- the time-domain Monte Carlo
 
-def _exact_rms(case, designs, systems, sid, tp=0.2):
-    """The frequency-domain RMS on the exact-delay road (the PSD chain)."""
-    return evaluate(systems[sid], case.at(SPEED), tp, ("exact",), designs.get(sid))["exact"].rms
+def _exact_rms(case, designs, systems, sid, tp=0.2, mode="exact"):
+    """The frequency-domain RMS on the exact-delay road (the PSD chain), or in another evaluation ``mode``."""
+    return evaluate(systems[sid], case.at(SPEED), tp, (mode,), designs.get(sid))[mode].rms
 
 
-def _routes(case, designs, systems, sid, tp=0.2, outputs=CRITERIA):
-    """The main route's loop (the PSD chain's) and the EOM route's loop of one system."""
-    s, d = systems[sid], designs.get(sid)
-    return {"main": system_loop(case.at(SPEED), d, tp, outputs),
-            "eom": eom.system_loop(s if s.controlled else None, d, case.at(SPEED), tp)}
+def _main_loop(case, designs, sid, tp=0.2, outputs=CRITERIA):
+    """The main route's loop: the PSD chain's closed loop."""
+    return system_loop(case.at(SPEED), designs.get(sid), tp, outputs)
+
+
+def _eom_setup(case, designs, sid, tp=0.2):
+    """What the EOM route runs: the parameters, the readings' strings and the design's control law."""
+    return mc.eom_setup(designs.get(sid), case.at(SPEED), tp)
 
 
 TEST_SEED = 1  # a root of the tests' own: they do not replay the build's paths
@@ -127,6 +130,16 @@ def _run(case, loop, settings, seed_of, pairs=()):
     point = case.at(SPEED)
     return run_route(loop, point.delay, point.intensity, case.band_hz, settings, seed_of,
                      CRITERIA if loop.outputs[:len(CRITERIA)] == CRITERIA else None, pairs)
+
+
+def _run_eom(case, setup, settings, seed_of):
+    return run_eom_route(setup, case.band_hz, settings, seed_of)
+
+
+def _runs(case, designs, systems, sid, settings, tp=0.2):
+    """Both routes of one system at ``settings``, each from its own seeds."""
+    return {"main": _run(case, _main_loop(case, designs, sid, tp), settings, _seeds(systems, sid, "main")),
+            "eom": _run_eom(case, _eom_setup(case, designs, sid, tp), settings, _seeds(systems, sid, "eom"))}
 
 
 def test_monte_carlo_estimator_on_a_process_of_known_variance():
@@ -145,7 +158,7 @@ def test_monte_carlo_estimator_on_a_process_of_known_variance():
 
 
 def test_monte_carlo_interval_shrinks_with_more_replicates(case, designs, systems):
-    loop = _routes(case, designs, systems, "sa_ic")["main"]
+    loop = _main_loop(case, designs, "sa_ic")
     short, long = (_run(case, loop, MonteCarloSettings(replicates=n, max_replicates=n), _seeds(systems, "sa_ic", "main"))
                    for n in (8, 32))
     assert (short.replicates, long.replicates) == (8, 32)
@@ -171,43 +184,173 @@ def test_replicates_are_independent():
 
 
 def test_monte_carlo_is_deterministic(case, designs, systems):
-    loop = _routes(case, designs, systems, "fa_ic_crx_la")["eom"]
-    a, b = (_run(case, loop, MonteCarloSettings(replicates=8, max_replicates=8), _seeds(systems, "fa_ic_crx_la", "eom"))
-            for _ in range(2))
+    settings = MonteCarloSettings(replicates=8, max_replicates=8)
+    setup = _eom_setup(case, designs, "fa_ic_crx_la")
+    a, b = (_run_eom(case, setup, settings, _seeds(systems, "fa_ic_crx_la", "eom")) for _ in range(2))
+    assert np.array_equal(a.mean_squares, b.mean_squares)
+    loop = _main_loop(case, designs, "fa_ic_crx_la")
+    a, b = (_run(case, loop, settings, _seeds(systems, "fa_ic_crx_la", "main")) for _ in range(2))
     assert np.array_equal(a.mean_squares, b.mean_squares)
 
 
+# The EOM route: its equations against the chain's, its integrator, its road, its preview, its estimator.
+
 @pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx"])
-def test_eom_closed_loop_equals_the_psd_chains_after_reordering_the_states_by_name(case, designs, systems, sid):
-    """Each plant, each wheelbase kind, with and without look-ahead: the equations of motion written out give the
-    PSD chain's matrices."""
+def test_the_typed_equations_give_the_chains_closed_loop(case, designs, systems, sid):
+    """Two codes for one car: the EOM route's rates, typed from the parameters (imports nothing of halfcar), against
+    the PSD chain's closed loop assembled from halfcar.model and halfcar.control.augment, state by state by name.
+    The road under each wheel is the route's input and the chain's state: its columns are the chain's road columns.
+    Each plant, each wheelbase kind, with and without look-ahead; measured to rounding (1e-12)."""
     s, d = systems[sid], designs.get(sid)
-    loops = _routes(case, designs, systems, sid)
-    chain, mine = loops["main"], loops["eom"]
-    names = truth_model(s if s.controlled else None, case.at(SPEED)).states
-    order = [mine.states.index(n) for n in names]
-    assert sorted(mine.states) == sorted(names) and list(mine.states) != list(names)  # the same states, in its own order
-    close = lambda a, b: np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))  # noqa: E731
-    assert close(mine.A[np.ix_(order, order)], chain.A) and close(mine.D[order], chain.D) and close(mine.C[:, order], chain.C)
-    assert mine.has_preview == chain.has_preview
-    if chain.has_preview:
-        assert close(mine.G[order], chain.G) and close(mine.Cr, chain.Cr) and close(mine.K, chain.K) and close(mine.H, chain.H)
-        assert np.array_equal(mine.windows, chain.windows)
+    truth = truth_model(s if s.controlled else None, case.at(SPEED))
+    mine = eom.linear_system(_eom_setup(case, designs, sid))
+    Cx, Cu, _ = truth.output_matrices(CRITERIA)
+    A, C = (truth.A, Cx) if d is None else (truth.A - truth.B @ d.K1, Cx - Cu @ d.K1)
+    rows = [truth.states.index(n) for n in mine.states]
+    road = [truth.states.index(n) for n in eom.ROAD]
+    assert set(truth.states) == set(mine.states) | set(eom.ROAD)
+    close = lambda a, b: np.max(np.abs(a - b)) <= 1e-12 * max(1.0, np.max(np.abs(b)))  # noqa: E731
+    assert close(mine.A, A[np.ix_(rows, rows)]) and close(mine.B[:, :2], A[np.ix_(rows, road)])
+    assert close(mine.C, C[:, rows]) and close(mine.D[:, :2], C[:, road])
+    assert close(mine.B[:, 2], truth.D[rows, truth.disturbances.index("xi_f")])  # the Padé states' input, zero without them
+    if d is not None:  # the feed-forward v = K2 r enters as u = -K1 x - v
+        assert close(mine.B[:, 3:], -truth.B[rows])
 
 
-def test_eom_follows_the_readings(case, systems):
-    """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's matrices."""
+def test_the_typed_equations_follow_the_readings(case, systems):
+    """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's loop."""
     other = case.replace(readings=Readings(driver_side="front", integral_signal="actuator_stroke", pade_order=3))
     d = design(systems["sa_ic_cr_la"], other.at(SPEED))
-    chain = system_loop(other.at(SPEED), d, 0.2)
-    mine = eom.system_loop(systems["sa_ic_cr_la"], d, other.at(SPEED), 0.2)
-    order = [mine.states.index(n) for n in d.model.states]
-    assert np.max(np.abs(mine.A[np.ix_(order, order)] - chain.A)) <= 1e-10 * np.max(np.abs(chain.A))
-    assert np.max(np.abs(mine.G[order] - chain.G)) <= 1e-10 * np.max(np.abs(chain.G))
+    truth = truth_model(systems["sa_ic_cr_la"], other.at(SPEED))
+    mine = eom.linear_system(mc.eom_setup(d, other.at(SPEED), 0.2))
+    rows = [truth.states.index(n) for n in mine.states]
+    A = truth.A - truth.B @ d.K1
+    assert np.max(np.abs(mine.A - A[np.ix_(rows, rows)])) <= 1e-12 * np.max(np.abs(A))
+    assert np.max(np.abs(mine.B[:, 2] - truth.D[rows, 0])) <= 1e-12 * np.max(np.abs(truth.D))
+
+
+@pytest.mark.parametrize("order", range(1, 7))
+def test_the_controllers_pade_model_has_the_designs_coordinates(order):
+    """K1 multiplies the Padé states by name, so the route's internal model must be the design's realisation:
+    its rates against halfcar.model.road's state space, every order; order 2 is eq 65 (a0 = 12/tau^2, a1 = 6/tau)."""
+    from halfcar.model.road import pade_state_space
+
+    tau = 0.128
+    A, B, C, D = pade_state_space(tau, order)
+    names = [f"pade{i}" for i in range(1, order + 1)]
+    probe = np.eye(order + 1)
+    rates = eom._pade_rates(dict(zip(names, probe[:order])), tau, order, probe[order])
+    M = np.array([rates[n] for n in names])
+    assert np.allclose(M[:, :order], A, rtol=1e-12, atol=1e-9) and np.allclose(M[:, order], B, rtol=1e-12)
+    if order == 2:
+        assert eom.pade_sections(tau, 2) == [pytest.approx((6 / tau, 12 / tau**2), rel=1e-12)]
+
+
+def test_rk4_as_a_matrix_step_is_plain_rk4_on_the_equations(case, designs):
+    """The matrix step against plain stage-by-stage RK4 on the typed rates (the named-state dict code), over 40 steps
+    of random inputs; the lifted recursion's step averages against the matrix step's, step by step."""
+    setup = _eom_setup(case, designs, "sa_ic_cr_la")
+    system = eom.linear_system(setup)
+    h, steps, n = 0.005, 40, len(system.states)
+    rng = np.random.default_rng(3)
+    e = rng.standard_normal((3, len(eom.INPUTS), steps))
+    e[2, :, :-1] = e[0, :, 1:]  # a step's end is the next one's start
+    f = eom.vector_rates(setup)
+    x, plain = np.zeros(n), []
+    for k in range(steps):
+        plain.append(x)
+        x = eom.rk4_step(f, x, e[0, :, k], e[1, :, k], e[2, :, k], h)
+    plain = np.array(plain)
+    Phi, G, Phi_y, Gy = eom.rk4_matrices(system, h)
+    x, matrix = np.zeros(n), []
+    for k in range(steps):
+        matrix.append(x)
+        x = Phi @ x + sum(g @ e[i, :, k] for i, g in enumerate(G))
+    assert np.max(np.abs(np.array(matrix) - plain)) <= 1e-12 * np.max(np.abs(plain))
+    lifted = eom.Lifted.of(system, h, np.arange(3 * len(eom.INPUTS)))
+    E = e.reshape(3 * len(eom.INPUTS), steps)
+    s, Y = np.zeros(n), []
+    for b in range(steps // eom.LIFT):
+        block = E[:, b * eom.LIFT:(b + 1) * eom.LIFT].T.reshape(-1)
+        Y.append((lifted.O @ s + lifted.T @ block).reshape(eom.LIFT, -1))
+        s = lifted.PhiL @ s + lifted.H @ block
+    Y = np.concatenate(Y)
+    direct = np.array([Phi_y @ plain[k] + sum(g @ e[i, :, k] for i, g in enumerate(Gy)) for k in range(steps)])
+    assert np.max(np.abs(Y - direct)) <= 1e-11 * np.max(np.abs(direct))
+
+
+def test_the_road_is_exact_over_a_step_and_the_rear_wheel_reads_it_tau_later(case, designs):
+    """Held noise through eq 39: the profile against its closed form at every step's start and middle; its
+    stationary variance (the road starts in it) against 200 000 draws; the rear input is the front input
+    ``shift`` steps earlier, to the bit."""
+    setup = _eom_setup(case, designs, "sa_ic_crx")
+    h, shift = eom.step(setup, 0.005)
+    assert shift * h == pytest.approx(setup.delay, rel=1e-15) and h <= 0.005
+    p = setup.road_pole
+    xi = np.random.default_rng(4).standard_normal((500, 3))
+    at, mid = eom.front_road(xi, np.array([0.1, 0.0, -0.2]), p, h)
+    x = np.array([0.1, 0.0, -0.2])
+    for k in range(500):
+        assert np.allclose(mid[k], np.exp(-p * h / 2) * x + (1 - np.exp(-p * h / 2)) / p * xi[k], rtol=1e-12, atol=1e-15)
+        x = np.exp(-p * h) * x + (1 - np.exp(-p * h)) / p * xi[k]
+        assert np.allclose(at[k + 1], x, rtol=1e-12, atol=1e-15)
+    plan = eom.schedule(setup, 0.005, 0.0, 2000 * h)
+    eta = np.random.default_rng(5).standard_normal((plan.samples, 100))
+    e = eom._inputs(setup, plan, eta)
+    assert np.array_equal(e[:, 1, shift:], e[:, 0, :-shift])
+    std = eom.stationary_road_std(setup, h)
+    assert std == pytest.approx(np.sqrt(case.road.sigma2), rel=1e-4)
+    sample = eom.front_road(np.sqrt(setup.intensity / h) * np.random.default_rng(6).standard_normal((1, 200000)),
+                            std * np.random.default_rng(7).standard_normal(200000), p, h)[0]
+    assert np.std(sample[1]) == pytest.approx(std, rel=0.01)  # one step on: still stationary
+
+
+def test_the_preview_taps_integrate_the_kernel_over_each_step():
+    """A kernel of known integral, exp(-b s), sampled 0.25 ms apart: the taps at a step's start and middle are its
+    integrals over the pieces of the window each step covers. The kernel is linear between its samples, which costs
+    the trapezoid rule's (b delta)^2 / 12 = 4.7e-6 of the integral (measured: 4.7e-6)."""
+    b, T, h = 30.0, 0.2, 0.00493
+    s = np.linspace(0.0, T, 801)
+    preview = eom.Preview("xi_f", T, np.vstack([np.exp(-b * s), 2 * np.exp(-b * s)]))
+    primitive = lambda u: (1 - np.exp(-b * np.clip(u, 0, T))) / b  # noqa: E731
+    for offset in (0.0, 0.5 * h):
+        taps = eom.preview_taps(preview, h, offset)
+        edges = np.arange(taps.shape[1] + 1) * h - offset
+        assert np.allclose(taps[0], np.diff(primitive(edges)), rtol=0, atol=1e-6 * primitive(T))
+        assert np.allclose(taps[1], 2 * taps[0]) and taps[0].sum() == pytest.approx(primitive(T), rel=6e-6)
+
+
+def _eom_expected_rms(case, setup, dt, record=2**15):
+    """What the EOM route's estimator tends to, without sampling noise: its response to one noise sample (road at
+    rest), through the estimator, as a PSD of unit white noise."""
+    plan = eom.schedule(setup, dt, 0.0, record * eom.step(setup, dt)[0])
+    eta = np.zeros((plan.samples, 1))
+    eta[1 + plan.shift + plan.ahead + 5, 0] = 1.0  # after the preview's look-ahead: the whole response is recorded
+    y = eom.simulate(setup, plan, eta)[:, :, 0]
+    spectrum = np.abs(np.fft.rfft(y, axis=1)) ** 2
+    ms = y.shape[1] * (spectrum @ eom.band_weights(y.shape[1], plan.h, case.band_hz))
+    return dict(zip(CRITERIA, np.sqrt(ms) * np.array([scale(c) for c in CRITERIA])))
+
+
+@pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx_la"])
+def test_the_eom_route_converges_to_the_frequency_domain_rms(case, designs, systems, sid):
+    """The convergence check of the EOM route's step, without sampling noise. At the build's step (tau / 26,
+    4.93 ms) halving it moves no band RMS by more than 0.05 % (measured: FTD of the fully active look-ahead
+    designs, 0.048 %; the others 0.03 % or less); from 7 ms it moves them by up to 0.19 %. At the build's step
+    the route meets the PSD chain's exact-road RMS to the same 0.05 %."""
+    truth = _exact_rms(case, designs, systems, sid)
+    setup = _eom_setup(case, designs, sid)
+    dt = MonteCarloSettings().eom_dt
+    coarse, fine = (_eom_expected_rms(case, setup, step) for step in (dt, dt / 2))
+    for c in CRITERIA:
+        assert coarse[c] == pytest.approx(fine[c], rel=5e-4), (c, coarse[c] / fine[c] - 1)
+        assert coarse[c] == pytest.approx(truth[c], rel=5e-4), (c, coarse[c] / truth[c] - 1)
+        assert fine[c] == pytest.approx(truth[c], rel=1e-4), (c, fine[c] / truth[c] - 1)
 
 
 def _expected_band_rms(loop, case, settings=MonteCarloSettings()):
-    """What the estimator tends to: the recursion's response to one noise sample, squared and summed over the band."""
+    """What the main route's estimator tends to: the recursion's response to one noise sample, squared and summed
+    over the band."""
     d = mc.discretise(loop, case.at(SPEED).delay, settings.dt, len(CRITERIA))
     steps = 8192 * mc.LIFT
     rows, base = mc._noise_rows(d, steps)
@@ -223,15 +366,14 @@ def _expected_band_rms(loop, case, settings=MonteCarloSettings()):
 
 @pytest.mark.parametrize("sid", ["passive", "fa_ic_la", "sa_ic_crx_la", "fa_ic_cr_la"])
 def test_the_simulation_tends_to_the_frequency_domain_rms(case, designs, systems, sid):
-    """No noise: the recursion's impulse response through the estimator (held noise, quadratic preview, step
+    """No noise: the main route's impulse response through its estimator (held noise, quadratic preview, step
     averages) against the PSD chain. Measured at dt = 7 ms: the tyre deflections low by up to 0.07 % (aliasing
     the step average leaves), the others within 0.01 %."""
     truth = _exact_rms(case, designs, systems, sid)
-    for route, loop in _routes(case, designs, systems, sid).items():
-        expected = _expected_band_rms(loop, case)
-        for c in CRITERIA:
-            tol = 1.0e-3 if c in ("FTD", "RTD") else 1.5e-4
-            assert expected[c] == pytest.approx(truth[c], rel=tol), (route, c, expected[c] / truth[c] - 1)
+    expected = _expected_band_rms(_main_loop(case, designs, sid), case)
+    for c in CRITERIA:
+        tol = 1.0e-3 if c in ("FTD", "RTD") else 1.5e-4
+        assert expected[c] == pytest.approx(truth[c], rel=tol), (c, expected[c] / truth[c] - 1)
 
 
 @pytest.mark.parametrize("sid", ["sa_ic_crx_la", "fa_ic_cr"])
@@ -240,30 +382,51 @@ def test_pooled_intervals_hold_the_frequency_value(case, designs, systems, sid):
     twenty intervals do not fail by chance) holding the frequency-domain RMS."""
     truth = _exact_rms(case, designs, systems, sid)
     settings = MonteCarloSettings()
-    for route, loop in _routes(case, designs, systems, sid).items():
-        r = _run(case, loop, settings, _seeds(systems, sid, route))
+    for route, r in _runs(case, designs, systems, sid, settings).items():
         assert r.replicates >= settings.replicates
         assert r.worst_halfwidth(settings.confidence) <= settings.target_halfwidth
         for c, (rms, low, high) in r.pooled(0.999).items():
             assert low <= truth[c] <= high, (route, c, rms / truth[c] - 1)
 
 
+def test_the_eom_route_sees_the_pade_error_on_the_true_delay(case, designs, systems):
+    """FA+IC+Cr+LA (designed on the Padé model) on the true delay: the route's RMS differs from the design's own road
+    (mode paper) by the Padé error the PSD chain computes, exact minus paper, within the route's 99.9 % interval;
+    where that error is large (RTD +85 %, RSD +38 %, HPA +49 %) the interval excludes the design's own road."""
+    sid = "fa_ic_cr_la"
+    exact, paper = _exact_rms(case, designs, systems, sid), _exact_rms(case, designs, systems, sid, mode="paper")
+    r = _run_eom(case, _eom_setup(case, designs, sid), MonteCarloSettings(), _seeds(systems, sid, "eom"))
+    for c, (rms, low, high) in r.pooled(0.999).items():
+        assert low - paper[c] <= exact[c] - paper[c] <= high - paper[c], (c, rms, exact[c], paper[c])
+        if c in ("RTD", "RSD", "HPA"):
+            assert exact[c] / paper[c] - 1 > 0.3 and not low <= paper[c] <= high, c
+
+
 @pytest.mark.slow
 def test_no_bias_at_a_tenth_of_a_percent(case, designs, systems):
     """Many more paths (half-width 0.4 %): each route agrees with the PSD chain within its 99.9 % interval widened by
-    the discretisation's known 0.1 % (test_the_simulation_tends_to_the_frequency_domain_rms)."""
+    the discretisation's known bias (the main route's 0.1 %, test_the_simulation_tends_to_the_frequency_domain_rms;
+    the EOM route's 0.05 %, test_the_eom_route_converges_to_the_frequency_domain_rms)."""
     sid = "fa_ic_crx_la"
     truth = _exact_rms(case, designs, systems, sid)
-    settings = MonteCarloSettings(target_halfwidth=0.004)
-    for route, loop in _routes(case, designs, systems, sid).items():
-        r = _run(case, loop, settings, _seeds(systems, sid, route))
+    for route, r in _runs(case, designs, systems, sid, MonteCarloSettings(target_halfwidth=0.004)).items():
+        bias = {"main": 1e-3, "eom": 5e-4}[route]
         for c, (rms, low, high) in r.pooled(0.999).items():
-            assert low * (1 - 1e-3) <= truth[c] <= high * (1 + 1e-3), (route, c, rms / truth[c] - 1)
+            assert low * (1 - bias) <= truth[c] <= high * (1 + bias), (route, c, rms / truth[c] - 1)
+
+
+def test_the_eom_route_refuses_a_law_on_states_its_car_has_not():
+    car = eom.Car(*range(1, 16))
+    law = eom.Law(("x", "x_dot", "lpf1"), np.zeros((2, 3)))
+    with pytest.raises(ValueError, match="lpf1"):
+        eom.Setup("fully_active", car, 20.0, 0.15, 9e-6, law=law)
+    with pytest.raises(ValueError, match="needs"):
+        eom.Setup("slow_active", car, 20.0, 0.15, 9e-6)
 
 
 def test_progress_is_reported_while_a_route_runs(case, designs, systems):
     texts = []
-    loop = _routes(case, designs, systems, "sa_ic")["main"]
+    loop = _main_loop(case, designs, "sa_ic")
     settings = MonteCarloSettings(replicates=40, max_replicates=40)
     run_route(loop, case.at(SPEED).delay, case.at(SPEED).intensity, case.band_hz, settings,
               _seeds(systems, "sa_ic", "main"), CRITERIA, progress=Throttled(texts.append, interval=0.0), label="sa_ic main")

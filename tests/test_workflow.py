@@ -49,7 +49,8 @@ def test_full_build_produces_every_output(built_project):
     assert {"sa_ic_crx", "sa_ic_crx_la", "fa_ic_crx", "fa_ic_crx_la"} <= set(ep.system)
     mc = pd.read_csv(t / "monte_carlo_v20.csv")
     assert list(mc.columns[:6]) == ["system", "criterion", "rms_frequency", "rms_time", "ci_low", "ci_high"]
-    assert {"seed", "replicates", "duration_s", "dt_s", "rms_eom", "eom_ci_low", "eom_ci_high"} <= set(mc.columns)
+    assert {"seed", "replicates", "duration_s", "dt_s", "rms_eom", "eom_ci_low", "eom_ci_high", "eom_replicates", "eom_duration_s",
+            "eom_dt_s", "rms_design_road", "design_road_gap", "design_road_gap_eom"} <= set(mc.columns)
     assert list(pd.read_csv(t / "monte_carlo_replicates_v20.csv").columns) == \
         ["system", "criterion", "route", "replicate", "seed", "rms", "ci_low", "ci_high", "inside"]
     assert set(pd.read_csv(t / "monte_carlo_coverage_v20.csv").route) == {"main", "eom"}
@@ -77,6 +78,26 @@ def test_monte_carlo_intervals_hold_the_frequency_values(built_project):
     assert replicates.groupby(["system", "route"]).replicate.nunique().min() >= settings["replicates"]
     seeds = mc.groupby("system").seed.first()
     assert seeds.nunique() == len(seeds) and all(s.startswith(f"{settings['seed']}/") for s in seeds)
+
+
+def test_the_second_route_differs_from_a_pade_designs_own_road_by_the_pade_error(built_project, systems):
+    """The Padé designs on the true delay (issue 32): the second route's difference from the design's own road (mode
+    paper) against the frequency domain's, exact minus paper, within 1.8 pooled half-widths (as above); where that
+    difference exceeds the interval's width, the interval excludes zero (the route sees the Padé error). Measured at
+    the build's seeds: 20 of 20 hold, 8 of 8 large ones excluded from zero. The design road is mode paper of the RMS
+    table, and the gap columns are the RMS columns' differences."""
+    mc = pd.read_csv(built_project / "report/tables/monte_carlo_v20.csv")
+    rms = pd.read_csv(built_project / "report/tables/rms_v20.csv")
+    paper = rms[rms["mode"] == "paper"].set_index("system")
+    for r in mc.itertuples():
+        assert r.rms_design_road == pytest.approx(paper.loc[r.system, r.criterion], rel=1e-6)
+        assert r.design_road_gap == pytest.approx(r.rms_frequency - r.rms_design_road, rel=1e-6, abs=1e-12)
+        assert r.design_road_gap_eom == pytest.approx(r.rms_eom - r.rms_design_road, rel=1e-6, abs=1e-12)
+    pade = mc[mc.system.isin([sid for sid, s in systems.items() if s.wheelbase == "pade"])]
+    half = (pade.design_road_gap_eom_high - pade.design_road_gap_eom_low) / 2
+    assert ((pade.design_road_gap - pade.design_road_gap_eom).abs() <= 1.8 * half).all()
+    large = pade[pade.design_road_gap.abs() > 2 * half]
+    assert len(large) >= 6 and ((large.design_road_gap_eom_low > 0) | (large.design_road_gap_eom_high < 0)).all(), large
 
 
 def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):

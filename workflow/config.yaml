@@ -43,6 +43,7 @@ monte_carlo:                # halfcar.analysis.montecarlo: two simulation routes
   warmup_s: 0.5             # s discarded at least at the start of each path (it starts at rest) ...
   warmup_bias: 1.0e-4       # ... and long enough that the start biases a mean square by less than this (relative)
   dt: 0.007                 # s, largest step; the step is tau / ceil(tau / dt), so the rear noise is whole steps behind
+  eom_dt: 0.005             # s, largest RK4 step of the second route (tau / 26 = 4.93 ms: halving it moves no band RMS by 0.05 %)
   confidence: 0.95          # of every interval, pooled and per replicate
   target_halfwidth: 0.02    # every pooled interval within +-2 % of its RMS (the longer variant: lower this)
 

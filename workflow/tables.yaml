@@ -245,16 +245,23 @@ tables:
       recorded_s: {type: number, unit: s, description: "time recorded after the warm-ups"}
       dt_s: {type: number, unit: s, description: "time step"}
       halfwidth_pct: {type: number, unit: "%", description: "half-width of the pooled interval relative to the RMS"}
-      rms_eom: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the second route: the equations of motion written out, gains by state name"}
+      rms_eom: {type: number, unit: "per row: criterion (m, HPA g)", description: "RMS from the second route: the equations of motion typed from the parameters, the rear wheel reading the front road tau later, RK4; only the gains from the design"}
       eom_ci_low: {type: number, unit: "per row: criterion (m, HPA g)", description: "lower end of its pooled interval"}
       eom_ci_high: {type: number, unit: "per row: criterion (m, HPA g)", description: "upper end of its pooled interval"}
       eom_replicates: {type: integer, unit: "-", description: "replicates of the second route"}
-      eom_duration_s: {type: number, unit: s, description: "time simulated by the second route"}
+      eom_paths: {type: integer, unit: "-", description: "independent paths the second route simulated in all"}
+      eom_duration_s: {type: number, unit: s, description: "time simulated by the second route, warm-up included"}
+      eom_dt_s: {type: number, unit: s, description: "the second route's RK4 step"}
       eom_halfwidth_pct: {type: number, unit: "%", description: "half-width of its pooled interval relative to the RMS"}
+      rms_design_road: {type: number, unit: "per row: criterion (m, HPA g)", description: "frequency-domain RMS on the design's own road (mode paper of the RMS table: the Padé road for a Padé design, independent inputs for a design without wheelbase preview)"}
+      design_road_gap: {type: number, unit: "per row: criterion (m, HPA g)", description: "rms_frequency minus rms_design_road: what the exact delay changes against the design's own road (for a Padé design, the Padé error)"}
+      design_road_gap_eom: {type: number, unit: "per row: criterion (m, HPA g)", description: "rms_eom minus rms_design_road: the same difference as the second route measures it on the true delay"}
+      design_road_gap_eom_low: {type: number, unit: "per row: criterion (m, HPA g)", description: "lower end of its pooled interval"}
+      design_road_gap_eom_high: {type: number, unit: "per row: criterion (m, HPA g)", description: "upper end of its pooled interval"}
   monte_carlo_replicates_v{v}.csv:
     description: "every replicate's RMS and confidence interval, by route"
     columns:
-      route: {type: string, unit: "-", description: "loop (the PSD chain's closed loop) or eom (the equations of motion)"}
+      route: {type: string, unit: "-", description: "main (the PSD chain's closed loop) or eom (the equations of motion typed from the parameters)"}
       replicate: {type: integer, unit: "-", description: "replicate number"}
       seed: {type: string, unit: "-", description: "root seed / spawn key of the replicate"}
       rms: {type: number, unit: "per row: criterion (m, HPA g)", description: "the replicate's RMS"}
@@ -262,7 +269,7 @@ tables:
   monte_carlo_coverage_v{v}.csv:
     description: "how often the replicates' intervals hold the frequency-domain RMS, with a Wilson interval"
     columns:
-      route: {type: string, unit: "-", description: "loop or eom"}
+      route: {type: string, unit: "-", description: "main or eom"}
       intervals: {type: integer, unit: "-", description: "replicate intervals"}
       inside: {type: integer, unit: "-", description: "intervals holding the frequency-domain value"}
       coverage: {type: number, unit: "-", description: "inside / intervals"}

@@ -5,16 +5,23 @@ What the routes share, and what they do not:
 * **main route**: the closed loop of :func:`halfcar.analysis.psd.system_loop`, i.e. the
   same :class:`halfcar.analysis.engine.ClosedLoop` (truth model of
   :mod:`halfcar.control.augment`, plant of :mod:`halfcar.model.models`) whose PSDs give the
-  frequency-domain RMS. It checks the PSD integration, the preview's closed
-  form (eqs 84-88) and the road's delay weighting, not the model assembly.
-* **EOM route**: the closed loop of :func:`halfcar.analysis.eom.system_loop`, written
-  out from the forces of the paper's section 2 with the gains applied by
-  state name; it shares no model assembly with the PSD chain (a unit test
-  checks its matrices equal the chain's after reordering the states by name).
-* Both share the design (gains, Riccati solution, closed loop ``A_c``), the
-  vehicle, road and readings, and this module: the road realisation, the
-  exact-in-step recursion below and the estimator. Each route draws its own
-  independent seeds.
+  frequency-domain RMS, advanced by this module's exact-in-step recursion. It checks the PSD integration, the
+  preview's closed form (eqs 84-88) and the road's delay weighting, not the model assembly.
+* **EOM route**: :mod:`halfcar.analysis.eom`, which imports nothing of :mod:`halfcar`: the equations of motion
+  typed from the parameters, the road as a sampled front profile read by the rear wheel from a buffer
+  ``tau`` later, RK4, and its own estimator. From the design it takes only the control law
+  (:func:`eom_law`): ``K1`` with its state names, and the preview feed-forward ``K2 r`` as the gain kernel
+  ``K2 e^{A_k s} P D_c`` sampled over each window, which this module computes from the design and hands over.
+  The two routes share the vehicle's and the road's parameters, the gains, the seed tree and the statistics of
+  the intervals (:mod:`halfcar.analysis.intervals`), nothing else.
+
+Both routes run on the exact-delay road, so both are judged against the frequency-domain RMS on that road. A
+design whose model is not the exact delay (a Padé design, or one made for independent inputs) meets on it
+another road than its own: the table also gives the RMS on the design's own road (mode ``paper``) and the
+difference of each route from it, which for a Padé design is the Padé error the EOM route sees with no Padé
+state in its road.
+
+The main route in detail.
 
 Road: the front white noise of intensity ``W = 2 alpha v sigma^2`` (eq 40) is
 held constant over each step ``dt`` (samples of variance ``W / dt``) and
@@ -51,6 +58,9 @@ No control variate: the road's own band mean square (known in closed form) is
 too weakly correlated with the criteria's (it would cut the variance of the
 one that sets the passive car's path count, FSD, by 4 %, of any by at most 28 %).
 
+The EOM route's step, warm-up and estimator are described in :mod:`halfcar.analysis.eom`; its warm-up follows
+the rule above with the slowest decay of its own loop, its replicates the same stopping rule.
+
 Seeds: system ``i`` of the systems table, route ``k`` (0 main, 1 EOM),
 replicate ``r`` uses ``numpy.random.SeedSequence(seed, spawn_key=(i, k, r))``,
 which is ``SeedSequence(seed).spawn(n)[i].spawn(2)[k].spawn(r + 1)[r]``.
@@ -60,7 +70,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Callable, Mapping
 
 import numpy as np
@@ -95,7 +105,8 @@ class MonteCarloSettings:
     """Run settings: ``seed`` (root of the seed tree), ``replicates`` at least and ``max_replicates`` at most per
     system and route, ``paths`` per replicate, ``record_s`` (s) recorded per path after a warm-up of at least
     ``warmup_s`` (s) that leaves a relative bias below ``warmup_bias`` (:func:`warmup_length`), the largest
-    step ``dt`` (s), the ``confidence`` of every interval, and ``target_halfwidth`` (relative to the RMS)."""
+    step ``dt`` (s) of the main route and ``eom_dt`` (s) of the EOM route's RK4, the ``confidence`` of every
+    interval, and ``target_halfwidth`` (relative to the RMS)."""
 
     seed: int = 20261214
     replicates: int = 8
@@ -105,6 +116,7 @@ class MonteCarloSettings:
     warmup_s: float = 0.5
     warmup_bias: float = 1.0e-4
     dt: float = 0.007
+    eom_dt: float = 0.005
     confidence: float = 0.95
     target_halfwidth: float = 0.02
 
@@ -121,6 +133,7 @@ class MonteCarloSettings:
             "warmup_s": (real("warmup_s") and self.warmup_s >= 0, "must be >= 0 s"),
             "warmup_bias": (real("warmup_bias") and 0 < self.warmup_bias < 1, "must be > 0 and < 1 (a relative bias)"),
             "dt": (real("dt") and self.dt > 0, "must be > 0 s"),
+            "eom_dt": (real("eom_dt") and self.eom_dt > 0, "must be > 0 s"),
             "confidence": (real("confidence") and 0 < self.confidence < 1, "must be > 0 and < 1"),
             "target_halfwidth": (real("target_halfwidth") and self.target_halfwidth > 0, "must be > 0 (relative to the RMS)"),
         }
@@ -133,9 +146,10 @@ class MonteCarloSettings:
         if self.record_s * band_hz[0] < 1.0:
             raise InputError("monte_carlo", "monte_carlo.record_s", self.record_s,
                              f"must be >= 1 / band_hz[0] = {1.0 / band_hz[0]:g} s (a bin no wider than the band's lower edge)")
-        if 2.0 * self.dt * band_hz[1] >= 1.0:
-            raise InputError("monte_carlo", "monte_carlo.dt", self.dt,
-                             f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
+        for key in ("dt", "eom_dt"):
+            if 2.0 * getattr(self, key) * band_hz[1] >= 1.0:
+                raise InputError("monte_carlo", f"monte_carlo.{key}", getattr(self, key),
+                                 f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
 
 
 def _whole(value) -> bool:
@@ -470,8 +484,9 @@ def run_route(loop, tau: float, W: float, band_hz: tuple[float, float], settings
               seed_of: Callable[[int], np.random.SeedSequence], banded: tuple[str, ...] | None = None,
               pairs: tuple[tuple[str, str], ...] = (), progress: Callable[[str], None] | None = None,
               label: str = "") -> RouteResult:
-    """Simulate ``loop`` (rear noise = front noise delayed by ``tau`` s, intensity ``W`` m^2/s) until every pooled
-    interval of the ``banded`` outputs (default: all) is within the target, replicate ``r`` from ``seed_of(r)``.
+    """The main route: simulate ``loop`` (rear noise = front noise delayed by ``tau`` s, intensity ``W`` m^2/s) until
+    every pooled interval of the ``banded`` outputs (default: all) is within the target, replicate ``r`` from
+    ``seed_of(r)``.
 
     ``pairs`` name outputs whose full-band products are averaged (point samples); ``progress`` gets a short
     text after a chunk of paths when :data:`PROGRESS_INTERVAL_S` seconds have passed since the last one.
@@ -484,23 +499,91 @@ def run_route(loop, tau: float, W: float, band_hz: tuple[float, float], settings
     d = discretise(view, tau, settings.dt, len(banded))
     factors = np.array([scale(o) for o in banded])
     pair_rows = [(order.index(a), order.index(b)) for a, b in pairs]
-    per_chunk = max(1, MAX_PATHS // settings.paths)
+
+    def batch(chunk: list[int]):
+        return _run_replicates(d, [seed_of(r) for r in chunk], settings, W, band_hz, factors, len(banded), pair_rows)
+
+    return _until_target(batch, max(1, MAX_PATHS // settings.paths), banded, tuple(pairs), d.dt, settings, progress, label)
+
+
+def _until_target(batch: Callable[[list[int]], tuple], per_chunk: int, outputs: tuple[str, ...],
+                  pairs: tuple[tuple[str, str], ...], dt: float, settings: MonteCarloSettings,
+                  progress: Callable[[str], None] | None, label: str) -> RouteResult:
+    """Replicates of one route, ``per_chunk`` at a time through ``batch`` (replicate numbers -> the mean squares,
+    products' means and mean squares, record and warm-up lengths), added until every pooled interval is within
+    the target (or ``max_replicates``)."""
     report = progress if isinstance(progress, Throttled) else Throttled(progress)
     parts, total, done = [], settings.replicates, 0
     while True:
         while done < total:
             chunk = list(range(done, min(total, done + per_chunk)))
-            parts.append(_run_replicates(d, [seed_of(r) for r in chunk], settings, W, band_hz, factors, len(banded), pair_rows))
+            parts.append(batch(chunk))
             done = chunk[-1] + 1
             report(f"{label}: {done} replicates so far")
-        result = RouteResult(banded, np.concatenate([p[0] for p in parts]), tuple(pairs), np.concatenate([p[1] for p in parts]),
-                             np.concatenate([p[2] for p in parts]), d.dt, parts[0][3], parts[0][4])
+        result = RouteResult(outputs, np.concatenate([p[0] for p in parts]), pairs, np.concatenate([p[1] for p in parts]),
+                             np.concatenate([p[2] for p in parts]), dt, parts[0][3], parts[0][4])
         worst = result.worst_halfwidth(settings.confidence)
         if worst <= settings.target_halfwidth or total >= settings.max_replicates:
             return result
         # The half-width falls as one over the root of the paths: ask what that predicts, no margin (a noisy
         # variance estimate overshoots as often as it falls short, and falling short costs one more round, not more paths).
         total = min(settings.max_replicates, max(total + 1, math.ceil(total * (worst / settings.target_halfwidth) ** 2)))
+
+
+# ----------------------------------------------------------------------------- the EOM route
+
+EOM_PATHS = 32  # paths side by side in the EOM route's recursion: one matrix product per block of steps for all
+KERNEL_SPACING_S = 2.5e-4  # the feed-forward kernel's samples at most this far apart (s): it is linear between them
+
+
+def eom_law(design: Design, windows: Mapping[str, float]) -> eom.Law:
+    """A design's control law as the EOM route takes it: ``K1`` with the design's state names and, for each
+    previewed white noise of ``windows`` (s, by disturbance name), the feed-forward gain
+    ``K2 e^{A_k s} P D_c`` sampled over its window (``A_k = A_c^T``, or ``A_c`` under the reading
+    ``preview_kernel: as_printed``). These are the gains of eqs 78-83, not a model of the car or the road."""
+    kernel_matrix = design.Ac.T if design.readings.preview_kernel == "closed_loop_transpose" else design.Ac
+    previews = []
+    for name, window in windows.items():
+        if window <= 0:
+            continue
+        count = max(2, math.ceil(window / KERNEL_SPACING_S))
+        advance = sla.expm(kernel_matrix * (window / count))
+        column = [design.P @ design.model.D[:, design.model.disturbances.index(name)]]
+        for _ in range(count):
+            column.append(advance @ column[-1])
+        previews.append(eom.Preview(name, float(window), design.K2 @ np.array(column).T))
+    return eom.Law(tuple(design.model.states), design.K1, tuple(previews))
+
+
+def eom_setup(design: Design | None, point: OperatingPoint, preview_time: float) -> eom.Setup:
+    """What the EOM route runs for ``design`` (``None``: the passive car) at ``point``, look-ahead over
+    ``preview_time`` (s): the vehicle's and the road's parameters as floats, the readings it needs as strings, and
+    the design's control law (:func:`eom_law`)."""
+    case = point.case
+    car = eom.Car.from_mapping(asdict(case.vehicle))
+    road = dict(speed=point.speed, alpha=case.road.alpha, sigma2=case.road.sigma2, driver_side=case.readings.driver_side,
+                integral_signal=case.readings.integral_signal)
+    if design is None:
+        return eom.Setup("passive", car, **road)
+    return eom.Setup(design.system.plant, car, **road, law=eom_law(design, point.preview_windows(design.system, preview_time)))
+
+
+def run_eom_route(setup: eom.Setup, band_hz: tuple[float, float], settings: MonteCarloSettings,
+                  seed_of: Callable[[int], np.random.SeedSequence], progress: Callable[[str], None] | None = None,
+                  label: str = "") -> RouteResult:
+    """The EOM route: :func:`halfcar.analysis.eom.run` on ``setup``, step at most ``settings.eom_dt``, replicates
+    added until every pooled interval of the criteria is within the target; band mean squares in reporting units."""
+    settings.check_band(band_hz)
+    system = eom.linear_system(setup)
+    plan = eom.schedule(setup, settings.eom_dt, warmup_length(system.decay, settings), settings.record_s)
+    factors = np.array([scale(o) for o in eom.OUTPUTS]) ** 2
+
+    def batch(chunk: list[int]):
+        ms = eom.run(setup, plan, [seed_of(r) for r in chunk], settings.paths, band_hz, system) * factors
+        no_products = np.zeros((len(chunk), settings.paths, 0))
+        return ms, no_products, no_products, plan.record * plan.h, plan.warmup * plan.h
+
+    return _until_target(batch, max(1, EOM_PATHS // settings.paths), eom.OUTPUTS, (), plan.h, settings, progress, label)
 
 
 class Throttled:
@@ -530,13 +613,15 @@ class _Reordered:
 
 def monte_carlo_tables(point: OperatingPoint, systems: Mapping[str, System], designs: Mapping[str, Design],
                        frequency: Mapping[str, Mapping[str, float]], preview_time: float,
-                       settings: MonteCarloSettings, progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
+                       settings: MonteCarloSettings, progress: Callable[[str], None] | None = None,
+                       design_road: Mapping[str, Mapping[str, float]] | None = None) -> dict[str, pd.DataFrame]:
     """Both routes for every system of ``systems`` (the systems table, in its order: it fixes the seeds).
 
-    ``frequency[system][criterion]`` is the frequency-domain RMS on the exact road. Returns the tables
-    ``table`` (pooled RMS of both routes), ``replicates`` (every replicate's interval), ``coverage`` (how often
-    a replicate interval holds the frequency value, per route, with its Wilson interval) and ``actuators``
-    (the power from the main route's paths).
+    ``frequency[system][criterion]`` is the frequency-domain RMS on the exact road, ``design_road[system][criterion]``
+    the one on the design's own road (mode ``paper``; default: the exact road's). Returns the tables ``table``
+    (pooled RMS of both routes, and each route's difference from the design's own road), ``replicates`` (every
+    replicate's interval), ``coverage`` (how often a replicate interval holds the frequency value, per route, with
+    its Wilson interval) and ``actuators`` (the power from the main route's paths).
     """
     band_hz = point.case.band_hz
     settings.check_band(band_hz)
@@ -548,17 +633,16 @@ def monte_carlo_tables(point: OperatingPoint, systems: Mapping[str, System], des
         d = designs.get(s.id) if s.controlled else None
         outputs = CRITERIA + (ACTUATOR_SIGNALS if s.controlled else ())
         pairs = tuple(pair for _, pair in ACTUATORS) if s.controlled else ()
-        loops = {"main": system_loop(point, d, preview_time, outputs),
-                 "eom": eom.system_loop(s if s.controlled else None, d, point, preview_time)}
-        results = {}
-        for k, route in enumerate(ROUTES):
-            results[route] = run_route(loops[route], tau, W, band_hz, settings,
-                                       lambda r, k=k: replicate_seed(settings.seed, i, k, r), CRITERIA,
-                                       pairs if route == "main" else (), report, f"{s.id} {route}")
-            res = results[route]
+        seed_of = {route: (lambda r, k=k: replicate_seed(settings.seed, i, k, r)) for k, route in enumerate(ROUTES)}
+        results = {"main": run_route(system_loop(point, d, preview_time, outputs), tau, W, band_hz, settings, seed_of["main"],
+                                     CRITERIA, pairs, report, f"{s.id} main"),
+                   "eom": run_eom_route(eom_setup(d, point, preview_time), band_hz, settings, seed_of["eom"], report,
+                                        f"{s.id} eom")}
+        for route, res in results.items():
             report(f"{s.id} {route}: {res.replicates} replicates, {res.duration_s:.0f} s simulated, pooled half-width "
                    f"at most {100 * res.worst_halfwidth(settings.confidence):.2f} %")
-        rows += _table_rows(s.id, seed_label(settings.seed, i), results, frequency[s.id], settings.confidence)
+        own_road = (design_road or frequency)[s.id]
+        rows += _table_rows(s.id, seed_label(settings.seed, i), results, frequency[s.id], own_road, settings.confidence)
         for k, route in enumerate(ROUTES):
             res = results[route]
             for r in range(res.replicates):
@@ -575,18 +659,23 @@ def monte_carlo_tables(point: OperatingPoint, systems: Mapping[str, System], des
 
 
 def _table_rows(system: str, seed: str, results: Mapping[str, RouteResult], frequency: Mapping[str, float],
-                confidence: float) -> list[dict]:
+                design_road: Mapping[str, float], confidence: float) -> list[dict]:
     main, other = results["main"], results["eom"]
     pooled, pooled_eom = main.pooled(confidence), other.pooled(confidence)
     rows = []
     for c in CRITERIA:
+        own = float(design_road[c])
         rows.append({"system": system, "criterion": c, "rms_frequency": float(frequency[c]), "rms_time": pooled[c][0],
                      "ci_low": pooled[c][1], "ci_high": pooled[c][2], "seed": seed, "replicates": main.replicates,
                      "paths": main.replicates * main.paths, "duration_s": main.duration_s, "recorded_s": main.recorded_s,
                      "dt_s": main.dt, "halfwidth_pct": 100 * halfwidth(pooled[c]),
                      "rms_eom": pooled_eom[c][0], "eom_ci_low": pooled_eom[c][1], "eom_ci_high": pooled_eom[c][2],
-                     "eom_replicates": other.replicates, "eom_duration_s": other.duration_s,
-                     "eom_halfwidth_pct": 100 * halfwidth(pooled_eom[c])})
+                     "eom_replicates": other.replicates, "eom_paths": other.replicates * other.paths,
+                     "eom_duration_s": other.duration_s, "eom_dt_s": other.dt,
+                     "eom_halfwidth_pct": 100 * halfwidth(pooled_eom[c]),
+                     "rms_design_road": own, "design_road_gap": float(frequency[c]) - own,
+                     "design_road_gap_eom": pooled_eom[c][0] - own, "design_road_gap_eom_low": pooled_eom[c][1] - own,
+                     "design_road_gap_eom_high": pooled_eom[c][2] - own})
     return rows
 
 

@@ -177,10 +177,11 @@ def bump_tables(case: Case, bump: Bump, systems: Sequence[System], speed: float,
 def monte_carlo_results(case: Case, systems: Mapping[str, System], speed: float, preview_time: float, rms: pd.DataFrame,
                         settings: MonteCarloSettings, progress=None) -> dict[str, pd.DataFrame]:
     """The time-domain Monte Carlo of every system at ``speed`` (m/s) against the exact-road RMS of ``rms``
-    (``rms_v<speed>.csv``): the tables of :func:`halfcar.analysis.montecarlo.monte_carlo_tables`."""
+    (``rms_v<speed>.csv``), each route's difference from the design's own road (mode ``paper``) beside it: the
+    tables of :func:`halfcar.analysis.montecarlo.monte_carlo_tables`."""
     from .montecarlo import monte_carlo_tables
 
-    exact = rms[rms["mode"] == "exact"].set_index("system")
+    by_mode = {mode: rms[rms["mode"] == mode].set_index("system").to_dict("index") for mode in ("exact", "paper")}
     point = case.at(speed)
-    return monte_carlo_tables(point, systems, designs_for(systems.values(), point), exact.to_dict("index"),
-                              preview_time, settings, progress)
+    return monte_carlo_tables(point, systems, designs_for(systems.values(), point), by_mode["exact"], preview_time,
+                              settings, progress, by_mode["paper"])

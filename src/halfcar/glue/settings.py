@@ -222,9 +222,10 @@ def _check_monte_carlo(mc: Mapping[str, Any], band_hz, source: str) -> None:
     if mc["record_s"] * band_hz[0] < 1.0:
         raise InputError(source, "monte_carlo.record_s", mc["record_s"],
                          f"must be >= 1 / band_hz[0] = {1.0 / band_hz[0]:g} s (a bin no wider than the band's lower edge)")
-    if 2.0 * mc["dt"] * band_hz[1] >= 1.0:
-        raise InputError(source, "monte_carlo.dt", mc["dt"],
-                         f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
+    for key in ("dt", "eom_dt"):
+        if 2.0 * mc[key] * band_hz[1] >= 1.0:
+            raise InputError(source, f"monte_carlo.{key}", mc[key],
+                             f"must be < 1 / (2 band_hz[1]) = {0.5 / band_hz[1]:g} s (the band below the Nyquist frequency)")
 
 
 def _readings(data: Any, source: str) -> Readings:

@@ -331,7 +331,7 @@ def pade_order(data, systems, params):
 
 # The two Monte Carlo routes (halfcar.analysis.montecarlo): pooled estimate and interval columns, and how each is drawn.
 MC_ROUTES = (("rms_time", "ci_low", "ci_high", "main route (the PSD chain's closed loop)", "o", "#000000"),
-             ("rms_eom", "eom_ci_low", "eom_ci_high", "EOM route (equations of motion written out)", "s", "#d62728"))
+             ("rms_eom", "eom_ci_low", "eom_ci_high", "EOM route (equations of motion, true delay, RK4)", "s", "#d62728"))
 
 
 @figure("monte_carlo")
