@@ -103,3 +103,48 @@ def test_the_report_names_the_commit_its_benchmarks_were_measured_at():
     assert bench_commit({"engine": at("0123456789ab", True)}) == "commit 0123456 with uncommitted changes"
     assert bench_commit({"engine": at("0123456789ab"), "pipeline": at("fedcba987654")}) == "an unrecorded commit"
     assert bench_commit({"engine": {"summary": "an older snapshot"}}) == bench_commit({}) == "an unrecorded commit"
+
+
+def _mc_paragraph(md: str) -> str:
+    start = md.index("### The time-domain Monte Carlo")
+    return md[start:md.index("\n\n|", start)]
+
+
+@pytest.mark.workflow
+def test_the_monte_carlo_paragraph_counts_what_the_tables_hold(built_project):
+    """The rendered paragraph against monte_carlo_v20.csv: each route's simulated seconds are its per-system totals
+    summed once per system (a system's five criterion rows repeat them), its replicate counts the least and most per
+    system, and its intervals the rows that hold the frequency value."""
+    import re
+
+    md = (built_project / "report/report.md").read_text()
+    text = _mc_paragraph(md)
+    mc = pd.read_csv(built_project / "report/tables/monte_carlo_v20.csv")
+    systems = mc.drop_duplicates("system")
+    for replicates, seconds, low, high in (("replicates", "duration_s", "ci_low", "ci_high"),
+                                           ("eom_replicates", "eom_duration_s", "eom_ci_low", "eom_ci_high")):
+        counts = f"{systems[replicates].min()} to {systems[replicates].max()} "
+        total = f"{systems[seconds].sum():,.0f} s simulated"
+        inside = ((mc.rms_frequency >= mc[low]) & (mc.rms_frequency <= mc[high])).sum()
+        assert counts in text and total in text and f"{inside} of {len(mc)} pooled intervals" in text, (counts, total, inside)
+    both = systems.duration_s.sum() + systems.eom_duration_s.sum()
+    assert f"({both:,.0f} s by both routes)" in text
+    assert not re.search(r"\b8 independent replicates each\b", text) and f"{mc.duration_s.sum():,.0f}" not in text
+
+
+def test_the_monte_carlo_summary_counts_each_system_once():
+    """Five criterion rows per system carry the system's replicate count and seconds: summed once, not five times."""
+    from halfcar.presentation.report import monte_carlo_summary
+
+    rows = []
+    for system, reps, seconds in (("a", 8, 100.0), ("b", 47, 900.0)):
+        for c in ("FTD", "RTD", "FSD", "RSD", "HPA"):
+            rows.append({"system": system, "criterion": c, "seed": f"1/{system}", "rms_frequency": 1.0, "rms_time": 1.0,
+                         "ci_low": 0.99, "ci_high": 1.01, "replicates": reps, "duration_s": seconds, "dt_s": 0.007,
+                         "rms_eom": 1.02, "eom_ci_low": 1.01, "eom_ci_high": 1.03, "eom_replicates": reps + 1,
+                         "eom_duration_s": seconds + 10, "eom_dt_s": 0.005})
+    out = monte_carlo_summary(pd.DataFrame(rows), None)
+    assert out["main"]["seconds"] == "1,000" and out["eom"]["seconds"] == "1,020" and out["total_s"] == "2,020"
+    assert out["main"]["replicates"] == "8 to 47" and out["eom"]["replicates"] == "9 to 48"
+    assert out["main"]["inside"] == 10 and out["eom"]["inside"] == 0 and out["n"] == 10 and out["seeds"] == 2
+    assert out["main"]["dt"] == "7.00 ms" and out["pade"] is None

@@ -235,33 +235,68 @@ def exact_preview_table(ep: pd.DataFrame, label) -> Table:
     return Table(t, columns, size="footnotesize", caption="Improvement over passive on the exact-delay road.")
 
 
-def monte_carlo_summary(mc: pd.DataFrame, coverage: pd.DataFrame | None) -> dict:
-    """What the report says of the time-domain Monte Carlo."""
-    inside = (mc.rms_frequency >= mc.ci_low) & (mc.rms_frequency <= mc.ci_high)
-    half = 50.0 * (mc.ci_high - mc.ci_low) / mc.rms_time
-    out = {"n": len(mc), "inside": int(inside.sum()), "half_max": pct(half.max(), 2, False), "half_median": pct(half.median(), 2, False),
-           "eom_inside": None, "eom_gap": None, "seeds": None, "replicates": None, "duration": None, "dt": None, "coverage": None}
-    if "rms_eom" in mc:
-        eom = (mc.rms_frequency >= mc.eom_ci_low) & (mc.rms_frequency <= mc.eom_ci_high)
-        out.update(eom_inside=int(eom.sum()), eom_gap=pct(100 * (mc.rms_eom / mc.rms_time - 1).abs().max(), 2, False))
-    if "seed" in mc:
-        out["seeds"] = int(mc.seed.nunique())
-    if "replicates" in mc:
-        out["replicates"] = int(mc.replicates.min())
-    if "duration_s" in mc:
-        out["duration"] = sig(mc.duration_s.sum(), 3)
-    if "dt_s" in mc:
-        out["dt"] = sig(mc.dt_s.iloc[0], 3)
+# The Monte Carlo's two routes in monte_carlo_v<speed>.csv: estimate, interval, replicates, simulated seconds, step.
+MC_ROUTE_COLUMNS = {"main": ("rms_time", "ci_low", "ci_high", "replicates", "duration_s", "dt_s"),
+                    "eom": ("rms_eom", "eom_ci_low", "eom_ci_high", "eom_replicates", "eom_duration_s", "eom_dt_s")}
+MC_ROUTE_WORDS = {"main": "the PSD chain's closed loop", "eom": "the equations of motion"}
+
+
+def count_range(values: pd.Series) -> str:
+    """``8`` or ``8 to 47``: the least and the most of whole counts."""
+    low, high = int(values.min()), int(values.max())
+    return f"{low}" if low == high else f"{low} to {high}"
+
+
+def criterion_value(criterion: str, value: float, sign: bool = False) -> str:
+    """A criterion's value in the report's units: deflections in mm, HPA in g."""
+    x, unit = (value, "g") if criterion == "HPA" else (1e3 * value, "mm")
+    return f"{'+' if sign and x > 0 else ''}{sig(x, 3)} {unit}"
+
+
+def monte_carlo_summary(mc: pd.DataFrame, coverage: pd.DataFrame | None, pade: Sequence[str] = (), label=lambda s: s) -> dict:
+    """What the report says of the time-domain Monte Carlo, every number from a column of ``mc``
+    (``monte_carlo_v<speed>.csv``, a row per system and criterion): per route its pooled intervals that hold the
+    frequency-domain value, their half-widths, the replicates per system and the seconds it simulated (a system's
+    counts stand on each of its rows and are counted once), its step; and, for the systems ``pade`` (designed on a
+    Padé model), how the second route's difference from the design's own road meets the frequency domain's."""
+    systems = mc.drop_duplicates("system").set_index("system")
+    seconds_by_route = [systems[columns[4]].sum() for columns in MC_ROUTE_COLUMNS.values()]
+    out = {"n": len(mc), "seeds": int(systems.seed.nunique()), "total_s": f"{sum(seconds_by_route):,.0f}"}
+    for route, (est, low, high, replicates, seconds, step) in MC_ROUTE_COLUMNS.items():
+        half = 50.0 * (mc[high] - mc[low]) / mc[est]
+        out[route] = {"inside": int(((mc.rms_frequency >= mc[low]) & (mc.rms_frequency <= mc[high])).sum()),
+                      "half_median": pct(half.median(), 2, False), "half_max": pct(half.max(), 2, False),
+                      "replicates": count_range(systems[replicates]), "seconds": f"{systems[seconds].sum():,.0f}",
+                      "dt": f"{sig(1e3 * systems[step].iloc[0], 3)} ms"}
+    out["inside"] = out["main"]["inside"]  # page 1's count
+    out["pade"] = pade_error_summary(mc[mc.system.isin(pade)], label) if len(pade) else None
+    out["coverage"] = None
     if coverage is not None and len(coverage):
         rows = []
         for r in coverage.itertuples(index=False):
-            rows.append({"route": {"main": "the PSD chain's closed loop", "eom": "the equations of motion"}.get(str(r.route), str(r.route)), "intervals": int(r.intervals), "inside": int(r.inside),
+            rows.append({"route": MC_ROUTE_WORDS.get(str(r.route), str(r.route)), "intervals": int(r.intervals), "inside": int(r.inside),
                          "coverage": pct(100 * r.coverage, 1, False), "wilson": f"{100 * r.wilson_low:.1f}-{100 * r.wilson_high:.1f} %"})
         out["coverage"] = Table(pd.DataFrame(rows), (Column("route", "route"), Column("intervals", "intervals", ".0f"),
                                                      Column("inside", "holding the frequency value", ".0f"),
                                                      Column("coverage", "coverage", numeric=True),
                                                      Column("wilson", "Wilson 95 % interval", numeric=True)), size="footnotesize")
     return out
+
+
+def pade_error_summary(rows: pd.DataFrame, label) -> dict:
+    """The Padé designs on the true delay: how often the second route's interval of its difference from the design's
+    own road holds the frequency domain's difference (exact minus paper); of the differences wider than that
+    interval, how often the interval excludes zero; and the largest relative difference, both ways."""
+    gap, low, high = rows.design_road_gap, rows.design_road_gap_eom_low, rows.design_road_gap_eom_high
+    large = gap.abs() > high - low
+    top = rows.loc[(gap / rows.rms_design_road).abs().idxmax()]
+    c = str(top.criterion)
+    value = lambda column: criterion_value(c, top[column], sign=True)  # noqa: E731
+    return {"n": len(rows), "holds": int(((low <= gap) & (gap <= high)).sum()), "large": int(large.sum()),
+            "apart": int((large & ((low > 0) | (high < 0))).sum()), "system": label(top.system), "criterion": c,
+            "own": criterion_value(c, top.rms_design_road), "gap": value("design_road_gap"),
+            "gap_pct": pct(100 * top.design_road_gap / top.rms_design_road), "eom": value("design_road_gap_eom"),
+            "eom_range": f"{value('design_road_gap_eom_low')} to {value('design_road_gap_eom_high')}"}
 
 
 def actuator_summary(cost: pd.DataFrame, sa: str, fa: str, label) -> dict:
@@ -346,7 +381,8 @@ def context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, A
         met = both[both.rhoR_all_reproduced.fillna("").astype(str) != ""]
         joint_both = {"modes": [MODE_WORDS[m] for m in met["mode"]], "rhos": list(met.rhoR_all_reproduced.astype(str)),
                       "none": [MODE_WORDS[m] for m in both[both.rhoR_all_reproduced.fillna("").astype(str) == ""]["mode"]]}
-    mc = monte_carlo_summary(t["monte_carlo"], t.get("monte_carlo_coverage"))
+    mc = monte_carlo_summary(t["monte_carlo"], t.get("monte_carlo_coverage"),
+                             [sid for sid, s in systems.items() if s.wheelbase == "pade"], label)
     checks = t["design_checks"]
     integ = t["bump_integrator"]
     snapshots = extras.get("snapshots", {})
