@@ -296,8 +296,8 @@ def test_the_road_is_exact_over_a_step_and_the_rear_wheel_reads_it_tau_later(cas
         assert np.allclose(at[k + 1], x, rtol=1e-12, atol=1e-15)
     plan = eom.schedule(setup, 0.005, 0.0, 2000 * h)
     eta = np.random.default_rng(5).standard_normal((plan.samples, 100))
-    e = eom._inputs(setup, plan, eta)
-    assert np.array_equal(e[:, 1, shift:], e[:, 0, :-shift])
+    for at in eom._inputs(setup, plan, eta):  # the steps' starts and middles
+        assert np.array_equal(at[1, shift:], at[0, :-shift])
     std = eom.stationary_road_std(setup, h)
     assert std == pytest.approx(np.sqrt(case.road.sigma2), rel=1e-4)
     sample = eom.front_road(np.sqrt(setup.intensity / h) * np.random.default_rng(6).standard_normal((1, 200000)),

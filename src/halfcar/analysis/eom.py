@@ -571,27 +571,25 @@ def schedule(setup: Setup, dt_max: float, warmup_s: float, record_s: float) -> S
     return Schedule(h, shift, math.ceil(warmup_s / h), sfft.next_fast_len(math.ceil(record_s / h), real=True), ahead)
 
 
-def _inputs(setup: Setup, plan: Schedule, eta: np.ndarray) -> np.ndarray:
-    """The inputs (3, 5, steps, paths) at the start, middle and end of every step (:data:`INPUTS` at each) from
-    standard normal ``eta`` (``plan.samples``, paths)."""
+def _inputs(setup: Setup, plan: Schedule, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each input of :data:`INPUTS` at the steps' starts (steps + 1, paths: the last one the last step's end) and
+    middles (steps, paths), from standard normal ``eta`` (``plan.samples``, paths); the noise is held, so its start
+    and middle are the same."""
     h, N, K = plan.h, plan.shift, plan.steps
     xi = math.sqrt(setup.intensity / h) * eta[1:]  # xi[j] is the noise of step j - N
     at, mid = front_road(xi[:N + K], stationary_road_std(setup, h) * eta[0], setup.road_pole, h)
-    e = np.zeros((3, len(INPUTS), K, eta.shape[1]))
-    e[:, 0] = at[N:N + K], mid[N:N + K], at[N + 1:N + K + 1]
-    e[:, 1] = at[:K], mid[:K], at[1:K + 1]  # the rear wheel: the front road N steps earlier
-    e[:, 2] = xi[N:N + K]  # held over the step, its end included
+    starts, middles = np.zeros((len(INPUTS), K + 1, eta.shape[1])), np.zeros((len(INPUTS), K, eta.shape[1]))
+    starts[0], middles[0] = at[N:], mid[N:]
+    starts[1], middles[1] = at[:K + 1], mid[:K]  # the rear wheel: the front road N steps earlier
+    starts[2], middles[2] = xi[N:N + K + 1], xi[N:N + K]
     for p in setup.law.previews if setup.law is not None else ():
         lag = 0 if p.channel == "xi_f" else N  # the rear noise is the front one N steps earlier
-        start = _correlate(xi, preview_taps(p, h, 0.0), N - lag, K + 1)
-        e[0, 3:] += start[:, :-1]
-        e[2, 3:] += start[:, 1:]
-        e[1, 3:] += _correlate(xi, preview_taps(p, h, 0.5 * h), N - lag, K)
-    return e
+        starts[3:] += _correlate(xi, preview_taps(p, h, 0.0), N - lag, K + 1)
+        middles[3:] += _correlate(xi, preview_taps(p, h, 0.5 * h), N - lag, K)
+    return starts, middles
 
 
 LIFT = 8  # steps per block of the lifted recursion
-BLOCK = 128 * LIFT  # steps whose inputs are held at once: a few MB for 64 paths
 
 
 @dataclass(frozen=True)
@@ -626,35 +624,43 @@ class Lifted:
         return cls(powers[LIFT], H, O, T)
 
 
+def _blocks(setup: Setup, plan: Schedule, eta: np.ndarray, read: np.ndarray) -> np.ndarray:
+    """The inputs ``read`` (a mask of :data:`INPUTS`) at each step's start, middle and end, laid out as the lifted
+    recursion takes them: (LIFT x inputs, blocks x paths), a block's steps one after another, a last partial block
+    padded with zeros (its outputs are not recorded)."""
+    starts, middles = _inputs(setup, plan, eta)
+    K, paths = plan.steps, eta.shape[1]
+    blocks = -(-K // LIFT)
+    held = INPUTS.index("xi_f")  # held over the step: its end is its start, not the next step's
+    signals = [starts[i, :K] for i in np.flatnonzero(read)] + [middles[i] for i in np.flatnonzero(read)] + \
+              [starts[i, :K] if i == held else starts[i, 1:] for i in np.flatnonzero(read)]
+    E = np.zeros((LIFT, len(signals), blocks, paths))
+    padded = np.zeros((blocks * LIFT, paths))
+    for c, signal in enumerate(signals):
+        padded[:K] = signal
+        E[:, c] = padded.reshape(blocks, LIFT, paths).transpose(1, 0, 2)
+    return E.reshape(LIFT * len(signals), blocks * paths)
+
+
 def simulate(setup: Setup, plan: Schedule, eta: np.ndarray, system: LinearSystem | None = None) -> np.ndarray:
     """The outputs' step averages (5, record, paths) in SI units over the recorded steps, each path from rest (the
     road stationary) driven by the standard normal samples ``eta`` (``plan.samples``, paths)."""
     system = system or linear_system(setup)
-    # The inputs the loop reads (the passive car only the road, a design without preview no feed-forward ...),
-    # at the start, middle and end of a step.
+    # The inputs the loop reads (the passive car only the road, a design without preview no feed-forward ...).
     read = np.any(system.B != 0, axis=0) | np.any(system.D != 0, axis=0)
-    used = np.flatnonzero(np.tile(read, 3))
-    lifted = Lifted.of(system, plan.h, used)
-    PhiT = np.asfortranarray(lifted.PhiL.T)
+    lifted = Lifted.of(system, plan.h, np.flatnonzero(np.tile(read, 3)))
+    E = _blocks(setup, plan, eta, read)
     paths, n, o = eta.shape[1], len(system.states), len(OUTPUTS)
-    steps = -(-plan.steps // LIFT) * LIFT
-    e = np.zeros((used.size, steps, paths))  # a last partial block: its inputs zero, its outputs not recorded
-    e[:, :plan.steps] = _inputs(setup, plan, eta).reshape(3 * len(INPUTS), plan.steps, paths)[used]
-    q = used.size
-    s = np.zeros((n, paths))
-    Y = np.empty((o, steps, paths))
-    for start in range(0, steps, BLOCK):
-        blocks = (min(steps, start + BLOCK) - start) // LIFT
-        Eb = e[:, start:start + blocks * LIFT].reshape(q, blocks, LIFT, paths).transpose(2, 0, 1, 3).reshape(LIFT * q, -1)
-        S = np.empty((blocks + 1, n, paths))  # S[b]: the state at block b's start
-        S[0] = s
-        S[1:] = (lifted.H @ Eb).reshape(n, blocks, paths).transpose(1, 0, 2)  # the blocks' forcing, Phi^L s_b added below
-        for b in range(blocks):
-            dgemm(1.0, S[b].T, PhiT, 1.0, S[b + 1].T, overwrite_c=True)  # C-ordered (n, paths) is Fortran (paths, n)
-        s = S[-1]
-        Yb = lifted.O @ S[:-1].transpose(1, 0, 2).reshape(n, -1) + lifted.T @ Eb  # (L o, blocks paths)
-        Y[:, start:start + blocks * LIFT] = Yb.reshape(LIFT, o, blocks, paths).transpose(1, 2, 0, 3).reshape(o, -1, paths)
-    return Y[:, plan.warmup:plan.steps]
+    blocks = E.shape[1] // paths
+    S = np.empty((blocks + 1, n, paths))  # S[b]: the state at block b's start, from rest
+    S[0] = 0.0
+    S[1:] = (lifted.H @ E).reshape(n, blocks, paths).transpose(1, 0, 2)  # each block's forcing, Phi^L s_b added below
+    PhiT = np.asfortranarray(lifted.PhiL.T)
+    for b in range(blocks):
+        dgemm(1.0, S[b].T, PhiT, 1.0, S[b + 1].T, overwrite_c=True)  # C-ordered (n, paths) is Fortran (paths, n)
+    Y = lifted.O @ S[:-1].transpose(1, 0, 2).reshape(n, -1)
+    Y += lifted.T @ E  # (LIFT x outputs, blocks x paths)
+    return Y.reshape(LIFT, o, blocks, paths).transpose(1, 2, 0, 3).reshape(o, -1, paths)[:, plan.warmup:plan.steps]
 
 
 def band_weights(count: int, h: float, band_hz: tuple[float, float]) -> np.ndarray:
