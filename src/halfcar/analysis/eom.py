@@ -114,9 +114,9 @@ class Preview:
     """The preview feed-forward of one white noise: ``v(t) = int_0^T k(s) xi(t + s) ds`` (the ``K2 r`` of eq 83).
 
     channel: ``xi_f`` (the front noise) or ``xi_r`` (the rear one, the front noise ``tau`` earlier).
-    window: ``T``, s. kernel: (2, M + 1), the gain ``k(s) = K2 e^{A_k s} P D_c`` at ``s = T i / M``, i = 0 .. M
-    (control-input units per m/s of noise per s: m/(m/s)/s for the slow-active demand, N/(m/s)/s for the fully
-    active force); between samples it is taken as linear.
+    window: ``T``, s. kernel: (2, M + 1), the gain ``k(s) = K2 e^{A_k s} P D_c`` at ``s = T i / M``, i = 0 .. M, in
+    control-input units per m/s of noise per s of window (m/m for the slow-active demand, N/m for the fully active
+    force); between samples it is taken as linear.
     """
 
     channel: str
