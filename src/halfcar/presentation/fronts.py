@@ -203,6 +203,9 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
                         Column("sa_w", "SA needs, W", ".3g")), size="scriptsize"),
         "physics": physics,
         "power_first": power[0] if power else None,  # the pair without preview, for page 1
+        "power_ratios": "; ".join(f"{r['pair']} {r['fa_w'] / r['sa_w']:.2g} times" for r in power
+                                  if np.isfinite(r["fa_w"]) and np.isfinite(r["sa_w"]) and r["sa_w"] > 0),
+        "power_below": "; ".join(f"{r['pair']} on {r['below']}" for r in power),
         "fa_better_at_point": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_at_point_pct > 0).sum()),
         "fa_better_points": int((q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_points_pct > 0).sum()),
         "fa_median": _span(q["fa_buys_ride"][q["fa_buys_ride"].criterion == "HPA"].gain_median_pct.min(),
