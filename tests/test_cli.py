@@ -6,14 +6,18 @@ import os
 import subprocess
 import sys
 
+import re
+
+import numpy as np
 import pandas as pd
 import pytest
 from click.testing import CliRunner
 
 from conftest import DATA, ROOT, copy_project
-from halfcar.model.criteria import CRITERIA
+from halfcar.model.criteria import CRITERIA, METRICS
 from halfcar.glue.cli import cli, guess_kind, run_command
-from halfcar.model.systems import load_systems
+from halfcar.model.params import PADE_PHASE_DEG, SPEED_RANGE_M_S, pade_phase_error, speed_caveat
+from halfcar.model.systems import LABEL_PARTS, label_parts, load_systems
 from support.project import ENV
 
 
@@ -32,20 +36,38 @@ def one_error_line(result, *phrases: str) -> str:
     return lines[0]
 
 
-def test_systems_lists_every_row_of_the_systems_table():
+def test_systems_lists_every_row_of_the_systems_table_and_explains_each_part_of_a_label():
     result = invoke("systems")
     assert result.exit_code == 0
-    lines = result.stdout.splitlines()
+    table, legend = result.stdout.split("\n\nThe parts of a label:\n")
+    lines = table.splitlines()
     assert lines[0].split() == ["id", "label", "plant", "wheelbase", "look-ahead"]
     ids = [line.split()[0] for line in lines[2:]]
     assert ids == list(load_systems())
     assert "sa_ic_cr_la   SA+IC+Cr+LA   slow_active   pade       yes" in lines
+    explained = {line.split()[0]: line.split(None, 1)[1] for line in legend.splitlines()[2:]}
+    labels = {part for s in load_systems().values() for part in s.label.split("+")}
+    assert set(explained) == labels == {"Passive", "SA", "FA", "IC", "Cr", "Crx", "LA"}
+    assert "Padé" in explained["Cr"] and "exact delay" in explained["Crx"] and "t_p" in explained["LA"]
+
+
+def test_every_label_is_the_parts_its_columns_call_for():
+    """The legend's parts are derived from a row's columns (plant, wheelbase, look-ahead): a label that says something
+    else than its row is caught here."""
+    for system in load_systems().values():
+        assert system.label == "+".join(label_parts(system)), system
+        assert all(part in LABEL_PARTS for part in label_parts(system))
 
 
 def test_criteria_and_modes():
-    criteria = invoke("criteria").stdout.splitlines()
-    assert [line.split()[0] for line in criteria[2:]] == list(CRITERIA)
+    text = invoke("criteria").stdout
+    paper, beyond = text.split("\n\n")
+    assert paper.startswith("The paper's criteria") and beyond.startswith("Beyond the paper")
+    criteria = paper.splitlines()
+    assert [line.split()[0] for line in criteria[3:]] == list(CRITERIA)
     assert criteria[-1].split()[-1] == "g" and "human perceived acceleration" in criteria[-1]
+    assert [line.split()[0] for line in beyond.splitlines()[3:]] == [m for m in METRICS if m not in CRITERIA] == ["WK"]
+    assert "ISO 2631-1" in beyond and "m/s^2" in beyond
     modes = invoke("modes").stdout
     assert [line.split()[0] for line in modes.splitlines() if not line.startswith(" ")] == ["mode", "paper", "pade", "exact"]
     assert "delayed by exactly L / v" in modes
@@ -74,6 +96,71 @@ def test_evaluate_matches_the_pipelines_rms_table(tmp_path):
     assert "HPA        0.01889   g     +12.7" in lines
 
 
+def blocks(text: str) -> dict[str, dict[str, list[str]]]:
+    """`halfcar evaluate`'s output: per system id, its table rows by criterion (value, unit, improvement)."""
+    out = {}
+    for block in text.strip().split("\n\n"):
+        lines = block.splitlines()
+        out[lines[0].split()[0]] = {line.split()[0]: line.split()[1:] for line in lines[3:]}
+    return out
+
+
+def test_evaluate_takes_several_systems_by_id_or_label(tmp_path):
+    """SA+IC names sa_ic: two systems in one call print the tables each would print alone, and one CSV holds both."""
+    out = tmp_path / "both.csv"
+    both = invoke("evaluate", "SA+IC", "fa_ic", "--speed", "15", "--mode", "exact", "--csv", str(out))
+    assert both.exit_code == 0, both.output
+    assert "(%, positive is better)" in both.stdout.splitlines()[0]
+    alone = {sid: blocks(invoke("evaluate", sid, "--speed", "15", "--mode", "exact").stdout)[sid] for sid in ("sa_ic", "fa_ic")}
+    assert blocks(both.stdout) == alone
+    table = pd.read_csv(out)
+    assert list(dict.fromkeys(table.system)) == ["sa_ic", "fa_ic"] and len(table) == 2 * len(CRITERIA)
+    assert blocks(invoke("evaluate", "sa+ic").stdout).keys() == {"sa_ic"}  # a label in any case
+
+
+def test_evaluate_warns_of_a_speed_outside_the_papers_range_and_says_why():
+    fast = invoke("evaluate", "sa_ic", "--speed", "1000")
+    assert fast.exit_code == 0 and "FTD" in fast.stdout
+    warning = fast.stderr.strip()
+    assert len(warning.splitlines()) == 1 and warning.startswith("halfcar: warning: --speed 1000 m/s is above the speeds")
+    slow = invoke("evaluate", "sa_ic", "--speed", "3").stderr
+    assert "below the speeds the paper evaluates (5-30 m/s)" in slow and "Padé" in slow and " Hz" in slow
+    assert invoke("evaluate", "sa_ic", "--speed", "20").stderr == ""
+
+
+def test_the_pade_phase_error_against_the_models_transfer_function():
+    """pade_phase_error(x) is the phase lag of exp(-j x) less that of the second-order Padé model
+    (1 - s/2 + s^2/12) / (1 + s/2 + s^2/12) at s = j x, computed here from the polynomials themselves."""
+    x = np.linspace(0.01, 3.0, 50)
+    s = 1j * x
+    model = np.unwrap(np.angle((1 - s / 2 + s**2 / 12) / (1 + s / 2 + s**2 / 12)))
+    assert np.allclose([pade_phase_error(v) for v in x], x + model, atol=1e-12)  # the delay lags by x, the model by -model
+    caveat = speed_caveat(4.0, 2.5654)  # the quoted frequency is where the error reaches PADE_PHASE_DEG
+    f_ok = float(re.search(r"below ([0-9.]+) Hz", caveat).group(1))
+    tau = 2.5654 / 4.0
+    assert np.degrees(pade_phase_error(2 * np.pi * f_ok * tau)) == pytest.approx(PADE_PHASE_DEG, rel=0.05)
+    assert speed_caveat(SPEED_RANGE_M_S[0], 2.5654) is None and speed_caveat(SPEED_RANGE_M_S[1], 2.5654) is None
+
+
+def test_csv_into_a_missing_folder_is_refused_and_no_folder_is_made(tmp_path):
+    target = tmp_path / "nowhere" / "x.csv"
+    one_error_line(invoke("evaluate", "sa_ic", "--csv", str(target)), "'--csv'", "does not exist")
+    assert not (tmp_path / "nowhere").exists()
+
+
+def test_check_refuses_the_pipelines_settings_with_a_clear_word():
+    one_error_line(invoke("check", str(ROOT / "workflow/config.yaml")), "run settings", "not a data file")
+
+
+def test_the_package_namespace_lists_only_public_names():
+    import halfcar
+
+    names = dir(halfcar)
+    assert "importlib" not in names and not [n for n in names if n.startswith("_") and n != "__version__"]
+    assert {"Case", "design", "evaluate", "spectra"} <= set(names)
+    assert all(getattr(halfcar, n) is not None for n in names)
+
+
 def test_evaluate_on_an_iso_road(tmp_path):
     road = tmp_path / "class_c.yaml"
     road.write_text("alpha: 0.15\niso8608_class: C\n")
@@ -85,11 +172,13 @@ def test_evaluate_on_an_iso_road(tmp_path):
 
 @pytest.mark.parametrize("args,phrases", [
     (["evaluate", "sa_ic_lx"], ["system = 'sa_ic_lx'", "did you mean 'sa_ic_la'?"]),
+    (["evaluate", "SA+IC+LX"], ["system = 'SA+IC+LX'", "did you mean 'SA+IC+LA'?"]),
+    (["evaluate", "sa_ic", "sa_ic_lx"], ["system = 'sa_ic_lx'", "did you mean 'sa_ic_la'?"]),
     (["evaluate", "sa_ic", "--speed", "0"], ["speed = 0.0", "> 0 m/s"]),
     (["evaluate", "sa_ic", "--preview", "-0.1"], ["preview_time = -0.1", ">= 0 s"]),
     (["evaluate", "sa_ic", "--speed", "fast"], ["'--speed'", "'fast' is not a valid float"]),
     (["evaluate", "sa_ic", "--mode", "road"], ["'--mode'", "'road' is not one of"]),
-    (["evaluate"], ["Missing argument 'SYSTEM'"]),
+    (["evaluate"], ["Missing argument 'SYSTEM...'"]),
     (["evaluate", "sa_ic", "--vehicle", "no_such_car.yaml"], ["'no_such_car.yaml' does not exist"]),
     (["run", "no_such_car.yaml", "--name", "mine"], ["'no_such_car.yaml' does not exist"]),
     (["run", str(DATA / "vehicle.yaml")], ["Missing option '--name'"]),

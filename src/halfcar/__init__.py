@@ -20,7 +20,7 @@ Units: SI throughout (m, s, kg, N, rad); frequencies in rad/s unless a name says
 accelerations reported in g.
 """
 
-import importlib
+import importlib as _importlib
 
 # Names resolve on first use (PEP 562): a rule script that needs only part of
 # the package does not pay for importing all of it.
@@ -60,14 +60,15 @@ def __getattr__(name):
         globals()[name] = value = _version()
         return value
     if name in _WHERE:
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        value = getattr(_importlib.import_module(f".{_WHERE[name]}", __name__), name)
         globals()[name] = value
         return value
     raise AttributeError(f"module 'halfcar' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_WHERE) | {"__version__"})
+    # The public names only: the entry points and what resolves on use (not this module's own helpers).
+    return sorted(set(_WHERE) | {"__version__"})
 
 
 # What `help(halfcar)` documents and `from halfcar import *` gives: the main entry points (the rest resolve on use).

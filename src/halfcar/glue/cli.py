@@ -104,24 +104,35 @@ def cli():
     """
 
 
-@cli.command(short_help="The systems: id, label, plant, wheelbase and look-ahead preview.")
+@cli.command(short_help="The systems: id, label, plant, wheelbase and look-ahead preview; what each part of a label means.")
 def systems():
     """The systems table: id, label, plant, wheelbase preview (none, pade: the paper's Padé delay model, exact: the
-    exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel)."""
-    from ..model.systems import load_systems
+    exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel); then what each part of a label
+    (SA+IC+Cr+LA) stands for. Either the id or the label names a system (halfcar evaluate SA+IC)."""
+    from ..model.systems import LABEL_PARTS, label_parts, load_systems
 
+    table = load_systems()
     rows = [{"id": s.id, "label": s.label, "plant": s.plant,
              "wheelbase": s.wheelbase if s.pade_order is None else f"{s.wheelbase} (order {s.pade_order})",
-             "look-ahead": s.look_ahead} for s in load_systems().values()]
+             "look-ahead": s.look_ahead} for s in table.values()]
     click.echo(_table(rows, ["id", "label", "plant", "wheelbase", "look-ahead"]))
+    used = {part for s in table.values() for part in label_parts(s)}
+    parts = [{"part": part, "meaning": meaning} for part, meaning in LABEL_PARTS.items() if part in used]
+    click.echo("\nThe parts of a label:\n" + _table(parts, ["part", "meaning"]))
 
 
-@cli.command(short_help="The criteria: name, meaning, unit.")
+@cli.command(short_help="The paper's criteria, and apart from them the metrics beyond the paper: name, meaning, unit.")
 def criteria():
-    """The performance criteria (paper section 3.1, Table 5): name, meaning and the unit of their RMS."""
-    from ..model.criteria import TABLE
+    """The paper's performance criteria (section 3.1, Table 5), which its statements and the claims ledger read;
+    then, apart, the metrics the tables report beyond the paper (WK: ISO 2631-1's weighted seat acceleration).
+    Name, meaning and the unit of the RMS."""
+    from ..model.criteria import CRITERIA, METRIC_TABLE
 
-    click.echo(_table([{"name": c.name, "meaning": c.label, "unit": c.unit} for c in TABLE], ["name", "meaning", "unit"]))
+    row = lambda c: {"name": c.name, "meaning": c.label, "unit": c.unit}  # noqa: E731
+    click.echo("The paper's criteria (the claims read these):\n"
+               + _table([row(c) for c in METRIC_TABLE if c.name in CRITERIA], ["name", "meaning", "unit"]))
+    click.echo("\nBeyond the paper (reported in the tables, read by no claim):\n"
+               + _table([row(c) for c in METRIC_TABLE if c.name not in CRITERIA], ["name", "meaning", "unit"]))
 
 
 @cli.command(short_help="The evaluation modes paper, pade, exact and their roads.")
@@ -138,19 +149,35 @@ def modes():
         click.echo(textwrap.fill(text, 100, initial_indent=mode.ljust(width), subsequent_indent=" " * width))
 
 
-def _system(system_id: str):
-    from ..model.systems import load_systems
+def _system(name: str):
+    """The system called ``name`` (an id or a label, ``sa_ic`` or ``SA+IC``); an unknown one is an InputError with
+    the closest id or label."""
+    from ..model.systems import by_name, load_systems
 
     table = load_systems()
-    if system_id not in table:
-        raise InputError("SYSTEM", "system", system_id, f"unknown system;{did_you_mean(system_id, table)} "
-                         f"known are {list(table)} (halfcar systems lists them)")
-    return table[system_id]
+    found = by_name(name, table)
+    if found is None:
+        names = [n for s in table.values() for n in (s.id, s.label)]
+        raise InputError("SYSTEM", "system", name, f"unknown system;{did_you_mean(name, names)} "
+                         f"known are {list(table)}, or their labels (halfcar systems lists them)")
+    return found
 
 
-@cli.command(short_help="RMS of one system (m, g) and its improvement over passive (%).")
-@click.argument("system")
-@click.option("--speed", type=float, default=20.0, show_default=True, metavar="V", help="vehicle speed, m/s")
+def _csv_target(ctx, param, value: Path | None) -> Path | None:
+    """``--csv FILE`` must be in an existing folder: the command writes one file and creates no folder."""
+    if value is not None and not value.parent.is_dir():
+        raise click.BadParameter(f"the folder {str(value.parent)!r} does not exist (halfcar writes no folder: make it first)")
+    return value
+
+
+def _warn(message: str) -> None:
+    click.echo(f"halfcar: warning: {message}", err=True)
+
+
+@cli.command(short_help="RMS of one or more systems (m, g) and their improvement over passive (%, positive is better).")
+@click.argument("systems", nargs=-1, required=True, metavar="SYSTEM...")
+@click.option("--speed", type=float, default=20.0, show_default=True, metavar="V",
+              help="vehicle speed, m/s (the paper evaluates 5-30 m/s; outside, a warning says why it is doubtful)")
 @click.option("--mode", type=click.Choice(["paper", "pade", "exact"]), default="exact", show_default=True,
               help="evaluation mode: the road the system and the passive reference are on (halfcar modes)")
 @click.option("--preview", type=float, default=0.2, show_default=True, metavar="T",
@@ -161,40 +188,48 @@ def _system(system_id: str):
               help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3)")
 @click.option("--weights", type=_data_file(), default=paper_file("weights.yaml"), show_default="data/paper/weights.yaml",
               help="LQR weights file, data/paper/weights.yaml keys")
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
-              help="also write the table to FILE (CSV)")
-def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
-    """RMS of SYSTEM (an id of `halfcar systems`) over 0.1-30 Hz at --speed on the road of --mode, and its
-    improvement over the passive car in the same mode (%, positive is better). Table: criterion, value, unit,
-    improvement_pct."""
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE", callback=_csv_target,
+              help="also write the table to FILE (CSV, one row per system and criterion), in an existing folder")
+def evaluate(systems, speed, mode, preview, vehicle, road, weights, csv_path):
+    """RMS of each SYSTEM (an id or a label of `halfcar systems`: sa_ic or SA+IC) over 0.1-30 Hz at --speed on the
+    road of --mode, and its improvement over the passive car in the same mode, in % (positive is better: the RMS
+    is lower than the passive car's). Table per system: criterion, value, unit, improvement_pct."""
     from ..model.case import Case
     from ..model.criteria import TABLE
     from ..analysis.evaluation import evaluate as evaluate_system, improvement_pct
-    from ..model.params import ComputationError, check_preview_time
+    from ..model.params import ComputationError, check_preview_time, speed_caveat
 
-    sys_row = _system(system)
+    rows_of = [_system(name) for name in systems]
     check_preview_time(preview, "--preview")
     case = Case.from_files(vehicle, road, weights)
     point = case.at(speed, "--speed")
+    caveat = speed_caveat(point.speed, case.vehicle.wheelbase)
+    if caveat:
+        _warn(f"--speed {speed:g} m/s is {caveat}")
+    out = []
     try:
-        rms = evaluate_system(sys_row, point, preview, (mode,))[mode].rms
         passive = evaluate_system("passive", point, 0.0, (mode,))[mode].rms
+        for sys_row in dict.fromkeys(rows_of):
+            rms = evaluate_system(sys_row, point, preview, (mode,))[mode].rms
+            gain = improvement_pct(rms, passive)
+            out.append((sys_row, [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]}
+                                  for c in TABLE]))
     except ComputationError as exc:  # a car or weights with no usable design: bad input, not a bug
         raise click.ClickException(f"{exc} (vehicle {vehicle}, weights {weights})") from None
-    gain = improvement_pct(rms, passive)
-    rows = [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]} for c in TABLE]
-    tp = f", t_p = {preview:g} s" if sys_row.look_ahead else ""
-    click.echo(f"{sys_row.id} ({sys_row.label}) at {speed:g} m/s{tp}, {mode} mode; RMS over "
-               f"{case.band_hz[0]:g}-{case.band_hz[1]:g} Hz, improvement over passive in the same mode")
-    click.echo(_table([{**r, "improvement_pct": f"{r['improvement_pct']:+.1f}"} for r in rows],
-                      ["criterion", "value", "unit", "improvement_pct"]))
+    for i, (sys_row, rows) in enumerate(out):
+        tp = f", t_p = {preview:g} s" if sys_row.look_ahead else ""
+        click.echo(("\n" if i else "") + f"{sys_row.id} ({sys_row.label}) at {speed:g} m/s{tp}, {mode} mode; RMS over "
+                   f"{case.band_hz[0]:g}-{case.band_hz[1]:g} Hz, improvement over passive in the same mode (%, positive is better)")
+        click.echo(_table([{**r, "improvement_pct": f"{r['improvement_pct']:+.1f}"} for r in rows],
+                          ["criterion", "value", "unit", "improvement_pct"]))
     if csv_path is not None:
         import pandas as pd
 
         from .io import write_csv
 
-        table = pd.DataFrame(rows).assign(system=sys_row.id, mode=mode, speed_m_s=speed,
-                                          preview_s=preview if sys_row.look_ahead else 0.0)
+        table = pd.concat([pd.DataFrame(rows).assign(system=sys_row.id, mode=mode, speed_m_s=speed,
+                                                     preview_s=preview if sys_row.look_ahead else 0.0)
+                           for sys_row, rows in out], ignore_index=True)
         write_csv(csv_path, table)
         click.echo(f"halfcar: wrote {csv_path}", err=True)
 
@@ -207,11 +242,18 @@ KIND_KEYS = {
     "bump": {"h", "Lb", "Lb1"},
     "study": {"population", "rho_r", "chunk_size", "n_freq"},
 }
+# Keys of the pipeline's run settings (workflow/config.yaml), which `check` recognises to refuse: not a data file.
+CONFIG_KEYS = {"run", "speeds", "preview_times", "band_hz", "bump_speed", "rho_r_candidates", "fanout", "monte_carlo"}
 KIND_WORDS = {"vehicle": ("vehicle", "car"), "road": ("road",), "weights": ("weight",), "bump": ("bump",), "study": ("stud",)}
 
 
 def guess_kind(path: Path, data: Any) -> str:
-    """The kind of a data file: the kind whose keys it shares most, else a word in its name (``my_road.yaml``)."""
+    """The kind of a data file: the kind whose keys it shares most, else a word in its name (``my_road.yaml``). The
+    pipeline's run settings are refused: they are not a data file."""
+    if hasattr(data, "keys") and len(CONFIG_KEYS & set(map(str, data.keys()))) >= 2:
+        raise InputError(path, "<file>", path.name, "is the pipeline's run settings (like workflow/config.yaml), not a data "
+                         f"file: halfcar check reads {', '.join(KINDS)} files; Snakemake checks the settings at every start "
+                         "(.venv/bin/snakemake -n does only that, and lists the jobs)")
     if hasattr(data, "keys"):
         shared = {kind: len(KIND_KEYS[kind] & set(map(str, data.keys()))) for kind in KINDS}
         best = max(shared.values())

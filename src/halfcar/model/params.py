@@ -486,6 +486,40 @@ def load_weights(path: str | Path) -> dict[str, Weights]:
     return {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES}
 
 
+# The speeds the paper evaluates (Fig 6 sweeps 5-30 m/s; section 4 reads 10 and 20 m/s): the model's range of
+# validity here. Outside it a speed is computed but earns a warning (:func:`speed_caveat`).
+SPEED_RANGE_M_S = (5.0, 30.0)
+# Below the range the warning quotes the frequency (Hz) up to which the paper's second-order Padé delay (eq 65)
+# keeps its phase within this many degrees of the true delay's.
+PADE_PHASE_DEG = 5.0
+
+
+def pade_phase_error(x: float) -> float:
+    """Phase error (rad) of the second-order Padé model of a delay tau at ``x`` = omega tau (rad): the delay's
+    phase x less the model's, 2 atan2(x / 2, 1 - x^2 / 12)."""
+    return x - 2.0 * math.atan2(x / 2.0, 1.0 - x * x / 12.0)
+
+
+def speed_caveat(speed: float, wheelbase: float) -> str | None:
+    """Why a speed (m/s) outside :data:`SPEED_RANGE_M_S` is doubtful for a car of ``wheelbase`` L (m), or ``None``
+    inside the range. Below it the wheelbase delay L / v is long and the paper's second-order Padé model of it is
+    accurate only at low frequencies; above it the paper says nothing, so no statement can be checked."""
+    low, high = SPEED_RANGE_M_S
+    if low <= speed <= high:
+        return None
+    if speed < low:
+        from scipy.optimize import brentq  # only for a speed outside the range
+
+        tau = wheelbase / speed
+        x = brentq(lambda x: pade_phase_error(x) - math.radians(PADE_PHASE_DEG), 1e-6, math.pi)
+        f_ok = x / (2.0 * math.pi * tau)
+        return (f"below the speeds the paper evaluates ({low:g}-{high:g} m/s): the wheelbase delay L / v is {tau:.3g} s, and "
+                f"the paper's second-order Padé model of it (eq 65) keeps its phase within {PADE_PHASE_DEG:g} degrees only "
+                f"below {f_ok:.2g} Hz (the body modes lie near 1-2 Hz)")
+    return (f"above the speeds the paper evaluates ({low:g}-{high:g} m/s): the results extrapolate its model, and none of "
+            "its statements speaks of such a speed")
+
+
 def check_speed(speed: float, source: str = "speed") -> float:
     """``speed`` (m/s) as a float; refuses anything that is not a finite number > 0."""
     if not (is_number(speed) and math.isfinite(float(speed)) and speed > 0):

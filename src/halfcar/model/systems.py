@@ -23,6 +23,19 @@ DEFAULT_TABLE = "systems.yaml"
 COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead")
 REQUIRED = ("id", "label", "plant", "wheelbase", "look_ahead")
 ID_CHARACTERS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
+# What each part of a label (``SA+IC+Cr+LA``, joined by ``+``) stands for; :func:`label_parts` derives a system's
+# parts from its columns, so a label that disagrees with its row is caught (tests/test_cli.py).
+LABEL_PARTS = {
+    "Passive": "the passive car: springs and dampers only (Table 1), the reference of every improvement",
+    "SA": "slow-active: an actuator in series with each spring, low-pass filtered at omega_c (eqs 12-28)",
+    "FA": "fully active: an actuator force in place of each spring and damper",
+    "IC": "integral constraints: the integrals of the suspension deflections in the LQR index (eqs 32-36)",
+    "Cr": "wheelbase preview: the rear road is the front one delayed by L / v, through the paper's Padé model (eqs 62-72)",
+    "Crx": "wheelbase preview with the exact delay L / v: the rear input previewed over L / v + t_p (beyond the paper)",
+    "LA": "look-ahead preview: the road is sensed t_p seconds ahead of the front wheel (eq 83)",
+}
+PLANT_PARTS = {"passive": "Passive", "slow_active": "SA", "fully_active": "FA"}
+WHEELBASE_PARTS = {"none": None, "pade": "Cr", "exact": "Crx"}
 
 
 @dataclass(frozen=True)
@@ -165,6 +178,25 @@ def get(system: System | str, table: Mapping[str, System] | None = None) -> Syst
         return table[system]
     except KeyError:
         raise KeyError(f"unknown system {system!r}; known are {sorted(table)}") from None
+
+
+def label_parts(system: System) -> list[str]:
+    """The parts of ``system``'s label (keys of :data:`LABEL_PARTS`) that its columns call for, in label order:
+    ``["SA", "IC", "Cr", "LA"]`` for a slow-active design with integral constraints, Padé wheelbase preview and
+    look-ahead preview. Every controlled design of the table carries the integral constraints."""
+    if not system.controlled:
+        return [PLANT_PARTS[system.plant]]
+    parts = [PLANT_PARTS[system.plant], "IC", WHEELBASE_PARTS[system.wheelbase], "LA" if system.look_ahead else None]
+    return [p for p in parts if p is not None]
+
+
+def by_name(name: str, table: Mapping[str, System]) -> System | None:
+    """The system of ``table`` called ``name``: its id (``sa_ic``) or its label, in any case (``SA+IC``, ``sa+ic``),
+    or ``None``."""
+    if name in table:
+        return table[name]
+    wanted = str(name).strip().lower()
+    return next((s for s in table.values() if wanted in (s.label.lower(), s.id)), None)
 
 
 def find(table: Mapping[str, System], **columns: Any) -> System | None:
