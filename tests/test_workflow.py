@@ -3,6 +3,7 @@
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -295,10 +296,21 @@ def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_proje
     text = (run / "report.md").read_text()
     assert text.startswith("# halfcar-preview run my_car: my_car.yaml") and "Replication report" not in text
     assert "| vehicle (`my_car.yaml`) | `m` | 505.1 | 700.0 |" in text
-    assert "does not hold" in text and "reproduced" not in text.split("## Do the paper's conclusions hold")[1].split("## Provenance")[0]
+    conclusions = text.split("## Which of the paper's conclusions change for your car")[1].split("## Provenance")[0]
+    assert "does not hold" in conclusions and "reproduced" not in conclusions
     paper_t5 = pd.read_csv(run / "tables/paper_car_table5.csv").set_index("criterion")
     ours_t5 = pd.read_csv(built_project / "report/tables/table5_passive_rms.csv").set_index("criterion")
     assert np.allclose(paper_t5.rms, ours_t5.rms, rtol=1e-12)  # the paper car beside it is the replication's own
+    # on the paper's road at the paper's speed, the paper car's ledger (the studies' route, one job) is the paper run's
+    # (the pipeline's route, a job per stage), and the conclusions the report lists are exactly those whose verdicts differ
+    paper_ledger = pd.read_csv(run / "tables/paper_car_claims.csv").set_index("id")
+    replication = pd.read_csv(built_project / "report/tables/claims.csv").set_index("id")
+    assert (paper_ledger.verdict == replication.verdict.loc[paper_ledger.index]).all()
+    mine = pd.read_csv(run / "tables/claims.csv").set_index("id")
+    conclusions_ids = replication.index[replication.rule != "printed_value"]
+    differ = sorted({i.split("@")[0] for i in conclusions_ids if mine.verdict[i] != replication.verdict[i]})
+    listed = conclusions.split("Every conclusion, for your car")[0]
+    assert differ and sorted(set(re.findall(r"^\| \*\*([\w.-]+)\*\*\.", listed, flags=re.M))) == differ, listed
     # and the paper run is still up to date: nothing of it reruns
     dry = snakemake(root, "-c2", "-n")
     assert "Nothing to be done" in dry.stdout + dry.stderr
@@ -348,7 +360,7 @@ def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path
     root = copy_project(tmp_path / "rough")
     (root / "class_c.yaml").write_text("alpha: 0.15\niso8608_class: C\n")
     target = "report/runs/rough/tables/ambiguities.csv"
-    proc = snakemake(root, "-c2", target, "--config", "road=class_c.yaml", "run=rough")
+    proc = snakemake(root, "-c2", target, "report/runs/rough/report.md", "--config", "road=class_c.yaml", "run=rough")
     assert "Traceback" not in proc.stdout + proc.stderr
     register = pd.read_csv(root / target).set_index("id")
     assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
@@ -359,3 +371,20 @@ def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path
     ratio = np.sqrt(np.pi**2 * 256e-6 * 0.1**2 / 0.15 / 9.0e-6)  # RMS scale with the road's standard deviation
     assert np.allclose(t5 / paper, ratio, rtol=1e-6), (t5 / paper).to_dict()
     assert not (root / "report/tables").exists()  # the paper run's outputs: not built, not touched
+    # the comparison's paper car is on this run's road: against a hand-typed model of the paper's car on class C
+    tables = root / "report/runs/rough/tables"
+    p = yaml.safe_load((ROOT / "data/paper/vehicle.yaml").read_text())
+    sigma2 = np.pi**2 * 256e-6 * 0.1**2 / 0.15
+    A, _, D, rows = ind.augmented(p, 0.15, 20.0)
+    theirs = ind.rms_exact_delay(A, D, rows, 0.15, sigma2, 20.0, p["a"] + p["b"], np.geomspace(0.1, 30, 8000))
+    paper_car = pd.read_csv(tables / "paper_car_table5.csv").set_index("criterion").rms
+    for c, value in theirs.items():
+        assert paper_car[c] == pytest.approx(value, rel=1e-6), c
+    # the road's own effect: the paper's car on the paper's road (Table 5) against this one, every RMS by the same factor
+    effect = pd.read_csv(tables / "road_effect.csv").set_index("criterion")
+    assert np.allclose(effect.reference_road, paper, rtol=1e-6) and np.allclose(effect.ratio, ratio, rtol=1e-6)
+    # only the road changes: the two cars are one, and the report says why no verdict differs
+    assert (pd.read_csv(tables / "paper_car_claims.csv").verdict == claims.verdict).all()
+    text = (root / "report/runs/rough/report.md").read_text()
+    assert "This run changes no part of the car" in text and "None, as it must be" in text
+    assert "differs from the paper's in $\\sigma^2$ only" in text

@@ -27,10 +27,12 @@ cross_check: "{tables}/passive_cross_check.csv"
 # rule road
 road_psd: "{derived}/spectra/road_psd.csv"
 road: "{tables}/road.csv"
-# rule paper_car (named runs only)
+# rule paper_car (named runs only): the paper's car on the run's road, and the road's own effect
 paper_table4: "{tables}/paper_car_table4.csv"
 paper_table5: "{tables}/paper_car_table5.csv"
 paper_rms: "{tables}/paper_car_rms_v{v}.csv"
+paper_claims: "{tables}/paper_car_claims.csv"
+road_effect: "{tables}/road_effect.csv"
 # rule nominal
 rms: "{tables}/rms_v{v}.csv"
 rms_md: "{tables}/rms_v{v}.md"

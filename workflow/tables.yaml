@@ -320,13 +320,22 @@ tables:
       quantity: {type: string, unit: "-", description: "alpha, sigma2, Gd_n0, iso8608_class, corner_rad_s, corner_hz or origin"}
       value: {type: string, unit: "per row: unit", description: "its value"}
   paper_car_table4.csv:
-    description: "Table 4 of the paper's car at this run's settings (named runs)"
+    description: "Table 4 of the paper's car (named runs)"
     columns:
       mode: {type: string, unit: "-", description: "the mode's name, by shape"}
       zeta: {type: number, unit: "-", description: "damping ratio"}
   paper_car_table5.csv:
-    description: "Table 5 of the paper's car at this run's settings (named runs)"
+    description: "Table 5 of the paper's car on this run's road at this run's speed (named runs)"
     columns:
       rms: {type: number, unit: "per row: unit", description: "RMS over the analysis band"}
   paper_car_rms_v{v}.csv:
-    description: "the RMS table of the paper's car at this run's settings (named runs)"
+    description: "the RMS table of the paper's car on this run's road at this run's settings (named runs)"
+  paper_car_claims.csv:
+    description: "the claims ledger of the paper's car on this run's road at this run's settings (named runs): the run's car is judged against it"
+  road_effect.csv:
+    description: "the road's own effect (named runs): the paper's passive car on the paper's road and on this run's, at this run's speed, exact-delay road"
+    columns:
+      reference_road: {type: number, unit: "per row: unit", description: "RMS over the analysis band on the paper's road"}
+      this_road: {type: number, unit: "per row: unit", description: "RMS over the analysis band on this run's road"}
+      ratio: {type: number, unit: "-", description: "this road's RMS over the paper road's"}
+      improvement_pct: {type: number, unit: "%", description: "100 (1 - ratio): positive when this road gives the lower RMS"}

@@ -26,27 +26,32 @@ rule road:
         "../scripts/road.py"
 
 
-# A named run compares its car with the paper's: the paper's data files at this run's settings.
-PAPER_FILES = {key: PAPER_CONFIG[key] for key in ("vehicle", "road", "weights")}
+# A named run compares its car with the paper's on the same road: the paper's vehicle and weights on this run's road, at
+# this run's settings (its whole ledger, so that the report can list the conclusions whose verdict differs), and the
+# road's own effect: the paper's car on the paper's road against this run's.
+PAPER_CAR_FILES = dict(vehicle=PAPER_CONFIG["vehicle"], weights=PAPER_CONFIG["weights"], road=DATA["road"],
+                       paper_road=PAPER_CONFIG["road"], **{key: DATA[key] for key in ("bump", "claims", "wording_rules")})
 if config["run"] != PAPER_RUN:
-    REPORT_TABLES.update(paper_table4=PLAN.path("paper_table4"), paper_table5=PLAN.path("paper_table5"),
-                         paper_rms=PLAN.path("paper_rms"))
+    REPORT_TABLES.update({key: PLAN.path(key) for key in ("paper_table4", "paper_table5", "paper_rms", "paper_claims", "road_effect")})
 
-    PAPER_CAR_PARAMS = dict(**CASE, **NOMINAL)
+    PAPER_CAR_PARAMS = dict(**CASE, **NOMINAL, **settings("speeds", "preview_times"), **BUMP)
 
     rule paper_car:
-        """The paper's car at this run's settings (Tables 4-5 and the RMS table), for the named run's report."""
+        """The paper's car on this run's road at this run's settings (Tables 4-5, the RMS table, the whole claims
+        ledger) and the road's own effect, for the named run's report."""
         message:
-            "the paper's car at this run's settings, for comparison"
+            "the paper's car on this run's road, for comparison"
         input:
             settings_record=rule_settings(PAPER_CAR_PARAMS),
-            code=COMPUTE_CODE,
+            code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE)),
             preflight=PREFLIGHT,
-            **PAPER_FILES,
+            **PAPER_CAR_FILES,
         output:
             table4=REPORT_TABLES["paper_table4"],
             table5=REPORT_TABLES["paper_table5"],
             rms=REPORT_TABLES["paper_rms"],
+            claims=REPORT_TABLES["paper_claims"],
+            road_effect=REPORT_TABLES["road_effect"],
         params:
             **PAPER_CAR_PARAMS,
         log:

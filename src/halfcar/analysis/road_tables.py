@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.case import Case, OperatingPoint
-from ..model.params import iso8608_class_of
+from ..model.params import Road, iso8608_class_of
 from ..model.road import road_psds
 
 
@@ -35,3 +35,18 @@ def road_tables(case: Case, speed: float) -> dict[str, pd.DataFrame]:
     what it is (``table``)."""
     point = case.at(speed)
     return {"psd": road_psd_table(point, case.omega), "table": road_table(point)}
+
+
+def road_effect(case: Case, reference: Road, speed: float) -> pd.DataFrame:
+    """The road's own effect on ``case``'s passive car at ``speed`` (m/s): its Table 5 (the RMS over the band on the
+    exact-delay road) on the ``reference`` road and on the case's road, columns criterion, unit, reference_road,
+    this_road (RMS in the unit), ratio (this / reference) and improvement_pct (100 (1 - ratio): positive when this
+    road gives the lower RMS). The model is linear in the road, so a road that differs only in sigma2 scales every
+    RMS by the same sqrt(sigma2 / sigma2_reference)."""
+    from .tables import table5  # the spectra: only this table of the module needs them
+
+    ours, theirs = (table5(c.at(speed)).set_index("criterion") for c in (case, case.replace(road=reference)))
+    ratio = ours["rms"] / theirs["rms"]
+    return pd.DataFrame({"criterion": ours.index, "unit": ours["unit"].to_numpy(), "reference_road": theirs["rms"].to_numpy(),
+                         "this_road": ours["rms"].to_numpy(), "ratio": ratio.to_numpy(),
+                         "improvement_pct": (100.0 * (1.0 - ratio)).to_numpy()})

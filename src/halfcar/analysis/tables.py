@@ -98,13 +98,3 @@ def passive_tables(case: Case, speed: float, reference: dict) -> dict[str, pd.Da
             "psd": pd.concat([psd_frame(s, mode=road.kind) for road, s in roads.items()], ignore_index=True),
             "cross_check": passive_cross_check(point, frequency_grid(WIDE_BAND_HZ, CROSS_CHECK_POINTS))}
 
-
-def paper_car_tables(case: Case, speed: float, preview_time: float) -> dict[str, pd.DataFrame]:
-    """Table 4, Table 5 and the RMS table (every system, every mode) of ``case``: what a named run compares its car with."""
-    from .evaluation import nominal_results
-    from ..model.models import passive
-    from ..model.systems import load_systems
-
-    point = case.at(speed)
-    rms, _ = nominal_results(load_systems().values(), point, preview_time)
-    return {"table4": table4(passive(case.vehicle, case.readings.driver_side), case.vehicle), "table5": table5(point), "rms": rms}

@@ -32,6 +32,17 @@ FAILURES = (SynthesisError, SpectrumError, StepError, InputError, ValueError, Ar
 HEADLINE_MODE = "exact"
 
 
+def car_ledger(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System], document: Mapping[str, Any],
+               rules: Rules) -> tuple[pd.DataFrame, dict]:
+    """The whole ledger of one car (the columns of ``claims.csv``) and the tables it was judged on
+    (:func:`halfcar.analysis.replicate.ledger_tables`: ``table4``, ``table5``, ``rms``, ...); the sweeps and bump runs
+    are those the claims read. Speeds in m/s, preview times in s, as ``settings`` gives them."""
+    swept = swept_systems(document)
+    t = ledger_tables(case, bump, settings, systems, list(systems), swept["speed"], swept["preview"], swept["bump"])
+    tables = Tables.from_frames(systems, t["table4"], t["table5"], t["rms"], t["psd"], t["speed"], t["preview"], t["bump"])
+    return check_claims(document, tables, rules), t
+
+
 def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping[str, System], document: Mapping[str, Any],
                  rules: Rules, rho_r: str = "fixed", candidates: Sequence[float] = ()) -> tuple[pd.DataFrame, dict]:
     """The ledger rows of one car (id, verdict, margin, basis) and its headline numbers (improvements over passive);
@@ -41,10 +52,7 @@ def evaluate_car(case: Case, bump: Bump, settings: RunSettings, systems: Mapping
         table, _ = search(case, candidates, settings.speeds, document, rules, systems)
         extra["rhoR"] = best(table, FIT)
         case = case.with_weight("slow_active", rhoR=extra["rhoR"])
-    swept = swept_systems(document)
-    t = ledger_tables(case, bump, settings, systems, list(systems), swept["speed"], swept["preview"], swept["bump"])
-    tables = Tables.from_frames(systems, t["table4"], t["table5"], t["rms"], t["psd"], t["speed"], t["preview"], t["bump"])
-    ledger = check_claims(document, tables, rules)
+    ledger, t = car_ledger(case, bump, settings, systems, document, rules)
     rms = t["rms"][t["rms"]["mode"] == HEADLINE_MODE]
     shown = set(compared_systems(document))
     headline = {f"{r.system}__{c}_impr_pct": float(getattr(r, f"{c}_impr_pct"))

@@ -24,7 +24,6 @@ from .datapackage import descriptor
 from .io import read_tables, write_json, write_text
 from .provenance import provenance
 from .snapshots import describe, statuses
-from .snapshots import folder as snapshot_folder
 
 PAPER_TITLE = 'halfcar-preview: a replication of "Preview Control of Slow-active Suspension Systems"'
 LATEX_PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
@@ -62,7 +61,7 @@ def figure_records(figures: list[Mapping[str, str]], report_folder: str) -> list
 
 def setting_differences(data: Mapping[str, str], settings: Mapping[str, Any], paper_config_path: str = "workflow/config.yaml") -> list[dict]:
     """What a run changes from the paper replication: every key of its vehicle, road and weights files and every
-    setting whose value differs, as ``what, key, paper, yours``."""
+    setting whose value differs, as ``kind`` (vehicle, road, weights, bump or setting), ``what, key, paper, yours``."""
     paper = read_yaml_document(paper_config_path, "config")
     rows = []
     for kind in ("vehicle", "road", "weights", "bump"):
@@ -72,10 +71,11 @@ def setting_differences(data: Mapping[str, str], settings: Mapping[str, Any], pa
         a, b = flat(theirs), flat(mine)
         for key in sorted(set(a) | set(b)):
             if a.get(key) != b.get(key) and key != "source":
-                rows.append({"what": f"{kind} (`{data[kind]}`)", "key": f"`{key}`", "paper": str(a.get(key, "–")), "yours": str(b.get(key, "–"))})
+                rows.append({"kind": kind, "what": f"{kind} (`{data[kind]}`)", "key": f"`{key}`", "paper": str(a.get(key, "–")),
+                             "yours": str(b.get(key, "–"))})
     for key, value in settings.items():
         if key in paper and paper[key] != value:
-            rows.append({"what": "setting", "key": f"`{key}`", "paper": str(paper[key]), "yours": str(value)})
+            rows.append({"kind": "setting", "what": "setting", "key": f"`{key}`", "paper": str(paper[key]), "yours": str(value)})
     return rows
 
 
@@ -100,12 +100,13 @@ def write_report(inputs, params, outputs, log) -> None:
     }
     figures = figure_records(params.figures, params.layout["report"])
     if params.run != "paper":
+        from ..model.params import load_road, load_vehicle, speed_caveat
         from ..presentation.report import run_context
 
-        verdicts = snapshot_folder("readings") / "verdicts.csv"
-        base = pd.read_csv(verdicts).query("variant == 'base'") if verdicts.is_file() else None
+        paper_road = load_road(read_yaml_document("workflow/config.yaml", "config")["road"])
+        caveat = speed_caveat(params.speed, load_vehicle(params.data["vehicle"]).wheelbase)
         ctx = run_context(tables, figures, params.settings, load_systems(), record, setting_differences(params.data, params.settings),
-                          document, base)
+                          document, {"alpha": paper_road.alpha, "sigma2": paper_road.sigma2}, caveat)
         doc = render(Path(inputs.template).with_name("run.j2"), ctx, f"halfcar-preview run {params.run}: {Path(params.data['vehicle']).name}")
         write_text(outputs.md, doc.markdown())
         write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, "your car beside the paper's, by the same code and the same rules"))

@@ -431,53 +431,114 @@ def differences_table(rows: Sequence[Mapping[str, Any]]) -> Table:
 
 
 def beside(paper: float, yours: float) -> str:
+    """Your value and, in brackets, your improvement over the paper car's in % (positive when yours is lower)."""
+    return f"{sig(yours, 4)} ({pct(100 * (1 - yours / paper))})" if paper else sig(yours, 4)
+
+
+def changed(paper: float, yours: float) -> str:
+    """Your value and, in brackets, its change from the paper car's in % (positive when yours is higher): for
+    quantities that are neither better nor worse, such as a natural frequency."""
     return f"{sig(yours, 4)} ({pct(100 * (yours / paper - 1))})" if paper else sig(yours, 4)
+
+
+def road_summary(effect: pd.DataFrame, road: pd.DataFrame | None, paper_road: Mapping[str, float]) -> dict:
+    """The road's own effect (``road_effect.csv``) as the report shows it, and, when the run's road differs from the
+    paper's in sigma2 only, the factor every RMS then takes (sqrt of the sigma2 ratio) beside the measured ratios."""
+    t = effect.copy()
+    t["name"] = t.criterion.map(lambda c: f"{BY_NAME[c].label} ({c}), {BY_NAME[c].unit}")
+    table = Table(t, (Column("name", "criterion"), Column("reference_road", "paper's road", ".4g"),
+                      Column("this_road", "your road", ".4g"), Column("ratio", "ratio", ".4g"),
+                      Column("improvement_pct", "improvement, %", "+.1f")), size="footnotesize",
+                  caption="The paper's passive car on the exact-delay road; improvement in % is positive when your road "
+                          "gives the lower RMS.")
+    out = {"table": table, "same": bool(np.allclose(t.ratio, 1.0, rtol=1e-9)), "sigma_only": None}
+    if road is not None:
+        mine = {q: float(v) for q, v in zip(road.quantity, road.value) if q in ("alpha", "sigma2")}
+        if np.isclose(mine["alpha"], paper_road["alpha"], rtol=1e-12) and not np.isclose(mine["sigma2"], paper_road["sigma2"], rtol=1e-12):
+            ratio = mine["sigma2"] / paper_road["sigma2"]
+            out["sigma_only"] = {"ratio": sig(ratio, 3), "factor": sig(np.sqrt(ratio), 4),
+                                 "low": sig(t.ratio.min(), 4), "high": sig(t.ratio.max(), 4)}
+    return out
+
+
+def conclusion_rows(ledger: pd.DataFrame) -> pd.DataFrame:
+    """The ledger rows that are conclusions: not a printed value (the paper car's own numbers, compared apart)."""
+    return ledger[ledger.rule != "printed_value"]
+
+
+def holds_counts(ledger: pd.DataFrame) -> dict:
+    words = conclusion_rows(ledger).verdict.map(HOLDS_WORDS)
+    return {"holds": int((words == "holds").sum()), "partly": int((words == "holds partly").sum()),
+            "fails": int((words == "does not hold").sum())}
+
+
+def changes_table(changes: pd.DataFrame) -> Table:
+    """The conclusions whose verdict differs between your car and the paper's on the same road: one row per statement
+    and pair of verdicts, with the evaluation roads where that pair holds."""
+    t = changes.assign(statement=changes.id.str.split("@").str[0],
+                       road=[MODE_WORDS[i.split("@")[1]] if "@" in i else "–" for i in changes.id])
+    rows = [{"statement": f"**{sid}**. {sub.claim_yours.iloc[0]}.", "road": ", ".join(sub.road),
+             "paper_car": HOLDS_WORDS[theirs], "yours": HOLDS_WORDS[mine]}
+            for (sid, theirs, mine), sub in t.groupby(["statement", "verdict_paper_car", "verdict_yours"], sort=False)]
+    return Table(pd.DataFrame(rows), (Column("statement", "the paper's statement", width="8.6cm"),
+                                      Column("road", "evaluation road", width="2.6cm"), Column("paper_car", "paper's car", width="1.9cm"),
+                                      Column("yours", "your car", width="1.9cm")), size="scriptsize")
 
 
 def run_context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, Any]], settings: Mapping[str, Any],
                 systems: Mapping[str, Any], record: Mapping[str, Any], differences: Sequence[Mapping[str, Any]],
-                document: Mapping[str, Any], paper_verdicts: pd.DataFrame | None) -> dict:
-    """Everything a named run's report shows: what differs from the paper's settings, this car's numbers beside the
-    paper car's, and which of the paper's conclusions hold for this car (the same rules, never "reproduced")."""
+                document: Mapping[str, Any], paper_road: Mapping[str, float], speed_caveat: str | None = None) -> dict:
+    """Everything a named run's report shows: what differs from the paper's settings; this car beside the paper's car
+    on the same road and speed (the run's), so that a difference is the car's; the road's own effect apart; and the
+    paper's conclusions whose verdict differs between the two cars (the same rules, never "reproduced").
+    ``paper_road``: the paper's road (alpha 1/m, sigma2 m^2); ``speed_caveat``: why the run's speed is doubtful, if it
+    is (:func:`halfcar.model.params.speed_caveat`)."""
+    from ..evidence.compare import verdict_changes
+
     label = labeller(systems)
     t = tables
     t4 = t["table4"].merge(t["paper_table4"], on="mode", suffixes=("", "_paper"))
     t4["mode_name"] = t4["mode"].str.replace("_", " ")
-    t4["wn"] = [beside(p, y) for p, y in zip(t4.wn_rad_s_paper, t4.wn_rad_s)]
-    t4["z"] = [beside(p, y) for p, y in zip(t4.zeta_paper, t4.zeta)]
+    t4["wn"] = [changed(p, y) for p, y in zip(t4.wn_rad_s_paper, t4.wn_rad_s)]
+    t4["z"] = [changed(p, y) for p, y in zip(t4.zeta_paper, t4.zeta)]
     table4 = Table(t4, (Column("mode_name", "mode"), Column("wn_rad_s_paper", "paper car $\\omega_n$, rad/s", ".4g"),
                         Column("wn", "yours (change)", numeric=True), Column("zeta_paper", "paper car $\\zeta$", ".3g"),
-                        Column("z", "yours (change)", numeric=True)), size="footnotesize")
+                        Column("z", "yours (change)", numeric=True)), size="footnotesize",
+                   caption="The change in brackets is in %, positive when yours is higher.")
     t5 = t["table5"].merge(t["paper_table5"], on=["criterion", "unit"], suffixes=("", "_paper"))
     t5["name"] = t5.criterion.map(lambda c: f"{BY_NAME[c].label} ({c}), {BY_NAME[c].unit}")
     t5["yours"] = [beside(p, y) for p, y in zip(t5.rms_paper, t5.rms)]
-    table5 = Table(t5, (Column("name", "criterion"), Column("rms_paper", "paper car", ".4g"), Column("yours", "yours (change)", numeric=True)),
-                   size="footnotesize")
+    table5 = Table(t5, (Column("name", "criterion"), Column("rms_paper", "paper car", ".4g"),
+                        Column("yours", "yours (improvement)", numeric=True)), size="footnotesize",
+                   caption="Both cars on your road; the improvement in brackets is in %, positive when your RMS is lower.")
     rms = t["rms"][t["rms"]["mode"] == "exact"].set_index("system")
     ref = t["paper_rms"][t["paper_rms"]["mode"] == "exact"].set_index("system")
     rows = [{"system": label(s), **{c: beside(ref.loc[s, c], rms.loc[s, c]) for c in CRITERIA}} for s in rms.index if s in ref.index]
     rms_table = Table(pd.DataFrame(rows), (Column("system", "system"),) +
                       tuple(Column(c, f"{c}, {BY_NAME[c].unit}", numeric=True) for c in CRITERIA), size="scriptsize",
-                      caption="RMS on the exact-delay road: yours, and in brackets the change against the paper's car.")
-    ledger = t["claims"]
-    base = None if paper_verdicts is None else dict(zip(paper_verdicts.id, paper_verdicts.verdict))
+                      caption="RMS of your car on your road, exact-delay evaluation, and in brackets its improvement over the "
+                              "paper's car on the same road, in % (positive when your RMS is lower).")
+    yours, paper = t["claims"], t["paper_claims"]
+    changes = verdict_changes(conclusion_rows(yours), conclusion_rows(paper))
+    differ = dict(zip(changes.id, changes.verdict_paper_car))
     conclusions = []
-    for c in ledger_claims(ledger, document):
+    for c in ledger_claims(yours, document):
         if c["rule"] == "printed_value":
             continue  # a printed value is the paper car's own number: compared above, not a conclusion
-        cells = {m: HOLDS_WORDS[c["modes"][m].verdict] if m in c["modes"] else "" for m in MODES}
-        if c["single"] is not None:
-            cells["exact"] = HOLDS_WORDS[c["single"].verdict]
-        rid = f"{c['id']}@exact" if c["single"] is None else c["id"]
-        conclusions.append({"claim": f"**{c['id']}** ({c['where']}). {c['claim']}.", **cells,
-                            "paper_car": HOLDS_WORDS.get(base.get(rid, ""), "–") if base else "–"})
+        rows_by_mode = dict(c["modes"]) if c["single"] is None else {"exact": c["single"]}
+        cells = {m: "" for m in MODES}
+        for m, r in rows_by_mode.items():
+            theirs = differ.get(r.name)
+            cells[m] = HOLDS_WORDS[r.verdict] + (f" (paper's car: {HOLDS_WORDS[theirs]})" if theirs else "")
+        conclusions.append({"claim": f"**{c['id']}** ({c['where']}). {c['claim']}.", **cells})
     conc = Table(pd.DataFrame(conclusions), (Column("claim", "the paper's statement", width="8.0cm"),
-                                             Column("paper", "paper mode", width="1.7cm"), Column("pade", "one Padé road", width="1.7cm"),
-                                             Column("exact", "exact-delay road", width="1.7cm"),
-                                             Column("paper_car", "paper's car (exact)", width="1.7cm")), size="scriptsize")
-    holds = pd.Series([r[m] for r in conclusions for m in MODES if r[m]])
-    return {"run": record["run"], "speed": f"{settings['speed']:g}", "differences": differences_table(differences),
-            "n_differences": len(differences), "table4": table4, "table5": table5, "rms": rms_table, "conclusions": conc,
-            "holds": int((holds == "holds").sum()), "partly": int((holds == "holds partly").sum()),
-            "fails": int((holds == "does not hold").sum()), "road": t.get("road"),
-            "figures": figure_blocks(figures), "provenance": provenance_tables(record)}
+                                             Column("paper", "paper mode", width="2.4cm"), Column("pade", "one Padé road", width="2.4cm"),
+                                             Column("exact", "exact-delay road", width="2.4cm")), size="scriptsize")
+    kinds = {row.get("kind") for row in differences}
+    return {"run": record["run"], "speed": f"{settings['speed']:g}", "speed_caveat": speed_caveat,
+            "differences": differences_table(differences), "n_differences": len(differences),
+            "car_changed": bool(kinds & {"vehicle", "weights"}), "table4": table4, "table5": table5, "rms": rms_table,
+            "road": road_summary(t["road_effect"], t.get("road"), paper_road),
+            "changes": changes_table(changes) if len(changes) else None, "n_changes": len(changes),
+            "n_conclusions": len(conclusion_rows(yours)), "yours": holds_counts(yours), "paper_car": holds_counts(paper),
+            "conclusions": conc, "figures": figure_blocks(figures), "provenance": provenance_tables(record)}
