@@ -160,7 +160,6 @@ CONFIG_CASES = [
     Case("zero speed", "speed", 0.0, config={"speed": 0.0}, allowed="> 0"),
     Case("speed list containing 0", "speeds[0]", 0.0, config={"speeds": [0.0, 10.0, 20.0]}, allowed="> 0"),
     Case("NaN in the speed list", "speeds[1]", math.nan, config={"speeds": [5.0, math.nan, 20.0]}, allowed="finite"),
-    Case("speed not in the sweep", "speed", 21.0, config={"speed": 21.0}, allowed="sweep speeds"),
     Case("repeated speed", "speeds", [5.0, 5.0, 20.0], config={"speeds": [5.0, 5.0, 20.0]}, allowed="repeat"),
     Case("speeds not a list", "speeds", "5,10", config={"speeds": "5,10"}, allowed="list"),
     Case("negative preview time", "preview_time", -0.2, config={"preview_time": -0.2}, allowed=">= 0"),

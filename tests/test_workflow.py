@@ -388,3 +388,20 @@ def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path
     text = (root / "report/runs/rough/report.md").read_text()
     assert "This run changes no part of the car" in text and "None, as it must be" in text
     assert "differs from the paper's in $\\sigma^2$ only" in text
+
+
+def test_a_named_run_at_a_speed_off_the_sweep_grid(tmp_path):
+    """The sweeps keep their grid; the nominal point is the run's own speed, 15.3 m/s, in files named by it, for the run's
+    car and for the paper's car beside it (a hand-typed model of the passive car at 15.3 m/s agrees)."""
+    root = copy_project(tmp_path / "off_grid")
+    assert 15.3 not in CONFIG["speeds"]
+    targets = ["report/runs/v153/tables/rms_v15.3.csv", "report/runs/v153/tables/paper_car_rms_v15.3.csv"]
+    proc = snakemake(root, "-c2", *targets, "--config", "speed=15.3", "run=v153")
+    assert "Traceback" not in proc.stdout + proc.stderr and "warning" not in proc.stderr  # 15.3 m/s is in the paper's range
+    p = yaml.safe_load((ROOT / "data/paper/vehicle.yaml").read_text())
+    A, _, D, rows = ind.augmented(p, 0.15, 15.3)
+    theirs = ind.rms_exact_delay(A, D, rows, 0.15, 9.0e-6, 15.3, p["a"] + p["b"], np.geomspace(0.1, 30, 8000))
+    for target in targets:
+        passive = pd.read_csv(root / target).set_index(["system", "mode"]).loc[("passive", "exact")]
+        for c, value in theirs.items():
+            assert passive[c] == pytest.approx(value, rel=1e-6), (target, c)

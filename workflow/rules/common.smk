@@ -10,9 +10,14 @@ from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
 from halfcar.glue.provenance import git_state
 from halfcar.glue.rerun import settings_record
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
-from halfcar.model.params import read_yaml_document
+from halfcar.model.params import load_vehicle, read_yaml_document, speed_caveat
 
 PLAN = Plan(config)
+# Any speed > 0 is computed (the sweeps keep their grid, the nominal point is this speed); one outside the paper's
+# range earns a warning with its reason.
+SPEED_CAVEAT = speed_caveat(config["speed"], load_vehicle(config["vehicle"]).wheelbase)
+if SPEED_CAVEAT:
+    print(f"halfcar: warning: the run's speed, {config['speed']:g} m/s, is {SPEED_CAVEAT}", file=sys.stderr)
 LAYOUT = PLAN.layout
 V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}

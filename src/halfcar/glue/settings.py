@@ -178,8 +178,6 @@ def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> R
         values = list(config[key])
         if len(set(values)) != len(values):
             raise InputError(source, key, values, "must not repeat a value")
-    if config["speed"] not in config["speeds"]:
-        raise InputError(source, "speed", config["speed"], f"must be one of the sweep speeds {list(config['speeds'])} so the sweep and the tables agree")
     _check_monte_carlo(config["monte_carlo"], config["band_hz"], source)
     for key in DATA_FILE_KEYS:
         path = Path(config[key])
