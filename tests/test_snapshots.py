@@ -64,3 +64,19 @@ def test_the_tracked_snapshots_record_where_they_come_from():
 
     for s in statuses(ROOT):
         assert s["commit"], s["name"]  # every tracked snapshot names the commit that reproduces it
+
+
+def test_an_edited_data_file_is_named_staged_or_not_and_a_reverted_one_is_not(repo, tmp_path_factory):
+    from halfcar.glue.provenance import edited_files
+    from halfcar.glue.reporting import edited_label
+
+    car = repo / "data/car.yaml"
+    assert edited_files(repo, ["data/car.yaml"]) == []
+    car.write_text("m: 505.2\n")
+    assert edited_files(repo, ["data/car.yaml"]) == ["data/car.yaml"]
+    assert edited_label({"edited": edited_files(repo, ["data/car.yaml"])}) == "modified: car.yaml"
+    git(repo, "add", "data/car.yaml")  # staged, not committed: still not the commit's data
+    assert edited_files(repo, ["data/car.yaml"]) == ["data/car.yaml"]
+    git(repo, "commit", "-q", "-m", "new car")  # committed: the commit's data now
+    assert edited_files(repo, ["data/car.yaml"]) == [] and edited_label({"edited": []}) == ""
+    assert edited_files(tmp_path_factory.mktemp("no_git"), ["data/car.yaml"]) == []  # not a git checkout: nothing known

@@ -316,6 +316,35 @@ def test_a_named_run_with_another_car_leaves_the_paper_run_untouched(built_proje
     assert "Nothing to be done" in dry.stdout + dry.stderr
 
 
+def test_a_build_from_edited_paper_data_is_labelled_in_the_title_and_on_the_terminal(built_project, tmp_path):
+    """An edit of data/paper/ in place (uncommitted) still builds the paper run, which says so: one warning line at the
+    start, and the report's title names the edited file; the edit undone, the title is the paper's again."""
+    root = tmp_path / "edited"
+    shutil.copytree(built_project, root, symlinks=True)
+    git = lambda *args: subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=root, check=True,  # noqa: E731
+                                       capture_output=True)
+    git("init", "-q")
+    git("add", "data/paper")
+    git("commit", "-q", "-m", "the paper's data")
+    vehicle = root / "data/paper/vehicle.yaml"
+    vehicle.write_text(vehicle.read_text().replace("m: 505.1 ", "m: 505.2 ", 1))
+    dry = snakemake(root, "-n", "-c1")
+    warnings = [line for line in dry.stderr.splitlines() if line.startswith("halfcar: warning")]
+    assert len(warnings) == 1 and "data/paper/vehicle.yaml differs from the commit" in warnings[0], dry.stderr[-2000:]
+    assert '"run paper, modified: vehicle.yaml"' in warnings[0]
+    git("checkout", "--", "data/paper/vehicle.yaml")
+    # a cheap edit to build for real (the vehicle would rerun everything): the reference values, read by two jobs
+    reference = root / "data/paper/reference.yaml"
+    reference.write_text(reference.read_text() + "# an edit\n")
+    snakemake(root, "-c2", "report/report.md")
+    title = (root / "report/report.md").read_text().splitlines()[0]
+    assert title.endswith("(run paper, modified: reference.yaml)"), title
+    assert json.loads((root / "report/provenance.json").read_text())["git"]["edited"] == ["data/paper/reference.yaml"]
+    git("checkout", "--", "data/paper/reference.yaml")
+    snakemake(root, "-c2", "report/report.md")
+    assert (root / "report/report.md").read_text().splitlines()[0] == (built_project / "report/report.md").read_text().splitlines()[0]
+
+
 def test_snakemake_html_report_carries_figures_tables_and_provenance(built_project):
     snakemake(built_project, "--report", "report/snakemake-report.html")
     html = (built_project / "report/snakemake-report.html").read_text(errors="ignore")

@@ -7,7 +7,7 @@ import shutil
 
 from halfcar.glue.dag import Plan
 from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
-from halfcar.glue.provenance import git_state
+from halfcar.glue.provenance import edited_files, git_state
 from halfcar.glue.rerun import settings_record
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import load_vehicle, read_yaml_document, speed_caveat
@@ -21,6 +21,7 @@ if SPEED_CAVEAT:
 LAYOUT = PLAN.layout
 V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}
+PAPER_DATA = "data/paper/"  # the paper's own data files, as the config names them
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
 SETTINGS_RECORDS = PLAN.path("settings_records")
@@ -72,6 +73,12 @@ if not HAVE_PDFLATEX:
     print("halfcar: pdflatex/latexmk not found, building report.md and report.tex only. For the PDF: "
           "apt-get install texlive-latex-base texlive-latex-recommended latexmk lmodern", file=sys.stderr)
 GIT = git_state(workflow.basedir)
+# The paper's data files this run reads that differ from the commit: the report's title names them (the build is then
+# not the paper's), and the terminal says so once.
+GIT["edited"] = edited_files(workflow.basedir, sorted({p for p in DATA.values() if p.startswith(PAPER_DATA)}))
+if GIT["edited"]:
+    print(f"halfcar: warning: {' and '.join(GIT['edited'])} {'differs' if len(GIT['edited']) == 1 else 'differ'} from the commit, so this build is labelled \"run {config['run']}, "
+          f"modified: {', '.join(os.path.basename(p) for p in GIT['edited'])}\" (git checkout -- FILE undoes an edit)", file=sys.stderr)
 # The pipeline's software for --software-deployment-method conda (pinned like requirements.lock).
 CONDA_ENV = "../envs/halfcar.yaml"
 # The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into

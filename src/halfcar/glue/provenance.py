@@ -33,6 +33,21 @@ def git_state(root: str | Path = ".") -> dict:
         return {"commit": None, "dirty": None}
 
 
+def edited_files(root: str | Path, paths) -> list[str]:
+    """Of ``paths`` (relative to ``root``, a git checkout), those whose content differs from the commit, staged or not,
+    as git names them; empty outside a git checkout. A build from edited ``data/paper/`` files says so (its report's
+    title names them), because its outputs are then not the paper's."""
+    paths = [str(p) for p in paths]
+    if not paths:
+        return []
+    try:
+        proc = subprocess.run(["git", "diff", "--name-only", "HEAD", "--", *paths], cwd=root, capture_output=True, text=True,
+                              timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return []
+    return sorted(proc.stdout.split()) if proc.returncode == 0 else []
+
+
 def versions() -> dict:
     out = {"python": platform.python_version()}
     for pkg in KEY_PACKAGES:

@@ -53,6 +53,13 @@ LATEX_PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
 """
 
 
+def edited_label(git: Mapping[str, Any]) -> str:
+    """``modified: vehicle.yaml``, naming the paper's data files a build read that differ from the commit
+    (``git["edited"]``, :func:`halfcar.glue.provenance.edited_files`), or ``""``."""
+    edited = git.get("edited") or []
+    return f"modified: {', '.join(Path(p).name for p in edited)}" if edited else ""
+
+
 def figure_records(figures: list[Mapping[str, str]], report_folder: str) -> list[dict]:
     """The figures of the figure table with their captions and paths relative to the report."""
     return [{"id": f["id"], "path": os.path.relpath(f["png"], report_folder),
@@ -107,7 +114,9 @@ def write_report(inputs, params, outputs, log) -> None:
         caveat = speed_caveat(params.speed, load_vehicle(params.data["vehicle"]).wheelbase)
         ctx = run_context(tables, figures, params.settings, load_systems(), record, setting_differences(params.data, params.settings),
                           document, {"alpha": paper_road.alpha, "sigma2": paper_road.sigma2}, caveat)
-        doc = render(Path(inputs.template).with_name("run.j2"), ctx, f"halfcar-preview run {params.run}: {Path(params.data['vehicle']).name}")
+        edited = edited_label(params.git)
+        doc = render(Path(inputs.template).with_name("run.j2"), ctx, f"halfcar-preview run {params.run}: {Path(params.data['vehicle']).name}"
+                     + (f" (paper data {edited})" if edited else ""))
         write_text(outputs.md, doc.markdown())
         write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, "your car beside the paper's, by the same code and the same rules"))
         return
@@ -116,9 +125,10 @@ def write_report(inputs, params, outputs, log) -> None:
                         "caption": caption_text(Path("workflow/report") / "fig_rho_r_profile.rst")})
     ctx = context(tables, figures, params.settings, load_systems(), evidence,
                   record, extras, document, rules, label_text)
-    doc = render(inputs.template, ctx, PAPER_TITLE)
+    run = f"run {params.run}" + (f", {edited_label(params.git)}" if edited_label(params.git) else "")
+    doc = render(inputs.template, ctx, f"{PAPER_TITLE} ({run})" if params.git.get("edited") else PAPER_TITLE)
     write_text(outputs.md, doc.markdown())
-    write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, f"run `{params.run}`: every number is read from a file the pipeline wrote"))
+    write_text(outputs.tex, doc.latex(LATEX_PREAMBLE, f"{run}: every number is read from a file the pipeline wrote"))
     log.info("validated %s, calibrated %s", evidence["validated"], evidence["calibrated"])
 
 
