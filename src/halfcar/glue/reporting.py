@@ -107,13 +107,15 @@ def write_report(inputs, params, outputs, log) -> None:
     }
     figures = figure_records(params.figures, params.layout["report"])
     if params.run != "paper":
+        from ..evidence.compare import verdict_changes
         from ..model.params import load_road, load_vehicle, speed_caveat
-        from ..presentation.report import run_context
+        from ..presentation.report import conclusion_rows, run_context
 
         paper_road = load_road(read_yaml_document("workflow/config.yaml", "config")["road"])
         caveat = speed_caveat(params.speed, load_vehicle(params.data["vehicle"]).wheelbase)
+        changes = verdict_changes(conclusion_rows(tables["claims"]), conclusion_rows(tables["paper_claims"]))
         ctx = run_context(tables, figures, params.settings, load_systems(), record, setting_differences(params.data, params.settings),
-                          document, {"alpha": paper_road.alpha, "sigma2": paper_road.sigma2}, caveat)
+                          document, {"alpha": paper_road.alpha, "sigma2": paper_road.sigma2}, changes, caveat)
         edited = edited_label(params.git)
         doc = render(Path(inputs.template).with_name("run.j2"), ctx, f"halfcar-preview run {params.run}: {Path(params.data['vehicle']).name}"
                      + (f" (paper data {edited})" if edited else ""))

@@ -487,14 +487,14 @@ def changes_table(changes: pd.DataFrame) -> Table:
 
 def run_context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[str, Any]], settings: Mapping[str, Any],
                 systems: Mapping[str, Any], record: Mapping[str, Any], differences: Sequence[Mapping[str, Any]],
-                document: Mapping[str, Any], paper_road: Mapping[str, float], speed_caveat: str | None = None) -> dict:
+                document: Mapping[str, Any], paper_road: Mapping[str, float], changes: pd.DataFrame,
+                speed_caveat: str | None = None) -> dict:
     """Everything a named run's report shows: what differs from the paper's settings; this car beside the paper's car
     on the same road and speed (the run's), so that a difference is the car's; the road's own effect apart; and the
     paper's conclusions whose verdict differs between the two cars (the same rules, never "reproduced").
-    ``paper_road``: the paper's road (alpha 1/m, sigma2 m^2); ``speed_caveat``: why the run's speed is doubtful, if it
-    is (:func:`halfcar.model.params.speed_caveat`)."""
-    from ..evidence.compare import verdict_changes
-
+    ``paper_road``: the paper's road (alpha 1/m, sigma2 m^2); ``changes``: the conclusion rows whose verdicts differ
+    (:func:`halfcar.evidence.compare.verdict_changes` of :func:`conclusion_rows` of both ledgers); ``speed_caveat``: why
+    the run's speed is doubtful, if it is (:func:`halfcar.model.params.speed_caveat`)."""
     label = labeller(systems)
     t = tables
     t4 = t["table4"].merge(t["paper_table4"], on="mode", suffixes=("", "_paper"))
@@ -519,7 +519,6 @@ def run_context(tables: Mapping[str, pd.DataFrame], figures: Sequence[Mapping[st
                       caption="RMS of your car on your road, exact-delay evaluation, and in brackets its improvement over the "
                               "paper's car on the same road, in % (positive when your RMS is lower).")
     yours, paper = t["claims"], t["paper_claims"]
-    changes = verdict_changes(conclusion_rows(yours), conclusion_rows(paper))
     differ = dict(zip(changes.id, changes.verdict_paper_car))
     conclusions = []
     for c in ledger_claims(yours, document):
