@@ -18,21 +18,43 @@ export OPENBLAS_NUM_THREADS := 1
 export OMP_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 
-.PHONY: all help venv run test test-slurm bench bench-snapshot repro study diagnosis fronts lock clean clean-runs distclean check-python FORCE
+.PHONY: all all-step help venv run run-step rebuild rebuild-step test test-slurm bench bench-snapshot repro study diagnosis fronts lock \
+	docs clean clean-runs distclean check-python FORCE
 
-all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
-	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
-	@echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
+# The pipeline's steps (all, run, rebuild) end in one line of their own when they fail, and in one line on Ctrl-C:
+# make adds "make: *** [...] Error 1" to any failing command, so each step runs as a command whose failure make
+# ignores (silently: .SILENT) and leaves its status and message in STEP_STATUS, a file of this make process's own
+# (halfcar.glue.step); the target then stops make with that message as its only line. On Ctrl-C make stops at once,
+# and the step has said its line.
+.SILENT:
+STEP_STATUS := .snakemake/halfcar/make-$(shell echo $$PPID).status
+step_result = $(eval _status := $(file <$(STEP_STATUS)))$(if $(_status),$(shell rm -f $(STEP_STATUS)))$(if $(filter-out 0,$(firstword \
+	$(_status))),$(error $(wordlist 2,$(words $(_status)),$(_status))))
+SNAKEMAKE = $(BIN)/python -m halfcar.glue.step $(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
+
+all: all-step ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
+	$(call step_result)
+	echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
+all-step: $(STAMP)
+	-$(SNAKEMAKE)
+all-step run-step rebuild-step: export HALFCAR_MAKE_STATUS := $(abspath $(STEP_STATUS))
+
+rebuild: rebuild-step ## build everything again from scratch, whatever is up to date (snakemake --forceall)
+	$(call step_result)
+	echo "halfcar: rebuilt every output; the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
+rebuild-step: $(STAMP)
+	-$(SNAKEMAKE) --forceall
 
 venv: $(STAMP) ## create .venv from requirements.lock (every other target does it first); .venv/bin/halfcar is the command line
 
 # A named run: your car (and road, weights, speed) into report/runs/<RUN>/, beside the paper's outputs.
 #   make run VEHICLE=my_car.yaml RUN=my_car [ROAD=rough.yaml] [WEIGHTS=w.yaml] [SPEED=15]
-# It is `.venv/bin/halfcar run` (Snakemake with workflow/profiles/default, target `all` before --config).
-run: $(STAMP) ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [WEIGHTS=f] [SPEED=v] -> report/runs/<RUN>/
-	@test -n "$(RUN)" || { echo "halfcar: make run needs RUN=<name> (letters, digits, - and _; the run builds into report/runs/<name>/), e.g. make run VEHICLE=my_car.yaml RUN=my_car" >&2; exit 1; }
-	@test -n "$(VEHICLE)" || { echo "halfcar: make run needs VEHICLE=<file> (same keys as data/paper/vehicle.yaml), e.g. make run VEHICLE=my_car.yaml RUN=$(RUN)" >&2; exit 1; }
-	@$(BIN)/halfcar run "$(VEHICLE)" --name "$(RUN)" --cores $(CORES) $(if $(ROAD),--road "$(ROAD)") $(if $(WEIGHTS),--weights "$(WEIGHTS)") $(if $(SPEED),--speed "$(SPEED)")
+# It is `.venv/bin/halfcar run` (Snakemake with workflow/profiles/default, target `all` before --config), which checks
+# the variables first and names them when it refuses one (RUN=, VEHICLE=, ROAD=, WEIGHTS=, SPEED=).
+run: run-step ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [WEIGHTS=f] [SPEED=v] -> report/runs/<RUN>/
+	$(call step_result)
+run-step: $(STAMP)
+	-$(BIN)/halfcar run "$(VEHICLE)" --name "$(RUN)" --cores $(CORES) $(if $(ROAD),--road "$(ROAD)") $(if $(WEIGHTS),--weights "$(WEIGHTS)") $(if $(SPEED),--speed "$(SPEED)")
 
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-15s %s\n", $$1, $$2}'

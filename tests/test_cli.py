@@ -180,8 +180,11 @@ def test_evaluate_on_an_iso_road(tmp_path):
     (["evaluate", "sa_ic", "--mode", "road"], ["'--mode'", "'road' is not one of"]),
     (["evaluate"], ["Missing argument 'SYSTEM...'"]),
     (["evaluate", "sa_ic", "--vehicle", "no_such_car.yaml"], ["'no_such_car.yaml' does not exist"]),
-    (["run", "no_such_car.yaml", "--name", "mine"], ["'no_such_car.yaml' does not exist"]),
-    (["run", str(DATA / "vehicle.yaml")], ["Missing option '--name'"]),
+    (["run", "no_such_car.yaml", "--name", "mine"], ["halfcar run: VEHICLE 'no_such_car.yaml': no such file"]),
+    (["run", str(DATA / "vehicle.yaml")], ["halfcar run: --name '': the run needs a name"]),
+    (["run", str(DATA / "vehicle.yaml"), "--name", "paper"], ["--name 'paper'", "the paper replication's own run"]),
+    (["run", str(DATA / "vehicle.yaml"), "--name", "mine", "--speed", "0"], ["--speed '0'", "> 0"]),
+    (["run", str(DATA / "vehicle.yaml"), "--name", "mine", "--road", str(DATA / "weights.yaml")], ["--road", "alpha"]),
     (["frobnicate"], ["No such command 'frobnicate'"]),
 ])
 def test_bad_options_are_one_message_and_exit_1(args, phrases):
@@ -236,30 +239,16 @@ def test_run_puts_the_target_before_the_config(tmp_path):
 
 
 @pytest.mark.workflow
-def test_run_with_a_bad_car_is_one_message_before_any_job(tmp_path):
-    """`python -m halfcar run` in a project folder: Snakemake starts, the start-up check refuses the car."""
+def test_run_with_a_bad_car_is_one_message_before_snakemake_starts(tmp_path):
+    """`python -m halfcar run` in a project folder checks the car as the pipeline would, before Snakemake starts."""
     project = copy_project(tmp_path / "project")
     (project / "my_car.yaml").write_text((DATA / "vehicle.yaml").read_text().replace("kt2: 155900.0", "kt_2: 155900.0"))
     proc = subprocess.run([sys.executable, "-m", "halfcar", "run", "my_car.yaml", "--name", "mine"], cwd=project,
                           capture_output=True, text=True, env={**os.environ, **ENV}, timeout=120)
-    text = proc.stdout + proc.stderr
-    assert proc.returncode == 1, text
-    assert "Traceback" not in text and 'File "' not in text, text
-    assert "halfcar: my_car.yaml: kt_2 = 155900.0: unknown key; did you mean 'kt2'?" in text
-    assert "running snakemake -c2 --workflow-profile workflow/profiles/default all --config vehicle=my_car.yaml run=mine" in text
+    assert proc.returncode == 1 and proc.stdout == "", proc.stdout + proc.stderr
+    assert proc.stderr.splitlines() == ["halfcar run: VEHICLE 'my_car.yaml': kt_2 = 155900.0: unknown key; did you mean 'kt2'? "
+                                        + proc.stderr.split("did you mean 'kt2'? ", 1)[1].strip()]
     assert not (project / "report/runs").exists() and not (project / "data/derived").exists()
-
-
-@pytest.mark.parametrize("args,message", [
-    ([], "make run needs RUN=<name>"),
-    (["RUN=my_car"], "make run needs VEHICLE=<file>"),
-])
-def test_make_run_needs_a_name_and_a_car(args, message):
-    proc = subprocess.run(["make", "--no-print-directory", "-C", str(ROOT), "run", *args], capture_output=True, text=True,
-                          timeout=60)
-    assert proc.returncode != 0
-    ours = [line for line in proc.stderr.splitlines() if line.startswith("halfcar: ")]
-    assert len(ours) == 1 and message in ours[0], proc.stderr
 
 
 def test_make_clean_keeps_the_named_runs_and_clean_runs_removes_them():

@@ -26,6 +26,7 @@ import pytest
 
 from conftest import copy_project, snakemake
 from support.project import ENV as PROJECT_ENV
+from support.project import ROOT
 from support.project import dry_run
 
 ENV = {**os.environ, **PROJECT_ENV}
@@ -115,3 +116,54 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     # the figure jobs' messages: "figure <file>"
     figures = set(re.findall(r"^Job \d+: figure (\S+)$", dry, flags=re.M))
     assert figures == {"fig9_bump_response"}, figures
+
+
+def press_ctrl_c_during(command: list[str], cwd: Path, after: str, timeout: float = 300.0) -> tuple[str, int]:
+    """Run ``command`` in a pseudo-terminal, as a user at a terminal does; once its output shows ``after`` (a regular
+    expression), press Ctrl-C (the terminal then interrupts the whole foreground process group). Its output (the
+    terminal's, "^C" included) and its wait status."""
+    import pty
+    import select
+
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: the command, with the pseudo-terminal as its controlling terminal
+        os.chdir(cwd)
+        os.execvpe(command[0], command, ENV)
+    out, pressed, deadline = b"", False, time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if not pressed and re.search(after.encode(), out):
+            time.sleep(0.5)  # let the next jobs start, so that some are interrupted mid-way
+            os.write(fd, b"\x03")
+            pressed = True
+        if select.select([fd], [], [], 0.1)[0]:
+            try:
+                data = os.read(fd, 1 << 16)
+            except OSError:  # every process on the terminal has ended
+                break
+            if not data:
+                break
+            out += data
+    else:
+        os.kill(pid, signal.SIGKILL)
+    _, status = os.waitpid(pid, 0)
+    os.close(fd)
+    assert pressed, out.decode(errors="replace")[-3000:]
+    return out.decode(errors="replace"), status
+
+
+@pytest.mark.workflow
+def test_ctrl_c_during_make_is_one_line_and_no_traceback(tmp_path):
+    """`make`, interrupted by Ctrl-C at the terminal while jobs run: one line after the ^C (what is kept, what to do),
+    no job's traceback, no line of make's; make ends by the interrupt, and no lock is left."""
+    from halfcar.glue.step import INTERRUPT_MESSAGE
+
+    project = copy_project(tmp_path / "project")
+    shutil.copy2(ROOT / "Makefile", project / "Makefile")  # copy2: the lock file keeps its time, .venv stays as made
+    shutil.copy2(ROOT / "requirements.lock", project / "requirements.lock")
+    (project / ".venv").symlink_to(ROOT / ".venv")
+    out, status = press_ctrl_c_during(["make"], project, r"[1-9]\d* of \d+ steps \(\d+%\) done")  # (in colour)
+    after = out.split("^C", 1)[1].replace("\r", "").strip().splitlines()
+    assert after == [INTERRUPT_MESSAGE], out[-3000:]
+    assert "Traceback" not in out and "make: ***" not in out, out[-3000:]
+    assert os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGINT
+    assert not any((project / ".snakemake" / "locks").glob("*"))

@@ -9,7 +9,6 @@ traceback; numbers follow the project's units (SI, accelerations in g, frequenci
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -17,6 +16,7 @@ from typing import Any, Sequence
 import click
 
 from ..model.params import InputError, did_you_mean, read_yaml_document
+from .step import STATUS_VARIABLE
 
 # The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
 CHECKOUT = Path(__file__).resolve().parents[3]
@@ -42,24 +42,33 @@ KINDS = ("vehicle", "road", "weights", "bump", "study")
 
 
 class Group(click.Group):
-    """Every error a user can cause, a bad option as much as a bad file, is one line on stderr and exit status 1."""
+    """Every error a user can cause, a bad option as much as a bad file, is one line on stderr and exit status 1; under
+    make the line goes to make's status file instead, for make to show (:mod:`halfcar.glue.step`)."""
 
     def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, complete_var: str | None = None,
              standalone_mode: bool = True, **extra: Any):
+        message = ""
         try:
             code = super().main(args, prog_name or "halfcar", complete_var, standalone_mode=False, **extra)
         except InputError as exc:
-            click.echo(f"halfcar: {exc}", err=True)
-            code = 1
+            message, code = f"halfcar: {exc}", 1
+        except StepFailed as exc:  # Snakemake's own messages are above; an interrupted run has said its line
+            message, code = exc.outcome.message, exc.outcome.code
+        except Refused as exc:
+            message, code = exc.message, 1
         except click.ClickException as exc:
             where = exc.ctx.command_path if getattr(exc, "ctx", None) is not None else "halfcar"
             hint = f" (see: {where} --help)" if isinstance(exc, click.UsageError) else ""
-            click.echo(f"{where}: {exc.format_message()}{hint}", err=True)
-            code = 1
+            message, code = f"{where}: {exc.format_message()}{hint}", 1
         except click.Abort:
-            click.echo("halfcar: aborted", err=True)
-            code = 1
+            message, code = "halfcar: aborted", 1
         code = code if isinstance(code, int) else 0
+        from .step import INTERRUPTED, write_status
+
+        if os.environ.get(STATUS_VARIABLE) and code != INTERRUPTED:
+            write_status(os.environ[STATUS_VARIABLE], code, message)
+        elif message:
+            click.echo(message, err=True)
         if standalone_mode:
             sys.exit(code)
         return code
@@ -328,28 +337,111 @@ def run_command(project: Path, vehicle: Path, name: str, road: Path | None = Non
             "all", "--config", *config]
 
 
+# A named run's inputs as the user gives them: `halfcar run` takes options, `make run` variables; a refusal names the
+# one typed.
+RUN_WORDS = {"vehicle": ("VEHICLE", "VEHICLE"), "name": ("--name", "RUN"), "road": ("--road", "ROAD"),
+             "weights": ("--weights", "WEIGHTS"), "speed": ("--speed", "SPEED")}
+RUN_EXAMPLE = {False: "halfcar run my_car.yaml --name my_car", True: "make run VEHICLE=my_car.yaml RUN=my_car"}
+
+
+def via_make() -> bool:
+    """Whether ``make`` runs this command (the Makefile names a status file for its steps)."""
+    return bool(os.environ.get(STATUS_VARIABLE))
+
+
+class Refused(click.ClickException):
+    """A named run refused before Snakemake starts, naming the input as the user typed it: ``make run: SPEED=0: ...``
+    under make, ``halfcar run: --speed 0: ...`` otherwise."""
+
+    def __init__(self, what: str, value: Any, allowed: str):
+        make = via_make()
+        word = RUN_WORDS[what][make]
+        super().__init__(f"{'make' if make else 'halfcar'} run: {word}={value}: {allowed}" if make
+                         else f"halfcar run: {word} {value!r}: {allowed}")
+
+
+class StepFailed(click.ClickException):
+    """Snakemake stopped: its messages are above, this is the one line that sums them up (see halfcar.glue.step)."""
+
+    def __init__(self, outcome):
+        super().__init__(outcome.message)
+        self.outcome = outcome
+
+
+def _run_file(what: str, value: str, kind: str) -> Path:
+    """A data file of the run, checked as the pipeline will check it (so that a refusal names VEHICLE=, ROAD= ...)."""
+    path = Path(value)
+    if not path.is_file():
+        raise Refused(what, value, f"no such file (a {kind} file, keys as in data/paper/{kind}.yaml)")
+    try:
+        check_file(path, kind)
+    except InputError as exc:
+        raise Refused(what, value, f"{exc.key} = {exc.value!r}: {exc.allowed}") from None
+    return path
+
+
+def _run_speed(value: str, vehicle: Path) -> float:
+    """The run's speed (m/s), checked where a car meets a speed (:meth:`halfcar.model.case.Case.at`)."""
+    from ..model.case import Case
+    from ..model.params import load_road, load_vehicle, load_weights
+
+    paper = project_folder() / "data" / "paper"
+    try:
+        return Case(load_vehicle(vehicle), load_road(paper / "road.yaml"), load_weights(paper / "weights.yaml")).at(float(value)).speed
+    except (ValueError, InputError):
+        raise Refused("speed", value, "must be a finite number > 0 (m/s; the paper evaluates 5-30 m/s)") from None
+
+
+def _run_name(value: str) -> str:
+    from .settings import PAPER_RUN, RUN_NAME
+
+    make = via_make()
+    if not value:
+        raise Refused("name", value, f"the run needs a name: letters, digits, - and _ (it builds into report/runs/<name>/), "
+                      f"e.g. {RUN_EXAMPLE[make]}")
+    if not RUN_NAME.match(value):
+        raise Refused("name", value, "must be letters, digits, - and _ only (it names the folder report/runs/<name>/)")
+    if value == PAPER_RUN:
+        raise Refused("name", value, "is the paper replication's own run, which your car must not overwrite: give yours "
+                      f"another name, e.g. {RUN_EXAMPLE[make]}")
+    return value
+
+
 @cli.command(short_help="Build a named run for your car into report/runs/NAME/.")
-@click.argument("vehicle", type=click.Path(exists=True, dir_okay=False, path_type=Path))
-@click.option("--name", required=True, help="the run's name (letters, digits, - and _): it builds into report/runs/NAME/")
-@click.option("--road", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+@click.argument("vehicle", required=False, default="")
+@click.option("--name", default="", help="the run's name (letters, digits, - and _): it builds into report/runs/NAME/")
+@click.option("--road", default="", metavar="FILE",
               help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3) [default: the paper's]")
-@click.option("--weights", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-              help="LQR weights file [default: the paper's]")
-@click.option("--speed", type=float, metavar="V", help="nominal speed, m/s (one of the sweep speeds of workflow/config.yaml)")
+@click.option("--weights", default="", metavar="FILE", help="LQR weights file [default: the paper's]")
+@click.option("--speed", default="", metavar="V",
+              help="nominal speed, m/s [default: 20]; any speed > 0, the sweeps keep their grid (the paper evaluates 5-30 m/s: "
+                   "outside, a warning says why the results are doubtful)")
 @click.option("--cores", type=click.IntRange(1), default=2, show_default=True, help="cores Snakemake may use")
 @click.option("-n", "--dry-run", is_flag=True, help="only check the input and list the jobs the run would do")
 def run(vehicle, name, road, weights, speed, cores, dry_run):
     """Build a named run of the pipeline for VEHICLE (a data/paper/vehicle.yaml-style file): its report, tables and
     figures under report/runs/NAME/, beside the paper's, which it never touches. The same as
-    `make run VEHICLE=... RUN=...`; prints the report's path at the end."""
+    `make run VEHICLE=... RUN=...`; prints the report's path at the end. The inputs are checked before Snakemake starts;
+    Ctrl-C stops the run with one line (the finished jobs are kept: the same command again finishes it)."""
+    from . import step
+
     project = project_folder()
     if not (project / "Snakefile").is_file():
         raise click.ClickException(f"no Snakefile in {project}: run `halfcar run` in the project's folder")
-    command = run_command(project, vehicle, name, road, weights, speed, cores, dry_run)
-    click.echo("halfcar: running " + " ".join(command[2:]), err=True)
-    code = subprocess.run(command, cwd=project, env={**RUN_ENV, **os.environ}).returncode
-    if code != 0:  # Snakemake has said why (bad input: one message)
-        click.get_current_context().exit(1)
+    if not vehicle:
+        raise Refused("vehicle", vehicle, f"the run needs your car: a file with the keys of data/paper/vehicle.yaml, "
+                      f"e.g. {RUN_EXAMPLE[via_make()]}")
+    name = _run_name(name)
+    files = {"vehicle": _run_file("vehicle", vehicle, "vehicle"),
+             "road": _run_file("road", road, "road") if road else None,
+             "weights": _run_file("weights", weights, "weights") if weights else None}
+    command = run_command(project, files["vehicle"], name, files["road"], files["weights"],
+                          _run_speed(speed, files["vehicle"]) if speed else None, cores, dry_run)
+    if not via_make():
+        click.echo("halfcar: running " + " ".join(command[2:]), err=True)
+    outcome = step.run(command, cwd=project, env={**RUN_ENV, **os.environ})
+    if outcome.code != 0:
+        raise StepFailed(outcome)
     if dry_run:
         return
     report = Path("report/runs") / name / "report.md"

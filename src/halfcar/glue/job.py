@@ -45,6 +45,7 @@ def check_checkout(root: str | Path | None = None) -> Path:
 
 PROGRESS = "progress"
 EXIT_AFTER_JOB = "HALFCAR_EXIT_AFTER_JOB"
+INTERRUPTED = 130  # a job's exit status after Ctrl-C, as a shell gives it (128 + SIGINT)
 
 
 def progress(log: logging.Logger) -> logging.Logger:
@@ -98,6 +99,9 @@ def _run_body(snakemake, body: Callable[[object, logging.Logger], None]) -> None
         logger.exception("%s: %s", type(exc).__name__, exc)
         print(f"halfcar: rule {snakemake.rule} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
         raise
+    except KeyboardInterrupt:
+        logger.error("interrupted (Ctrl-C)")
+        raise
     finally:
         logger.info("elapsed %.3f s", time.perf_counter() - start)
         logger.removeHandler(handler)
@@ -112,12 +116,15 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
     solution found by the preflight) is one message on stderr and exit status 1,
     without a traceback: the message names the file, the key and the value.
     Any other exception is a bug: its traceback is kept (in the log and on stderr).
-    Snakemake removes the outputs of a failed job either way.
+    Snakemake removes the outputs of a failed job either way. Ctrl-C ends the job with exit status 130 and no
+    traceback (its log says it was interrupted).
     """
     try:
         _run_body(snakemake, body)
     except JobFailed:
         raise SystemExit(1) from None
+    except KeyboardInterrupt:  # Ctrl-C reaches every job: Snakemake reports the interrupted run, not each job's stack
+        raise SystemExit(INTERRUPTED) from None
     if os.environ.get(EXIT_AFTER_JOB) == "1":
         end_process()
 
