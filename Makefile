@@ -56,6 +56,10 @@ run: run-step ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [
 run-step: $(STAMP)
 	-$(BIN)/halfcar run "$(VEHICLE)" --name "$(RUN)" --cores $(CORES) $(if $(ROAD),--road "$(ROAD)") $(if $(WEIGHTS),--weights "$(WEIGHTS)") $(if $(SPEED),--speed "$(SPEED)")
 
+docs: $(STAMP) ## the API reference, docs/_build/html/index.html (Sphinx with numpydoc; a warning is an error)
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
+	echo "halfcar: the API reference is docs/_build/html/index.html"
+
 help: ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/' | awk -F'\t' '{printf "  make %-15s %s\n", $$1, $$2}'
 
@@ -115,7 +119,7 @@ test-slurm: $(STAMP) $(SLURM_VENV)/.installed ## run the smoke study and one fig
 
 lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yaml from pyproject.toml
 	rm -rf /tmp/halfcar-lock && $(PYTHON) -m venv /tmp/halfcar-lock
-	/tmp/halfcar-lock/bin/pip install --quiet -e '.[test]'
+	/tmp/halfcar-lock/bin/pip install --quiet -e '.[test,docs]'
 	{ echo "# Exact versions of every package the build and the tests use (Python $(NEEDED_PYTHON))."; \
 	  echo "# Regenerate with: make lock"; echo "setuptools==80.9.0"; echo "wheel==0.45.1"; \
 	  /tmp/halfcar-lock/bin/pip freeze --exclude-editable | grep -v '^-e'; } > requirements.lock
@@ -123,7 +127,7 @@ lock: check-python ## regenerate requirements.lock and workflow/envs/halfcar.yam
 
 clean: ## remove the paper run's generated outputs (keeps .venv, your named runs and studies, and the tracked snapshots)
 	rm -rf $(filter-out data/derived/runs data/derived/studies,$(wildcard data/derived/*)) .snakemake figures/*.png figures/*.pdf report/tables \
-	  report/report.* report/provenance.json report/snakemake-report.html report/build
+	  report/report.* report/provenance.json report/snakemake-report.html report/build docs/_build
 
 clean-runs: ## remove the named runs and the studies (report/runs/, report/studies/ and their intermediates)
 	@echo "halfcar: removing every named run and study: report/runs/, report/studies/, data/derived/runs/, data/derived/studies/" >&2

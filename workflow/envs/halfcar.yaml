@@ -9,10 +9,13 @@ dependencies:
   - pip:
       - setuptools==80.9.0
       - wheel==0.45.1
+      - alabaster==1.0.0
       - annotated-doc==0.0.7
       - annotated-types==0.8.0
+      - appdirs==1.4.4
       - argparse-dataclass==2.0.0
       - attrs==26.1.0
+      - babel==2.19.0
       - certifi==2026.10.19.post1
       - chardet==7.7.0
       - charset-normalizer==3.5.3
@@ -34,6 +37,7 @@ dependencies:
       - humanize==4.17.0
       - hypothesis==6.173.2
       - idna==3.22
+      - imagesize==2.0.1
       - immutables==0.21
       - iniconfig==2.3.1
       - isodate==0.7.2
@@ -49,6 +53,7 @@ dependencies:
       - mdurl==0.1.2
       - nbformat==5.11.1
       - numpy==2.4.6
+      - numpydoc==1.11.0
       - packaging==25.0
       - pandas==3.1.2
       - petl==1.8.2
@@ -69,8 +74,10 @@ dependencies:
       - PyYAML==6.0.4
       - referencing==0.37.0
       - requests==2.34.2
+      - reretry==0.11.8
       - rfc3986==2.0.0
       - rich==15.0.0
+      - roman-numerals==4.1.0
       - rpds-py==2026.9.1
       - scipy==1.17.1
       - shellingham==1.5.4
@@ -83,7 +90,15 @@ dependencies:
       - snakemake-interface-logger-plugins==1.2.4
       - snakemake-interface-report-plugins==1.3.0
       - snakemake-interface-storage-plugins==4.4.1
+      - snowballstemmer==3.2.1
       - sortedcontainers==2.4.0
+      - Sphinx==9.0.4
+      - sphinxcontrib-applehelp==2.0.0
+      - sphinxcontrib-devhelp==2.0.0
+      - sphinxcontrib-htmlhelp==2.1.0
+      - sphinxcontrib-jsmath==2.0.0
+      - sphinxcontrib-qthelp==2.0.0
+      - sphinxcontrib-serializinghtml==2.0.0
       - tabulate==0.10.0
       - tenacity==9.2.1
       - text-unidecode==1.3

@@ -60,11 +60,29 @@ def road_mode(system: System, evaluation: str, pade_order: int) -> RoadMode:
 def evaluate(system: System | str, point: OperatingPoint, preview_time: float = 0.0,
              modes: tuple[str, ...] = EVALUATION_MODES, the_design: Design | None = None,
              outputs: tuple[str, ...] = METRICS) -> dict[str, Spectra]:
-    """PSDs and RMS of ``system`` at ``point`` in each evaluation mode; one response serves all modes.
+    """PSDs and RMS of a system at an operating point in each evaluation mode; one response serves all modes.
 
-    ``preview_time`` (s) is the look-ahead window (for look-ahead systems);
-    ``the_design`` a ready design (else one is synthesised); ``outputs`` the reported metrics
-    (:data:`halfcar.model.criteria.METRICS`: the paper's five criteria and WK) or any model signals.
+    Parameters
+    ----------
+    system : System or str
+        The system, or its id (``"sa_ic_cr_la"``); ``"passive"`` is the passive car.
+    point : OperatingPoint
+        The case at a speed.
+    preview_time : float, optional
+        The look-ahead window t_p, s (for look-ahead systems; ignored by the others).
+    modes : tuple of str, optional
+        Evaluation modes among ``paper`` (each design on its own design road), ``pade`` (one Padé-correlated
+        road) and ``exact`` (the rear input the front one delayed by exactly L / v).
+    the_design : Design, optional
+        A ready design (else one is synthesised).
+    outputs : tuple of str, optional
+        The reported metrics (:data:`halfcar.model.criteria.METRICS`: the paper's five criteria and WK) or any
+        model signals.
+
+    Returns
+    -------
+    dict of str to Spectra
+        The spectra in each mode.
     """
     sys = get(system)
     if sys.controlled and the_design is None:
@@ -76,7 +94,18 @@ def evaluate(system: System | str, point: OperatingPoint, preview_time: float = 
 
 
 def improvement_pct(rms: dict, reference: dict) -> dict:
-    """Percentage reduction of each RMS relative to ``reference`` (positive is better)."""
+    """The improvement of each RMS over a reference, in %: positive when the RMS is lower (better).
+
+    Parameters
+    ----------
+    rms, reference : dict of str to float
+        RMS by output (``Spectra.rms``), in the same units.
+
+    Returns
+    -------
+    dict of str to float
+        ``100 (1 - rms / reference)`` for each output of ``rms`` that ``reference`` has.
+    """
     return {k: 100.0 * (1.0 - rms[k] / reference[k]) for k in rms if k in reference}
 
 

@@ -94,14 +94,23 @@ def convergence_error(omega: np.ndarray, S: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Spectra:
-    """PSDs and RMS of named outputs on one road.
+    """PSDs and RMS of named outputs on one road, made by :func:`spectra`.
 
-    omega: (F,) angular frequencies, rad/s (the case's grid, log-spaced over the band).
-    outputs: (O,) names of the outputs, e.g. ``("FTD", "RTD", "FSD", "RSD", "HPA", "WK")`` (:data:`halfcar.model.criteria.METRICS`).
-    psd: (F, O) one-sided PSDs in reporting units^2 per rad/s: ``psd[:, k]`` of ``outputs[k]`` at ``omega``
-        (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA, (m/s^2)^2/(rad/s) for WK).
-    rms: ``{output: RMS}`` in reporting units (m, g, m/s^2): ``sqrt`` of the PSD integrated over ``omega`` (Simpson).
-    road: the :class:`halfcar.model.road.RoadMode` (independent, exact or Padé of an order).
+    Attributes
+    ----------
+    omega : numpy.ndarray
+        (F,) angular frequencies, rad/s (the case's grid, log-spaced over the band).
+    outputs : tuple of str
+        (O,) names of the outputs, e.g. ``("FTD", "RTD", "FSD", "RSD", "HPA", "WK")``
+        (:data:`halfcar.model.criteria.METRICS`).
+    psd : numpy.ndarray
+        (F, O) one-sided PSDs in reporting units squared per rad/s: ``psd[:, k]`` is that of ``outputs[k]`` at
+        ``omega`` (m^2/(rad/s) for deflections, g^2/(rad/s) for HPA, (m/s^2)^2/(rad/s) for WK).
+    rms : dict of str to float
+        The RMS of each output in reporting units (m, g, m/s^2): the square root of its PSD integrated over
+        ``omega`` (Simpson).
+    road : RoadMode
+        The road (independent, exact, or Padé of an order).
     """
 
     omega: np.ndarray
@@ -189,18 +198,37 @@ def describe(design: Design | None, speed: float, preview_time: float) -> str:
 def spectra(point: OperatingPoint, roads: RoadMode | tuple[RoadMode, ...], design: Design | None = None,
             preview_time: float = 0.0, outputs: tuple[str, ...] = METRICS, method: str = "auto",
             convergence_tol: float | None = 1e-3) -> Spectra | dict[RoadMode, Spectra]:
-    """Output PSDs and RMS of the passive car (``design=None``) or a design, on one road or several.
+    """Output PSDs and RMS of the passive car or of a design, on one road or several.
 
-    ``roads``: a :class:`halfcar.model.road.RoadMode` (returns one :class:`Spectra`)
-    or a tuple of them (returns ``{road: Spectra}``; the response is computed
-    once). ``preview_time`` (s) is the look-ahead window
-    of a look-ahead system, ignored otherwise. ``outputs``: reported metrics
-    (:data:`halfcar.model.criteria.METRICS` by default) or any model signals.
+    Parameters
+    ----------
+    point : OperatingPoint
+        The case at a speed.
+    roads : RoadMode or tuple of RoadMode
+        The road (``halfcar.EXACT``, ``halfcar.INDEPENDENT``, :func:`halfcar.pade_road`), or several: the response
+        is computed once.
+    design : Design, optional
+        The controller (:func:`halfcar.design`); ``None`` is the passive car.
+    preview_time : float, optional
+        The look-ahead window t_p of a look-ahead system, s; ignored otherwise.
+    outputs : tuple of str, optional
+        The reported metrics (:data:`halfcar.model.criteria.METRICS`, the default) or any model signals.
+    method : str, optional
+        How the frequency response is computed (``"auto"``, ``"eig"`` or ``"solve"``).
+    convergence_tol : float or None, optional
+        The largest relative change of a mean square allowed between the grid and a coarser one; ``None`` skips
+        the check.
 
-    Guards (each raises :class:`SpectrumError` naming the system, speed,
-    preview time and road): the closed loop must be stable; the PSDs and RMS
-    must be finite; and each mean square must have converged on the grid
-    (:func:`convergence_error` at most ``convergence_tol``; ``None`` skips it).
+    Returns
+    -------
+    Spectra or dict of RoadMode to Spectra
+        One :class:`Spectra` for one road; ``{road: Spectra}`` for several.
+
+    Raises
+    ------
+    SpectrumError
+        An unstable closed loop, PSDs or RMS that are not finite, or a mean square that has not converged on the
+        grid; the message names the system, the speed, the preview time and the road.
     """
     outputs = tuple(outputs)
     signals = model_signals(outputs)

@@ -127,20 +127,36 @@ def lqr(A, B, Q, R, N, *, context: str = "design", residual_tol: float = 1e-8) -
 
 @dataclass(frozen=True)
 class Design:
-    """A synthesised controller: ``u = -K1 x - K2 r`` (eq 78-80).
+    """A synthesised controller, ``u = -K1 x - K2 r`` (eqs 78-80), made by :func:`design`.
 
-    ``model`` is the design model (eq 59 or 71) with n states, m inputs (``model.states``, ``model.inputs``;
-    the slow-active input is a displacement demand in m, the fully active one a force in N). The gains do
-    not depend on the preview time: look-ahead enters only through ``r`` (eq 83), which the evaluation
-    builds for the preview time it is given.
+    The gains do not depend on the preview time: look-ahead enters only through ``r`` (eq 83), which the evaluation
+    builds for the preview time it is given. The design model has n states and m inputs (the slow-active input is a
+    displacement demand in m, the fully active one a force in N).
 
-    system: the :class:`halfcar.System` designed; point: the :class:`halfcar.model.case.OperatingPoint` designed at (its
-    ``speed`` in m/s).
-    Q (n, n), R (m, m), N (n, m): the cost ``E[x'Qx + u'Ru + 2x'Nu]`` of eq 77, from ``weights``.
-    P (n, n): the stabilising Riccati solution. K1 (m, n): state feedback; K2 (m, n): the preview gain
-    ``R^-1 B'`` on the preview vector r (n,). Ac (n, n): the closed-loop matrix ``A - B K1`` (1/s).
-    checks: the synthesis checks (Riccati residual, largest closed-loop real part in 1/s, ...).
-    readings, weights: what it was designed under (an evaluation under other readings is refused).
+    Attributes
+    ----------
+    system : System
+        The system designed.
+    point : OperatingPoint
+        Where it was designed (its ``speed`` in m/s).
+    model : StateSpace
+        The design model (eq 59 or 71), its states and inputs named (``model.states``, ``model.inputs``).
+    Q, R, N : numpy.ndarray
+        (n, n), (m, m) and (n, m): the cost E[x'Qx + u'Ru + 2x'Nu] of eq 77, from ``weights``.
+    P : numpy.ndarray
+        (n, n) the stabilising Riccati solution.
+    K1 : numpy.ndarray
+        (m, n) the state feedback.
+    K2 : numpy.ndarray
+        (m, n) the preview gain R^-1 B' on the preview vector r (n,).
+    Ac : numpy.ndarray
+        (n, n) the closed-loop matrix A - B K1, 1/s.
+    checks : dict
+        The synthesis checks: the Riccati residual, the largest closed-loop real part (1/s), ...
+    readings : Readings
+        The readings it was designed under (an evaluation under others is refused).
+    weights : Weights
+        The weights it was designed with.
     """
 
     system: System
@@ -167,7 +183,27 @@ class Design:
 
 
 def design(system: System | str, point: OperatingPoint) -> Design:
-    """Synthesise the controller of ``system`` at ``point`` (its case's vehicle, road, weights and readings, its speed)."""
+    """The LQR preview controller of a system at an operating point (eqs 73-82).
+
+    Parameters
+    ----------
+    system : System or str
+        The system, or its id of the systems table (``"sa_ic_cr_la"``).
+    point : OperatingPoint
+        The case (its vehicle, road, weights and readings) at a speed: ``case.at(20.0)``.
+
+    Returns
+    -------
+    Design
+        The gains, the design model and the synthesis checks.
+
+    Raises
+    ------
+    ValueError
+        For the passive system, which has no controller.
+    SynthesisError
+        When the weights admit no stabilising Riccati solution (its message names the system and speed).
+    """
     sys = get(system)
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")

@@ -18,7 +18,20 @@ DEFAULT_N_FREQ = 4000
 
 
 def frequency_grid(band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int = DEFAULT_N_FREQ) -> np.ndarray:
-    """Log-spaced angular frequencies (rad/s) covering ``band_hz`` (Hz) with ``n_freq`` points."""
+    """The evaluation grid: log-spaced angular frequencies covering a band.
+
+    Parameters
+    ----------
+    band_hz : tuple of float
+        The band's edges (f1, f2), Hz, 0 < f1 < f2.
+    n_freq : int
+        The number of points, at least 16.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_freq,) angular frequencies, rad/s, from 2 pi f1 to 2 pi f2.
+    """
     f1, f2 = float(band_hz[0]), float(band_hz[1])
     if not (0 < f1 < f2):
         raise InputError("band_hz", "band_hz", [f1, f2], "must satisfy 0 < f1 < f2 (Hz)")
@@ -29,12 +42,23 @@ def frequency_grid(band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int =
 
 @dataclass(frozen=True, eq=False)
 class Case:
-    """The car (Table 1), road (Table 2), weights (Table 6, both families), readings and frequency grid.
+    """A study case: everything an evaluation needs besides the system, the speed and the preview time.
 
-    vehicle: :class:`halfcar.Vehicle` (SI units). road: :class:`halfcar.Road` (alpha 1/m, sigma2 m^2).
-    weights: ``{"slow_active": Weights, "fully_active": Weights}``. readings: :class:`halfcar.Readings`,
-    the reading of each ambiguous passage. omega: (F,) evaluation grid, rad/s; RMS values integrate over
-    it, so its ends are the band of section 4.1 (0.1-30 Hz, F = 4000 log-spaced points, by default).
+    Immutable: :meth:`replace` and :meth:`with_weight` make changed copies; :meth:`at` meets it with a speed.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The car (Table 1, SI units).
+    road : Road
+        The road (Table 2: alpha in 1/m, sigma2 in m^2).
+    weights : dict of str to Weights
+        The LQR weights of both families, ``{"slow_active": Weights, "fully_active": Weights}`` (Table 6).
+    readings : Readings, optional
+        The reading of each ambiguous passage of the paper (the documented defaults).
+    omega : numpy.ndarray, optional
+        (F,) evaluation grid, rad/s; RMS values integrate over it, so its ends are the band of section 4.1
+        (0.1-30 Hz, F = 4000 log-spaced points, by default: :func:`frequency_grid`).
     """
 
     vehicle: Vehicle
@@ -46,15 +70,59 @@ class Case:
     @classmethod
     def from_files(cls, vehicle: str | Path, road: str | Path, weights: str | Path, readings: Readings = Readings(),
                    band_hz: tuple[float, float] = DEFAULT_BAND_HZ, n_freq: int = DEFAULT_N_FREQ) -> "Case":
-        """A case from the data files (``data/paper/*.yaml`` keys) and a grid."""
+        """A case from the data files and a grid.
+
+        Parameters
+        ----------
+        vehicle, road, weights : str or pathlib.Path
+            Files with the keys of ``data/paper/vehicle.yaml``, ``road.yaml`` and ``weights.yaml``
+            (:func:`load_vehicle`, :func:`load_road`, :func:`load_weights`).
+        readings : Readings, optional
+            The readings of the paper's ambiguous passages.
+        band_hz : tuple of float, optional
+            The RMS band, Hz.
+        n_freq : int, optional
+            Points of the log-spaced grid over the band.
+
+        Returns
+        -------
+        Case
+
+        Raises
+        ------
+        InputError
+            A bad value in one of the files, naming the file, the key and the value.
+        """
         return cls(load_vehicle(vehicle), load_road(road), load_weights(weights), readings, frequency_grid(band_hz, n_freq))
 
     def replace(self, **changes) -> "Case":
-        """A copy with ``changes`` (``vehicle``, ``road``, ``weights``, ``readings`` or ``omega``)."""
+        """A copy with ``changes``.
+
+        Parameters
+        ----------
+        **changes
+            New values of ``vehicle``, ``road``, ``weights``, ``readings`` or ``omega``.
+
+        Returns
+        -------
+        Case
+        """
         return replace(self, **changes)
 
     def with_weight(self, family: str, **changes) -> "Case":
-        """A copy whose ``family`` weights (``slow_active`` or ``fully_active``) take ``changes``."""
+        """A copy in which one family's weights take ``changes``.
+
+        Parameters
+        ----------
+        family : {"slow_active", "fully_active"}
+            The family of designs.
+        **changes
+            New values of ``rho1`` ... ``rhoR`` (:class:`Weights`).
+
+        Returns
+        -------
+        Case
+        """
         weights = dict(self.weights)
         weights[family] = weights[family].replace(**changes)
         return replace(self, weights=weights)
@@ -64,12 +132,40 @@ class Case:
         return float(self.omega[0] / (2 * np.pi)), float(self.omega[-1] / (2 * np.pi))
 
     def at(self, speed: float, source: str = "speed") -> "OperatingPoint":
-        """This case at ``speed`` (m/s): the one place a speed is checked (an :class:`InputError` on ``source``)."""
+        """This case at a speed: the one place a speed is checked.
+
+        Parameters
+        ----------
+        speed : float
+            The vehicle's speed, m/s; any finite speed > 0 (:func:`halfcar.model.params.speed_caveat` says why one
+            outside the paper's 5-30 m/s is doubtful).
+        source : str, optional
+            What the error names as the speed's source (a file, an option).
+
+        Returns
+        -------
+        OperatingPoint
+
+        Raises
+        ------
+        InputError
+            A speed that is not a finite number > 0.
+        """
         return OperatingPoint(self, check_speed(speed, source))
 
     def road_mode(self, kind: str) -> RoadMode:
-        """The road of ``kind`` (``independent``, ``exact`` or ``pade``) under this case's readings: a Padé road has
-        the order of the reading ``pade_order``."""
+        """The road of a kind under this case's readings.
+
+        Parameters
+        ----------
+        kind : {"independent", "exact", "pade"}
+            Independent front and rear inputs, the rear input the front one delayed by exactly L / v, or through
+            a Padé model of the delay (of the reading ``pade_order``).
+
+        Returns
+        -------
+        RoadMode
+        """
         return pade_road(self.readings.pade_order) if kind == "pade" else RoadMode(kind)
 
 
@@ -78,10 +174,12 @@ class OperatingPoint:
     """A case at a speed, made by :meth:`Case.at`, which checks the speed once; everything below the evaluation
     takes a point and trusts it.
 
-    case: the :class:`Case`; speed: m/s. Derived from them: ``delay`` tau = L / v (s, the wheelbase delay of eqs
-    62-65), ``road_pole`` alpha v (rad/s, the corner of the road's shaping filter, eq 39), ``intensity``
-    W = 2 alpha v sigma2 of the filter's white noise (m^2/s, eq 40) and its one-sided PSD ``white_noise_psd``
-    S_Q = W / pi (m^2/s^2 per rad/s, eq 89).
+    Parameters
+    ----------
+    case : Case
+        The case.
+    speed : float
+        The speed, m/s.
     """
 
     case: Case
@@ -89,18 +187,22 @@ class OperatingPoint:
 
     @property
     def delay(self) -> float:
+        """The wheelbase delay tau = L / v of eqs 62-65, s."""
         return self.case.vehicle.wheelbase / self.speed
 
     @property
     def road_pole(self) -> float:
+        """alpha v, the corner of the road's shaping filter (eq 39), rad/s."""
         return self.case.road.alpha * self.speed
 
     @property
     def intensity(self) -> float:
+        """W = 2 alpha v sigma2, the intensity of the filter's white noise (eq 40), m^2/s."""
         return 2.0 * self.road_pole * self.case.road.sigma2
 
     @property
     def white_noise_psd(self) -> float:
+        """S_Q = W / pi, the one-sided PSD of the white noise (eq 89), m^2/s^2 per rad/s."""
         return self.intensity / np.pi
 
     def preview_windows(self, system, preview_time: float) -> dict[str, float]:

@@ -24,7 +24,19 @@ import yaml
 
 
 class InputError(ValueError):
-    """Bad input: the message names the source, the key and the value."""
+    """Bad input: the message, ``<source>: <key> = <value>: <allowed>``, names the source, the key and the value.
+
+    Parameters
+    ----------
+    source : str
+        Where the value comes from: a file's path, a command-line option, a function's argument.
+    key : str
+        The key (``m``, ``monte_carlo.dt``, ``row 3 (sa_ic).plant``).
+    value : object
+        The value refused.
+    allowed : str
+        What would be allowed, and why.
+    """
 
     def __init__(self, source: str, key: str, value: Any, allowed: str):
         self.source, self.key, self.value, self.allowed = str(source), key, value, allowed
@@ -272,13 +284,33 @@ def read_yaml(path: str | Path, kind: str) -> dict:
 
 @dataclass(frozen=True)
 class Vehicle:
-    """Half-car parameters of Table 1 (SI units; ``omega_c_hz`` in Hz), all scalars, checked on construction.
+    """Half-car parameters of Table 1, all scalars, checked on construction.
 
-    a, b: CG to front / rear axle (m); k1, k2: suspension springs (N/m);
-    kt1, kt2: tyres (N/m); m (kg), I (kg m^2): sprung mass and pitch inertia;
-    m1, m2: unsprung masses (kg); d: driver seat to CG (m); c1, c2: dampers
-    (N s/m); omega_c_hz (Hz), zeta_c (-): actuator low-pass filter of eq 16-17.
-    ``load_vehicle`` reads them from a file with these keys (``data/paper/vehicle.yaml``).
+    :func:`load_vehicle` reads them from a file with these keys (``data/paper/vehicle.yaml``); a value out of
+    its bounds raises an :class:`InputError` naming the key.
+
+    Parameters
+    ----------
+    a, b : float
+        Sprung-mass CG to the front and to the rear axle, m.
+    k1, k2 : float
+        Front and rear suspension springs, N/m.
+    kt1, kt2 : float
+        Front and rear tyre stiffnesses, N/m.
+    m : float
+        Sprung mass, kg.
+    I : float
+        Pitch inertia of the sprung mass, kg m^2.
+    m1, m2 : float
+        Front and rear unsprung masses, kg.
+    d : float
+        Driver's seat to the CG, m (the side is the reading ``driver_side``).
+    c1, c2 : float
+        Front and rear dampers, N s/m.
+    omega_c_hz : float
+        Cut-off of the slow-active actuator's low-pass filter (eqs 16-17), Hz.
+    zeta_c : float
+        Damping ratio of that filter.
     """
 
     a: float
@@ -302,7 +334,7 @@ class Vehicle:
 
     @property
     def wheelbase(self) -> float:
-        """L = a + b, m."""
+        """The wheelbase L = a + b, m."""
         return self.a + self.b
 
     @property
@@ -311,7 +343,12 @@ class Vehicle:
         return 2.0 * math.pi * self.omega_c_hz
 
     def replace(self, **changes) -> "Vehicle":
-        """A copy with ``changes`` (checked like a new vehicle)."""
+        """A copy with ``changes`` (keyword arguments of the parameters above), checked like a new vehicle.
+
+        Returns
+        -------
+        Vehicle
+        """
         return Vehicle(**{**asdict(self), **changes})
 
 
@@ -350,12 +387,21 @@ def table_rows(rows: Any, source: str, keys: Iterable[str], what: str = "rows", 
 
 @dataclass(frozen=True)
 class Road:
-    """Random road of eq 38 (Table 2), in the form the science uses.
+    """The random road of eq 38 (Table 2), in the form the science uses.
 
-    alpha: road constant, 1/m (the shaping filter's corner is at ``alpha v`` rad/s);
-    sigma2: variance of the road's irregularities, m^2;
-    origin: how the road was given (text for the report, e.g. "ISO 8608 class C ..."; not compared:
-    two roads with the same alpha and sigma2 are equal). :func:`load_road` reads the three forms of a road file.
+    Its one-sided displacement PSD at speed v is :math:`\\phi(\\omega) = 2 \\alpha v \\sigma^2 / (\\pi (\\alpha^2 v^2 +
+    \\omega^2))` in m^2 s/rad, whose integral over :math:`\\omega > 0` is :math:`\\sigma^2`. :func:`load_road` reads
+    the three forms of a road file (``sigma2``, an ISO 8608 class, or ISO 8608's ``Gd_n0``).
+
+    Parameters
+    ----------
+    alpha : float
+        Road constant, 1/m: the shaping filter's corner is at :math:`\\alpha v` rad/s.
+    sigma2 : float
+        Variance of the road's irregularities, m^2.
+    origin : str, optional
+        How the road was given, for the report ("ISO 8608 class C ..."); not compared: two roads with the same
+        ``alpha`` and ``sigma2`` are equal.
     """
 
     alpha: float
@@ -416,12 +462,22 @@ class Bump:
 
 @dataclass(frozen=True)
 class Weights:
-    """Weighting factors of eq 73-74 for one family (Table 6), scalars >= 0 (rho4 and rhoR > 0).
+    """The LQR weighting factors of eqs 73-74 for one family of designs (Table 6), checked on construction.
 
-    rho1 on the driver's acceleration (human-perceived under the default reading; per (m/s^2)^2), rho2 on
-    tyre deflections and rho3 on suspension deflections (per m^2), rho4 on their integrals (per (m s)^2),
-    rhoR on the inputs (per m^2 for the slow-active displacement demand, per N^2 for the fully active
-    force). :func:`load_weights` gives ``{"slow_active": Weights, "fully_active": Weights}``.
+    :func:`load_weights` gives ``{"slow_active": Weights, "fully_active": Weights}``.
+
+    Parameters
+    ----------
+    rho1 : float
+        Weight on the driver's acceleration (human-perceived under the default reading), per (m/s^2)^2; >= 0.
+    rho2 : float
+        Weight on the tyre deflections, per m^2; >= 0.
+    rho3 : float
+        Weight on the suspension deflections, per m^2; >= 0.
+    rho4 : float
+        Weight on the integrals of the suspension deflections, per (m s)^2; > 0.
+    rhoR : float
+        Weight on the inputs, per m^2 for the slow-active displacement demand, per N^2 for the fully active force; > 0.
     """
 
     rho1: float
@@ -434,7 +490,12 @@ class Weights:
         validate(asdict(self), schema("weights")["$defs"]["family"], "Weights(...)")
 
     def replace(self, **changes) -> "Weights":
-        """A copy with ``changes`` (checked)."""
+        """A copy with ``changes`` (keyword arguments of the factors above), checked.
+
+        Returns
+        -------
+        Weights
+        """
         return Weights(**{**asdict(self), **changes})
 
 
@@ -442,22 +503,48 @@ FAMILIES = ("slow_active", "fully_active")
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
-    """The :class:`Vehicle` of a Table 1 file (``data/paper/vehicle.yaml`` keys, SI units), checked."""
+    """The car of a Table 1 file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A YAML file with the keys of ``data/paper/vehicle.yaml`` (SI units; ``omega_c_hz`` in Hz).
+
+    Returns
+    -------
+    Vehicle
+
+    Raises
+    ------
+    InputError
+        A missing, misspelt (with the key it resembles) or out-of-bounds key, or invalid YAML (with its line).
+    """
     return Vehicle(**read_yaml(path, "vehicle"))
 
 
 def load_road(path: str | Path) -> Road:
-    """The :class:`Road` of a road file, checked: ``alpha`` (1/m) and exactly one of
+    """The road of a road file.
 
-    - ``sigma2`` (m^2): the paper's form (Table 2, ``data/paper/road.yaml``);
-    - ``iso8608_class`` (``A`` .. ``H``): an ISO 8608 class, standing for the geometric mean of its
-      ``Gd(n0)`` (``data/standards/iso8608.yaml``: A 16e-6, B 64e-6, C 256e-6, D 1024e-6 m^3, ... H 262144e-6);
-    - ``Gd_n0`` (m^3): ISO 8608's displacement PSD at n0 = 0.1 cycles/m (waviness 2).
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A YAML file with ``alpha`` (1/m) and exactly one of ``sigma2`` (m^2: the paper's form, Table 2,
+        ``data/paper/road.yaml``), ``iso8608_class`` (``A`` to ``H``: an ISO 8608 class, standing for the geometric
+        mean of its ``Gd(n0)``, ``data/standards/iso8608.yaml``) or ``Gd_n0`` (m^3: ISO 8608's displacement PSD at
+        n0 = 0.1 cycles/m, waviness 2).
 
-    An ISO road becomes the paper's filter with ``sigma2 = pi^2 Gd(n0) n0^2 / alpha``: the two PSDs agree
-    above the filter's corner (omega >> alpha v), where the filter falls as 1/omega^2 like ISO's line; below
-    it the filter flattens while the ISO line keeps rising (see :func:`halfcar.model.road.road_psds`). ``origin``
-    records the form and the mapping, for the report.
+    Returns
+    -------
+    Road
+        An ISO road as the paper's filter, with ``sigma2 = pi^2 Gd(n0) n0^2 / alpha``: the two PSDs agree above the
+        filter's corner (omega >> alpha v), where the filter falls as 1/omega^2 like ISO's line; below it the filter
+        flattens while the ISO line keeps rising (:func:`halfcar.model.road.road_psds`). ``origin`` records the form
+        and the mapping, for the report.
+
+    Raises
+    ------
+    InputError
+        A missing, misspelt or out-of-bounds key, or not exactly one of the three forms.
     """
     data = read_yaml(path, "road")
     alpha = data["alpha"]
@@ -481,7 +568,23 @@ def load_bump(path: str | Path) -> Bump:
 
 
 def load_weights(path: str | Path) -> dict[str, Weights]:
-    """The Table 6 weights of both families, ``{"slow_active": Weights, "fully_active": Weights}``, checked."""
+    """The Table 6 weights of both families.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A YAML file with the keys of ``data/paper/weights.yaml``.
+
+    Returns
+    -------
+    dict of str to Weights
+        ``{"slow_active": Weights, "fully_active": Weights}``.
+
+    Raises
+    ------
+    InputError
+        A missing, misspelt or out-of-bounds key.
+    """
     data = read_yaml(path, "weights")
     return {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES}
 

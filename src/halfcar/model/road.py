@@ -42,9 +42,24 @@ def check_pade_order(order) -> int:
 
 @dataclass(frozen=True)
 class RoadMode:
-    """How the rear wheel's input follows the front one: ``independent`` (two independent white noises), ``exact``
-    (the front input delayed by exactly tau = L / v) or ``pade`` (through the Padé delay of ``pade_order``).
-    A Padé road always carries its order; the others carry none."""
+    """How the rear wheel's input follows the front one: the road an evaluation puts the car on.
+
+    ``halfcar.EXACT`` and ``halfcar.INDEPENDENT`` are the two roads without an order; :func:`pade_road` makes a Padé
+    road.
+
+    Parameters
+    ----------
+    kind : {"independent", "exact", "pade"}
+        Two independent white noises; the front input delayed by exactly tau = L / v; or the front input through a
+        Padé model of that delay.
+    pade_order : int, optional
+        The Padé model's order (a Padé road always carries one, the others none).
+
+    Raises
+    ------
+    ValueError
+        An unknown kind, or an order where none belongs.
+    """
 
     kind: str
     pade_order: int | None = None
@@ -66,7 +81,17 @@ EXACT = RoadMode("exact")
 
 
 def pade_road(order: int) -> RoadMode:
-    """The road whose rear input is the front one through the Padé delay of ``order``."""
+    """The road whose rear input is the front one through a Padé model of the wheelbase delay.
+
+    Parameters
+    ----------
+    order : int
+        The Padé model's order (the paper's is 2, eq 65).
+
+    Returns
+    -------
+    RoadMode
+    """
     return RoadMode("pade", order)
 
 

@@ -40,15 +40,23 @@ WHEELBASE_PARTS = {"none": None, "pade": "Cr", "exact": "Crx"}
 
 @dataclass(frozen=True)
 class System:
-    """One suspension system (one row of ``systems.yaml``; ``halfcar systems`` lists them).
+    """One suspension system: one row of ``systems.yaml`` (``halfcar systems`` lists them).
 
-    ``id``: its name in tables and files (``sa_ic_cr_la``); ``label``: how figures and reports call it
-    (``SA+IC+Cr+LA``); ``plant``: ``passive``, ``slow_active`` or ``fully_active`` (:mod:`halfcar.model.models`).
-    ``wheelbase``: ``none`` (designed for independent front and rear inputs),
-    ``pade`` (the rear input modelled as the Padé-delayed front one, of order
-    ``pade_order``; ``None`` means the reading in force) or ``exact`` (no delay
-    model: the rear white noise is previewed over ``tau + t_p``).
-    ``look_ahead``: the road ahead of the front wheel is previewed over ``t_p`` (s).
+    Parameters
+    ----------
+    id : str
+        Its name in tables and files (``sa_ic_cr_la``).
+    label : str
+        How figures and reports call it (``SA+IC+Cr+LA``; :data:`LABEL_PARTS` says what each part means).
+    plant : {"passive", "slow_active", "fully_active"}
+        The plant (:mod:`halfcar.model.models`).
+    wheelbase : {"none", "pade", "exact"}
+        Wheelbase preview: none (designed for independent front and rear inputs), the rear input modelled as the
+        Padé-delayed front one, or no delay model (the rear white noise previewed over tau + t_p).
+    look_ahead : bool
+        Whether the road ahead of the front wheel is previewed over t_p, s.
+    pade_order : int, optional
+        The Padé model's order (``pade`` only; ``None``: the reading in force).
     """
 
     id: str
@@ -165,7 +173,23 @@ def _load(path: str) -> dict[str, System]:
 
 
 def load_systems(path: str | Path | None = None) -> dict[str, System]:
-    """The systems table at ``path`` (default: the package's), in file order, checked."""
+    """The systems table, checked.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        A table in the form of ``src/halfcar/model/systems.yaml`` (the default).
+
+    Returns
+    -------
+    dict of str to System
+        The systems by id, in the table's order.
+
+    Raises
+    ------
+    InputError
+        A bad row, naming the file, the row and the column.
+    """
     return dict(_load(str(path or default_table_path())))
 
 
