@@ -154,7 +154,7 @@ def rms_table(rms: pd.DataFrame, mode: str, label) -> Table:
     t["label"] = t.system.map(label)
     columns = (Column("label", "system"),) + tuple(Column(c, f"{c}, {BY_NAME[c].unit}", ".4g") for c in CRITERIA) + \
         tuple(Column(f"{c}_impr_pct", f"{c}, %", "+.1f") for c in CRITERIA)
-    return Table(t, columns, size="scriptsize", caption=f"{MODE_WORDS[mode].capitalize()}: RMS and improvement over passive.")
+    return Table(t, columns, size="scriptsize", caption=f"{MODE_WORDS[mode].capitalize()}: RMS and improvement over passive in % (positive is better).")
 
 
 def bump_table(peaks: pd.DataFrame, label) -> Table:
@@ -232,7 +232,7 @@ def exact_preview_table(ep: pd.DataFrame, label) -> Table:
     t["label"] = t.system.map(label)
     columns = (Column("label", "system"), Column("preview_s", "$t_p$, s", ".2g")) + \
         tuple(Column(f"{c}_impr_pct", f"{c}, %", "+.1f") for c in CRITERIA)
-    return Table(t, columns, size="footnotesize", caption="Improvement over passive on the exact-delay road.")
+    return Table(t, columns, size="footnotesize", caption="Improvement over passive on the exact-delay road, in % (positive is better).")
 
 
 def monte_carlo_summary(mc: pd.DataFrame, coverage: pd.DataFrame | None) -> dict:
