@@ -77,8 +77,10 @@ GIT = git_state(workflow.basedir)
 # not the paper's), and the terminal says so once.
 GIT["edited"] = edited_files(workflow.basedir, sorted({p for p in DATA.values() if p.startswith(PAPER_DATA)}))
 if GIT["edited"]:
-    print(f"halfcar: warning: {' and '.join(GIT['edited'])} {'differs' if len(GIT['edited']) == 1 else 'differ'} from the commit, so this build is labelled \"run {config['run']}, "
-          f"modified: {', '.join(os.path.basename(p) for p in GIT['edited'])}\" (git checkout -- FILE undoes an edit)", file=sys.stderr)
+    _names = ", ".join(os.path.basename(p) for p in GIT["edited"])
+    print(f"halfcar: warning: {' and '.join(GIT['edited'])} {'differs' if len(GIT['edited']) == 1 else 'differ'} from the "
+          f"commit, so this build is labelled \"run {config['run']}, modified: {_names}\" (git checkout -- FILE undoes an edit)",
+          file=sys.stderr)
 # The pipeline's software for --software-deployment-method conda (pinned like requirements.lock).
 CONDA_ENV = "../envs/halfcar.yaml"
 # The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into

@@ -16,7 +16,7 @@ from typing import Any, Sequence
 import click
 
 from ..model.params import InputError, did_you_mean, read_yaml_document
-from .step import STATUS_VARIABLE
+from .step import INTERRUPTED, STATUS_VARIABLE, write_status
 
 # The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
 CHECKOUT = Path(__file__).resolve().parents[3]
@@ -63,8 +63,6 @@ class Group(click.Group):
         except click.Abort:
             message, code = "halfcar: aborted", 1
         code = code if isinstance(code, int) else 0
-        from .step import INTERRUPTED, write_status
-
         if os.environ.get(STATUS_VARIABLE) and code != INTERRUPTED:
             write_status(os.environ[STATUS_VARIABLE], code, message)
         elif message:
@@ -351,7 +349,7 @@ def via_make() -> bool:
 
 class Refused(click.ClickException):
     """A named run refused before Snakemake starts, naming the input as the user typed it: ``make run: SPEED=0: ...``
-    under make, ``halfcar run: --speed 0: ...`` otherwise."""
+    under make, ``halfcar run: --speed '0': ...`` otherwise."""
 
     def __init__(self, what: str, value: Any, allowed: str):
         make = via_make()
@@ -381,7 +379,8 @@ def _run_file(what: str, value: str, kind: str) -> Path:
 
 
 def _run_speed(value: str, vehicle: Path) -> float:
-    """The run's speed (m/s), checked where a car meets a speed (:meth:`halfcar.model.case.Case.at`)."""
+    """The run's speed (m/s), checked where a car meets a speed (:meth:`halfcar.model.case.Case.at`: the road and
+    weights of the case do not enter the check)."""
     from ..model.case import Case
     from ..model.params import load_road, load_vehicle, load_weights
 
