@@ -333,14 +333,15 @@ def test_a_build_from_edited_paper_data_is_labelled_in_the_title_and_on_the_term
     assert len(warnings) == 1 and "data/paper/vehicle.yaml differs from the commit" in warnings[0], dry.stderr[-2000:]
     assert '"run paper, modified: vehicle.yaml"' in warnings[0]
     git("checkout", "--", "data/paper/vehicle.yaml")
-    # a cheap edit to build for real (the vehicle would rerun everything): the reference values, read by two jobs
-    reference = root / "data/paper/reference.yaml"
-    reference.write_text(reference.read_text() + "# an edit\n")
+    # a cheap edit to build for real (the vehicle would rerun everything): the ambiguity register, which only the
+    # report's job reads
+    register = root / "data/paper/ambiguities.yaml"
+    register.write_text(register.read_text() + "# an edit\n")
     snakemake(root, "-c2", "report/report.md")
     title = (root / "report/report.md").read_text().splitlines()[0]
-    assert title.endswith("(run paper, modified: reference.yaml)"), title
-    assert json.loads((root / "report/provenance.json").read_text())["git"]["edited"] == ["data/paper/reference.yaml"]
-    git("checkout", "--", "data/paper/reference.yaml")
+    assert title.endswith("(run paper, modified: ambiguities.yaml)"), title
+    assert json.loads((root / "report/provenance.json").read_text())["git"]["edited"] == ["data/paper/ambiguities.yaml"]
+    git("checkout", "--", "data/paper/ambiguities.yaml")
     snakemake(root, "-c2", "report/report.md")
     assert (root / "report/report.md").read_text().splitlines()[0] == (built_project / "report/report.md").read_text().splitlines()[0]
 
@@ -383,54 +384,40 @@ def test_a_job_running_another_copy_of_the_package_refuses(tmp_path):
     assert check_checkout(ROOT) == (ROOT / "src" / "halfcar").resolve()
 
 
-def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path):
-    """An ISO 8608 class C road (about 19 times the paper's road variance) through every computing rule up to the
-    claims ledger and the ambiguity register; the register says which readings cannot be computed on this road."""
+def test_a_named_run_on_a_rough_iso_road_off_the_sweep_grid(tmp_path):
+    """An ISO 8608 class C road (about 19 times the paper's road variance) at 15.3 m/s, a speed the sweeps do not hold,
+    through every rule up to the run's report: the ledger and the register (which says which readings cannot be
+    computed on this road), the nominal tables named by the run's speed, and the comparison, whose paper car is on
+    this run's road at this run's speed (against a hand-typed model of it)."""
     root = copy_project(tmp_path / "rough")
     (root / "class_c.yaml").write_text("alpha: 0.15\niso8608_class: C\n")
-    target = "report/runs/rough/tables/ambiguities.csv"
-    proc = snakemake(root, "-c2", target, "report/runs/rough/report.md", "--config", "road=class_c.yaml", "run=rough")
-    assert "Traceback" not in proc.stdout + proc.stderr
-    register = pd.read_csv(root / target).set_index("id")
-    assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
-    claims = pd.read_csv(root / "report/runs/rough/tables/claims.csv")
-    assert len(claims) > 100 and set(claims.verdict) <= {"reproduced", "partly", "not reproduced"}
-    t5 = pd.read_csv(root / "report/runs/rough/tables/table5_passive_rms.csv").set_index("criterion").rms
-    paper = pd.read_csv(ROOT / "tests/test_golden/table5_passive_rms.csv").set_index("criterion").rms
-    ratio = np.sqrt(np.pi**2 * 256e-6 * 0.1**2 / 0.15 / 9.0e-6)  # RMS scale with the road's standard deviation
-    assert np.allclose(t5 / paper, ratio, rtol=1e-6), (t5 / paper).to_dict()
+    assert 15.3 not in CONFIG["speeds"]
+    proc = snakemake(root, "-c2", "report/runs/rough/report.md", "--config", "road=class_c.yaml", "speed=15.3", "run=rough")
+    assert "Traceback" not in proc.stdout + proc.stderr and "warning" not in proc.stderr  # 15.3 m/s is in the paper's range
     assert not (root / "report/tables").exists()  # the paper run's outputs: not built, not touched
-    # the comparison's paper car is on this run's road: against a hand-typed model of the paper's car on class C
     tables = root / "report/runs/rough/tables"
+    register = pd.read_csv(tables / "ambiguities.csv").set_index("id")
+    assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
+    claims = pd.read_csv(tables / "claims.csv")
+    assert len(claims) > 100 and set(claims.verdict) <= {"reproduced", "partly", "not reproduced"}
+    # the paper's car, by hand, at 15.3 m/s on the paper's road and on class C (RMS in m, HPA in g)
     p = yaml.safe_load((ROOT / "data/paper/vehicle.yaml").read_text())
+    A, _, D, rows = ind.augmented(p, 0.15, 15.3)
     sigma2 = np.pi**2 * 256e-6 * 0.1**2 / 0.15
-    A, _, D, rows = ind.augmented(p, 0.15, 20.0)
-    theirs = ind.rms_exact_delay(A, D, rows, 0.15, sigma2, 20.0, p["a"] + p["b"], np.geomspace(0.1, 30, 8000))
-    paper_car = pd.read_csv(tables / "paper_car_table5.csv").set_index("criterion").rms
-    for c, value in theirs.items():
-        assert paper_car[c] == pytest.approx(value, rel=1e-6), c
-    # the road's own effect: the paper's car on the paper's road (Table 5) against this one, every RMS by the same factor
+    by_hand = {road: pd.Series(ind.rms_exact_delay(A, D, rows, 0.15, s2, 15.3, p["a"] + p["b"], np.geomspace(0.1, 30, 8000)))
+               for road, s2 in (("paper", 9.0e-6), ("class_c", sigma2))}
+    for table in ("table5_passive_rms.csv", "paper_car_table5.csv"):  # this run's car is the paper's
+        rms = pd.read_csv(tables / table).set_index("criterion").rms
+        assert np.allclose(rms[by_hand["class_c"].index], by_hand["class_c"], rtol=1e-6), table
+    for table in ("rms_v15.3.csv", "paper_car_rms_v15.3.csv"):  # the nominal point at the run's own speed
+        passive = pd.read_csv(tables / table).set_index(["system", "mode"]).loc[("passive", "exact")]
+        assert np.allclose(passive[by_hand["class_c"].index], by_hand["class_c"], rtol=1e-6), table
+    # the road's own effect: the paper's car on the paper's road against this one, every RMS by the same factor
     effect = pd.read_csv(tables / "road_effect.csv").set_index("criterion")
-    assert np.allclose(effect.reference_road, paper, rtol=1e-6) and np.allclose(effect.ratio, ratio, rtol=1e-6)
-    # only the road changes: the two cars are one, and the report says why no verdict differs
+    assert np.allclose(effect.reference_road[by_hand["paper"].index], by_hand["paper"], rtol=1e-6)
+    assert np.allclose(effect.ratio, np.sqrt(sigma2 / 9.0e-6), rtol=1e-6)
+    # only the road and the speed change: the two cars are one, and the report says why no verdict differs
     assert (pd.read_csv(tables / "paper_car_claims.csv").verdict == claims.verdict).all()
     text = (root / "report/runs/rough/report.md").read_text()
     assert "This run changes no part of the car" in text and "None, as it must be" in text
     assert "differs from the paper's in $\\sigma^2$ only" in text
-
-
-def test_a_named_run_at_a_speed_off_the_sweep_grid(tmp_path):
-    """The sweeps keep their grid; the nominal point is the run's own speed, 15.3 m/s, in files named by it, for the run's
-    car and for the paper's car beside it (a hand-typed model of the passive car at 15.3 m/s agrees)."""
-    root = copy_project(tmp_path / "off_grid")
-    assert 15.3 not in CONFIG["speeds"]
-    targets = ["report/runs/v153/tables/rms_v15.3.csv", "report/runs/v153/tables/paper_car_rms_v15.3.csv"]
-    proc = snakemake(root, "-c2", *targets, "--config", "speed=15.3", "run=v153")
-    assert "Traceback" not in proc.stdout + proc.stderr and "warning" not in proc.stderr  # 15.3 m/s is in the paper's range
-    p = yaml.safe_load((ROOT / "data/paper/vehicle.yaml").read_text())
-    A, _, D, rows = ind.augmented(p, 0.15, 15.3)
-    theirs = ind.rms_exact_delay(A, D, rows, 0.15, 9.0e-6, 15.3, p["a"] + p["b"], np.geomspace(0.1, 30, 8000))
-    for target in targets:
-        passive = pd.read_csv(root / target).set_index(["system", "mode"]).loc[("passive", "exact")]
-        for c, value in theirs.items():
-            assert passive[c] == pytest.approx(value, rel=1e-6), (target, c)
