@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from halfcar.glue.step import INTERRUPT_MESSAGE, INTERRUPTED, Relay, run
+from halfcar.glue.step import INTERRUPT_MESSAGE, INTERRUPTED, Relay, program, run
 from support.project import ROOT
 
 
@@ -46,6 +46,7 @@ def test_a_failing_step_ends_in_its_own_last_line(capfd):
     assert capfd.readouterr().err == "job 1 of 2\n"
     outcome = run(python("import sys; print('Error in rule x', file=sys.stderr); sys.exit(3)"))
     assert outcome.code == 3 and "exit status 3" in outcome.message and "messages above" in outcome.message
+    assert program([sys.executable, "-m", "snakemake", "-c2"]) == program([".venv/bin/snakemake", "-c2"]) == "snakemake"
     assert run(python("import sys; print('halfcar: the report is r.md', file=sys.stderr)")).code == 0
     assert capfd.readouterr().err.endswith("Error in rule x\nhalfcar: the report is r.md\n")
 

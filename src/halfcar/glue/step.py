@@ -138,7 +138,15 @@ def run(command: Sequence[str], cwd: str | os.PathLike | None = None, env: dict 
         return Outcome(0)
     if held:
         return Outcome(code, held.decode(errors="replace").strip())
-    return Outcome(code, f"halfcar: {os.path.basename(command[0])} stopped (exit status {code}): its messages above say why")
+    return Outcome(code, f"halfcar: {program(command)} stopped (exit status {code}): its messages above say why")
+
+
+def program(command: Sequence[str]) -> str:
+    """What a command runs, as a message names it: ``snakemake`` for ``.venv/bin/snakemake ...`` and for
+    ``python -m snakemake ...``."""
+    if len(command) > 2 and command[1] == "-m":
+        return command[2]
+    return os.path.basename(command[0])
 
 
 def report(outcome: Outcome, status_file: str | None = None) -> int:
