@@ -9,7 +9,6 @@ traceback; numbers follow the project's units (SI, accelerations in g, frequenci
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -17,6 +16,7 @@ from typing import Any, Sequence
 import click
 
 from ..model.params import InputError, did_you_mean, read_yaml_document
+from .step import INTERRUPTED, STATUS_VARIABLE, write_status
 
 # The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
 CHECKOUT = Path(__file__).resolve().parents[3]
@@ -42,24 +42,31 @@ KINDS = ("vehicle", "road", "weights", "bump", "study")
 
 
 class Group(click.Group):
-    """Every error a user can cause, a bad option as much as a bad file, is one line on stderr and exit status 1."""
+    """Every error a user can cause, a bad option as much as a bad file, is one line on stderr and exit status 1; under
+    make the line goes to make's status file instead, for make to show (:mod:`halfcar.glue.step`)."""
 
     def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, complete_var: str | None = None,
              standalone_mode: bool = True, **extra: Any):
+        message = ""
         try:
             code = super().main(args, prog_name or "halfcar", complete_var, standalone_mode=False, **extra)
         except InputError as exc:
-            click.echo(f"halfcar: {exc}", err=True)
-            code = 1
+            message, code = f"halfcar: {exc}", 1
+        except StepFailed as exc:  # Snakemake's own messages are above; an interrupted run has said its line
+            message, code = exc.outcome.message, exc.outcome.code
+        except Refused as exc:
+            message, code = exc.message, 1
         except click.ClickException as exc:
             where = exc.ctx.command_path if getattr(exc, "ctx", None) is not None else "halfcar"
             hint = f" (see: {where} --help)" if isinstance(exc, click.UsageError) else ""
-            click.echo(f"{where}: {exc.format_message()}{hint}", err=True)
-            code = 1
+            message, code = f"{where}: {exc.format_message()}{hint}", 1
         except click.Abort:
-            click.echo("halfcar: aborted", err=True)
-            code = 1
+            message, code = "halfcar: aborted", 1
         code = code if isinstance(code, int) else 0
+        if os.environ.get(STATUS_VARIABLE) and code != INTERRUPTED:
+            write_status(os.environ[STATUS_VARIABLE], code, message)
+        elif message:
+            click.echo(message, err=True)
         if standalone_mode:
             sys.exit(code)
         return code
@@ -104,24 +111,35 @@ def cli():
     """
 
 
-@cli.command(short_help="The systems: id, label, plant, wheelbase and look-ahead preview.")
+@cli.command(short_help="The systems: id, label, plant, wheelbase and look-ahead preview; what each part of a label means.")
 def systems():
     """The systems table: id, label, plant, wheelbase preview (none, pade: the paper's Padé delay model, exact: the
-    exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel)."""
-    from ..model.systems import load_systems
+    exact delay L / v) and look-ahead preview (over t_p ahead of the front wheel); then what each part of a label
+    (SA+IC+Cr+LA) stands for. Either the id or the label names a system (halfcar evaluate SA+IC)."""
+    from ..model.systems import LABEL_PARTS, label_parts, load_systems
 
+    table = load_systems()
     rows = [{"id": s.id, "label": s.label, "plant": s.plant,
              "wheelbase": s.wheelbase if s.pade_order is None else f"{s.wheelbase} (order {s.pade_order})",
-             "look-ahead": s.look_ahead} for s in load_systems().values()]
+             "look-ahead": s.look_ahead} for s in table.values()]
     click.echo(_table(rows, ["id", "label", "plant", "wheelbase", "look-ahead"]))
+    used = {part for s in table.values() for part in label_parts(s)}
+    parts = [{"part": part, "meaning": meaning} for part, meaning in LABEL_PARTS.items() if part in used]
+    click.echo("\nThe parts of a label:\n" + _table(parts, ["part", "meaning"]))
 
 
-@cli.command(short_help="The criteria: name, meaning, unit.")
+@cli.command(short_help="The paper's criteria, and apart from them the metrics beyond the paper: name, meaning, unit.")
 def criteria():
-    """The performance criteria (paper section 3.1, Table 5): name, meaning and the unit of their RMS."""
-    from ..model.criteria import TABLE
+    """The paper's performance criteria (section 3.1, Table 5), which its statements and the claims ledger read;
+    then, apart, the metrics the tables report beyond the paper (WK: ISO 2631-1's weighted seat acceleration).
+    Name, meaning and the unit of the RMS."""
+    from ..model.criteria import CRITERIA, METRIC_TABLE
 
-    click.echo(_table([{"name": c.name, "meaning": c.label, "unit": c.unit} for c in TABLE], ["name", "meaning", "unit"]))
+    row = lambda c: {"name": c.name, "meaning": c.label, "unit": c.unit}  # noqa: E731
+    click.echo("The paper's criteria (the claims read these):\n"
+               + _table([row(c) for c in METRIC_TABLE if c.name in CRITERIA], ["name", "meaning", "unit"]))
+    click.echo("\nBeyond the paper (reported in the tables, read by no claim):\n"
+               + _table([row(c) for c in METRIC_TABLE if c.name not in CRITERIA], ["name", "meaning", "unit"]))
 
 
 @cli.command(short_help="The evaluation modes paper, pade, exact and their roads.")
@@ -138,19 +156,35 @@ def modes():
         click.echo(textwrap.fill(text, 100, initial_indent=mode.ljust(width), subsequent_indent=" " * width))
 
 
-def _system(system_id: str):
-    from ..model.systems import load_systems
+def _system(name: str):
+    """The system called ``name`` (an id or a label, ``sa_ic`` or ``SA+IC``); an unknown one is an InputError with
+    the closest id or label."""
+    from ..model.systems import by_name, load_systems
 
     table = load_systems()
-    if system_id not in table:
-        raise InputError("SYSTEM", "system", system_id, f"unknown system;{did_you_mean(system_id, table)} "
-                         f"known are {list(table)} (halfcar systems lists them)")
-    return table[system_id]
+    found = by_name(name, table)
+    if found is None:
+        names = [n for s in table.values() for n in (s.id, s.label)]
+        raise InputError("SYSTEM", "system", name, f"unknown system;{did_you_mean(name, names)} "
+                         f"known are {list(table)}, or their labels (halfcar systems lists them)")
+    return found
 
 
-@cli.command(short_help="RMS of one system (m, g) and its improvement over passive (%).")
-@click.argument("system")
-@click.option("--speed", type=float, default=20.0, show_default=True, metavar="V", help="vehicle speed, m/s")
+def _csv_target(ctx, param, value: Path | None) -> Path | None:
+    """``--csv FILE`` must be in an existing folder: the command writes one file and creates no folder."""
+    if value is not None and not value.parent.is_dir():
+        raise click.BadParameter(f"the folder {str(value.parent)!r} does not exist (halfcar writes no folder: make it first)")
+    return value
+
+
+def _warn(message: str) -> None:
+    click.echo(f"halfcar: warning: {message}", err=True)
+
+
+@cli.command(short_help="RMS of one or more systems (m, g) and their improvement over passive (%, positive is better).")
+@click.argument("systems", nargs=-1, required=True, metavar="SYSTEM...")
+@click.option("--speed", type=float, default=20.0, show_default=True, metavar="V",
+              help="vehicle speed, m/s (the paper evaluates 5-30 m/s; outside, a warning says why it is doubtful)")
 @click.option("--mode", type=click.Choice(["paper", "pade", "exact"]), default="exact", show_default=True,
               help="evaluation mode: the road the system and the passive reference are on (halfcar modes)")
 @click.option("--preview", type=float, default=0.2, show_default=True, metavar="T",
@@ -161,40 +195,48 @@ def _system(system_id: str):
               help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3)")
 @click.option("--weights", type=_data_file(), default=paper_file("weights.yaml"), show_default="data/paper/weights.yaml",
               help="LQR weights file, data/paper/weights.yaml keys")
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
-              help="also write the table to FILE (CSV)")
-def evaluate(system, speed, mode, preview, vehicle, road, weights, csv_path):
-    """RMS of SYSTEM (an id of `halfcar systems`) over 0.1-30 Hz at --speed on the road of --mode, and its
-    improvement over the passive car in the same mode (%, positive is better). Table: criterion, value, unit,
-    improvement_pct."""
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE", callback=_csv_target,
+              help="also write the table to FILE (CSV, one row per system and criterion), in an existing folder")
+def evaluate(systems, speed, mode, preview, vehicle, road, weights, csv_path):
+    """RMS of each SYSTEM (an id or a label of `halfcar systems`: sa_ic or SA+IC) over 0.1-30 Hz at --speed on the
+    road of --mode, and its improvement over the passive car in the same mode, in % (positive is better: the RMS
+    is lower than the passive car's). Table per system: criterion, value, unit, improvement_pct."""
     from ..model.case import Case
     from ..model.criteria import TABLE
     from ..analysis.evaluation import evaluate as evaluate_system, improvement_pct
-    from ..model.params import ComputationError, check_preview_time
+    from ..model.params import ComputationError, check_preview_time, speed_caveat
 
-    sys_row = _system(system)
+    rows_of = [_system(name) for name in systems]
     check_preview_time(preview, "--preview")
     case = Case.from_files(vehicle, road, weights)
     point = case.at(speed, "--speed")
+    caveat = speed_caveat(point.speed, case.vehicle.wheelbase)
+    if caveat:
+        _warn(f"--speed {speed:g} m/s is {caveat}")
+    out = []
     try:
-        rms = evaluate_system(sys_row, point, preview, (mode,))[mode].rms
         passive = evaluate_system("passive", point, 0.0, (mode,))[mode].rms
+        for sys_row in dict.fromkeys(rows_of):
+            rms = evaluate_system(sys_row, point, preview, (mode,))[mode].rms
+            gain = improvement_pct(rms, passive)
+            out.append((sys_row, [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]}
+                                  for c in TABLE]))
     except ComputationError as exc:  # a car or weights with no usable design: bad input, not a bug
         raise click.ClickException(f"{exc} (vehicle {vehicle}, weights {weights})") from None
-    gain = improvement_pct(rms, passive)
-    rows = [{"criterion": c.name, "value": rms[c.name], "unit": c.unit, "improvement_pct": gain[c.name]} for c in TABLE]
-    tp = f", t_p = {preview:g} s" if sys_row.look_ahead else ""
-    click.echo(f"{sys_row.id} ({sys_row.label}) at {speed:g} m/s{tp}, {mode} mode; RMS over "
-               f"{case.band_hz[0]:g}-{case.band_hz[1]:g} Hz, improvement over passive in the same mode")
-    click.echo(_table([{**r, "improvement_pct": f"{r['improvement_pct']:+.1f}"} for r in rows],
-                      ["criterion", "value", "unit", "improvement_pct"]))
+    for i, (sys_row, rows) in enumerate(out):
+        tp = f", t_p = {preview:g} s" if sys_row.look_ahead else ""
+        click.echo(("\n" if i else "") + f"{sys_row.id} ({sys_row.label}) at {speed:g} m/s{tp}, {mode} mode; RMS over "
+                   f"{case.band_hz[0]:g}-{case.band_hz[1]:g} Hz, improvement over passive in the same mode (%, positive is better)")
+        click.echo(_table([{**r, "improvement_pct": f"{r['improvement_pct']:+.1f}"} for r in rows],
+                          ["criterion", "value", "unit", "improvement_pct"]))
     if csv_path is not None:
         import pandas as pd
 
         from .io import write_csv
 
-        table = pd.DataFrame(rows).assign(system=sys_row.id, mode=mode, speed_m_s=speed,
-                                          preview_s=preview if sys_row.look_ahead else 0.0)
+        table = pd.concat([pd.DataFrame(rows).assign(system=sys_row.id, mode=mode, speed_m_s=speed,
+                                                     preview_s=preview if sys_row.look_ahead else 0.0)
+                           for sys_row, rows in out], ignore_index=True)
         write_csv(csv_path, table)
         click.echo(f"halfcar: wrote {csv_path}", err=True)
 
@@ -207,11 +249,18 @@ KIND_KEYS = {
     "bump": {"h", "Lb", "Lb1"},
     "study": {"population", "rho_r", "chunk_size", "n_freq"},
 }
+# Keys of the pipeline's run settings (workflow/config.yaml), which `check` recognises to refuse: not a data file.
+CONFIG_KEYS = {"run", "speeds", "preview_times", "band_hz", "bump_speed", "rho_r_candidates", "fanout", "monte_carlo"}
 KIND_WORDS = {"vehicle": ("vehicle", "car"), "road": ("road",), "weights": ("weight",), "bump": ("bump",), "study": ("stud",)}
 
 
 def guess_kind(path: Path, data: Any) -> str:
-    """The kind of a data file: the kind whose keys it shares most, else a word in its name (``my_road.yaml``)."""
+    """The kind of a data file: the kind whose keys it shares most, else a word in its name (``my_road.yaml``). The
+    pipeline's run settings are refused: they are not a data file."""
+    if hasattr(data, "keys") and len(CONFIG_KEYS & set(map(str, data.keys()))) >= 2:
+        raise InputError(path, "<file>", path.name, "is the pipeline's run settings (like workflow/config.yaml), not a data "
+                         f"file: halfcar check reads {', '.join(KINDS)} files; Snakemake checks the settings at every start "
+                         "(.venv/bin/snakemake -n does only that, and lists the jobs)")
     if hasattr(data, "keys"):
         shared = {kind: len(KIND_KEYS[kind] & set(map(str, data.keys()))) for kind in KINDS}
         best = max(shared.values())
@@ -286,28 +335,112 @@ def run_command(project: Path, vehicle: Path, name: str, road: Path | None = Non
             "all", "--config", *config]
 
 
+# A named run's inputs as the user gives them: `halfcar run` takes options, `make run` variables; a refusal names the
+# one typed.
+RUN_WORDS = {"vehicle": ("VEHICLE", "VEHICLE"), "name": ("--name", "RUN"), "road": ("--road", "ROAD"),
+             "weights": ("--weights", "WEIGHTS"), "speed": ("--speed", "SPEED")}
+RUN_EXAMPLE = {False: "halfcar run my_car.yaml --name my_car", True: "make run VEHICLE=my_car.yaml RUN=my_car"}
+
+
+def via_make() -> bool:
+    """Whether ``make`` runs this command (the Makefile names a status file for its steps)."""
+    return bool(os.environ.get(STATUS_VARIABLE))
+
+
+class Refused(click.ClickException):
+    """A named run refused before Snakemake starts, naming the input as the user typed it: ``make run: SPEED=0: ...``
+    under make, ``halfcar run: --speed '0': ...`` otherwise."""
+
+    def __init__(self, what: str, value: Any, allowed: str):
+        make = via_make()
+        word = RUN_WORDS[what][make]
+        super().__init__(f"{'make' if make else 'halfcar'} run: {word}={value}: {allowed}" if make
+                         else f"halfcar run: {word} {value!r}: {allowed}")
+
+
+class StepFailed(click.ClickException):
+    """Snakemake stopped: its messages are above, this is the one line that sums them up (see halfcar.glue.step)."""
+
+    def __init__(self, outcome):
+        super().__init__(outcome.message)
+        self.outcome = outcome
+
+
+def _run_file(what: str, value: str, kind: str) -> Path:
+    """A data file of the run, checked as the pipeline will check it (so that a refusal names VEHICLE=, ROAD= ...)."""
+    path = Path(value)
+    if not path.is_file():
+        raise Refused(what, value, f"no such file (a {kind} file, keys as in data/paper/{kind}.yaml)")
+    try:
+        check_file(path, kind)
+    except InputError as exc:
+        raise Refused(what, value, f"{exc.key} = {exc.value!r}: {exc.allowed}") from None
+    return path
+
+
+def _run_speed(value: str, vehicle: Path) -> float:
+    """The run's speed (m/s), checked where a car meets a speed (:meth:`halfcar.model.case.Case.at`: the road and
+    weights of the case do not enter the check)."""
+    from ..model.case import Case
+    from ..model.params import load_road, load_vehicle, load_weights
+
+    paper = project_folder() / "data" / "paper"
+    try:
+        return Case(load_vehicle(vehicle), load_road(paper / "road.yaml"), load_weights(paper / "weights.yaml")).at(float(value)).speed
+    except (ValueError, InputError):
+        raise Refused("speed", value, "must be a finite number > 0 (m/s; the paper evaluates 5-30 m/s)") from None
+
+
+def _run_name(value: str) -> str:
+    from .settings import PAPER_RUN, RUN_NAME
+
+    make = via_make()
+    if not value:
+        raise Refused("name", value, f"the run needs a name: letters, digits, - and _ (it builds into report/runs/<name>/), "
+                      f"e.g. {RUN_EXAMPLE[make]}")
+    if not RUN_NAME.match(value):
+        raise Refused("name", value, "must be letters, digits, - and _ only (it names the folder report/runs/<name>/)")
+    if value == PAPER_RUN:
+        raise Refused("name", value, "is the paper replication's own run, which your car must not overwrite: give yours "
+                      f"another name, e.g. {RUN_EXAMPLE[make]}")
+    return value
+
+
 @cli.command(short_help="Build a named run for your car into report/runs/NAME/.")
-@click.argument("vehicle", type=click.Path(exists=True, dir_okay=False, path_type=Path))
-@click.option("--name", required=True, help="the run's name (letters, digits, - and _): it builds into report/runs/NAME/")
-@click.option("--road", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+@click.argument("vehicle", required=False, default="")
+@click.option("--name", default="", help="the run's name (letters, digits, - and _): it builds into report/runs/NAME/")
+@click.option("--road", default="", metavar="FILE",
               help="road file: alpha (1/m) and sigma2 (m^2), iso8608_class (A-H) or Gd_n0 (m^3) [default: the paper's]")
-@click.option("--weights", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-              help="LQR weights file [default: the paper's]")
-@click.option("--speed", type=float, metavar="V", help="nominal speed, m/s (one of the sweep speeds of workflow/config.yaml)")
+@click.option("--weights", default="", metavar="FILE", help="LQR weights file [default: the paper's]")
+@click.option("--speed", default="", metavar="V",
+              help="nominal speed, m/s [default: 20]; any speed > 0, the sweeps keep their grid (the paper evaluates 5-30 m/s: "
+                   "outside, a warning says why the results are doubtful)")
 @click.option("--cores", type=click.IntRange(1), default=2, show_default=True, help="cores Snakemake may use")
 @click.option("-n", "--dry-run", is_flag=True, help="only check the input and list the jobs the run would do")
 def run(vehicle, name, road, weights, speed, cores, dry_run):
     """Build a named run of the pipeline for VEHICLE (a data/paper/vehicle.yaml-style file): its report, tables and
     figures under report/runs/NAME/, beside the paper's, which it never touches. The same as
-    `make run VEHICLE=... RUN=...`; prints the report's path at the end."""
+    `make run VEHICLE=... RUN=...`; prints the report's path at the end. The inputs are checked before Snakemake starts;
+    Ctrl-C stops the run with one line (the finished jobs are kept: the same command again finishes it)."""
+    from . import step
+
     project = project_folder()
     if not (project / "Snakefile").is_file():
         raise click.ClickException(f"no Snakefile in {project}: run `halfcar run` in the project's folder")
-    command = run_command(project, vehicle, name, road, weights, speed, cores, dry_run)
-    click.echo("halfcar: running " + " ".join(command[2:]), err=True)
-    code = subprocess.run(command, cwd=project, env={**RUN_ENV, **os.environ}).returncode
-    if code != 0:  # Snakemake has said why (bad input: one message)
-        click.get_current_context().exit(1)
+    if not vehicle:
+        raise Refused("vehicle", vehicle, f"the run needs your car: a file with the keys of data/paper/vehicle.yaml, "
+                      f"e.g. {RUN_EXAMPLE[via_make()]}")
+    name = _run_name(name)
+    files = {"vehicle": _run_file("vehicle", vehicle, "vehicle"),
+             "road": _run_file("road", road, "road") if road else None,
+             "weights": _run_file("weights", weights, "weights") if weights else None}
+    command = run_command(project, files["vehicle"], name, files["road"], files["weights"],
+                          _run_speed(speed, files["vehicle"]) if speed else None, cores, dry_run)
+    if not via_make():
+        click.echo("halfcar: running " + " ".join(command[2:]), err=True)
+    outcome = step.run(command, cwd=project, env={**RUN_ENV, **os.environ})
+    if outcome.code != 0:
+        raise StepFailed(outcome)
     if dry_run:
         return
     report = Path("report/runs") / name / "report.md"

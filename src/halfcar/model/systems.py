@@ -23,19 +23,40 @@ DEFAULT_TABLE = "systems.yaml"
 COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead")
 REQUIRED = ("id", "label", "plant", "wheelbase", "look_ahead")
 ID_CHARACTERS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
+# What each part of a label (``SA+IC+Cr+LA``, joined by ``+``) stands for; :func:`label_parts` derives a system's
+# parts from its columns, so a label that disagrees with its row is caught (tests/test_cli.py).
+LABEL_PARTS = {
+    "Passive": "the passive car: springs and dampers only (Table 1), the reference of every improvement",
+    "SA": "slow-active: an actuator in series with each spring, low-pass filtered at omega_c (eqs 12-28)",
+    "FA": "fully active: an actuator force in place of each spring and damper",
+    "IC": "integral constraints: the integrals of the suspension deflections in the LQR index (eqs 32-36)",
+    "Cr": "wheelbase preview: the rear road is the front one delayed by L / v, through the paper's Padé model (eqs 62-72)",
+    "Crx": "wheelbase preview with the exact delay L / v: the rear input previewed over L / v + t_p (beyond the paper)",
+    "LA": "look-ahead preview: the road is sensed t_p seconds ahead of the front wheel (eq 83)",
+}
+PLANT_PARTS = {"passive": "Passive", "slow_active": "SA", "fully_active": "FA"}
+WHEELBASE_PARTS = {"none": None, "pade": "Cr", "exact": "Crx"}
 
 
 @dataclass(frozen=True)
 class System:
-    """One suspension system (one row of ``systems.yaml``; ``halfcar systems`` lists them).
+    """One suspension system: one row of ``systems.yaml`` (``halfcar systems`` lists them).
 
-    ``id``: its name in tables and files (``sa_ic_cr_la``); ``label``: how figures and reports call it
-    (``SA+IC+Cr+LA``); ``plant``: ``passive``, ``slow_active`` or ``fully_active`` (:mod:`halfcar.model.models`).
-    ``wheelbase``: ``none`` (designed for independent front and rear inputs),
-    ``pade`` (the rear input modelled as the Padé-delayed front one, of order
-    ``pade_order``; ``None`` means the reading in force) or ``exact`` (no delay
-    model: the rear white noise is previewed over ``tau + t_p``).
-    ``look_ahead``: the road ahead of the front wheel is previewed over ``t_p`` (s).
+    Parameters
+    ----------
+    id : str
+        Its name in tables and files (``sa_ic_cr_la``).
+    label : str
+        How figures and reports call it (``SA+IC+Cr+LA``; :data:`LABEL_PARTS` says what each part means).
+    plant : {"passive", "slow_active", "fully_active"}
+        The plant (:mod:`halfcar.model.models`).
+    wheelbase : {"none", "pade", "exact"}
+        Wheelbase preview: none (designed for independent front and rear inputs), the rear input modelled as the
+        Padé-delayed front one, or no delay model (the rear white noise previewed over tau + t_p).
+    look_ahead : bool
+        Whether the road ahead of the front wheel is previewed over t_p, s.
+    pade_order : int, optional
+        The Padé model's order (``pade`` only; ``None``: the reading in force).
     """
 
     id: str
@@ -152,7 +173,23 @@ def _load(path: str) -> dict[str, System]:
 
 
 def load_systems(path: str | Path | None = None) -> dict[str, System]:
-    """The systems table at ``path`` (default: the package's), in file order, checked."""
+    """The systems table, checked.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        A table in the form of ``src/halfcar/model/systems.yaml`` (the default).
+
+    Returns
+    -------
+    dict of str to System
+        The systems by id, in the table's order.
+
+    Raises
+    ------
+    InputError
+        A bad row, naming the file, the row and the column.
+    """
     return dict(_load(str(path or default_table_path())))
 
 
@@ -165,6 +202,25 @@ def get(system: System | str, table: Mapping[str, System] | None = None) -> Syst
         return table[system]
     except KeyError:
         raise KeyError(f"unknown system {system!r}; known are {sorted(table)}") from None
+
+
+def label_parts(system: System) -> list[str]:
+    """The parts of ``system``'s label (keys of :data:`LABEL_PARTS`) that its columns call for, in label order:
+    ``["SA", "IC", "Cr", "LA"]`` for a slow-active design with integral constraints, Padé wheelbase preview and
+    look-ahead preview. Every controlled design of the table carries the integral constraints."""
+    if not system.controlled:
+        return [PLANT_PARTS[system.plant]]
+    parts = [PLANT_PARTS[system.plant], "IC", WHEELBASE_PARTS[system.wheelbase], "LA" if system.look_ahead else None]
+    return [p for p in parts if p is not None]
+
+
+def by_name(name: str, table: Mapping[str, System]) -> System | None:
+    """The system of ``table`` called ``name``: its id (``sa_ic``) or its label, in any case (``SA+IC``, ``sa+ic``),
+    or ``None``."""
+    if name in table:
+        return table[name]
+    wanted = str(name).strip().lower()
+    return next((s for s in table.values() if wanted in (s.label.lower(), s.id)), None)
 
 
 def find(table: Mapping[str, System], **columns: Any) -> System | None:
