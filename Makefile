@@ -21,14 +21,14 @@ export MKL_NUM_THREADS := 1
 .PHONY: all help venv run test test-slurm bench bench-snapshot repro study diagnosis fronts lock clean clean-runs distclean check-python FORCE
 
 all: $(STAMP) ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
-	@$(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
+	@$(BIN)/snakemake -c$(CORES)
 	@echo "halfcar: the report is report/report.md$$(test -f report/report.pdf && echo ' and report/report.pdf')"
 
 venv: $(STAMP) ## create .venv from requirements.lock (every other target does it first); .venv/bin/halfcar is the command line
 
 # A named run: your car (and road, weights, speed) into report/runs/<RUN>/, beside the paper's outputs.
 #   make run VEHICLE=my_car.yaml RUN=my_car [ROAD=rough.yaml] [WEIGHTS=w.yaml] [SPEED=15]
-# It is `.venv/bin/halfcar run` (Snakemake with workflow/profiles/default, target `all` before --config).
+# It is `.venv/bin/halfcar run` (Snakemake with the target `all` before --config).
 run: $(STAMP) ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [WEIGHTS=f] [SPEED=v] -> report/runs/<RUN>/
 	@test -n "$(RUN)" || { echo "halfcar: make run needs RUN=<name> (letters, digits, - and _; the run builds into report/runs/<name>/), e.g. make run VEHICLE=my_car.yaml RUN=my_car" >&2; exit 1; }
 	@test -n "$(VEHICLE)" || { echo "halfcar: make run needs VEHICLE=<file> (same keys as data/paper/vehicle.yaml), e.g. make run VEHICLE=my_car.yaml RUN=$(RUN)" >&2; exit 1; }

@@ -4,8 +4,7 @@
 #   snakemake -c2 figures/fig6_rsd_vs_speed.png            one figure and what it needs
 #   snakemake -c2 --config vehicle=my_car.yaml run=my_car  your own car, into report/runs/my_car/
 #   snakemake -c2 study_smoke                              a population of cars (data/studies/smoke.yaml)
-# each with --workflow-profile workflow/profiles/default, as `make` runs it: without that profile every figure
-# is drawn by a Snakemake process of its own (about a second more each), not in this one (halfcar.glue.drawing).
+# (`make` is the first; workflow/profiles/default, if you pass it, changes only what is printed.)
 import os
 import sys
 from pathlib import Path
@@ -30,12 +29,8 @@ configfile: "workflow/config.yaml"
 report: "workflow/report/workflow.rst"
 
 
-from halfcar.glue.job import EXIT_AFTER_JOB, cancel_rescheduling_timers
 from halfcar.glue.settings import check_run_settings
 from halfcar.model.params import InputError
-
-# A job that succeeded ends its process without the interpreter's teardown (0.1 s a job; halfcar.glue.job).
-os.environ.setdefault(EXIT_AFTER_JOB, "1")
 
 # Bad input (a data file, the config, the systems or figure table, a study file) ends in one message and exit
 # status 1, before any job: Snakemake would print the message with the traceback of the parse.
@@ -69,12 +64,3 @@ rule all:
         PLAN.all_figures(),
         REPORT_TABLES.values(),
         REPORT_OUTPUTS,
-
-
-# The process exits as soon as the scheduler is done, not a second later (halfcar.glue.job).
-onsuccess:
-    cancel_rescheduling_timers()
-
-
-onerror:
-    cancel_rescheduling_timers()

@@ -141,8 +141,7 @@ def test_run_puts_the_target_before_the_config(tmp_path):
     command = run_command(ROOT, ROOT / "my_car.yaml", "my_car", road=tmp_path / "rough.yaml", speed=15.0, cores=1)
     assert command[:2] == [sys.executable, "-m"] and command[2] == "snakemake"
     i = command.index("--config")
-    assert command[i - 1] == "all" and "--workflow-profile" in command and command[command.index("--workflow-profile") + 1] == \
-        "workflow/profiles/default"
+    assert command[3:i] == ["-c1", "all"]  # plain Snakemake, no profile
     assert command[i + 1:] == ["vehicle=my_car.yaml", "run=my_car", f"road={(tmp_path / 'rough.yaml').resolve()}", "speed=15"]
 
 
@@ -157,7 +156,7 @@ def test_run_with_a_bad_car_is_one_message_before_any_job(tmp_path):
     assert proc.returncode == 1, text
     assert "Traceback" not in text and 'File "' not in text, text
     assert "halfcar: my_car.yaml: kt_2 = 155900.0: unknown key; did you mean 'kt2'?" in text
-    assert "running snakemake -c2 --workflow-profile workflow/profiles/default all --config vehicle=my_car.yaml run=mine" in text
+    assert "running snakemake -c2 all --config vehicle=my_car.yaml run=mine" in text
     assert not (project / "report/runs").exists() and not (project / "data/derived").exists()
 
 

@@ -2,7 +2,7 @@
 
 A scratch copy builds a small target, the passive car's and the bump's
 figures (four jobs: the passive car, the bump, their two figure jobs, the
-first drawn in Snakemake's process while the bump runs), and is interrupted (SIGTERM to the Snakemake process group, as a
+first drawn while the bump runs), and is interrupted (SIGTERM to the Snakemake process group, as a
 scheduler or ``kill`` sends it) once the first outputs exist; what it leaves
 behind must be complete files only, each equal to the uninterrupted build's
 (the session fixture ``built_project``); a plain rerun completes it, byte for
@@ -51,7 +51,7 @@ def generated_files(project: Path) -> list[Path]:
 def interrupt_after_first_outputs(project: Path, timeout: float = 300.0) -> int:
     """Start ``snakemake -c2 TARGETS``; SIGTERM its process group once a first job has finished; return its exit code."""
     log = (project / "interrupted_run.log").open("w")
-    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2", "--workflow-profile", "workflow/profiles/default", *TARGETS],
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-c2", *TARGETS],
                             cwd=project, env=ENV, stdout=log,
                             stderr=subprocess.STDOUT, start_new_session=True)
     try:

@@ -185,37 +185,20 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
 
 
 def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_project, tmp_path):
-    """The local profile leaves Snakemake's params trigger off (it imports pandas in every run); each rule's settings
-    record (halfcar.glue.rerun) stands for its params among its inputs instead. The rho_R search grid is read by the
-    calibration alone (and by the report, which records every setting): those two rerun, then the PDF."""
+    """Snakemake's params trigger: the rho_R search grid is read by the calibration alone (and by the report, which
+    records every setting): those two rerun, then the PDF; set back, nothing is left to do, and nothing was written
+    by the dry runs."""
     root = tmp_path / "setting"
     shutil.copytree(built_project, root, symlinks=True)
-    assert "params" not in yaml.safe_load((root / "workflow/profiles/default/config.yaml").read_text())["rerun-triggers"]
     config = root / "workflow/config.yaml"
     config.write_text(config.read_text().replace("search_n_freq: 600", "search_n_freq: 500", 1))
+    before = sorted(p.relative_to(root) for p in root.rglob("*"))
     jobs, _ = dry_run(root, "-c2")
     assert jobs - {"pdf"} == {"calibration", "report", "all"}, jobs
-    folder = root / Plan(CONFIG, str(root / "workflow/figures.yaml")).path("settings_records")
-    records = [p for p in folder.glob("*.json") if "search_n_freq" in json.loads(p.read_text())]  # the calibration's
-    assert sorted(json.loads(p.read_text())["search_n_freq"] for p in records) == [500, 600]
-    assert all(p.stat().st_mtime == 0 for p in records)
-    # and back: the first record is there, dated 1970, and the rules are up to date again
     config.write_text(config.read_text().replace("search_n_freq: 500", "search_n_freq: 600", 1))
     jobs, text = dry_run(root, "-c2")
     assert not jobs and "Nothing to be done" in text, text[-2000:]
-
-
-def test_a_settings_record_is_canonical_and_leaves_out_what_wildcards_give(tmp_path):
-    from halfcar.glue.rerun import settings_record, settings_text
-
-    first = settings_record(tmp_path, {"b": [1, 2], "a": {"y": 1.5, "x": None}, "chunk": lambda wc: int(wc.chunk)})
-    again = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 2]})
-    other = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 3]})
-    assert first == again != other
-    assert Path(first).name == hashlib.sha256(Path(first).read_bytes()).hexdigest()[:16] + ".json"  # named by its content
-    assert json.loads(Path(first).read_text()) == {"a": {"x": None, "y": 1.5}, "b": [1, 2]}
-    assert settings_text({"b": 1, "a": 2}) == '{"a":2,"b":1}\n' and Path(other).stat().st_mtime == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted({Path(first).name, Path(other).name})  # no temporary left
+    assert sorted(p.relative_to(root) for p in root.rglob("*")) == before  # (Snakemake's log of each run aside)
 
 
 def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):

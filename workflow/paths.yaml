@@ -9,10 +9,6 @@
 #
 # Every table under {tables} is described, column by column, in the data dictionary (workflow/tables.yaml).
 
-# every rule's settings record, <digest>.json (halfcar.glue.rerun): what reruns a job when a setting changes;
-# beside Snakemake's own records, not among the outputs (a run that stops on bad input leaves none of its files)
-settings_records: ".snakemake/halfcar/settings"
-
 # rule passive
 preflight: "{derived}/preflight.json"
 table4: "{tables}/table4_passive_modes.csv"

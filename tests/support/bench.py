@@ -55,7 +55,6 @@ from halfcar.model.case import Case, frequency_grid  # noqa: E402
 from halfcar.analysis.engine import ClosedLoop  # noqa: E402
 from halfcar.analysis.evaluation import preview_sweep, speed_sweep  # noqa: E402
 from halfcar.glue.io import write_json  # noqa: E402
-from halfcar.glue.job import EXIT_AFTER_JOB  # noqa: E402
 from halfcar.glue.provenance import git_state  # noqa: E402
 from halfcar.analysis.psd import system_loop  # noqa: E402
 from halfcar.model.readings import Readings  # noqa: E402
@@ -66,7 +65,6 @@ TOLERANCE = 1e-10
 NOMINAL = {"system": "sa_ic_cr_la", "speed": 20.0, "preview_time": 0.2, "band_hz": (0.1, 30.0), "n_freq": 4000}
 FIGURE = "figures/fig6_rsd_vs_speed.png"
 PLOTTING_CODE = "src/halfcar/presentation/figures.py"
-WORKFLOW_PROFILE = "workflow/profiles/default"
 # Goals (what the project promises), printed beside the measurements.
 GOALS = {"full_rebuild_s": 12.0, "noop_s": 1.0, "one_figure_s": 2.0, "study_1000_cars_s": 600.0, "snakemake_overhead": 0.25,
          "loop_over_eig": 50.0, "control_over_eig": 5.0, "monte_carlo_body_s": 3.0}
@@ -174,7 +172,7 @@ def bench_sweeps(root: Path, repeats: int = 3) -> dict:
 
 def snakemake(project: Path, *args: str, python: str = sys.executable) -> tuple[float, subprocess.CompletedProcess]:
     t0 = time.perf_counter()
-    proc = subprocess.run([python, "-m", "snakemake", "--workflow-profile", WORKFLOW_PROFILE, *args], cwd=project,
+    proc = subprocess.run([python, "-m", "snakemake", *args], cwd=project,
                           env={**os.environ, **ENV}, capture_output=True, text=True)
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
@@ -196,40 +194,27 @@ def rule_bodies(project: Path) -> dict:
     return out
 
 
-# Runs the job scripts Snakemake wrote (--skip-script-cleanup) in the order it started them, then draws every figure
-# (the figure jobs have no script: halfcar.glue.drawing), in this one process; prints the figures' count and the time.
+# Runs the job scripts Snakemake wrote (--skip-script-cleanup) in the order it started them, in this one process;
+# prints the time.
 IN_PROCESS = """
 import os, runpy, sys, time
-import yaml
-from snakemake.io import Namedlist
 scripts = sorted(sys.argv[1:], key=os.path.getmtime)
 start = time.perf_counter()
 for script in scripts:
     runpy.run_path(script, run_name="__main__")
-from halfcar.glue.dag import Plan
-from halfcar.glue.drawing import draw, figure_params, figure_settings
-from halfcar.glue.job import job_in_process
-config = yaml.safe_load(open("workflow/config.yaml"))
-plan = Plan(config)
-for f in plan.figures:
-    png, pdf = plan.figure_paths(f)
-    job_in_process(f"figure_{f.id}", Namedlist(fromdict=plan.figure_inputs(f.file)), Namedlist(fromdict={"png": png, "pdf": pdf}),
-                   Namedlist(fromdict={"figure": figure_params(f, figure_settings(config))}),
-                   [f"data/derived/logs/one_process_figure_{f.id}.log"], {}, draw)
-print(len(plan.figures), time.perf_counter() - start)
+print(time.perf_counter() - start)
 """
 
 
 def in_process_seconds(project: Path) -> tuple[float, int]:
-    """The wall time of the last build's jobs run one after another in one process (its imports included: the job
-    scripts Snakemake kept, then the figures, which the build draws in its own process), and their number."""
+    """The wall time of the last build's jobs run one after another in one process (its imports paid once: the job
+    scripts Snakemake kept), and their number."""
     scripts = sorted(str(p) for p in (project / ".snakemake/scripts").glob("*.py"))
     proc = subprocess.run([sys.executable, "-c", IN_PROCESS, *scripts], cwd=project, capture_output=True, text=True,
-                          env={**os.environ, **ENV, "PYTHONPATH": str(project / "src"), EXIT_AFTER_JOB: "0"})
+                          env={**os.environ, **ENV, "PYTHONPATH": str(project / "src")})
     if proc.returncode != 0:
         raise RuntimeError(f"the jobs in one process failed:\n{proc.stderr[-4000:]}")
-    figures, seconds = proc.stdout.split()[-2:]
-    return float(seconds), len(scripts) + int(figures)
+    return float(proc.stdout.split()[-1]), len(scripts)
 
 
 def bench_pipeline(root: Path, repeats: int = 3, cores: int = 2) -> dict:

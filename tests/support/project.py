@@ -49,10 +49,9 @@ def clean_outputs(project: Path) -> None:
 
 def snakemake(cwd: Path, *args: str, timeout: float = 900, check: bool = True, env: dict | None = None,
               python: str = sys.executable) -> subprocess.CompletedProcess:
-    """Run ``python -m snakemake`` in ``cwd`` (the local profile unless ``--workflow-profile`` is given)."""
+    """Run ``python -m snakemake`` in ``cwd``, as a user types it (no profile unless ``args`` name one)."""
     full_env = {**os.environ, **ENV, **(env or {})}
-    profile = [] if "--workflow-profile" in args else ["--workflow-profile", "workflow/profiles/default"]
-    proc = subprocess.run([python, "-m", "snakemake", *profile, *args], cwd=cwd, capture_output=True, text=True,
+    proc = subprocess.run([python, "-m", "snakemake", *args], cwd=cwd, capture_output=True, text=True,
                           timeout=timeout, env=full_env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}")

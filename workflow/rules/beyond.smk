@@ -9,7 +9,6 @@ rule monte_carlo:
     message:
         "time-domain Monte Carlo (two routes)"
     input:
-        settings_record=rule_settings(MONTE_CARLO_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],

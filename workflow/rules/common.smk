@@ -6,9 +6,8 @@ import sys
 import shutil
 
 from halfcar.glue.dag import Plan
-from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
+from halfcar.glue.drawing import figure_params, figure_settings
 from halfcar.glue.provenance import git_state
-from halfcar.glue.rerun import settings_record
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import read_yaml_document
 
@@ -18,10 +17,9 @@ V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
-SETTINGS_RECORDS = PLAN.path("settings_records")
 
-# The config values a rule reads, as its params (a change of one reruns exactly the rules that read it, through
-# the rule's settings record: rule_settings).
+# The config values a rule reads, as its params (Snakemake's params trigger reruns exactly the rules whose params
+# change).
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
 CASE = settings("band_hz", "n_freq", "readings")
 NOMINAL = settings("speed", "preview_time")
@@ -77,12 +75,6 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
-def rule_settings(params):
-    """The settings record that stands for a rule's params among its inputs: a setting it reads that changes
-    reruns it (halfcar.glue.rerun; the local profile leaves Snakemake's params trigger off)."""
-    return settings_record(SETTINGS_RECORDS, params)
-
-
 def figure_outputs(figure):
     png, pdf = PLAN.figure_paths(figure)
     return {"png": report(png, caption=f"../report/{figure.file}.rst", category="Figures"), "pdf": pdf}

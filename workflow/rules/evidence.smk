@@ -25,7 +25,6 @@ rule calibration:
     message:
         "rho_R calibration (ambiguity A1)"
     input:
-        settings_record=rule_settings(CALIBRATION_PARAMS),
         code=COMPUTE_CODE + EVIDENCE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],

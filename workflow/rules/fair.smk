@@ -18,7 +18,6 @@ rule fronts_chunk:
     message:
         "study {wildcards.study}: designs, chunk {wildcards.chunk}"
     input:
-        settings_record=rule_settings(FRONTS_CHUNK_PARAMS),
         code=sorted(set(COMPUTE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
         **FRONTS_DATA,
@@ -48,7 +47,6 @@ for _name in WEIGHT_STUDIES:
         message:
             f"study {_name}: the pareto table, the point designs, the grid check, the fronts figure and report"
         input:
-            settings_record=rule_settings(_params),
             code=sorted(set(REPORT_CODE + COMPUTE_CODE)),
             study=f"data/studies/{_name}.yaml",
             chunks=study_chunks(_name, "designs"),

@@ -10,7 +10,6 @@ rule nominal:
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:
-        settings_record=rule_settings(NOMINAL_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],

@@ -14,7 +14,6 @@ rule passive:
     message:
         "passive car: preflight, Tables 4-5, PSDs, the Wk weighting"
     input:
-        settings_record=rule_settings(PASSIVE_PARAMS),
         code=COMPUTE_CODE,
         vehicle=DATA["vehicle"],
         road=DATA["road"],

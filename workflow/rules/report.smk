@@ -61,7 +61,6 @@ rule report:
     message:
         "claims ledger, ambiguity register and the report (Markdown, LaTeX, provenance)"
     input:
-        settings_record=rule_settings(REPORT_PARAMS),
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + REPORT_CODE)),
         **EVIDENCE_INPUTS,
         **REPORT_INPUT_TABLES,

@@ -7,7 +7,6 @@ rule road:
     message:
         "road PSD: paper filter and ISO 8608 line"
     input:
-        settings_record=rule_settings(ROAD_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         vehicle=DATA["vehicle"],
@@ -39,7 +38,6 @@ if config["run"] != PAPER_RUN:
         message:
             "the paper's car at this run's settings, for comparison"
         input:
-            settings_record=rule_settings(PAPER_CAR_PARAMS),
             code=COMPUTE_CODE,
             preflight=PREFLIGHT,
             **PAPER_FILES,

@@ -6,7 +6,6 @@ rule simulate:
     message:
         f"sine bump at {config['bump_speed']:g} m/s (RK4)"
     input:
-        settings_record=rule_settings(SIMULATE_PARAMS),
         code=COMPUTE_CODE,
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],

@@ -16,7 +16,6 @@ rule study_chunk:
     message:
         "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
-        settings_record=rule_settings(STUDY_CHUNK_PARAMS),
         code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
         study="data/studies/{study}.yaml",
         **STUDY_DATA,
@@ -48,7 +47,6 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: the diagnosis of every failing row, the rho_R profile, figure and report"
             input:
-                settings_record=rule_settings(_params),
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
@@ -85,7 +83,6 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: robustness table, figure and report"
             input:
-                settings_record=rule_settings(_params),
                 code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),

@@ -13,7 +13,6 @@ if config["fanout"] == "per_system":
         message:
             "speed sweep of {wildcards.system}"
         input:
-            settings_record=rule_settings(SPEED_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("speed_sweeps"),
@@ -34,7 +33,6 @@ if config["fanout"] == "per_system":
         message:
             "preview-time sweep of {wildcards.system}"
         input:
-            settings_record=rule_settings(PREVIEW_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("preview_sweeps"),
@@ -61,7 +59,6 @@ else:
             "speed and preview-time sweeps"
         priority: 10  # started with rule nominal: the head of the other long chain (the sweeps' figures, the report)
         input:
-            settings_record=rule_settings(SWEEPS_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.files("speed_sweeps") + PLAN.files("preview_sweeps"),

@@ -34,7 +34,6 @@ def paper_file(name: str):
     return lambda: str(project_folder() / "data" / "paper" / name)
 
 
-PROFILE = "workflow/profiles/default"
 # As the Makefile exports them: reproducible bytes, no GUI backend, one BLAS thread per job.
 RUN_ENV = {"SOURCE_DATE_EPOCH": "1700000000", "PYTHONHASHSEED": "0", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1",
            "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
@@ -282,7 +281,7 @@ def run_command(project: Path, vehicle: Path, name: str, road: Path | None = Non
     config += [f"road={_for_snakemake(road, project)}"] if road is not None else []
     config += [f"weights={_for_snakemake(weights, project)}"] if weights is not None else []
     config += [f"speed={speed:g}"] if speed is not None else []
-    return [sys.executable, "-m", "snakemake", f"-c{cores}", "--workflow-profile", PROFILE, *(["-n"] if dry_run else []),
+    return [sys.executable, "-m", "snakemake", f"-c{cores}", *(["-n"] if dry_run else []),
             "all", "--config", *config]
 
 

@@ -8,17 +8,11 @@ log lines and any exception go to the rule's log file, and the job fails so
 Snakemake removes its outputs: bad input with one message, a bug with its
 traceback. :func:`progress` gives a long job a logger whose lines are also
 shown live on stderr.
-
-A job that succeeded ends its process at once when ``HALFCAR_EXIT_AFTER_JOB``
-is ``1`` (the Snakefile sets it for every job): its files are closed and its
-log is flushed by then, and the interpreter's teardown of numpy, scipy, pandas
-and matplotlib would cost 0.1 s of every job.
 """
 
 from __future__ import annotations
 
 import logging
-import os
 import sys
 import time
 from pathlib import Path
@@ -44,7 +38,6 @@ def check_checkout(root: str | Path | None = None) -> Path:
 
 
 PROGRESS = "progress"
-EXIT_AFTER_JOB = "HALFCAR_EXIT_AFTER_JOB"
 
 
 def progress(log: logging.Logger) -> logging.Logger:
@@ -60,15 +53,14 @@ def _label(snakemake) -> str:
     return " ".join([snakemake.rule] + [f"{k}={v}" for k, v in items.items()])
 
 
-class JobFailed(RuntimeError):
-    """A job stopped on bad input; its message (file, key, value) is already on stderr and in its log."""
+def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
+    """Run a rule script's ``body(snakemake, logger)`` with the checkout guard, a log file and timing.
 
-
-def _run_body(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
-    """``body(snakemake, logger)`` with the checkout guard, the job's log file and its timing.
-
-    Bad input (an :class:`halfcar.model.params.InputError`) is one message on stderr and in the log, then
-    :class:`JobFailed`; any other exception is a bug, its traceback kept (in the log and on stderr).
+    Bad input (an :class:`halfcar.model.params.InputError`, say weights with no LQR
+    solution found by the preflight) is one message on stderr and exit status 1,
+    without a traceback: the message names the file, the key and the value.
+    Any other exception is a bug: its traceback is kept (in the log and on stderr).
+    Snakemake removes the outputs of a failed job either way.
     """
     from ..model.params import InputError
 
@@ -93,7 +85,7 @@ def _run_body(snakemake, body: Callable[[object, logging.Logger], None]) -> None
     except InputError as exc:
         logger.error("%s: %s", type(exc).__name__, exc)
         print(f"halfcar: rule {snakemake.rule}: {exc}", file=sys.stderr)
-        raise JobFailed(str(exc)) from None
+        raise SystemExit(1) from None
     except Exception as exc:
         logger.exception("%s: %s", type(exc).__name__, exc)
         print(f"halfcar: rule {snakemake.rule} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
@@ -103,59 +95,6 @@ def _run_body(snakemake, body: Callable[[object, logging.Logger], None]) -> None
         logger.removeHandler(handler)
         handler.close()
         live.removeHandler(stderr)
-
-
-def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
-    """Run a rule script's ``body(snakemake, logger)`` with the checkout guard, a log file and timing.
-
-    Bad input (an :class:`halfcar.model.params.InputError`, say weights with no LQR
-    solution found by the preflight) is one message on stderr and exit status 1,
-    without a traceback: the message names the file, the key and the value.
-    Any other exception is a bug: its traceback is kept (in the log and on stderr).
-    Snakemake removes the outputs of a failed job either way.
-    """
-    try:
-        _run_body(snakemake, body)
-    except JobFailed:
-        raise SystemExit(1) from None
-    if os.environ.get(EXIT_AFTER_JOB) == "1":
-        end_process()
-
-
-def job_in_process(rule: str, input, output, params, log, wildcards,
-                   body: Callable[[object, logging.Logger], None]) -> None:
-    """Run ``body`` for a rule's ``run:`` block, in the Snakemake process itself: no process to start, and the
-    imports are paid by the first such job only. The local profile makes Snakemake run these blocks in its own
-    threads (``force-use-threads``; without it each would be a new Snakemake process). The log, the timing, the
-    checkout guard and the messages are those of :func:`job`; bad input raises :class:`JobFailed`."""
-    from types import SimpleNamespace
-
-    _run_body(SimpleNamespace(rule=rule, input=input, output=output, params=params, log=log, wildcards=wildcards), body)
-
-
-def end_process() -> None:
-    """End a finished job's process without the interpreter's teardown (``os._exit``), its streams flushed first."""
-    logging.shutdown()
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(0)
-
-
-def cancel_rescheduling_timers() -> int:
-    """Cancel Snakemake's pending rescheduling timers; the number cancelled.
-
-    Each scheduling round with jobs still waiting starts a 1 s ``threading.Timer`` that wakes the scheduler
-    (its job rate limit, ``_schedule_reevalutation``; Snakemake 9.9-9.27). The timer is not a daemon thread, so
-    a run whose last jobs end within a second of their round waits for it before the process exits: 0.7 s of a
-    one-figure target. The Snakefile calls this from ``onsuccess``/``onerror``, when the scheduler is done.
-    """
-    import threading
-
-    pending = [t for t in threading.enumerate() if isinstance(t, threading.Timer)
-               and "_schedule_reevalutation" in getattr(t.function, "__qualname__", "")]
-    for timer in pending:
-        timer.cancel()
-    return len(pending)
 
 
 def case_of(inputs, params, n_freq_key: str = "n_freq"):

@@ -79,7 +79,7 @@ def make(name: str, cores: int = 2, python: str = sys.executable, root: Path = P
     if dirty:
         shown = ", ".join(dirty[:8]) + (" ..." if len(dirty) > 8 else "")
         raise SystemExit(f"halfcar: a snapshot is made from a clean commit; commit or stash these first: {shown}")
-    cmd = [python, "-m", "snakemake", f"-c{cores}", "--workflow-profile", "workflow/profiles/default", f"study_{name}"]
+    cmd = [python, "-m", "snakemake", f"-c{cores}", f"study_{name}"]
     subprocess.run(cmd, cwd=root, check=True)
     target = folder(name, root)
     if target.exists():
