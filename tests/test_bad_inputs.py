@@ -550,18 +550,34 @@ def test_check_step_bounds():
         check_step(A, 0.01, "test")
 
 
-@pytest.mark.parametrize("columns", [["text", "x", "n", "flag"], ["text"], ["mixed"], ["nullable"], ["x"], ["empty"]])
-def test_the_csv_writer_writes_what_pandas_writes(columns):
-    """The fast CSV writer against pandas' own, byte for byte: quoting, missing values, signed zero, tiny floats,
-    integers, booleans, a column of mixed objects and pandas' nullable integers (the last two handed to pandas)."""
+def test_the_npz_tables_read_back_exactly_and_are_the_same_bytes_every_time(tmp_path, monkeypatch):
+    """The large intermediates (the PSDs) as .npz: every column back in order, floats bit for bit, text as text; two
+    writes at different clock times are the same bytes (numpy.savez would date each member with the time of
+    writing), and numpy's own loader reads the file."""
+    import time
+    import zipfile
+
     import pandas as pd
 
-    frame = pd.DataFrame({
-        "text": ["a,b", 'say "x"', None, "", "two\nlines"], "x": [1.5, float("nan"), -0.0, 1e-300, 123456789.123456],
-        "n": [1, -2, 3, 4, 5], "flag": [True, False, True, True, False],
-        "mixed": pd.Series(["x", 1.5, None, "y", float("nan")], dtype=object),
-        "nullable": pd.array([1, None, 3, 4, 5], dtype="Int64"), "empty": ["", "", "a", "", ""]})[columns]
-    assert io.csv_text(frame) == frame.to_csv(index=False, float_format=io.FLOAT_FORMAT, lineterminator="\n")
+    from halfcar.model.frames import read_table
+
+    frame = pd.DataFrame({"system": ["passive", "sa_ic_cr_la", "fa_ic"], "mode": ["exact", "paper", "pade"],
+                          "f_hz": [0.1, 1.0 / 3.0, 30.0], "FTD": [1.196343239123e-12, -0.0, 5e-324], "n": [1, 2, 3]})
+    first, second = tmp_path / "a.npz", tmp_path / "b.npz"
+    io.write_table(first, frame)
+    later = time.time() + 86400.0
+    monkeypatch.setattr(time, "time", lambda: later)  # a day later, for whatever reads the clock
+    io.write_table(second, frame)
+    assert first.read_bytes() == second.read_bytes()
+    assert {info.date_time for info in zipfile.ZipFile(first).infolist()} == {(1980, 1, 1, 0, 0, 0)}
+    back = read_table(first)
+    assert list(back.columns) == list(frame.columns) and back["system"].tolist() == frame["system"].tolist()
+    for column in ("f_hz", "FTD", "n"):
+        assert back[column].to_numpy().tobytes() == frame[column].to_numpy().tobytes(), column
+    assert np.load(first)["f_hz"].tolist() == frame["f_hz"].tolist()
+    with pytest.raises(ValueError, match="non-finite"):
+        io.write_table(tmp_path / "c.npz", frame.assign(FTD=[1.0, np.inf, 0.0]))
+    assert not (tmp_path / "c.npz").exists()
 
 
 def test_tables_refuse_nan_and_leave_no_file(tmp_path):

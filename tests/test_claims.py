@@ -31,7 +31,7 @@ def tables_of(root):
     t = root / "report/tables"
     d = root / "data/derived"
     return Tables.from_files(load_systems(), t / "table4_passive_modes.csv", t / "table5_passive_rms.csv", t / "rms_v20.csv",
-                             d / "spectra/psd_v20.csv", sorted((d / "sweeps").glob("speed_*.csv")),
+                             d / "spectra/psd_v20.npz", sorted((d / "sweeps").glob("speed_*.csv")),
                              sorted((d / "sweeps").glob("preview_*.csv")), t / "bump_peaks.csv")
 
 
@@ -283,18 +283,19 @@ def test_a_new_reported_metric_changes_no_claim_s_evidence(built_project, case, 
     from halfcar.model.criteria import CRITERIA, METRICS
     from halfcar.analysis.evaluation import nominal_results, preview_sweep, speed_sweep
     from halfcar.glue.dag import Plan
-    from halfcar.glue.io import write_csv
+    from halfcar.glue.io import write_table
+    from halfcar.model.frames import read_table
 
     config = yaml.safe_load((built_project / "workflow/config.yaml").read_text())
     plan = Plan(config, str(built_project / "workflow/figures.yaml"))
     metrics = METRICS + ("a_heave",)
     systems = load_systems()
 
-    def as_written(name, df):  # the pipeline's tables keep 10 significant digits: read them back the same way
-        write_csv(tmp_path / name, df)
-        return pd.read_csv(tmp_path / name)
+    def as_written(name, df):  # the pipeline's CSV tables keep 10 significant digits: read them back the same way
+        write_table(tmp_path / name, df)
+        return read_table(tmp_path / name)
 
-    rms, psd = (as_written(n, df) for n, df in zip(("rms.csv", "psd.csv"), nominal_results(
+    rms, psd = (as_written(n, df) for n, df in zip(("rms.csv", "psd.npz"), nominal_results(
         systems.values(), case.at(config["speed"]), config["preview_time"], metrics=metrics)))
     speed = {s: as_written(f"speed_{s}.csv", speed_sweep(s, case, config["speeds"], config["preview_time"], metrics=metrics))
              for s in plan.speed_systems}

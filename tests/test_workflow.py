@@ -175,7 +175,7 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
     built = built_project / "report/tables"
     sweeps = {kind: sorted(str(p) for p in (built_project / "data/derived/sweeps").glob(f"{kind}_*.csv")) for kind in ("speed", "preview")}
     tables = Tables.from_files(systems, built / "table4_passive_modes.csv", built / "table5_passive_rms.csv",
-                               root / "report/tables/rms_v20.csv", built_project / "data/derived/spectra/psd_v20.csv",
+                               root / "report/tables/rms_v20.csv", built_project / "data/derived/spectra/psd_v20.npz",
                                sweeps["speed"], sweeps["preview"], built / "bump_peaks.csv")
     ledger = check_claims(yaml.safe_load((ROOT / "data/paper/claims.yaml").read_text()), tables,
                           load_rules(ROOT / "data/paper/wording_rules.yaml"))

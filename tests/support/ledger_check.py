@@ -199,7 +199,8 @@ def recompute(claim, rules, tables, mode):
 
 def load_tables(root):
     t, d = root / "report/tables", root / "data/derived"
-    psd = pd.read_csv(d / "spectra/psd_v20.csv")
+    with np.load(d / "spectra/psd_v20.npz") as columns:  # one array per column
+        psd = pd.DataFrame({name: columns[name] for name in columns.files})
     speed = {}
     for path in sorted((d / "sweeps").glob("speed_*.csv")):
         df = pd.read_csv(path)

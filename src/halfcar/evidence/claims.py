@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.criteria import CRITERIA
+from ..model.frames import read_table
 from ..model.road import EVALUATION_MODES
 from ..model.systems import System
 from .claims_file import calibrations, id_list
@@ -72,8 +73,8 @@ class Tables:
 
     @classmethod
     def from_files(cls, systems, table4, table5, rms, psd, speed: list, preview: list, bump) -> "Tables":
-        """Index the pipeline's CSV files (``speed``: the speed sweeps, one file per system)."""
-        read = pd.read_csv
+        """Index the pipeline's tables (CSV or ``.npz`` files; ``speed``: the speed sweeps, one file per system)."""
+        read = read_table
         sweeps = {}
         for path in speed:
             df = read(path)

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..evidence.claims_file import swept_systems
+from ..model.frames import NPZ
 from ..model.params import InputError, read_yaml_document, table_rows
 from ..model.systems import System, load_systems
 from .settings import PAPER_RUN, Layout, speed_tag
@@ -31,6 +32,7 @@ FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
 # systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order.
 FIGURE_OPTIONAL = ("runs", "systems")
 FIGURE_RUNS = ("all", "named", "paper")
+TABLE_SUFFIXES = (".csv", NPZ)  # what a figure may read: tables, and the large intermediates (halfcar.model.frames)
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
 # Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
 # the weights study's fronts (make fronts).
@@ -74,8 +76,8 @@ def load_figures(path: str | Path, paths: Mapping[str, str], systems: Mapping[st
     out = []
     for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows", optional=FIGURE_OPTIONAL):
         for key in r["inputs"]:
-            if key not in paths or not paths[key].endswith(".csv"):
-                tables = [k for k, p in paths.items() if p.endswith(".csv")]
+            if key not in paths or not paths[key].endswith(TABLE_SUFFIXES):
+                tables = [k for k, p in paths.items() if p.endswith(TABLE_SUFFIXES)]
                 raise InputError(source, f"{where}.inputs", key, f"must be a table key of {PATHS_FILE}: {tables}")
         if r["section"] not in SECTIONS:
             raise InputError(source, f"{where}.section", r["section"], f"must be one of {list(SECTIONS)}")

@@ -2,14 +2,13 @@
 
 Every product is written to a temporary file beside its target and renamed
 into place, so an interrupted job never leaves a half-written table or figure;
-tables use a fixed float format and figures carry no timestamps, so the same
-inputs give the same bytes.
+tables use a fixed float format (CSV, by pandas) or full precision (the large
+intermediates, ``.npz``), and neither tables nor figures carry timestamps, so
+the same inputs give the same bytes.
 """
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import os
 import tempfile
@@ -18,6 +17,8 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 import numpy as np
+
+from ..model.frames import NPZ, read_table
 
 FLOAT_FORMAT = "%.10g"
 
@@ -44,9 +45,9 @@ def write_text(path: str | Path, text: str) -> None:
         tmp.write_text(text)
 
 
-def write_csv(path: str | Path, df, allow_missing: bool = False) -> None:
-    """Write a DataFrame as CSV with a fixed float format; refuses NaN or infinity (with ``allow_missing``, NaN is
-    an empty cell: a value that does not exist, such as the results of a car whose evaluation failed)."""
+def check_finite(path: str | Path, df, allow_missing: bool = False) -> None:
+    """Refuse NaN or infinity in ``df``'s numbers (with ``allow_missing``, NaN is allowed: an empty cell, a value that
+    does not exist, such as the results of a car whose evaluation failed)."""
     numeric = df.select_dtypes(include=[np.number])
     values = numeric.to_numpy(dtype=float)
     if allow_missing:
@@ -54,51 +55,42 @@ def write_csv(path: str | Path, df, allow_missing: bool = False) -> None:
     if numeric.size and not np.all(np.isfinite(values)):
         bad = numeric.columns[~np.all(np.isfinite(numeric.to_numpy(dtype=float)), axis=0)].tolist()
         raise ValueError(f"{path}: refusing to write non-finite values in columns {bad}")
+
+
+def write_csv(path: str | Path, df, allow_missing: bool = False) -> None:
+    """Write a DataFrame as CSV with a fixed float format; refuses NaN or infinity (see :func:`check_finite`)."""
+    check_finite(path, df, allow_missing)
     with atomic_path(path) as tmp:
-        tmp.write_text(csv_text(df))
+        df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
 
 
-def csv_text(df) -> str:
-    """``df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\\n")``, byte for byte, in a third of
-    the time for the wide float tables (a 19 MB PSD table: 1.1 s in pandas): the floats are formatted in one
-    list comprehension and the rows written by the csv module, as pandas does (its quoting rules). A frame
-    with a column of mixed objects is left to pandas."""
-    columns = [_cells(df[c]) for c in df.columns] if df.columns.is_unique else [None]
-    if any(c is None for c in columns):
-        return df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(df.columns)
-    writer.writerows(zip(*columns))
-    return out.getvalue()
+def write_npz(path: str | Path, df) -> None:
+    """Write a DataFrame as an ``.npz`` of one array per column, in order, at full precision (text columns as NumPy
+    strings, no pickles); refuses NaN or infinity. Read it with :func:`halfcar.model.frames.read_table`."""
+    check_finite(path, df)
+    columns = {str(c): df[c].to_numpy() for c in df.columns}
+    with atomic_path(path) as tmp:
+        np.savez(tmp, allow_pickle=False, **{c: v.astype(str) if v.dtype == object else v for c, v in columns.items()})
 
 
-def _cells(column) -> list | None:
-    """A column's cells as pandas writes them (missing values empty), or ``None`` for a column of mixed objects."""
-    kind, values = column.dtype.kind, column.tolist()
-    if kind in "fiub" and not isinstance(column.dtype, np.dtype):  # pandas' nullable numbers: its own NA rules
-        return None
-    if kind == "f":
-        return ["" if x != x else FLOAT_FORMAT % x for x in values]
-    if kind in "iub":
-        return values
-    if all(isinstance(x, str) for x in values):
-        return values
-    missing = column.isna().tolist()
-    if all(m or isinstance(x, str) for x, m in zip(values, missing)):
-        return ["" if m else x for x, m in zip(values, missing)]
-    return None
+def write_table(path: str | Path, df, allow_missing: bool = False) -> None:
+    """Write a DataFrame in the format its path names: ``.npz`` (:func:`write_npz`) or CSV (:func:`write_csv`)."""
+    if Path(path).suffix == NPZ:
+        write_npz(path, df)
+    else:
+        write_csv(path, df, allow_missing)
 
 
 def write_tables(outputs, tables: Mapping[str, Any], markdown: Mapping[str, Any] | None = None,
                  allow_missing: tuple[str, ...] = ()) -> None:
-    """A job's tables as its rule names them: each of ``tables`` (DataFrames by name) as CSV to the output of the
-    same name (the names in ``allow_missing`` may hold empty cells, see :func:`write_csv`), and for each
-    ``output: table`` or ``output: (table, columns)`` of ``markdown`` that table (those columns) as Markdown."""
+    """A job's tables as its rule names them: each of ``tables`` (DataFrames by name) to the output of the same name,
+    CSV or ``.npz`` as its path says (the names in ``allow_missing`` may hold empty cells, see :func:`check_finite`),
+    and for each ``output: table`` or ``output: (table, columns)`` of ``markdown`` that table (those columns) as
+    Markdown."""
     from ..presentation.tables import markdown_table
 
     for key, table in tables.items():
-        write_csv(outputs[key], table, allow_missing=key in allow_missing)
+        write_table(outputs[key], table, allow_missing=key in allow_missing)
     for key, spec in (markdown or {}).items():
         name, columns = (spec, None) if isinstance(spec, str) else spec
         table = tables[name] if columns is None else tables[name][list(columns)]
@@ -133,10 +125,10 @@ def write_json(path: str | Path, data: Any) -> None:
 
 
 def read_tables(paths: list[str | Path]):
-    """The CSV files at ``paths`` as one DataFrame (rows in path order)."""
+    """The tables at ``paths`` (CSV or ``.npz``) as one DataFrame (rows in path order)."""
     import pandas as pd
 
-    frames = [pd.read_csv(p) for p in paths]
+    frames = [read_table(p) for p in paths]
     return frames[0] if len(frames) == 1 else pd.concat(frames, ignore_index=True)
 
 
