@@ -46,10 +46,10 @@ try:
     include: "workflow/rules/simulate.smk"
     include: "workflow/rules/evidence.smk"
     include: "workflow/rules/beyond.smk"
-    include: "workflow/rules/figures.smk"
     include: "workflow/rules/report.smk"
     include: "workflow/rules/studies.smk"
     include: "workflow/rules/fair.smk"
+    include: "workflow/rules/figures.smk"
 
 except InputError as _exc:
     print(f"halfcar: {_exc}", file=sys.stderr)

@@ -175,3 +175,60 @@ def test_the_speed_is_checked_where_a_case_meets_it():
                for n in ast.walk(tree)):
             callers.add(module)
     assert callers == {"halfcar.model.case"}, callers
+
+
+# --- the rules' code inputs (halfcar.glue.code) ------------------------------------------------------
+
+
+def test_the_code_inputs_see_every_import_this_test_sees():
+    """The pipeline's line scanner (halfcar.glue.code, fast enough for every start of Snakemake) against ast, module by
+    module: the same modules of the package, no more, no fewer."""
+    from halfcar.glue.code import import_graph
+
+    graph = import_graph(str(PACKAGE.parents[1]))
+    assert set(graph) == set(MODULES)
+    for module, path in MODULES.items():
+        assert set(graph[module]) == {m for m in imported(module, path) if m in MODULES}, module
+
+
+def test_the_scanner_reads_every_form_of_import():
+    """Parenthesised lists over lines, aliases, relative imports of a package's modules, imports inside functions; and
+    not a word that only looks like one."""
+    from halfcar.glue.code import imports_of
+
+    known = {"halfcar", "halfcar.model", "halfcar.model.params", "halfcar.model.case", "halfcar.glue", "halfcar.glue.io"}
+    text = ("from ..model import (\n    params,\n    case as c,\n)\n"
+            "def f():\n    import halfcar.glue.io as io\n"
+            "x = 'imported from elsewhere'  # import nothing\n")
+    assert imports_of(text, "halfcar.glue.dag", False, known) == {"halfcar.model", "halfcar.model.params",
+                                                                    "halfcar.model.case", "halfcar.glue.io"}
+    assert imports_of("from . import io\n", "halfcar.glue", True, known) == {"halfcar.glue", "halfcar.glue.io"}
+
+
+def test_each_data_file_is_an_input_of_the_rules_that_import_its_reader():
+    """Every data file the package ships or reads from data/standards is listed (halfcar.glue.code.READS) for each
+    module whose code names it in a string (the schemas by their suffix; docstrings aside), and for no other: a rule
+    importing the module has the file among its inputs."""
+    from fnmatch import fnmatch
+
+    from halfcar.glue.code import READS, code_inputs
+
+    def strings(path):  # the module's string constants, f-strings' parts included, docstrings left out
+        tree = ast.parse(path.read_text())
+        docs = {id(n.body[0].value) for n in ast.walk(tree) if isinstance(n, (ast.Module, ast.FunctionDef, ast.ClassDef))
+                and n.body and isinstance(n.body[0], ast.Expr) and isinstance(n.body[0].value, ast.Constant)}
+        return [n.value for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str) and id(n) not in docs]
+
+    root = PACKAGE.parents[1]
+    data = [p.relative_to(root) for p in sorted(PACKAGE.rglob("*")) if p.suffix in (".yaml", ".json")]
+    data += [p.relative_to(root) for p in sorted((root / "data/standards").glob("*.yaml"))]
+    assert len(data) > 8
+    for path in data:
+        name = ".schema.json" if path.name.endswith(".schema.json") else path.name
+        readers = {m for m, source in MODULES.items() if m != "halfcar.glue.code" and any(name in s for s in strings(source))}
+        listed = {m for m, patterns in READS.items() if any(fnmatch(str(path), p) for p in patterns)}
+        assert readers and listed == readers, (str(path), readers, listed)
+    passive = code_inputs(root / "workflow/scripts/passive.py", str(root))
+    assert {"data/standards/iso8608.yaml", "src/halfcar/model/systems.yaml", "src/halfcar/model/schemas/vehicle.schema.json"} \
+        <= set(passive) and "src/halfcar/presentation/styles.yaml" not in passive
+    assert "src/halfcar/presentation/styles.yaml" in code_inputs(root / "workflow/scripts/figure.py", str(root))

@@ -31,14 +31,14 @@ from support.project import dry_run
 ENV = {**os.environ, **PROJECT_ENV}
 # A small subgraph with compute and figure jobs, several at once on -c2.
 TARGETS = ("figures/fig9_bump_response.png", "figures/fig_passive_psd.png")
-TARGET_JOBS = {"passive", "simulate", "figure_fig9", "figure_fig_passive_psd"}
+TARGET_JOBS = {"passive", "simulate", "figures_simulate", "figures_passive"}
 GENERATED = ("data/derived", "report/tables", "figures")
 
 # Rules that do not read the bump, directly or through another job: an edit of bump.yaml must not rerun them.
 UNAFFECTED_BY_BUMP = {"passive", "nominal", "sweeps", "calibration", "monte_carlo"}
 # Jobs that read the bump (simulate: the time response; report: the bump-start register entry and the bump's hash).
 READ_THE_BUMP = {"simulate", "report"}
-DOWNSTREAM = {"figure_fig9", "pdf", "all"}  # the bump's figure (Fig 9)
+DOWNSTREAM = {"figures_simulate", "pdf", "all"}  # the bump's figure (Fig 9)
 
 
 def generated_files(project: Path) -> list[Path]:
@@ -109,9 +109,9 @@ def test_interrupted_run_resumes_to_identical_outputs_and_edits_rerun_only_what_
     bump = project / "data" / "paper" / "bump.yaml"
     bump.write_text(bump.read_text().replace("h: 0.05 ", "h: 0.06 ", 1))
     jobs, dry = dry_run(project, "-c1")
-    assert {"simulate", "figure_fig9"} <= jobs, jobs
+    assert {"simulate", "figures_simulate"} <= jobs, jobs
     assert not jobs & UNAFFECTED_BY_BUMP, f"rerun although the bump does not enter: {sorted(jobs & UNAFFECTED_BY_BUMP)}"
     assert jobs <= READ_THE_BUMP | DOWNSTREAM, f"unexpected jobs: {sorted(jobs - READ_THE_BUMP - DOWNSTREAM)}"
-    # the figure jobs' messages: "figure <file>"
-    figures = set(re.findall(r"^Job \d+: figure (\S+)$", dry, flags=re.M))
+    # the figure jobs' messages: "figures <file>, <file>"
+    figures = {f for line in re.findall(r"^Job \d+: figures (.+)$", dry, flags=re.M) for f in line.split(", ")}
     assert figures == {"fig9_bump_response"}, figures

@@ -148,13 +148,17 @@ def test_snakemake_lint_is_clean(tmp_path, config):
 
 
 def test_one_figure_needs_only_its_own_inputs(tmp_path):
-    """A figure is a job of its own: Fig 6 needs the speed sweeps (their job also writes the preview sweeps) and what
-    they need, not Fig 8's RMS table; Fig 9 needs the bump simulation, not the Monte Carlo."""
+    """A figure's job reads only the tables of the jobs it needs: Fig 6 needs the speed sweeps (their job also writes
+    the preview sweeps) and what they need, not Fig 8's RMS table, and its job draws the other figure of the speed
+    sweeps beside it; Fig 9 needs the bump simulation, not the Monte Carlo."""
     root = copy_project(tmp_path / "fig6")
-    jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
-    assert jobs == {"passive", "sweeps", "figure_fig6"}, jobs
+    jobs, text = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
+    assert jobs == {"passive", "sweeps", "figures_sweeps"}, jobs
+    assert "figures fig6_rsd_vs_speed, fig_exact_preview_speed" in text
     jobs, _ = dry_run(root, "figures/fig9_bump_response.png", "-c2")
-    assert jobs == {"passive", "simulate", "figure_fig9"}, jobs
+    assert jobs == {"passive", "simulate", "figures_simulate"}, jobs
+    jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2", "--config", "fanout=per_system")
+    assert jobs == {"passive", "speed_sweep", "figure_fig6"}, jobs  # on a cluster: a job a figure
 
 
 def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built_project, tmp_path):
@@ -207,9 +211,29 @@ def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):
     shutil.copytree(built_project, root, symlinks=True)
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
+    everything, _ = dry_run(root, "-c2", "--forceall")
     jobs, text = dry_run(root, "-c2")
-    figure_jobs = {f"figure_{f.id}" for f in Plan(CONFIG, str(root / "workflow/figures.yaml")).figures}
-    assert jobs - {"pdf"} == figure_jobs | {"all"}, jobs
+    assert jobs - {"pdf"} == {j for j in everything if j.startswith("figures_")} | {"all"}, jobs
+
+
+def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_project, tmp_path):
+    """The rules' code inputs follow their scripts' imports (halfcar.glue.code): a comment in analysis/fronts.py reruns
+    the fair comparison, the report and the figures, whose scripts import it, then the PDF; no computation of the
+    passive car, the designs, the sweeps, the bump or the Monte Carlo. A comment in model/params.py, which every job
+    imports, reruns every job."""
+    root = tmp_path / "comment"
+    shutil.copytree(built_project, root, symlinks=True)
+    everything, _ = dry_run(root, "-c2", "--forceall")
+    with open(root / "src/halfcar/analysis/fronts.py", "a") as fh:
+        fh.write("# a comment\n")
+    jobs, _ = dry_run(root, "-c2")
+    figure_jobs = {j for j in everything if j.startswith("figures_")}
+    assert len(figure_jobs) >= 5 and jobs == figure_jobs | {"fair_comparison", "report", "pdf", "all"}, jobs
+    assert jobs < everything and not jobs & {"passive", "nominal", "sweeps", "simulate", "calibration", "monte_carlo"}
+    with open(root / "src/halfcar/model/params.py", "a") as fh:
+        fh.write("# a comment\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == everything, everything - jobs
 
 
 POLE_MAP = '''
@@ -243,8 +267,9 @@ def test_a_new_figure_of_an_existing_table_is_three_files(built_project, tmp_pat
                and before.get(p.relative_to(root)) != p.read_bytes()}
     assert changed == {Path("workflow/figures.yaml"), Path("src/halfcar/presentation/figures.py"),
                        Path("workflow/report/fig_pole_map.rst")}
-    jobs, _ = dry_run(root, "figures/fig_pole_map.png", "-c2")
-    assert jobs == {"figure_poles"}, jobs  # its own figure job; its table is there
+    jobs, text = dry_run(root, "figures/fig_pole_map.png", "-c2")
+    assert jobs == {"figures_nominal"}, jobs  # drawn with the other figures of the nominal tables; its table is there
+    assert "fig_pole_map" in text
     snakemake(root, "figures/fig_pole_map.png", "-c2")
     assert (root / "figures/fig_pole_map.png").stat().st_size > 0 and (root / "figures/fig_pole_map.pdf").stat().st_size > 0
     # the report takes it up with the rest, in its section

@@ -9,7 +9,7 @@ rule monte_carlo:
     message:
         "time-domain Monte Carlo (two routes)"
     input:
-        code=COMPUTE_CODE,
+        code=code_of("monte_carlo"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],

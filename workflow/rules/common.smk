@@ -5,8 +5,9 @@ import os
 import sys
 import shutil
 
+from halfcar.glue.code import code_inputs
 from halfcar.glue.dag import Plan
-from halfcar.glue.drawing import figure_params, figure_settings
+from halfcar.glue.drawing import SEPARATOR, figure_jobs, figure_params, figure_settings
 from halfcar.glue.provenance import git_state
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import read_yaml_document
@@ -26,26 +27,6 @@ NOMINAL = settings("speed", "preview_time")
 BUMP = settings("bump_speed", "bump_preview_time", "bump_duration")
 # The run's settings as provenance records them; the job layout (LAYOUT_ONLY: run name, fan-out) is not one.
 SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not in LAYOUT_ONLY}
-
-# The code each wing runs, as the inputs of the rules (editing the science reruns the computations,
-# editing the plotting reruns only the figures).
-LIB = "src/halfcar"
-# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.model.params.load_road,
-# halfcar.model.iso2631 read them).
-SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [p for pkg in ("model", "control", "analysis") for p in glob.glob(f"{LIB}/{pkg}/*.py")]
-                      + [f"{LIB}/model/systems.yaml"] + glob.glob(f"{LIB}/model/schemas/*.json")
-                      + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
-# (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
-GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if os.path.basename(p) != "cli.py")
-EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
-# What every computing job runs of the glue: the job wrapper and the atomic writes.
-COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
-# (A figure's row of workflow/figures.yaml reaches its job as params: editing one row reruns that figure only.)
-PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/presentation/styles.py",
-             f"{LIB}/presentation/styles.yaml", f"{LIB}/model/__init__.py", f"{LIB}/model/criteria.py",
-             f"{LIB}/model/systems.py", f"{LIB}/model/systems.yaml", f"{LIB}/model/params.py", f"{LIB}/glue/io.py",
-             f"{LIB}/glue/job.py", f"{LIB}/glue/drawing.py"]
-REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 
 # The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.
 REPORT_TABLES = {key: PLAN.path(key) for key in (
@@ -75,9 +56,25 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
-def figure_outputs(figure):
-    png, pdf = PLAN.figure_paths(figure)
-    return {"png": report(png, caption=f"../report/{figure.file}.rst", category="Figures"), "pdf": pdf}
+def code_of(script):
+    """The code inputs of the rules that run workflow/scripts/<script>.py: the modules of src/halfcar the script
+    imports, directly or not, and the data files they read (halfcar.glue.code). An edit reruns only what runs it."""
+    return code_inputs(f"workflow/scripts/{script}.py")
+
+
+def figure_job_inputs(job):
+    """A figure job's input tables, by ``<figure id>__<path key>``."""
+    return {f"{f.id}{SEPARATOR}{key}": files for f in job.figures for key, files in PLAN.figure_inputs(f.file).items()}
+
+
+def figure_job_outputs(job):
+    """A figure job's PNGs (in Snakemake's --report, with their captions) and PDFs, by ``<figure id>__png`` and ``__pdf``."""
+    out = {}
+    for f in job.figures:
+        png, pdf = PLAN.figure_paths(f)
+        out[f"{f.id}{SEPARATOR}png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
+        out[f"{f.id}{SEPARATOR}pdf"] = pdf
+    return out
 
 
 def study_chunks(name, what):

@@ -25,7 +25,7 @@ rule calibration:
     message:
         "rho_R calibration (ambiguity A1)"
     input:
-        code=COMPUTE_CODE + EVIDENCE_CODE,
+        code=code_of("calibration"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],

@@ -18,7 +18,7 @@ rule fronts_chunk:
     message:
         "study {wildcards.study}: designs, chunk {wildcards.chunk}"
     input:
-        code=sorted(set(COMPUTE_CODE + GLUE_CODE)),
+        code=code_of("fronts_chunk"),
         study="data/studies/{study}.yaml",
         **FRONTS_DATA,
     output:
@@ -47,7 +47,7 @@ for _name in WEIGHT_STUDIES:
         message:
             f"study {_name}: the pareto table, the point designs, the grid check, the fronts figure and report"
         input:
-            code=sorted(set(REPORT_CODE + COMPUTE_CODE)),
+            code=code_of("fronts_report"),
             study=f"data/studies/{_name}.yaml",
             chunks=study_chunks(_name, "designs"),
             template="report/templates/fronts.j2",
@@ -79,7 +79,7 @@ if FRONTS_TABLES:
         message:
             "the fair comparison: fronts from the weights study's snapshot"
         input:
-            code=sorted(set(COMPUTE_CODE + GLUE_CODE)),
+            code=code_of("fair_comparison"),
             preflight=PREFLIGHT,
             pareto=ancient(PLAN.snapshot_file("pareto")),
             points=ancient(PLAN.snapshot_file("pareto_points")),

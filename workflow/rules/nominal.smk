@@ -10,7 +10,7 @@ rule nominal:
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:
-        code=COMPUTE_CODE,
+        code=code_of("nominal"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],

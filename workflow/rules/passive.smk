@@ -14,7 +14,7 @@ rule passive:
     message:
         "passive car: preflight, Tables 4-5, PSDs, the Wk weighting"
     input:
-        code=COMPUTE_CODE,
+        code=code_of("passive"),
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         weights=DATA["weights"],

@@ -61,7 +61,7 @@ rule report:
     message:
         "claims ledger, ambiguity register and the report (Markdown, LaTeX, provenance)"
     input:
-        code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + REPORT_CODE)),
+        code=code_of("report"),
         **EVIDENCE_INPUTS,
         **REPORT_INPUT_TABLES,
         data=list(DATA.values()),

@@ -7,7 +7,7 @@ rule road:
     message:
         "road PSD: paper filter and ISO 8608 line"
     input:
-        code=COMPUTE_CODE,
+        code=code_of("road"),
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         vehicle=DATA["vehicle"],
         road=DATA["road"],
@@ -38,7 +38,7 @@ if config["run"] != PAPER_RUN:
         message:
             "the paper's car at this run's settings, for comparison"
         input:
-            code=COMPUTE_CODE,
+            code=code_of("paper_car"),
             preflight=PREFLIGHT,
             **PAPER_FILES,
         output:

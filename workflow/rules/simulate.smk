@@ -6,7 +6,7 @@ rule simulate:
     message:
         f"sine bump at {config['bump_speed']:g} m/s (RK4)"
     input:
-        code=COMPUTE_CODE,
+        code=code_of("simulate"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],

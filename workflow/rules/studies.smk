@@ -16,7 +16,7 @@ rule study_chunk:
     message:
         "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
-        code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE + GLUE_CODE)),
+        code=code_of("study_chunk"),
         study="data/studies/{study}.yaml",
         **STUDY_DATA,
     output:
@@ -47,7 +47,7 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: the diagnosis of every failing row, the rho_R profile, figure and report"
             input:
-                code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
+                code=code_of("study_diagnosis"),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
                 cars=study_chunks(_name, "cars"),
@@ -83,7 +83,7 @@ for _name, _study in CAR_STUDIES.items():
             message:
                 f"study {_name}: robustness table, figure and report"
             input:
-                code=sorted(set(REPORT_CODE + EVIDENCE_CODE + COMPUTE_CODE)),
+                code=code_of("study_report"),
                 study=f"data/studies/{_name}.yaml",
                 verdicts=study_chunks(_name, "verdicts"),
                 cars=study_chunks(_name, "cars"),

@@ -2,7 +2,7 @@
 # fanout: per_system gives one job per system and sweep (a cluster, the SLURM profile); grouped one job for
 # all (each sweep job took about a second, and every reader of one, Fig 6's and Fig 8's figure jobs and the ledger,
 # reads both). params.sweeps lists (kind, system) in the order of the outputs.
-SWEEP_INPUTS = dict(code=COMPUTE_CODE, preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
+SWEEP_INPUTS = dict(code=code_of("sweeps"), preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
 
 if config["fanout"] == "per_system":
     SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"))

@@ -1,18 +1,35 @@
-"""The figure jobs: one figure of the figure table (workflow/figures.yaml) a job, drawn by ``workflow/scripts/figure.py``.
+"""The figure jobs: the figures of the figure table (workflow/figures.yaml), drawn by ``workflow/scripts/figure.py``.
 
-A figure job's params are its row of the figure table and the run settings its titles may name, so that an
-edit of one row reruns that figure only; its inputs are the tables the row names (:meth:`halfcar.glue.dag.Plan.figure_inputs`).
+A figure job starts a Python with matplotlib and pandas (about a second) to draw figures of a few tenths of a
+second each. With the grouped fan-out (``fanout: grouped``, 2 cores) one job draws every figure whose tables
+come from the same jobs: the figures of the nominal tables in one job, those of the sweeps in another. A target
+such as ``figures/fig6_rsd_vs_speed.png`` still builds only the jobs that figure reads from, and draws the other
+figures of those jobs beside it. With ``fanout: per_system`` (a cluster) each figure is a job of its own.
+
+A job's params are its figures' rows of the figure table with the run settings their titles may name, so that
+an edit of one row reruns that row's job only; its inputs are the tables each row names
+(:meth:`halfcar.glue.dag.Plan.figure_inputs`), by ``<figure id>__<path key>``.
 """
 
 from __future__ import annotations
 
 import logging
-from typing import Any, Mapping
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping, Sequence
 
 from .dag import Figure
 
 # The run settings a figure's title may name ("{speed:g}", ...), with the Monte Carlo's confidence level.
 TITLE_SETTINGS = ("speed", "preview_time", "bump_speed", "bump_preview_time", "bump_duration", "band_hz")
+SEPARATOR = "__"  # between a figure's id and a path key in a figure job's input and output names
+
+
+@dataclass(frozen=True)
+class FigureJob:
+    """One figure rule: its name and the figures it draws (in figure-table order)."""
+
+    name: str
+    figures: tuple[Figure, ...]
 
 
 def figure_settings(config: Mapping[str, Any]) -> dict:
@@ -21,19 +38,33 @@ def figure_settings(config: Mapping[str, Any]) -> dict:
 
 
 def figure_params(figure: Figure, settings: Mapping[str, Any]) -> dict:
-    """A figure job's params: its row of the figure table, and the run settings its titles may name."""
-    return {"function": figure.function, "tables": list(figure.inputs), "systems": list(figure.systems),
+    """A figure's part of its job's params: its row of the figure table, and the run settings its titles may name."""
+    return {"id": figure.id, "function": figure.function, "tables": list(figure.inputs), "systems": list(figure.systems),
             "params": dict(figure.params), "settings": dict(settings)}
 
 
-def draw(inputs, params, outputs, log: logging.Logger) -> None:
-    """Draw one figure (``params.figure``, :func:`figure_params`) from its input tables (``inputs``: path key ->
-    files) to its PNG and PDF (``outputs.png``, ``outputs.pdf``)."""
+def figure_jobs(figures: Sequence[Figure], input_files: Callable[[Figure], list[str]],
+                producer: Callable[[str], str | None], grouped: bool) -> list[FigureJob]:
+    """The figure rules: with ``grouped``, one per set of rules the figures' input files come from (``producer``: the
+    rule that writes a file, ``None`` for a tracked file no rule writes), named ``figures_<rules>``; otherwise one per
+    figure, ``figure_<id>``."""
+    if not grouped:
+        return [FigureJob(f"figure_{f.id}", (f,)) for f in figures]
+    groups: dict[tuple[str, ...], list[Figure]] = {}
+    for f in figures:
+        rules = tuple(sorted({rule for rule in map(producer, input_files(f)) if rule is not None}))
+        groups.setdefault(rules, []).append(f)
+    return [FigureJob("_".join(("figures",) + rules), tuple(members)) for rules, members in groups.items()]
+
+
+def draw(figure: Mapping[str, Any], inputs, outputs, log: logging.Logger) -> None:
+    """Draw one figure of a figure job (``figure``: :func:`figure_params`) from its input tables (``inputs``:
+    ``<id>__<path key>`` -> files) to its PNG and PDF (``outputs``: ``<id>__png``, ``<id>__pdf``)."""
     from ..presentation.figures import draw_figure
     from .io import read_tables, save_figure
 
-    f = params.figure
-    tables = {key: read_tables(inputs[key]) for key in f["tables"]}
-    paths = [outputs.png, outputs.pdf]
-    save_figure(draw_figure(f["function"], tables, f["systems"], f["params"], f["settings"]), paths)
+    name = figure["id"] + SEPARATOR
+    tables = {key: read_tables(inputs[name + key]) for key in figure["tables"]}
+    paths = [outputs[name + "png"], outputs[name + "pdf"]]
+    save_figure(draw_figure(figure["function"], tables, figure["systems"], figure["params"], figure["settings"]), paths)
     log.info("wrote %s", paths)
