@@ -77,6 +77,16 @@ def figure_job_outputs(job):
     return out
 
 
-def study_chunks(name, what):
-    """The chunk files (``what``: a path key suffix, study_<what>) of study ``name``."""
-    return [PLAN.path(f"study_{what}", study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
+def study_chunks(name, key):
+    """The chunk files of study ``name`` (``key``: their path key)."""
+    return [PLAN.path(key, study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
+
+
+def study_outputs(name, how):
+    """What study_<name> writes for a study of its kind, its table in Snakemake's --report marked (``how``, the kind's
+    halfcar.glue.studies.StudyKind)."""
+    out = PLAN.study_outputs(STUDY_KIND[name], name)
+    if how.report:
+        key, caption = how.report
+        out[key] = report(out[key], caption=f"../report/{caption}", category="Studies")
+    return out

@@ -1,10 +1,14 @@
-# Studies: populations of cars, or of readings (data/studies/<name>.yaml), fanned out in chunks of
-# chunk_size members, aggregated into report/studies/<name>/. `snakemake -c2 study_<name>`.
-from halfcar.glue.studies import READINGS, WEIGHTS, load_study, study_names
+# Studies (data/studies/<name>.yaml): populations of cars, the reading search, or (system, weights) designs,
+# fanned out in chunks of chunk_size members and aggregated by one rule, study_<name>, into report/studies/<name>/.
+# What a kind of study reads and writes is halfcar.glue.studies.STUDY_KINDS; its files, workflow/paths.yaml.
+# `snakemake -c2 study_<name>`.
+from halfcar.glue.studies import STUDY_FILE, STUDY_KINDS, kind_of, load_study, study_names
 
-STUDIES = {name: load_study(f"data/studies/{name}.yaml", config) for name in study_names()}
-# Populations of cars and the reading search here; the weights studies (trade-off fronts) in fair.smk.
-CAR_STUDIES = {name: s for name, s in STUDIES.items() if s["population"]["kind"] != WEIGHTS}
+STUDIES = {name: load_study(STUDY_FILE.format(study=name), config) for name in study_names()}
+STUDY_KIND = {name: kind_of(s) for name, s in STUDIES.items()}
+# The studies whose chunks each chunk rule makes.
+CHUNKED_BY = {rule: [n for n, kind in STUDY_KIND.items() if STUDY_KINDS[kind].chunk_rule == rule]
+              for rule in ("study_chunk", "fronts_chunk")}
 STUDY_DATA = {key: DATA[key] for key in ("vehicle", "road", "weights", "bump", "claims", "wording_rules", "ambiguities")}
 
 
@@ -17,13 +21,13 @@ rule study_chunk:
         "study {wildcards.study}: chunk {wildcards.chunk}"
     input:
         code=code_of("study_chunk"),
-        study="data/studies/{study}.yaml",
+        study=STUDY_FILE,
         **STUDY_DATA,
     output:
         verdicts=PLAN.path("study_verdicts"),
         cars=PLAN.path("study_cars"),
     wildcard_constraints:
-        study="|".join(CAR_STUDIES) or "none",
+        study="|".join(CHUNKED_BY["study_chunk"]) or "none",
         chunk=r"\d+",
     params:
         **STUDY_CHUNK_PARAMS,
@@ -36,75 +40,56 @@ rule study_chunk:
         "../scripts/study_chunk.py"
 
 
-for _name, _study in CAR_STUDIES.items():
-    _folder = PLAN.path("study_folder", study=_name)
-    if _study["population"]["kind"] == READINGS:
-        _params = dict(**CASE, **settings("rho_r_candidates"), name=_name, data_keys=list(DATA), git=GIT, settings=SETTINGS)
+FRONTS_CHUNK_PARAMS = dict(**CASE, **NOMINAL)
 
-        rule:
-            name:
-                f"study_{_name}"
-            message:
-                f"study {_name}: the diagnosis of every failing row, the rho_R profile, figure and report"
-            input:
-                code=code_of("study_diagnosis"),
-                study=f"data/studies/{_name}.yaml",
-                verdicts=study_chunks(_name, "verdicts"),
-                cars=study_chunks(_name, "cars"),
-                template="report/templates/diagnosis.j2",
-                **DATA,
-            output:
-                diagnosis=f"{_folder}/diagnosis.csv",
-                effects=f"{_folder}/diagnosis_readings.csv",
-                profile=f"{_folder}/rho_r_profile.csv",
-                joint=f"{_folder}/rho_r_joint.csv",
-                variants=f"{_folder}/variants.csv",
-                verdicts=f"{_folder}/verdicts.csv",
-                png=f"{_folder}/rho_r_profile.png",
-                pdf=f"{_folder}/rho_r_profile.pdf",
-                md=f"{_folder}/report.md",
-                provenance=f"{_folder}/provenance.json",
-            params:
-                **_params,
-            log:
-                f"{LOGS}/study_{_name}.log",
-            conda:
-                CONDA_ENV
-            script:
-                "../scripts/study_diagnosis.py"
 
-    else:
-        _params = dict(**CASE, **NOMINAL, **settings("rho_r_candidates"), name=_name, data_keys=list(DATA), git=GIT,
-                       settings=SETTINGS)
+rule fronts_chunk:
+    """One chunk of a weights study's designs: each evaluated on the exact-delay road (metrics and actuator power)."""
+    message:
+        "study {wildcards.study}: designs, chunk {wildcards.chunk}"
+    input:
+        code=code_of("fronts_chunk"),
+        study=STUDY_FILE,
+        **{key: DATA[key] for key in STUDY_KINDS["weights"].data},
+    output:
+        PLAN.path("study_designs"),
+    wildcard_constraints:
+        study="|".join(CHUNKED_BY["fronts_chunk"]) or "none",
+        chunk=r"\d+",
+    params:
+        **FRONTS_CHUNK_PARAMS,
+        chunk=lambda wc: int(wc.chunk),
+    log:
+        f"{LOGS}/study_{{study}}_chunk_{{chunk}}.log",
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/fronts_chunk.py"
 
-        rule:
-            name:
-                f"study_{_name}"
-            message:
-                f"study {_name}: robustness table, figure and report"
-            input:
-                code=code_of("study_report"),
-                study=f"data/studies/{_name}.yaml",
-                verdicts=study_chunks(_name, "verdicts"),
-                cars=study_chunks(_name, "cars"),
-                template="report/templates/study.j2",
-                **DATA,
-            output:
-                robustness=report(f"{_folder}/claims_robustness.csv", caption="../report/study.rst", category="Studies"),
-                cars=f"{_folder}/cars.csv",
-                distributions=f"{_folder}/distributions.csv",
-                convergence=f"{_folder}/convergence.csv",
-                png=f"{_folder}/fractions.png",
-                pdf=f"{_folder}/fractions.pdf",
-                dist_png=f"{_folder}/distributions.png",
-                dist_pdf=f"{_folder}/distributions.pdf",
-                md=f"{_folder}/report.md",
-                provenance=f"{_folder}/provenance.json",
-            params:
-                **_params,
-            log:
-                f"{LOGS}/study_{_name}.log",
-            conda:
-                CONDA_ENV
-            script:
-                "../scripts/study_report.py"
+
+for _name, _kind in STUDY_KIND.items():
+    _how = STUDY_KINDS[_kind]
+    _params = dict(**CASE, **settings(*_how.settings), name=_name, kind=_kind, data_keys=list(_how.data), git=GIT,
+                   settings=SETTINGS)
+
+    rule:
+        name:
+            f"study_{_name}"
+        message:
+            f"study {_name}: {_how.message}"
+        input:
+            code=code_of("study"),
+            study=STUDY_FILE.format(study=_name),
+            **{key: study_chunks(_name, path_key) for key, path_key in _how.chunks.items()},
+            template=f"report/templates/{_how.template}.j2",
+            **{key: DATA[key] for key in _how.data},
+        output:
+            **study_outputs(_name, _how),
+        params:
+            **_params,
+        log:
+            f"{LOGS}/study_{_name}.log",
+        conda:
+            CONDA_ENV
+        script:
+            "../scripts/study.py"

@@ -149,6 +149,12 @@ class Plan:
             return [self.path(key)]
         return [self.path(key, system=s) for s in self.members(key) if systems is None or s in systems]
 
+    def study_outputs(self, kind: str, study: str) -> dict[str, str]:
+        """The files rule ``study_<study>`` writes for a study of ``kind``: the path table's ``study.*`` and
+        ``<kind>.*`` keys, by the name after the dot."""
+        keys = [key for key in self.paths if key.split(".")[0] in ("study", kind) and "." in key]
+        return {key.split(".", 1)[1]: self.path(key, study=study) for key in keys}
+
     def snapshot_file(self, key: str) -> str:
         """The tracked snapshot file a snapshot table key is copied from (:data:`SNAPSHOT_KEYS`)."""
         return f"{FRONTS_SNAPSHOT}/{SNAPSHOT_KEYS[key].format(v=self.v)}"

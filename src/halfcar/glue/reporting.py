@@ -128,6 +128,16 @@ def study_record(name: str, inputs, params, study: Mapping[str, Any]) -> dict:
     return provenance(f"study {name}", files, {**params.settings, "study": {k: v for k, v in study.items() if k != "cars"}}, params.git)
 
 
+def write_study(inputs, params, outputs, log) -> None:
+    """Aggregate a study of kind ``params.kind`` (halfcar.glue.studies.STUDY_KINDS): a population of cars
+    (:func:`write_study_report`), the reading search (:func:`write_diagnosis_report`) or a weights study
+    (:func:`halfcar.glue.fronts.write_fronts_report`)."""
+    from .fronts import write_fronts_report
+
+    writers = {"cars": write_study_report, "readings": write_diagnosis_report, "weights": write_fronts_report}
+    writers[params.kind](inputs, params, outputs, log)
+
+
 def write_study_report(inputs, params, outputs, log) -> None:
     """A population of cars: the robustness table, the distributions, the grid check, the figures and the report."""
     from ..evidence.robustness import study_tables

@@ -20,6 +20,7 @@ the ledger's code (:mod:`halfcar.evidence.robustness`). Its settings:
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -27,8 +28,8 @@ from ..model.case import Case
 from ..model.params import InputError, check_keys, is_number, load_road, load_vehicle, load_weights, read_yaml_document
 from ..model.population import DISTRIBUTIONS, KINDS, TABLE1, cars, vehicle_of
 from ..model.readings import Readings
-from .weights_study import POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
-from .settings import min_n_freq
+from .weights_study import DATA_KEYS as WEIGHTS_DATA_KEYS, POPULATION_KEYS as WEIGHTS_KEYS, WEIGHTS, members as weight_members
+from .settings import DATA_FILE_KEYS, min_n_freq
 
 STUDY_KEYS = {"description", "population", "rho_r", "chunk_size", "n_freq"}
 READINGS = "readings"  # the population kind of the reading search
@@ -36,6 +37,44 @@ POPULATION_KEYS = {"monte_carlo": {"kind", "n", "seed", "distribution", "spread"
                    "grid": {"kind", "parameters"}, "cases": {"kind", "cases"}, READINGS: {"kind", "pairs", "entries"},
                    WEIGHTS: WEIGHTS_KEYS}
 RHO_R = ("fixed", "recalibrate")
+STUDY_FILE = "data/studies/{study}.yaml"
+CARS = "cars"  # the kind of study of the populations of cars (monte_carlo, grid, cases)
+
+
+@dataclass(frozen=True)
+class StudyKind:
+    """How rule ``study_<name>`` aggregates a kind of study (``cars``, ``readings`` or ``weights``; the script
+    ``workflow/scripts/study.py``, :func:`halfcar.glue.reporting.write_study`): its chunks (the rule that makes them,
+    and the aggregation's input name -> the chunk files' path key), its template (``report/templates/<template>.j2``),
+    the run settings and data files (config keys) it reads, what its message says, and its table in Snakemake's
+    --report (output name and caption, workflow/report/<caption>). Its outputs are the path table's ``study.*`` and
+    ``<kind>.*`` keys."""
+
+    chunk_rule: str
+    chunks: Mapping[str, str]
+    template: str
+    settings: tuple[str, ...]
+    data: tuple[str, ...]
+    message: str
+    report: tuple[str, str] | None = None
+
+
+STUDY_KINDS = {
+    CARS: StudyKind("study_chunk", {"verdicts": "study_verdicts", "cars": "study_cars"}, "study",
+                    ("speed", "preview_time", "rho_r_candidates"), DATA_FILE_KEYS, "robustness table, figures and report",
+                    ("robustness", "study.rst")),
+    READINGS: StudyKind("study_chunk", {"verdicts": "study_verdicts", "cars": "study_cars"}, "diagnosis",
+                        ("rho_r_candidates",), DATA_FILE_KEYS,
+                        "the diagnosis of every failing row, the rho_R profile, figure and report"),
+    WEIGHTS: StudyKind("fronts_chunk", {"chunks": "study_designs"}, "fronts", ("speed", "preview_time"),
+                       WEIGHTS_DATA_KEYS, "the pareto table, the point designs, the grid check, the fronts figure and report"),
+}
+
+
+def kind_of(study: Mapping[str, Any]) -> str:
+    """The kind of a loaded study (:data:`STUDY_KINDS`): ``readings``, ``weights``, or ``cars`` for a population of cars."""
+    kind = study["population"]["kind"]
+    return kind if kind in (READINGS, WEIGHTS) else CARS
 
 
 def study_names(folder: str | Path = "data/studies") -> list[str]:
