@@ -36,7 +36,7 @@ from halfcar.model.params import InputError
 # status 1, before any job: Snakemake would print the message with the traceback of the parse.
 try:
     # Validates the config, every data file it names and the run name (no model is solved here).
-    check_run_settings(config, "workflow/schemas/config.schema.json")
+    check_run_settings(config, "workflow/schemas/config.schema.yaml")
 
     include: "workflow/rules/common.smk"
     include: "workflow/rules/passive.smk"

@@ -42,7 +42,7 @@ from halfcar.presentation.styles import UNSTYLED, Style, parse_styles, style
 
 from conftest import DATA, ROOT, copy_project, snakemake
 
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config.yaml").read_text())
 FILE_KEYS = DATA_FILE_KEYS
 MISSING = "<missing>"
@@ -252,6 +252,29 @@ def test_bad_monte_carlo_settings_are_refused_by_the_library(what, changes, key,
     assert_names(info.value, "monte_carlo", f"monte_carlo.{key}", changes[key], allowed)
 
 
+def test_the_config_is_validated_by_snakemake_against_the_yaml_schema(tmp_path, monkeypatch):
+    """snakemake.utils.validate checks the config against workflow/schemas/config.schema.yaml (the real function,
+    watched): it refuses the bad value, and its error becomes the project's message (file, key, value)."""
+    import snakemake.utils
+
+    seen = []
+    real = snakemake.utils.validate
+
+    def watched(data, schema, set_default=True):
+        try:
+            return real(data, schema, set_default)
+        except Exception as exc:
+            seen.append((schema, type(exc).__name__))
+            raise
+
+    monkeypatch.setattr(snakemake.utils, "validate", watched)
+    config, source = _setup(Case("zero speed", "speed", 0.0, config={"speed": 0.0}), tmp_path)
+    with pytest.raises(InputError) as info:
+        check_run_settings(config, SCHEMA, source)
+    assert seen == [(str(SCHEMA), "WorkflowError")] and SCHEMA.suffix == ".yaml"
+    assert_names(info.value, source, "speed", 0.0, "> 0 (nominal speed, m/s)")
+
+
 def test_the_good_settings_pass(tmp_path):
     config, _ = _setup(Case("good", "", None), tmp_path)
     assert check_run_settings(config, SCHEMA, str(tmp_path / "config.yaml")) == Readings()
@@ -371,6 +394,8 @@ PIPELINE_CASES = [
     (["run=my/car"], "run = 'my/car': must be letters, digits, - and _ only"),
     (["run=my car"], "run = 'my car': must be letters, digits, - and _ only"),
     (["speed=15.0"], f"{OVERRIDDEN}: run = 'paper': this run changes speed = 15.0 from the paper's settings"),
+    (["speed=-5"], f"{OVERRIDDEN}: speed = -5: must be > 0 (nominal speed, m/s)"),
+    (["sped=20", "run=mine"], f"{OVERRIDDEN}: sped = 20: unknown key; did you mean 'speed'?"),
 ]
 
 

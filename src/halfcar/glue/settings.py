@@ -1,18 +1,19 @@
 """Validation of the pipeline's run settings, before any job runs.
 
 The Snakefile calls :func:`check_run_settings` once: the config is checked
-against ``workflow/schemas/config.schema.json`` plus the relations a schema
-cannot express, every data file it names is loaded and checked (the claims
-against the wording rules and the systems table), and the run name is
-checked, so a bad value stops the run with one message naming the file, the
-key and the value, and nothing is written. These checks are cheap: no model
+by Snakemake's own ``snakemake.utils.validate`` against
+``workflow/schemas/config.schema.yaml`` (its error becomes one message naming
+the file, the key and the value, an unknown key with the key it resembles),
+then the relations a schema cannot express, every data file it names is loaded
+and checked (the claims against the wording rules and the systems table), and
+the run name is checked, so a bad value stops the run with one message and
+nothing is written. These checks are cheap: no model
 is solved at parse time. The numerical preflight (:mod:`halfcar.control.preflight`)
 is a job of its own that every design job waits for.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from dataclasses import dataclass
@@ -23,7 +24,8 @@ import yaml
 
 from ..evidence.claims_file import check_document, required_sweep_points
 from ..evidence.wording import load_rules
-from ..model.params import InputError, load_bump, load_road, load_vehicle, load_weights, read_yaml, read_yaml_document, validate
+from ..model.params import (InputError, load_bump, load_road, load_vehicle, load_weights, non_finite_error, read_yaml, read_yaml_document,
+                            schema_error)
 from ..presentation.styles import load_styles
 from ..model.readings import Readings
 from ..model.systems import load_systems
@@ -75,7 +77,7 @@ def check_run_settings(config: Mapping[str, Any], schema_path: str | Path, sourc
     """
     in_file = _file_values(source)
     if isinstance(config, MutableMapping):
-        _coerce_overrides(config, json.loads(Path(schema_path).read_text()), in_file)
+        _coerce_overrides(config, _yaml(schema_path), in_file)
     try:
         readings = _check(config, schema_path, source)
         check_run_name(config, in_file, source)
@@ -108,12 +110,34 @@ def check_run_name(config: Mapping[str, Any], in_file: Mapping[str, Any] | None,
                          "replication's outputs: name it, e.g. --config run=my_car (it then builds into report/runs/my_car/)")
 
 
+def _yaml(path: str | Path) -> Any:
+    return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml: at every parse
+
+
 def _file_values(source: str) -> Mapping[str, Any] | None:
     try:
-        data = yaml.load(Path(source).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml: at every parse
+        data = _yaml(source)
     except (OSError, yaml.YAMLError):
         return None
     return data if isinstance(data, Mapping) else None
+
+
+def validate_config(config: Mapping[str, Any], schema_path: str | Path, source: str) -> None:
+    """``config`` against its schema by ``snakemake.utils.validate``; its error, or a NaN or infinity (which no schema
+    bound refuses), as one :class:`InputError` on ``source``."""
+    from snakemake.exceptions import WorkflowError
+    from snakemake.utils import validate
+
+    try:
+        validate(dict(config), str(schema_path), set_default=False)
+    except WorkflowError as exc:
+        cause = exc.__context__  # Snakemake raises its WorkflowError while handling jsonschema's ValidationError
+        if cause is None or not hasattr(cause, "validator"):
+            raise InputError(source, "<file>", "<config>", str(exc).replace("\n", " ")) from None
+        raise schema_error(cause, source) from None
+    bad = non_finite_error(config, source)
+    if bad:
+        raise bad
 
 
 def _overridden(key: str, config: Mapping[str, Any], in_file: Mapping[str, Any] | None) -> bool:
@@ -165,8 +189,7 @@ def _coerce_overrides(config: MutableMapping[str, Any], schema: Mapping[str, Any
 
 
 def _check(config: Mapping[str, Any], schema_path: str | Path, source: str) -> Readings:
-    schema = json.loads(Path(schema_path).read_text())
-    validate(config, schema, source)
+    validate_config(config, schema_path, source)
     f1, f2 = config["band_hz"]
     if not f1 < f2:
         raise InputError(source, "band_hz", list(config["band_hz"]), "must satisfy 0 < f1 < f2 (Hz): the lower edge first")

@@ -160,39 +160,55 @@ def validate(data: Any, kind: str | Mapping, source: str) -> None:
     structural = [e for e in errors if e.validator in ("required", "additionalProperties")]
     structural.sort(key=lambda e: (len(e.path), [str(p) for p in e.path]))
     if structural:
-        err = structural[0]
-        prefix = _key(err.path)
-        if err.validator == "required":
-            missing = [k for k in err.validator_value if k not in err.instance]
-            key = ".".join(filter(None, [prefix, missing[0]]))
-            raise InputError(source, key, "<missing>", "required key is missing")
-        allowed = set(err.schema.get("properties", {}))
-        extra = sorted(set(err.instance) - allowed, key=str)
-        key = ".".join(filter(None, [prefix, str(extra[0])]))
-        raise InputError(source, key, err.instance[extra[0]], unknown_key(extra[0], allowed))
+        raise schema_error(structural[0], source)
     for err in errors:
         if err.validator == "oneOf" and not err.path:
-            # A choice of keys ({"required": [key], "description": ...} each): exactly one must be given.
-            alternatives = {a["required"][0]: a.get("description") for a in err.validator_value}
-            keys = list(alternatives)
-            given = [k for k in keys if k in err.instance]
-            names = ", ".join(keys[:-1]) + f" or {keys[-1]}"
-            if not given:
-                described = [f"{k} ({d})" if d else k for k, d in alternatives.items()]
-                raise InputError(source, keys[0], "<missing>",
-                                 f"required: exactly one of {', '.join(described[:-1])} or {described[-1]}")
-            raise InputError(source, given[1], err.instance[given[1]], f"give exactly one of {names}; "
-                             f"this file also gives {given[0]} = {err.instance[given[0]]!r}")
-    bad = _non_finite(data)
+            raise schema_error(err, source)
+    bad = non_finite_error(data, source)
     if bad:
-        raise InputError(source, _key(bad[0]) or "<file>", bad[1], "must be a finite number (not NaN or infinity)")
+        raise bad
     if not errors:
         return
     # The error on the first key in the schema's (or the file's) order, deepest cause first.
     order = {k: i for i, k in enumerate((schema(kind) if isinstance(kind, str) else kind).get("properties", {}))}
     errors.sort(key=lambda e: (order.get(e.path[0], len(order)) if e.path else -1, [str(p) for p in e.path]))
-    err = errors[0]
-    raise InputError(source, _key(err.path) or "<file>", err.instance, _describe(err))
+    raise schema_error(errors[0], source)
+
+
+FINITE = "must be a finite number (not NaN or infinity)"
+
+
+def non_finite_error(data: Any, source: str) -> InputError | None:
+    """The :class:`InputError` of the first NaN or infinite number in ``data`` (nested mappings and lists), or ``None``:
+    no JSON schema bound refuses them."""
+    bad = _non_finite(data)
+    return InputError(source, _key(bad[0]) or "<file>", bad[1], FINITE) if bad else None
+
+
+def schema_error(err, source: str) -> InputError:
+    """One JSON schema error (``jsonschema.ValidationError``) of the data of ``source`` as an :class:`InputError`
+    naming the key, the value and what is allowed: a missing key, an unknown key (with the key it resembles), a
+    choice of keys given twice or not at all, a type, a bound, a list length, a choice of values."""
+    prefix = _key(err.path)
+    if err.validator == "required":
+        missing = [k for k in err.validator_value if k not in err.instance]
+        return InputError(source, ".".join(filter(None, [prefix, missing[0]])), "<missing>", "required key is missing")
+    if err.validator == "additionalProperties":
+        allowed = set(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - allowed, key=str)
+        return InputError(source, ".".join(filter(None, [prefix, str(extra[0])])), err.instance[extra[0]], unknown_key(extra[0], allowed))
+    if err.validator == "oneOf" and not err.path:
+        # A choice of keys ({"required": [key], "description": ...} each): exactly one must be given.
+        alternatives = {a["required"][0]: a.get("description") for a in err.validator_value}
+        keys = list(alternatives)
+        given = [k for k in keys if k in err.instance]
+        names = ", ".join(keys[:-1]) + f" or {keys[-1]}"
+        if not given:
+            described = [f"{k} ({d})" if d else k for k, d in alternatives.items()]
+            return InputError(source, keys[0], "<missing>", f"required: exactly one of {', '.join(described[:-1])} or {described[-1]}")
+        return InputError(source, given[1], err.instance[given[1]], f"give exactly one of {names}; "
+                          f"this file also gives {given[0]} = {err.instance[given[0]]!r}")
+    return InputError(source, prefix or "<file>", err.instance, _describe(err))
 
 
 class _UniqueKeyLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
