@@ -138,3 +138,83 @@ def test_exact_delay_design_is_the_ic_design(designs):
     for family in ("sa", "fa"):
         ic, crx, crx_la = designs[f"{family}_ic"], designs[f"{family}_ic_crx"], designs[f"{family}_ic_crx_la"]
         assert np.array_equal(ic.K1, crx.K1) and np.array_equal(ic.P, crx_la.P)
+
+
+# --- a system's own weights (the weights file's optional ``systems`` section) --------------------------------------
+
+OWN = "systems:\n  sa_ic_cr:\n    rhoR: 1.0\n    source: {rhoR: a test}\n  fa_ic_crx: {rho2: 1.0e+5}\n"
+
+
+def _own_weights(tmp_path, text=OWN):
+    from conftest import DATA
+    from halfcar.model.params import load_weights
+
+    path = tmp_path / "weights.yaml"
+    path.write_text((DATA / "weights.yaml").read_text() + text)
+    return load_weights(path), path
+
+
+def test_a_system_s_own_weights_win_over_its_family_s_and_no_other_system_s(case, tmp_path):
+    """sa_ic_cr with its own rho_R designs exactly as the whole family would with that rho_R (the same K, bit for bit,
+    a second route), the other slow-active systems keep Table 6's; a change of the family's values still reaches
+    the weights the system does not set itself."""
+    table, path = _own_weights(tmp_path)
+    mine = case.replace(weights=table)
+    assert table.of(load_systems()["sa_ic_cr"]).rhoR == 1.0 and table.systems["sa_ic_cr"] == {"rhoR": 1.0}
+    assert table.of(load_systems()["sa_ic"]) == case.weights["slow_active"] and table.source == str(path)
+    own = design("sa_ic_cr", mine.at(20.0))
+    family = design("sa_ic_cr", case.with_weight("slow_active", rhoR=1.0).at(20.0))
+    assert np.array_equal(own.K1, family.K1) and not np.allclose(own.K1, design("sa_ic_cr", case.at(20.0)).K1)
+    assert np.array_equal(design("sa_ic", mine.at(20.0)).K1, design("sa_ic", case.at(20.0)).K1)
+    moved = mine.with_weight("slow_active", rho2=2.0 * case.weights["slow_active"].rho2, rhoR=5.0)
+    assert moved.weights_of(load_systems()["sa_ic_cr"]).rhoR == 1.0  # its own value wins
+    assert moved.weights_of(load_systems()["sa_ic_cr"]).rho2 == 2.0 * case.weights["slow_active"].rho2
+    fa = mine.weights_of(load_systems()["fa_ic_crx"])
+    assert fa.rho2 == 1.0e5 and fa.rhoR == case.weights["fully_active"].rhoR
+
+
+def test_a_rule_s_params_hold_the_weights_of_its_systems_only(case, tmp_path):
+    """WeightTable.document: the families of the systems given and their own values, in the file's form; read back
+    (halfcar.model.params.weights_from_mapping) it designs the same."""
+    from halfcar.model.params import weights_from_mapping
+
+    table, path = _own_weights(tmp_path)
+    systems = load_systems()
+    bump = table.document([systems[s] for s in ("passive", "sa_ic", "sa_ic_cr_la")])
+    assert set(bump) == {"slow_active"} and bump["slow_active"] == asdict(case.weights["slow_active"])
+    nominal = table.document(systems.values())
+    assert set(nominal) == {"slow_active", "fully_active", "systems"}
+    assert nominal["systems"] == {"sa_ic_cr": {"rhoR": 1.0}, "fa_ic_crx": {"rho2": 1.0e5}}
+    back = weights_from_mapping(nominal, str(path))
+    assert back == table and np.array_equal(design("sa_ic_cr", case.replace(weights=back).at(20.0)).K1,
+                                            design("sa_ic_cr", case.replace(weights=table).at(20.0)).K1)
+
+
+@pytest.mark.parametrize("text,key,allowed", [
+    ("systems:\n  sa_ix: {rhoR: 1.0}\n", "systems.sa_ix", "controlled system of the systems table"),
+    ("systems:\n  passive: {rhoR: 1.0}\n", "systems.passive", "controlled system"),
+    ("systems:\n  sa_ic_cr: {rhoR: 0.0}\n", "systems.sa_ic_cr.rhoR", "> 0"),
+    ("systems:\n  sa_ic_cr: {rho5: 1.0}\n", "systems.sa_ic_cr.rho5", "unknown key"),
+    ("systems:\n  sa_ic_cr: {}\n", "systems.sa_ic_cr", "non-empty"),
+])
+def test_bad_own_weights_name_the_file_the_system_and_the_key(tmp_path, text, key, allowed):
+    from halfcar.model.params import InputError
+
+    with pytest.raises(InputError) as info:
+        _own_weights(tmp_path, text)
+    assert info.value.key == key and allowed in info.value.allowed and info.value.source.endswith("weights.yaml"), info.value
+
+
+def test_own_weights_with_no_usable_design_are_bad_input_naming_the_system(case, tmp_path):
+    """The preflight checks the families; a system's own weights are checked where it is designed: one InputError on
+    the weights file's systems.<id>, by either design route."""
+    from halfcar.model.params import InputError
+
+    table, _ = _own_weights(tmp_path, "systems:\n  sa_ic_cr: {rhoR: 1.0e-30}\n")
+    mine = case.replace(weights=table)
+    for attempt in (lambda: design("sa_ic_cr", mine.at(20.0)), lambda: designs_over_speeds("sa_ic_cr", [mine.at(10.0), mine.at(20.0)])):
+        with pytest.raises(InputError) as info:
+            attempt()
+        assert info.value.key == "systems.sa_ic_cr" and info.value.value == {"rhoR": 1.0e-30}
+        assert "no usable LQR design" in str(info.value)
+    design("sa_ic", mine.at(20.0))  # the family's own systems are untouched

@@ -196,24 +196,32 @@ def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_proj
     shutil.copytree(built_project, root, symlinks=True)
     config = root / "workflow/config.yaml"
     config.write_text(config.read_text().replace("search_n_freq: 600", "search_n_freq: 500", 1))
-    before = sorted(p.relative_to(root) for p in root.rglob("*"))
+    ours = lambda: sorted(p.relative_to(root) for p in root.rglob("*") if p.relative_to(root).parts[0] != ".snakemake")  # noqa: E731
+    before = ours()
     jobs, _ = dry_run(root, "-c2")
     assert jobs - {"pdf"} == {"calibration", "report", "all"}, jobs
     config.write_text(config.read_text().replace("search_n_freq: 500", "search_n_freq: 600", 1))
     jobs, text = dry_run(root, "-c2")
     assert not jobs and "Nothing to be done" in text, text[-2000:]
-    assert sorted(p.relative_to(root) for p in root.rglob("*")) == before  # (Snakemake's log of each run aside)
+    assert ours() == before and not (root / ".snakemake/halfcar").exists()  # Snakemake's own records aside
 
 
-def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):
-    """The figures and the PDF that shows them; not the report's Markdown, which names the figures' files only."""
+def test_a_colour_edit_reruns_the_rules_that_import_the_styles(built_project, tmp_path):
+    """styles.yaml is a code input of the rules whose scripts import halfcar.presentation.styles, directly or inside a
+    function (halfcar.glue.code): the figures, and the report and the fair comparison, whose glue modules draw the
+    studies' figures in functions of theirs; then the PDF. No computation."""
+    from halfcar.glue.code import reached
+
     root = tmp_path / "colour"
     shutil.copytree(built_project, root, symlinks=True)
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
     everything, _ = dry_run(root, "-c2", "--forceall")
     jobs, text = dry_run(root, "-c2")
-    assert jobs - {"pdf"} == {j for j in everything if j.startswith("figures_")} | {"all"}, jobs
+    importers = {s for s in ("report", "fair_comparison", "nominal", "passive", "sweeps", "simulate", "calibration", "monte_carlo")
+                 if "halfcar.presentation.styles" in reached(root / f"workflow/scripts/{s}.py", str(root))}
+    assert importers == {"report", "fair_comparison"}
+    assert jobs - {"pdf"} == {j for j in everything if j.startswith("figures_")} | importers | {"all"}, jobs
 
 
 def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_project, tmp_path):
@@ -234,6 +242,24 @@ def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_projec
         fh.write("# a comment\n")
     jobs, _ = dry_run(root, "-c2")
     assert jobs == everything, everything - jobs
+
+
+def test_one_system_s_own_weights_rerun_only_what_that_system_feeds(built_project, tmp_path):
+    """Each rule's params hold the weights of the systems its jobs design (the weights file is no input of theirs):
+    fa_ic_crx's own rho_R reruns the nominal tables, the sweeps (Crx is swept for a figure), the Monte Carlo, their
+    figures and the report (which records every data file), and not the passive car and its preflight (sa_ic and
+    fa_ic), the bump, the calibration or the fair comparison's snapshot; sa_ic_cr_la's reruns the bump too."""
+    root = tmp_path / "own"
+    shutil.copytree(built_project, root, symlinks=True)
+    weights = root / "data/paper/weights.yaml"
+    paper = weights.read_text()
+    weights.write_text(paper + "systems:\n  fa_ic_crx: {rhoR: 2.0e-4}\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == {"nominal", "sweeps", "monte_carlo", "report", "figures_nominal", "figures_sweeps", "figures_nominal_sweeps",
+                    "figures_monte_carlo", "pdf", "all"}, jobs
+    weights.write_text(paper + "systems:\n  sa_ic_cr_la: {rho1: 1.0e-2}\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert {"simulate", "figures_simulate"} <= jobs and not jobs & {"passive", "calibration", "figures_passive"}, jobs
 
 
 POLE_MAP = '''

@@ -1,4 +1,4 @@
-MONTE_CARLO_PARAMS = dict(**CASE, **NOMINAL, monte_carlo=config["monte_carlo"])
+MONTE_CARLO_PARAMS = dict(**CASE, **NOMINAL, monte_carlo=config["monte_carlo"], **design_params(PLAN.systems))
 
 
 rule monte_carlo:
@@ -13,7 +13,6 @@ rule monte_carlo:
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
         rms=REPORT_TABLES["rms"],
     output:
         table=report(REPORT_TABLES["monte_carlo"], caption="../report/monte_carlo.rst", category="Beyond the paper"),

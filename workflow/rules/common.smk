@@ -10,7 +10,8 @@ from halfcar.glue.dag import Plan
 from halfcar.glue.drawing import SEPARATOR, figure_jobs, figure_params, figure_settings
 from halfcar.glue.provenance import git_state
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
-from halfcar.model.params import read_yaml_document
+from halfcar.model.params import load_weights, read_yaml_document
+from halfcar.model.systems import PREFLIGHT_SYSTEMS
 
 PLAN = Plan(config)
 LAYOUT = PLAN.layout
@@ -18,6 +19,7 @@ V = PLAN.v
 DATA = {key: config[key] for key in DATA_FILE_KEYS}
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
+WEIGHTS = load_weights(DATA["weights"])
 
 # The config values a rule reads, as its params (Snakemake's params trigger reruns exactly the rules whose params
 # change).
@@ -56,6 +58,19 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
+def weights_of(systems):
+    """The weights the designs of ``systems`` (ids) read, as a rule's params: their families' values and their own
+    (halfcar.model.params.WeightTable.document). A rule's jobs take them from there, not from the weights file: an
+    edit of one system's weights reruns only the rules that design it."""
+    return WEIGHTS.document(PLAN.systems[s] for s in systems)
+
+
+def design_params(systems):
+    """The params of the rules whose jobs design ``systems`` (ids): their weights (weights_of) and the file they come
+    from, which messages name."""
+    return {"weights": weights_of(systems), "weights_file": DATA["weights"]}
+
+
 def code_of(script):
     """The code inputs of the rules that run workflow/scripts/<script>.py: the modules of src/halfcar the script
     imports, directly or not, and the data files they read (halfcar.glue.code). An edit reruns only what runs it."""

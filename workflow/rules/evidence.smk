@@ -17,7 +17,8 @@ REPORT_TABLES.update(DIAGNOSIS_TABLES)
 EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
 
 
-CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_freq"), candidates=config["rho_r_candidates"])
+CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_freq"), candidates=config["rho_r_candidates"],
+                          **design_params(PLAN.calibration_systems))
 
 
 rule calibration:
@@ -29,7 +30,6 @@ rule calibration:
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
         **EVIDENCE_FILES,
     output:
         search=REPORT_TABLES["rho_search"],

@@ -1,4 +1,4 @@
-NOMINAL_PARAMS = dict(**CASE, **NOMINAL, pade_orders=config["pade_orders"])
+NOMINAL_PARAMS = dict(**CASE, **NOMINAL, pade_orders=config["pade_orders"], **design_params(PLAN.systems))
 
 
 rule nominal:
@@ -14,7 +14,6 @@ rule nominal:
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
     output:
         rms=report(REPORT_TABLES["rms"], caption="../report/rms.rst", category="Tables"),
         rms_md=PLAN.path("rms_md"),

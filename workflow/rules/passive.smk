@@ -4,6 +4,7 @@ PASSIVE_PARAMS = dict(
     # every speed a design job designs at: the nominal and bump speeds and the ends of the sweep
     design_speeds=sorted({config["speed"], config["bump_speed"], min(config["speeds"]), max(config["speeds"])}),
     rho_r_candidates=config["rho_r_candidates"],
+    **design_params(PREFLIGHT_SYSTEMS),  # the preflight's designs
 )
 
 
@@ -17,7 +18,6 @@ rule passive:
         code=code_of("passive"),
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
         reference=DATA["reference"],
         wk_standard="data/standards/iso2631_wk.yaml",
     output:

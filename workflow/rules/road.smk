@@ -11,7 +11,6 @@ rule road:
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
     output:
         psd=PLAN.path("road_psd"),
         table=PLAN.path("road"),

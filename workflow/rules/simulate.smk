@@ -1,4 +1,4 @@
-SIMULATE_PARAMS = dict(**CASE, **BUMP, systems=PLAN.bump_systems)
+SIMULATE_PARAMS = dict(**CASE, **BUMP, systems=PLAN.bump_systems, **design_params(PLAN.bump_systems))
 
 
 rule simulate:
@@ -11,7 +11,6 @@ rule simulate:
         vehicle=DATA["vehicle"],
         road=DATA["road"],
         bump=DATA["bump"],
-        weights=DATA["weights"],
     output:
         histories=PLAN.path("bump_histories"),
         peaks=REPORT_TABLES["bump_peaks"],

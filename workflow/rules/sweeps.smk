@@ -2,7 +2,7 @@
 # fanout: per_system gives one job per system and sweep (a cluster, the SLURM profile); grouped one job for
 # all (each sweep job took about a second, and every reader of one, Fig 6's and Fig 8's figure jobs and the ledger,
 # reads both). params.sweeps lists (kind, system) in the order of the outputs.
-SWEEP_INPUTS = dict(code=code_of("sweeps"), preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
+SWEEP_INPUTS = dict(code=code_of("sweeps"), preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"])
 
 if config["fanout"] == "per_system":
     SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"))
@@ -21,6 +21,8 @@ if config["fanout"] == "per_system":
         params:
             **SPEED_SWEEP_PARAMS,
             sweeps=lambda wc: [("speed", wc.system)],
+            weights=lambda wc: weights_of([wc.system]),
+            weights_file=DATA["weights"],
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
         conda:
@@ -41,6 +43,8 @@ if config["fanout"] == "per_system":
         params:
             **PREVIEW_SWEEP_PARAMS,
             sweeps=lambda wc: [("preview", wc.system)],
+            weights=lambda wc: weights_of([wc.system]),
+            weights_file=DATA["weights"],
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
         conda:
@@ -50,7 +54,8 @@ if config["fanout"] == "per_system":
 
 else:
     SWEEPS_PARAMS = dict(**CASE, **settings("speed", "speeds", "preview_time", "preview_times"),
-                         sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems])
+                         sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems],
+                         **design_params(dict.fromkeys(PLAN.speed_systems + PLAN.preview_systems)))
 
     rule sweeps:
         """RMS of every swept system against speed and of every look-ahead system against preview time, three

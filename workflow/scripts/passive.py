@@ -10,7 +10,7 @@ from halfcar.model.iso2631 import weighting_table
 def main(sm, log):
     p, i = sm.params, sm.input
     case = case_of(i, p)
-    write_json(sm.output.preflight, preflight(case, {"vehicle": i.vehicle, "weights": i.weights}, p.speed, p.design_speeds,
+    write_json(sm.output.preflight, preflight(case, {"vehicle": i.vehicle, "weights": p.weights_file}, p.speed, p.design_speeds,
                                               p.rho_r_candidates))
     tables = {**passive_tables(case, p.speed, read_yaml_document(i.reference, "reference")),
               "iso2631_wk": weighting_table(i.wk_standard)}

@@ -43,7 +43,7 @@ def member_case(member: Mapping[str, Any], case: Case) -> Case:
     if not sys.controlled:
         changes = {k: getattr(case.vehicle, k) * float(member[scale]) for scale, keys in PASSIVE_SCALES.items() for k in keys}
         return case.replace(vehicle=case.vehicle.replace(**changes))
-    return case.with_weight(sys.plant, **{k: float(member[k]) for k in WEIGHT_KEYS})
+    return case.with_own_weights(sys.id, **{k: float(member[k]) for k in WEIGHT_KEYS})
 
 
 def evaluate_member(member: Mapping[str, Any], case: Case, speed: float, preview_time: float, road: RoadMode = EXACT) -> dict:

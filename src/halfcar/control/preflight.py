@@ -16,11 +16,9 @@ from typing import Iterable, Mapping, Sequence
 from ..model.case import Case
 from ..model.models import check_passive_stable
 from ..model.params import InputError
+from ..model.systems import PREFLIGHT_SYSTEMS, get
 from .synthesis import SynthesisError, design
 
-# Systems designed by the preflight, per family: the look-ahead preview does not change the Riccati problem and the
-# wheelbase preview only adds stable exogenous states, so the design without preview stands for its family.
-CHECK_SYSTEMS = {"slow_active": ("sa_ic",), "fully_active": ("fa_ic",)}
 
 
 def compact(values: Mapping[str, float]) -> dict:
@@ -29,21 +27,23 @@ def compact(values: Mapping[str, float]) -> dict:
 
 
 def check_designs(case: Case, speeds: Iterable[float], weights_source: str) -> list[dict]:
-    """Design each family's system without preview at each of ``speeds`` (m/s); the checks of each design
-    (rows ``system, speed`` and :attr:`halfcar.control.synthesis.Design.checks`), or an :class:`InputError` on the
-    weights file naming the family whose weights give no usable design."""
+    """Design each family's system without preview (:data:`halfcar.model.systems.PREFLIGHT_SYSTEMS`) at each of
+    ``speeds`` (m/s); the checks of each design (rows ``system, speed`` and
+    :attr:`halfcar.control.synthesis.Design.checks`), or an :class:`InputError` on the weights file naming the
+    family whose weights give no usable design. (A system with weights of its own is checked where it is designed:
+    :func:`halfcar.control.synthesis.design` names ``systems.<id>`` of the weights file.)"""
     checked = []
     points = [case.at(v, "speeds") for v in sorted(set(map(float, speeds)))]
-    for family, systems in CHECK_SYSTEMS.items():
+    for sid in PREFLIGHT_SYSTEMS:
+        system = get(sid)
         for point in points:
-            for sid in systems:
-                try:
-                    d = design(sid, point)
-                except SynthesisError as exc:
-                    raise InputError(weights_source, family, compact(asdict(case.weights[family])),
-                                     f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR "
-                                     "must be > 0 and the weights must penalise every unstable or integrating state") from None
-                checked.append({"system": sid, "speed": point.speed, **d.checks})
+            try:
+                d = design(system, point)
+            except SynthesisError as exc:
+                raise InputError(weights_source, system.plant, compact(asdict(case.weights_of(system))),
+                                 f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR "
+                                 "must be > 0 and the weights must penalise every unstable or integrating state") from None
+            checked.append({"system": sid, "speed": point.speed, **d.checks})
     return checked
 
 

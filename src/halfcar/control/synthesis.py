@@ -17,7 +17,7 @@ import scipy.linalg as sla
 from .augment import PADE_PREFIX, ROAD_STATES, design_model
 from ..model.case import OperatingPoint
 from ..model.linear import StateSpace
-from ..model.params import ComputationError, Weights
+from ..model.params import ComputationError, InputError, Weights
 from ..model.readings import Readings
 from ..model.systems import System, get
 
@@ -166,13 +166,31 @@ class Design:
         return np.linalg.eigvals(self.Ac)
 
 
+def own_weights_error(sys: System, point: OperatingPoint, exc: SynthesisError) -> Exception:
+    """A failed design of a system with weights of its own (the weights file's ``systems.<id>``): bad input, an
+    :class:`InputError` naming the file, the system and its values; of any other system, ``exc`` itself (the
+    family's weights are checked by the preflight, :mod:`halfcar.control.preflight`)."""
+    weights = point.case.weights
+    if sys.id not in weights.systems:
+        return exc
+    return InputError(weights.source, f"systems.{sys.id}", dict(weights.systems[sys.id]),
+                      f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR must be > 0")
+
+
 def design(system: System | str, point: OperatingPoint) -> Design:
     """Synthesise the controller of ``system`` at ``point`` (its case's vehicle, road, weights and readings, its speed)."""
     sys = get(system)
+    try:
+        return _design(sys, point)
+    except SynthesisError as exc:
+        raise own_weights_error(sys, point, exc) from None
+
+
+def _design(sys: System, point: OperatingPoint) -> Design:
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
     readings = point.case.readings
-    w = point.case.weights[sys.plant]
+    w = point.case.weights_of(sys)
     model = design_model(sys, point)
     Q, R, N = cost_matrices(model, w, readings)
     context = f"{sys.id} at {point.speed:g} m/s"
@@ -201,6 +219,13 @@ def designs_over_speeds(system: System | str, points: Sequence[OperatingPoint]) 
     Riccati residual of the whole ``P`` included).
     """
     sys = get(system)
+    try:
+        return _designs_over_speeds(sys, points)
+    except SynthesisError as exc:
+        raise own_weights_error(sys, points[0], exc) from None
+
+
+def _designs_over_speeds(sys: System, points: Sequence[OperatingPoint]) -> dict[float, Design]:
     if not sys.controlled:
         raise ValueError("the passive system has no controller to design")
     if len({id(p.case) for p in points}) > 1:
@@ -208,7 +233,7 @@ def designs_over_speeds(system: System | str, points: Sequence[OperatingPoint]) 
     out: dict[float, Design] = {}
     plant_block = None
     for point in points:
-        readings, w, speed = point.case.readings, point.case.weights[sys.plant], point.speed
+        readings, w, speed = point.case.readings, point.case.weights_of(sys), point.speed
         model = design_model(sys, point)
         Q, R, N = cost_matrices(model, w, readings)
         e = np.array([s.startswith(EXOGENOUS_STATES) for s in model.states])

@@ -128,6 +128,12 @@ def searched_calibration(document: Mapping[str, Any]) -> Mapping[str, Any]:
     return {"entry": "", "parameter": SEARCHED_PARAMETER, "how": "", "fit": [], "held_out": []}
 
 
+def calibration_systems(document: Mapping[str, Any]) -> list[str]:
+    """The systems the rho_R search designs: those whose speed sweeps its calibration claims (fit and held out) read."""
+    cal = searched_calibration(document)
+    return swept_systems(document, set(cal["fit"]) | set(cal["held_out"]))["speed"]
+
+
 def _claims_of(document: Mapping[str, Any], kinds: Iterable[str]) -> list[Mapping[str, Any]]:
     kinds = set(kinds)
     return [c for c in document["claims"] if c["kind"] in kinds]

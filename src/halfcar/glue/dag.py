@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..evidence.claims_file import swept_systems
+from ..evidence.claims_file import calibration_systems, swept_systems
 from ..model.frames import NPZ
 from ..model.params import InputError, read_yaml_document, table_rows
 from ..model.systems import System, load_systems
@@ -117,7 +117,8 @@ class Plan:
                         if f.runs == "all" or (f.runs == "named" and named)
                         or (f.runs == "paper" and not named and (self.has_fronts or not set(f.inputs) & set(SNAPSHOT_KEYS)))]
         # the systems the claims read from the sweeps and the bump runs, whatever the figures show
-        claimed = swept_systems(read_yaml_document(config["claims"], "claims"))
+        document = read_yaml_document(config["claims"], "claims")
+        claimed = swept_systems(document)
         speed, preview, bump = list(claimed["speed"]), list(claimed["preview"]), list(claimed["bump"])
         for f in self.figures:
             if "speed_sweeps" in f.inputs:
@@ -129,6 +130,8 @@ class Plan:
         self.speed_systems = [s for s in self.systems if s in speed]
         self.preview_systems = [s for s in self.systems if s in preview]
         self.bump_systems = [s for s in self.systems if s in bump]
+        # the systems the rho_R search designs (rule calibration)
+        self.calibration_systems = [s for s in self.systems if s in calibration_systems(document)]
 
     # ------------------------------------------------------------------ paths
     def path(self, key: str, **wildcards: Any) -> str:

@@ -76,16 +76,16 @@ def point_designs(systems, case, fine, params: Mapping[str, Any]):
     rows = []
     for sid in ["passive", *systems]:
         member = ({"system": sid, "spring_scale": 1.0, "damper_scale": 1.0} if sid == "passive" else
-                  {"system": sid, **{k: float(getattr(case.weights[_family(sid)], k)) for k in WEIGHT_KEYS}})
+                  {"system": sid, **{k: float(getattr(case.weights_of(_system(sid)), k)) for k in WEIGHT_KEYS}})
         row = evaluate_on_grids(member, case, fine, params["speed"], params["preview_time"])
         rows.append({"system": sid, **{k: member.get(k, np.nan) for k in WEIGHT_KEYS}, **row})
     return pd.DataFrame(rows)
 
 
-def _family(sid: str) -> str:
+def _system(sid: str):
     from ..model.systems import get
 
-    return get(sid).plant
+    return get(sid)
 
 
 def convergence(evaluated, points, case, fine, params: Mapping[str, Any]):

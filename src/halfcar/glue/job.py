@@ -98,9 +98,16 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
 
 
 def case_of(inputs, params, n_freq_key: str = "n_freq"):
-    """The :class:`halfcar.model.case.Case` of a rule: its vehicle, road and weights inputs, its readings and grid params."""
-    from ..model.case import Case
+    """The :class:`halfcar.model.case.Case` of a rule: its vehicle and road inputs, its weights (the params' ``weights``,
+    the weights its designs read, from the params' ``weights_file``; else a ``weights`` input file; else none), its
+    readings and grid params."""
+    from ..model.case import Case, frequency_grid
+    from ..model.params import WeightTable, load_road, load_vehicle, load_weights, weights_from_mapping
     from ..model.readings import Readings
 
-    return Case.from_files(inputs.vehicle, inputs.road, inputs.weights, Readings.from_mapping(params.readings, "config"),
-                           params.band_hz, params[n_freq_key])
+    if params.get("weights") is not None:
+        weights = weights_from_mapping(params.weights, params.get("weights_file") or "weights")
+    else:
+        weights = load_weights(inputs.weights) if inputs.get("weights") is not None else WeightTable({})
+    return Case(load_vehicle(inputs.vehicle), load_road(inputs.road), weights, Readings.from_mapping(params.readings, "config"),
+                frequency_grid(params.band_hz, params[n_freq_key]))

@@ -68,8 +68,9 @@ def members(pop: Mapping[str, Any], source: str, config: Mapping[str, Any]) -> l
     for sid in chosen:
         family = systems[sid].plant
         _need(family in factors, source, f"population.grids.{family}", "<missing>", f"{sid} is {family}: give its grid")
-        values = {k: [getattr(base[family], k) * f for f in fs] for k, fs in factors[family].items()}
-        out += [(f"{sid}_{i:04d}", m) for i, m in enumerate(weight_members(sid, base[family], values))]
+        own = base.of(systems[sid])  # the family's weights with the system's own values of the weights file
+        values = {k: [getattr(own, k) * f for f in fs] for k, fs in factors[family].items()}
+        out += [(f"{sid}_{i:04d}", m) for i, m in enumerate(weight_members(sid, own, values))]
     passive = pop["passive"]
     _need(isinstance(passive, Mapping) and set(passive) == set(PASSIVE_SCALES), source, "population.passive", passive,
           f"must give grids of {sorted(PASSIVE_SCALES)}")

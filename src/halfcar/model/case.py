@@ -9,7 +9,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .params import InputError, Road, Vehicle, Weights, check_speed, load_road, load_vehicle, load_weights
+from .params import InputError, Road, Vehicle, Weights, WeightTable, check_speed, load_road, load_vehicle, load_weights
 from .readings import Readings
 from .road import RoadMode, pade_road
 
@@ -32,7 +32,8 @@ class Case:
     """The car (Table 1), road (Table 2), weights (Table 6, both families), readings and frequency grid.
 
     vehicle: :class:`halfcar.Vehicle` (SI units). road: :class:`halfcar.Road` (alpha 1/m, sigma2 m^2).
-    weights: ``{"slow_active": Weights, "fully_active": Weights}``. readings: :class:`halfcar.Readings`,
+    weights: a :class:`halfcar.model.params.WeightTable` (a plain ``{"slow_active": Weights, "fully_active":
+    Weights}`` becomes one), each family's and any system's own (:meth:`weights_of`). readings: :class:`halfcar.Readings`,
     the reading of each ambiguous passage. omega: (F,) evaluation grid, rad/s; RMS values integrate over
     it, so its ends are the band of section 4.1 (0.1-30 Hz, F = 4000 log-spaced points, by default).
     """
@@ -42,6 +43,10 @@ class Case:
     weights: Mapping[str, Weights]
     readings: Readings = Readings()
     omega: np.ndarray = field(default_factory=frequency_grid)
+
+    def __post_init__(self):
+        if not isinstance(self.weights, WeightTable):
+            object.__setattr__(self, "weights", WeightTable(dict(self.weights)))
 
     @classmethod
     def from_files(cls, vehicle: str | Path, road: str | Path, weights: str | Path, readings: Readings = Readings(),
@@ -54,10 +59,18 @@ class Case:
         return replace(self, **changes)
 
     def with_weight(self, family: str, **changes) -> "Case":
-        """A copy whose ``family`` weights (``slow_active`` or ``fully_active``) take ``changes``."""
-        weights = dict(self.weights)
-        weights[family] = weights[family].replace(**changes)
-        return replace(self, weights=weights)
+        """A copy whose ``family`` weights (``slow_active`` or ``fully_active``) take ``changes`` (a system's own
+        values, :attr:`WeightTable.systems`, still win)."""
+        return replace(self, weights=self.weights.with_family(family, **changes))
+
+    def with_own_weights(self, system_id: str, **values) -> "Case":
+        """A copy in which system ``system_id`` is designed with ``values`` (any of rho1..rhoR) over its family's."""
+        return replace(self, weights=self.weights.with_system(system_id, **values))
+
+    def weights_of(self, system) -> Weights:
+        """The weights ``system`` (a :class:`halfcar.model.systems.System`) is designed with: its family's, with
+        its own values of the weights file's ``systems`` section."""
+        return self.weights.of(system)
 
     @property
     def band_hz(self) -> tuple[float, float]:

@@ -437,7 +437,7 @@ class Weights:
     rho1 on the driver's acceleration (human-perceived under the default reading; per (m/s^2)^2), rho2 on
     tyre deflections and rho3 on suspension deflections (per m^2), rho4 on their integrals (per (m s)^2),
     rhoR on the inputs (per m^2 for the slow-active displacement demand, per N^2 for the fully active
-    force). :func:`load_weights` gives ``{"slow_active": Weights, "fully_active": Weights}``.
+    force). :func:`load_weights` gives a :class:`WeightTable`: both families, and any system's own values.
     """
 
     rho1: float
@@ -455,6 +455,48 @@ class Weights:
 
 
 FAMILIES = ("slow_active", "fully_active")
+WEIGHT_KEYS = ("rho1", "rho2", "rho3", "rho4", "rhoR")
+
+
+@dataclass(frozen=True)
+class WeightTable(Mapping):
+    """The weights of a weights file: each family's :class:`Weights` (``table["slow_active"]``: Table 6, the
+    defaults) and, by system id, the values a system sets for itself (``systems``: any of rho1..rhoR, over its
+    family's). :meth:`of` gives a system's weights in force."""
+
+    families: Mapping[str, Weights]
+    systems: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    source: str = "weights"  # the file, for messages
+
+    def __getitem__(self, family: str) -> Weights:
+        return self.families[family]
+
+    def __iter__(self):
+        return iter(self.families)
+
+    def __len__(self) -> int:
+        return len(self.families)
+
+    def of(self, system) -> Weights:
+        """The weights of ``system`` (a :class:`halfcar.model.systems.System`): its family's, with its own values."""
+        return self.families[system.plant].replace(**self.systems.get(system.id, {}))
+
+    def with_family(self, family: str, **changes) -> "WeightTable":
+        """A copy whose ``family`` weights take ``changes`` (a system's own values still win)."""
+        return WeightTable({**self.families, family: self.families[family].replace(**changes)}, self.systems, self.source)
+
+    def with_system(self, system_id: str, **values) -> "WeightTable":
+        """A copy in which system ``system_id`` sets ``values`` (any of rho1..rhoR) for itself."""
+        own = {**self.systems, system_id: {**self.systems.get(system_id, {}), **values}}
+        return WeightTable(self.families, own, self.source)
+
+    def document(self, systems) -> dict:
+        """What of this table the designs of ``systems`` read, in the weights file's form (plain numbers): their
+        families' values and their own (a rule's params: an edit reruns the rules whose systems it touches)."""
+        systems = list(systems)
+        families = [f for f in FAMILIES if any(s.plant == f for s in systems)]
+        own = {s.id: dict(self.systems[s.id]) for s in systems if s.id in self.systems}
+        return {**{f: asdict(self.families[f]) for f in families}, **({"systems": own} if own else {})}
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
@@ -496,10 +538,26 @@ def load_bump(path: str | Path) -> Bump:
     return Bump(**read_yaml(path, "bump"))
 
 
-def load_weights(path: str | Path) -> dict[str, Weights]:
-    """The Table 6 weights of both families, ``{"slow_active": Weights, "fully_active": Weights}``, checked."""
-    data = read_yaml(path, "weights")
-    return {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES}
+def load_weights(path: str | Path) -> WeightTable:
+    """The weights of a weights file (``data/paper/weights.yaml``): Table 6's values of both families, and the
+    optional ``systems`` section of a system's own values (any of rho1..rhoR, over its family's), checked."""
+    return weights_from_mapping(read_yaml(path, "weights"), str(path))
+
+
+def weights_from_mapping(data: Mapping[str, Any], source: str) -> WeightTable:
+    """The :class:`WeightTable` of a weights file's content (or of :meth:`WeightTable.document`; the families it
+    gives), checked: each system of ``systems`` must be a controlled system of the systems table."""
+    from .systems import load_systems  # the systems table reads this module
+
+    families = {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES if fam in data}
+    known = load_systems()
+    own = {}
+    for sid, values in (data.get("systems") or {}).items():
+        if sid not in known or not known[sid].controlled:
+            raise InputError(source, f"systems.{sid}", values,
+                             f"must be a controlled system of the systems table: {[s for s in known if known[s].controlled]}")
+        own[sid] = {k: v for k, v in values.items() if k != "source"}
+    return WeightTable(families, own, source)
 
 
 def check_speed(speed: float, source: str = "speed") -> float:

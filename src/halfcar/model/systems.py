@@ -23,6 +23,10 @@ DEFAULT_TABLE = "systems.yaml"
 COLUMNS = ("id", "label", "plant", "wheelbase", "pade_order", "look_ahead")
 REQUIRED = ("id", "label", "plant", "wheelbase", "look_ahead")
 ID_CHARACTERS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
+# The systems the numerical preflight designs (halfcar.control.preflight), one a family: the look-ahead preview does
+# not change the Riccati problem and the wheelbase preview only adds stable exogenous states, so the design without
+# preview stands for its family.
+PREFLIGHT_SYSTEMS = ("sa_ic", "fa_ic")
 
 
 @dataclass(frozen=True)
