@@ -170,11 +170,20 @@ def test_replicates_are_independent():
     assert np.max(np.abs(corr)) < 4 / np.sqrt(n)
 
 
-def test_monte_carlo_is_deterministic(case, designs, systems):
+def test_monte_carlo_is_deterministic_and_its_seeds_are_what_it_draws(case, designs, systems):
+    """The same seeds give the same paths, bit for bit; another system's seeds give other paths; and both sets of
+    eight replicates hold the frequency-domain RMS (the PSD chain, an independent route) in their pooled 95 %
+    intervals, every criterion (with these seeds the largest distance is measured at 0.54 half-widths)."""
     loop = _routes(case, designs, systems, "fa_ic_crx_la")["eom"]
-    a, b = (_run(case, loop, MonteCarloSettings(replicates=8, max_replicates=8), _seeds(systems, "fa_ic_crx_la", "eom"))
-            for _ in range(2))
+    settings = MonteCarloSettings(replicates=8, max_replicates=8)
+    a, b = (_run(case, loop, settings, _seeds(systems, "fa_ic_crx_la", "eom")) for _ in range(2))
     assert np.array_equal(a.mean_squares, b.mean_squares)
+    other = _run(case, loop, settings, _seeds(systems, "fa_ic_cr_la", "eom"))
+    assert not np.any(np.isclose(other.mean_squares, a.mean_squares, rtol=1e-6, atol=0))
+    exact = _exact_rms(case, designs, systems, "fa_ic_crx_la")
+    for run in (a, other):
+        for c, (rms, low, high) in run.pooled(0.95).items():
+            assert abs(rms - exact[c]) <= 0.5 * (high - low), (c, rms, exact[c], low, high)
 
 
 @pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx"])

@@ -135,7 +135,23 @@ def test_the_reading_search_runs_as_a_study(tmp_path):
     out = project / "report/studies/readings_smoke"
     variants_table = pd.read_csv(out / "variants.csv")
     assert list(variants_table["size"]) == [0, 1, 1, 2] and (variants_table.status == "ok").all()
-    diagnosis = pd.read_csv(out / "diagnosis.csv")
-    assert set(diagnosis["class"]) <= {REPRODUCED, EXPLAINED, UNEXPLAINED}
-    assert diagnosis[diagnosis.verdict != REPRODUCED]["class"].isin([EXPLAINED, UNEXPLAINED]).all()
-    assert (out / "rho_r_profile.png").stat().st_size > 0 and "reading search" in (out / "report.md").read_text()
+    # Recounted here from the long verdict table: each variant's counts on the validated rows and what it fixes and
+    # breaks against the base; each failing row explained exactly when a variant reproduces it (with these two
+    # entries no pair reproduces a row its parts do not).
+    verdicts = pd.read_csv(out / "verdicts.csv")
+    validated = verdicts[verdicts.basis == "validated"].pivot(index="id", columns="variant", values="verdict")
+    base_ok = validated["base"] == REPRODUCED
+    effects = pd.read_csv(out / "diagnosis_readings.csv").set_index("variant")
+    for name in variants_table.variant:
+        ok = validated[name] == REPRODUCED
+        assert effects.loc[name, ["reproduced", "partly", "not_reproduced"]].tolist() == \
+            [int(ok.sum()), int((validated[name] == "partly").sum()), int((validated[name] == "not reproduced").sum())], name
+        assert (effects.loc[name, "fixes_n"], effects.loc[name, "breaks_n"]) == (int((ok & ~base_ok).sum()), int((base_ok & ~ok).sum()))
+        assert effects.loc[name, "net"] == effects.loc[name, "fixes_n"] - effects.loc[name, "breaks_n"]
+    diagnosis = pd.read_csv(out / "diagnosis.csv").set_index("id")
+    assert set(diagnosis.index) == set(validated.index) and len(diagnosis) == len(validated)
+    assert (diagnosis.verdict == validated.loc[diagnosis.index, "base"]).all()
+    explained = (validated.drop(columns="base") == REPRODUCED).any(axis=1) & ~base_ok
+    expected = pd.Series(UNEXPLAINED, index=validated.index).where(~explained, EXPLAINED).where(~base_ok, REPRODUCED)
+    assert (diagnosis["class"] == expected.loc[diagnosis.index]).all()
+    assert "reading search" in (out / "report.md").read_text()

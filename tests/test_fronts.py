@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import copy
-import time
 
 import numpy as np
 import pandas as pd
@@ -160,29 +159,37 @@ def test_the_shipped_weights_studies_hold_table_6_and_enough_designs():
 
 @pytest.fixture(scope="module")
 def smoke_study(tmp_path_factory):
-    """`snakemake study_fronts_smoke` in a scratch copy of the project (it needs no other output), timed."""
+    """`snakemake study_fronts_smoke` in a scratch copy of the project (it needs no other output)."""
     project = copy_project(tmp_path_factory.mktemp("fronts") / "project")
-    start = time.perf_counter()
     snakemake(project, "study_fronts_smoke", "-c2")
-    return project / "report/studies/fronts_smoke", time.perf_counter() - start
+    return project / "report/studies/fronts_smoke", project
 
 
 @pytest.mark.workflow
-def test_the_smoke_study_runs_quickly_and_writes_its_outputs(smoke_study):
-    out, seconds = smoke_study
-    assert seconds < 30, f"the smoke weights study took {seconds:.1f} s"  # measured 7.3 s on 2 cores (Snakemake's start included)
-    for name in ("pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "fronts.png", "fronts.pdf", "report.md",
-                 "provenance.json"):
-        assert (out / name).stat().st_size > 0, name
+def test_the_smoke_study_writes_its_tables(smoke_study, case):
+    """The pareto table's shape (8 designs a slow-active system, 4 a fully active one, 4 passive cars); the point
+    designs' actuator power recomputed for every system by halfcar.analysis.moments.actuator_cost directly (to 1e-9);
+    the study's 400-point grid against the pipeline's 4000 points within 2e-6 (measured 6.6e-7), and the
+    convergence table's coarse values those of the tables it checks."""
+    out, _ = smoke_study
+    assert {p.name for p in out.iterdir()} == {"pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "fronts.png",
+                                               "fronts.pdf", "report.md", "provenance.json"}
     pareto = pd.read_csv(out / "pareto_v20.csv")
     assert list(pareto.columns) == PARETO_COLUMNS
     sizes = pareto.groupby("system").size()
     assert (sizes[[s for s in sizes.index if s.startswith("sa_")]] == 8).all() and (sizes[[s for s in sizes.index if s.startswith("fa_")]] == 4).all()
     passive = pareto[pareto.system == "passive"]
     assert len(passive) == 4 and (passive[POWER] == 0).all() and passive[["rho1", "rhoR"]].isna().all().all()
-    assert (pareto[pareto.system != "passive"][POWER] > 0).all()
+    points = pd.read_csv(out / "points_v20.csv").set_index("system")
+    systems = load_systems()
+    for sid in SMOKE["population"]["systems"]:
+        d = design(sid, case.at(20.0))
+        tp = CONFIG["preview_time"] if systems[sid].look_ahead else 0.0
+        assert points.loc[sid, POWER] == pytest.approx(sum(r["power_abs_mean_W"] for r in actuator_cost(case.at(20.0), d, tp)),
+                                                       rel=1e-9), sid
     grid = pd.read_csv(out / "convergence.csv")
-    assert grid.rel_diff.abs().max() < 1e-5  # 400 log-spaced points against 4000 (measured 7e-7)
+    assert grid.rel_diff.abs().max() < 2e-6
+    assert np.allclose(grid.rel_diff, grid.rms_coarse / grid.rms_fine - 1.0, rtol=0, atol=1e-9)  # two values of 10 digits
 
 
 @pytest.mark.workflow
@@ -231,5 +238,11 @@ def test_the_answers_against_brute_force(smoke_study):
         expected = 100 * (1 - a / b)
         assert (np.isnan(r.gain_at_point_pct) and np.isnan(expected)) or r.gain_at_point_pct == pytest.approx(expected), r
         assert r.gain_points_pct == pytest.approx(100 * (1 - pts.loc[r.candidate, r.criterion] / pts.loc[r.reference, r.criterion]))
-        if np.isfinite(r.gain_min_pct):
-            assert r.gain_min_pct <= r.gain_median_pct <= r.gain_max_pct and 0 <= r.holds_share <= 1
+        if np.isfinite(r.gain_min_pct) and r.range_hi > r.range_lo:  # the share (in log of the axis) of the common range
+            xs = np.geomspace(r.range_lo, r.range_hi, 402)[1:-1]                # where the test holds, by sampling it
+            gains = [100 * (1 - brute_force_best(pareto[pareto.system == r.candidate], r.criterion, r.axis, r.bound, limit, x)
+                           / brute_force_best(pareto[pareto.system == r.reference], r.criterion, r.axis, r.bound, limit, x)) for x in xs]
+            holds = {"better": lambda g: g > r.threshold_pct, "significant": lambda g: g >= r.threshold_pct,
+                     "comparable": lambda g: abs(g) <= r.threshold_pct}[r.test]
+            assert r.holds_share == pytest.approx(np.mean([holds(g) for g in gains]), abs=0.02), r
+            assert min(gains) >= r.gain_min_pct - 1e-9 and max(gains) <= r.gain_max_pct + 1e-9, r

@@ -32,10 +32,16 @@ def test_constant_road_rise_lifts_every_body_equally(vehicle, builder):
         assert x[model.index("x3")] == pytest.approx(0.01, rel=1e-12)
 
 
-def test_passive_eigenvalues_stable(vehicle):
-    lam = np.linalg.eigvals(passive(vehicle).A)
-    assert np.all(lam.real < 0)
-    assert np.sum(lam.imag > 0) == 4
+def test_passive_eigenvalues_are_the_hand_typed_model_s(vehicle):
+    """The passive model's 8 eigenvalues against tests/support/independent.py's hand-typed matrix of eqs 2-11: four
+    stable oscillatory pairs, equal to 1e-12 relative (measured 7e-16 at the paper's car)."""
+    from dataclasses import asdict
+
+    from support import independent as ind
+
+    ours, theirs = ind.matched_eigenvalues(passive(vehicle).A, ind.rigid(asdict(vehicle))[0])
+    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-12
+    assert np.all(ours.real < 0) and np.sum(ours.imag > 0) == 4
 
 
 def test_slow_active_with_zero_demand_is_passive_plus_filter_poles(vehicle):

@@ -67,9 +67,12 @@ def case_of(car, case):
 
 @SETTINGS
 @given(car=vehicles)
-def test_passive_car_is_stable(car):
-    lam = np.linalg.eigvals(passive(car).A)
-    assert lam.real.max() < 0
+def test_passive_car_is_stable_with_the_hand_typed_model_s_eigenvalues(car):
+    """Any car within +-40 % of the paper's: stable, and its eigenvalues those of tests/support/independent.py's
+    hand-typed matrix to 1e-12 relative (measured 4.5e-15 at worst over 300 such cars)."""
+    ours, theirs = ind.matched_eigenvalues(passive(car).A, ind.rigid(asdict(car))[0])
+    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-12
+    assert ours.real.max() < 0
 
 
 @SETTINGS
@@ -119,17 +122,10 @@ def test_band_rms_agrees_with_the_hand_typed_models(case, car, speed, preview_ti
 
 
 # J(t_p) of the package (its covariance route) against the closed form of tests/support/handmade.preview_cost on
-# independent.py's design. Worst relative disagreement measured over 600 random cars, speeds and windows drawn like the
-# strategies, and over 300 corner cases (every factor 0.6 or 1.4, v = 5 or 30 m/s, t_p at the ends of its range):
-#   fa_ic_la, t_p <= 0.6 s: 6.7e-12 random, 2.8e-11 corners; bound 1e-10;
-#   sa_ic_la, t_p <= 0.2 s: 1.2e-8 random, 4.3e-7 corners; bound 2e-6.
-# The slow-active disagreement is the package's: halfcar.analysis.covariance carries the preview window with e^{-A_c' s}, whose
-# rounding grows like e^{|lambda_min(A_c)| t_p} (about e^{32 t_p} at the paper's car). Past t_p = 0.2 s it grows fast
-# (6e-5 at 0.25 s on corner cars, J negative on some cars at 0.6 s), so the slow-active window stops at 0.2 s here and
-# test_slow_active_design_cost_over_a_long_window records the failure.
-# Measured worst disagreement (cars within +-30 %, 10 and 25 m/s, t_p 0.2 and 0.6 s): sa 5e-12, fa 1e-12. The
-# covariance route integrates each preview window with decaying exponentials only; before, the slow-active one
-# lost 5.8e-3 at t_p = 0.6 s.
+# independent.py's design, for t_p up to 0.6 s. Worst relative disagreement measured over cars within +-30 %, 10 and
+# 25 m/s, t_p 0.2 and 0.6 s: slow-active 5e-12, fully active 1e-12; the bound is 5e-11. (The covariance route integrates
+# each preview window with decaying exponentials only; it once carried the window with e^{-A_c' s}, whose rounding
+# grew like e^{|lambda_min(A_c)| t_p} and cost the slow-active design 5.8e-3 at t_p = 0.6 s.)
 COST_CASES = [("sa_ic_la", 0.6, 5e-11), ("fa_ic_la", 0.6, 5e-11)]
 
 

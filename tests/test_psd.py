@@ -56,10 +56,12 @@ def test_pade_road_on_a_cr_design_is_its_own_design_model(case):
 
 
 def test_exact_and_pade_roads_agree_where_the_pade_is_good(case):
-    low = case.omega / (2 * np.pi) < 1.0  # omega tau < 0.8 at 20 m/s
-    a = spectra(case.at(20.0), EXACT).psd[low]
-    b = spectra(case.at(20.0), pade_road(2)).psd[low]
-    assert np.allclose(a, b, rtol=2e-3)
+    """Below 1 Hz at 20 m/s (omega tau < 0.81), where the second-order Padé approximant of e^{-j omega tau} is off by at
+    most 4.5e-4, the exact-delay and the Padé PSDs agree to 5e-4 (measured 1.7e-4); past 5 Hz they part by far more."""
+    f = case.omega / (2 * np.pi)
+    a, b = spectra(case.at(20.0), EXACT).psd, spectra(case.at(20.0), pade_road(2)).psd
+    assert np.allclose(a[f < 1.0], b[f < 1.0], rtol=5e-4, atol=0)
+    assert np.max(np.abs(a[f > 5.0] / b[f > 5.0] - 1)) > 1e-2  # the comparison sees a difference where there is one
 
 
 @pytest.mark.parametrize("sid", ["sa_ic_la", "sa_ic_cr_la", "fa_ic_la", "fa_ic_cr_la"])

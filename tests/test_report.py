@@ -47,7 +47,40 @@ def test_markdown_and_latex_carry_the_same_sections(built_project):
     plain = lambda h: re.sub(r"\$\\?([A-Za-z_]+)\$", r"\1", h).replace("$", "")  # noqa: E731  math as its letters
     assert [plain(h) for h in headings_md(md)] == [plain(h) for h in headings_tex(tex)]
     assert len(headings_md(md)) >= 15
-    assert md.count("| ") > 100 and tex.count("\\toprule") >= 15
+    # The same tables with the same rows: the LaTeX splits a long or wide table into side-by-side parts, which add up to
+    # the Markdown's; the first is the verdict matrix, a row per statement of the ledger.
+    md_rows, tex_rows = table_rows_md(md), table_rows_tex(tex)
+    merged = []
+    for rows in tex_rows:
+        if merged and sum(merged[-1]) < md_rows[len(merged) - 1]:
+            merged[-1].append(rows)
+        else:
+            merged.append([rows])
+    assert [sum(parts) for parts in merged] == md_rows and len(md_rows) >= 15
+    claims = pd.read_csv(built_project / "report/tables/claims.csv")
+    assert md_rows[0] == claims.id.str.split("@").str[0].nunique()
+
+
+def table_rows_md(text: str) -> list[int]:
+    """The body rows of each Markdown table (a run of lines starting with |, less the header and its rule)."""
+    out, rows = [], 0
+    for line in text.splitlines() + [""]:
+        if line.startswith("|"):
+            rows += 1
+        elif rows:
+            out.append(rows - 2)
+            rows = 0
+    return out
+
+
+def table_rows_tex(text: str) -> list[int]:
+    """The body rows (lines ending in \\\\ after the head) of each tabular or longtable."""
+    out = []
+    for m in re.finditer(r"\\begin\{(tabular|longtable)\}.*?\\end\{\1\}", text, re.S):
+        body = m.group(0)
+        body = body.split("\\endfoot")[-1] if "\\endfoot" in body else body.split("\\midrule", 1)[1]
+        out.append(sum(1 for line in body.splitlines() if line.rstrip().endswith("\\\\")))
+    return out
 
 
 @pytest.mark.workflow

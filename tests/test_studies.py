@@ -149,9 +149,17 @@ def test_study_smoke_from_the_pipeline(built_project, tmp_path):
     validated = ledger[ledger.basis == "validated"].id.tolist()
     assert table.id.tolist() == validated
     assert (table.n == SMOKE["population"]["n"]).all()
-    assert ((table.holds >= 0) & (table.holds <= table.n)).all() and np.allclose(table.fraction, table.holds / table.n)
+    # recounted from the chunks' verdicts, car by car: the cars for which each validated row is reproduced
+    chunks = pd.concat([pd.read_csv(p) for p in sorted((project / "data/derived/studies/smoke").glob("chunk_*_verdicts.csv"))])
+    assert chunks.car.nunique() == SMOKE["population"]["n"] and len(chunks) == SMOKE["population"]["n"] * len(ledger)
+    recount = chunks[chunks.basis == "validated"].groupby("id").verdict.apply(lambda v: int((v == "reproduced").sum()))
+    assert table.set_index("id").holds.to_dict() == recount.to_dict() and np.allclose(table.fraction, table.holds / table.n)
+    z = 1.959963984540054  # the Wilson score interval at 95 %, by its formula
+    p, n = table.fraction, table.n
+    centre, half = (p + z * z / (2 * n)) / (1 + z * z / n), z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    assert np.allclose(table.ci_low, centre - half, atol=1e-9) and np.allclose(table.ci_high, centre + half, atol=1e-9)
     cars = pd.read_csv(out / "cars.csv")
     assert len(cars) == SMOKE["population"]["n"] and (cars.status == "ok").all()
-    for name in ("distributions.csv", "convergence.csv", "fractions.png", "fractions.pdf", "report.md", "provenance.json"):
-        assert (out / name).stat().st_size > 0, name
+    assert {p.name for p in out.iterdir()} >= {"distributions.csv", "convergence.csv", "fractions.png", "fractions.pdf", "report.md",
+                                               "provenance.json"}
     assert "smoke.yaml" in (out / "report.md").read_text()

@@ -21,6 +21,7 @@ from halfcar.evidence.claims import Tables, check_claims
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import sha256
+from halfcar.glue.settings import DATA_FILE_KEYS
 from halfcar.model.systems import parse_table
 
 pytestmark = pytest.mark.workflow
@@ -33,10 +34,36 @@ def outputs(root: Path) -> dict:
     return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
 
 
+def figure_size(png: Path, pdf: Path) -> tuple[tuple[int, int], tuple[float, float], int]:
+    """The PNG's pixels (its IHDR chunk), the PDF's page size in points (its MediaBox) and its page count."""
+    import re
+    import struct
+
+    head = png.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR", png
+    body = pdf.read_bytes()
+    assert body.startswith(b"%PDF-"), pdf
+    box = re.search(rb"/MediaBox\s*\[\s*0\s+0\s+([\d.]+)\s+([\d.]+)\s*\]", body)
+    return struct.unpack(">II", head[16:24]), (float(box.group(1)), float(box.group(2))), len(re.findall(rb"/Type\s*/Page\b", body))
+
+
 def test_full_build_produces_every_output(built_project):
-    plan = Plan({**yaml.safe_load((built_project / "workflow/config.yaml").read_text())}, str(built_project / "workflow/figures.yaml"))
-    for rel in plan.all_figures() + ["report/report.md", "report/report.tex", "report/provenance.json"]:
-        assert (built_project / rel).stat().st_size > 0, rel
+    """Every figure of the figure table as a PNG and a one-page PDF of the same figure: the report's text width of
+    7.2 in (1080 px at 150 dpi, 518.4 pt), the PNG's height the PDF's at 150 dpi; the report and its provenance, which
+    names every data file with its SHA-256; and the tables' columns."""
+    config = yaml.safe_load((built_project / "workflow/config.yaml").read_text())
+    plan = Plan(config, str(built_project / "workflow/figures.yaml"))
+    assert len(plan.figures) >= 13
+    for f in plan.figures:
+        png, pdf = (built_project / p for p in plan.figure_paths(f))
+        (width, height), (points_w, points_h), pages = figure_size(png, pdf)
+        assert (width, points_w, pages) == (1080, 518.4, 1) and abs(height - points_h * 150 / 72) <= 1, (f.file, height, points_h)
+    assert (built_project / "report/report.md").read_text().startswith("# halfcar-preview")
+    assert (built_project / "report/report.tex").read_text().startswith("\\documentclass")
+    prov = json.loads((built_project / "report/provenance.json").read_text())
+    assert prov["run"] == "paper" and set(prov["data_files"]) == set(DATA_FILE_KEYS)
+    for key, entry in prov["data_files"].items():
+        assert entry == {"path": config[key], "sha256": sha256(built_project / config[key])}, key
     t = built_project / "report/tables"
     assert list(pd.read_csv(t / "table4_passive_modes.csv").columns) == ["mode", "wn_rad_s", "zeta", "real", "imag"]
     t5 = pd.read_csv(t / "table5_passive_rms.csv")
@@ -95,13 +122,20 @@ def test_exact_preview_table_agrees_with_an_independent_implementation(built_pro
             assert ep.loc[(sid, "exact", tp), c] == pytest.approx(value, rel=1e-6), (sid, tp, c)
 
 
-def test_second_clean_build_is_byte_identical(built_project, tmp_path):
+def test_a_second_clean_build_with_the_profile_is_byte_identical(built_project, tmp_path):
+    """The shared build is plain `snakemake -c2` (as make runs it); a second clean build with the local profile
+    (workflow/profiles/default, which sets the cores and a shorter output only) gives the same bytes, and each tree
+    is up to date for the other way of running: the profile changes nothing but what is printed."""
     other = copy_project(tmp_path / "again")
-    snakemake(other, "-c2", "--quiet", "all")
+    proc = snakemake(other, "--workflow-profile", "workflow/profiles/default", "all")
+    assert "Using workflow specific profile workflow/profiles/default" in proc.stdout + proc.stderr
     a, b = outputs(built_project), outputs(other)
-    assert a.keys() == b.keys()
+    assert a.keys() == b.keys() and len(a) > 40
     differing = [k for k in a if a[k] != b[k]]
     assert not differing, differing
+    for tree, profile in ((other, []), (built_project, ["--workflow-profile", "workflow/profiles/default"])):
+        dry = snakemake(tree, "-c2", "-n", *profile)
+        assert "Nothing to be done" in dry.stdout + dry.stderr, (dry.stdout + dry.stderr)[-2000:]
 
 
 # Imported at every Python start in the child processes: records each Riccati solve in $HALFCAR_RICCATI_LOG.
@@ -376,20 +410,31 @@ def test_a_job_running_another_copy_of_the_package_refuses(tmp_path):
     assert check_checkout(ROOT) == (ROOT / "src" / "halfcar").resolve()
 
 
-def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(tmp_path):
-    """An ISO 8608 class C road (about 19 times the paper's road variance) through every computing rule up to the
-    claims ledger and the ambiguity register; the register says which readings cannot be computed on this road."""
-    root = copy_project(tmp_path / "rough")
+def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(built_project, tmp_path):
+    """An ISO 8608 class C road (alpha as the paper's, about 19 times its variance) through every computing rule up to
+    the claims ledger and the ambiguity register. The road only scales: every RMS and PSD grows by one factor, the
+    LQR gains do not depend on the road's variance, and so every row of the ledger that compares systems (or reads
+    Table 4, the speeds of a sweep, the bump) has the paper run's verdict and value; only Table 5's levels (m, g)
+    move. The register says which readings cannot be computed on this road."""
+    root = tmp_path / "rough"
+    shutil.copytree(built_project, root, symlinks=True)
     (root / "class_c.yaml").write_text("alpha: 0.15\niso8608_class: C\n")
     target = "report/runs/rough/tables/ambiguities.csv"
     proc = snakemake(root, "-c2", target, "--config", "road=class_c.yaml", "run=rough")
     assert "Traceback" not in proc.stdout + proc.stderr
     register = pd.read_csv(root / target).set_index("id")
     assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
-    claims = pd.read_csv(root / "report/runs/rough/tables/claims.csv")
-    assert len(claims) > 100 and set(claims.verdict) <= {"reproduced", "partly", "not reproduced"}
     t5 = pd.read_csv(root / "report/runs/rough/tables/table5_passive_rms.csv").set_index("criterion").rms
     paper = pd.read_csv(ROOT / "tests/test_golden/table5_passive_rms.csv").set_index("criterion").rms
     ratio = np.sqrt(np.pi**2 * 256e-6 * 0.1**2 / 0.15 / 9.0e-6)  # RMS scale with the road's standard deviation
     assert np.allclose(t5 / paper, ratio, rtol=1e-6), (t5 / paper).to_dict()
-    assert not (root / "report/tables").exists()  # the paper run's outputs: not built, not touched
+    rough = pd.read_csv(root / "report/runs/rough/tables/claims.csv").set_index("id")
+    ours = pd.read_csv(built_project / "report/tables/claims.csv").set_index("id")
+    assert list(rough.index) == list(ours.index)
+    levels = rough.unit.isin(["m", "g"])
+    assert set(rough.index[levels]) == {"T5-FTD", "T5-RTD", "T5-FSD", "T5-RSD", "T5-HPA"}
+    same = ~levels
+    assert (rough.verdict[same] == ours.verdict[same]).all() and (rough.reproduced_value[same] == ours.reproduced_value[same]).all()
+    assert np.allclose(rough.margin[same].astype(float), ours.margin[same].astype(float), rtol=1e-6, atol=1e-9, equal_nan=True)
+    assert np.allclose(rough.reproduced_value[levels].astype(float) / ours.reproduced_value[levels].astype(float), ratio, rtol=1e-3)
+    assert outputs(root) == outputs(built_project)  # the paper run's outputs, byte for byte

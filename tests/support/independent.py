@@ -46,6 +46,15 @@ def rigid(p, springs=True):
     return A, Bf, Dw
 
 
+def matched_eigenvalues(A, B):
+    """The eigenvalues of A and of B, paired by nearest (an assignment, not a sort: close pairs may swap order)."""
+    from scipy.optimize import linear_sum_assignment
+
+    a, b = np.linalg.eigvals(A), np.linalg.eigvals(B)
+    rows, cols = linear_sum_assignment(np.abs(a[:, None] - b[None, :]))
+    return a[rows], b[cols]
+
+
 def passive_modes(p):
     """Sorted (natural frequency rad/s, damping ratio) of the passive car (Table 4)."""
     A, _, _ = rigid(p)
