@@ -23,6 +23,7 @@ CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_
 
 rule calibration:
     """Fit the slow-active rho_R to the calibration claims, and the held-out check (ambiguity A1)."""
+    priority: 10  # the longest job the report waits for: before the figure jobs, which nothing waits for
     message:
         "rho_R calibration (ambiguity A1)"
     input:

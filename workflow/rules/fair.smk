@@ -7,6 +7,7 @@ if FRONTS_TABLES:
     rule fair_comparison:
         """The weights study's snapshot in the paper run: its pareto table and point designs copied into the tables,
         and the fair comparison's answers computed from them (the wording rules' thresholds)."""
+        priority: 10  # the report waits for it: before the figure jobs
         message:
             "the fair comparison: fronts from the weights study's snapshot"
         input:

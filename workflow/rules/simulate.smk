@@ -3,6 +3,7 @@ SIMULATE_PARAMS = dict(**CASE, **BUMP, systems=PLAN.bump_systems, **design_param
 
 rule simulate:
     """RK4 response to the sine bump (section 4.2), checked against an exact discretisation on a finer grid."""
+    priority: 10  # the report waits for it: before the figure jobs
     message:
         f"sine bump at {config['bump_speed']:g} m/s (RK4)"
     input:

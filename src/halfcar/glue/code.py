@@ -104,6 +104,11 @@ def reached(script: str | Path, root: str = ".") -> set[str]:
 def code_inputs(script: str | Path, root: str = ".") -> list[str]:
     """The files a job of ``script`` runs or reads: every module it reaches (:func:`reached`) and their data files
     (:data:`READS`), as sorted paths relative to ``root`` (the project folder)."""
+    return list(_code_inputs(str(script), str(root)))
+
+
+@lru_cache(maxsize=None)
+def _code_inputs(script: str, root: str) -> tuple[str, ...]:  # the figure rules share one script
     files = module_files(root)
     modules = reached(script, root)
-    return sorted({files[m] for m in modules} | {f for m in modules for f in _data_files(root, m)})
+    return tuple(sorted({files[m] for m in modules} | {f for m in modules for f in _data_files(root, m)}))

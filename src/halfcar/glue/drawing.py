@@ -17,7 +17,8 @@ import logging
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping, Sequence
 
-from .dag import Figure
+# (Figure: a row of the figure table, halfcar.glue.dag.Figure, named in annotations only. A figure job imports this
+# module and not the pipeline's plan, whose imports would cost it a fifth of a second and rerun it on their edits.)
 
 # The run settings a figure's title may name ("{speed:g}", ...), with the Monte Carlo's confidence level.
 TITLE_SETTINGS = ("speed", "preview_time", "bump_speed", "bump_preview_time", "bump_duration", "band_hz")

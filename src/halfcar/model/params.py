@@ -479,7 +479,8 @@ class WeightTable(Mapping):
 
     def of(self, system) -> Weights:
         """The weights of ``system`` (a :class:`halfcar.model.systems.System`): its family's, with its own values."""
-        return self.families[system.plant].replace(**self.systems.get(system.id, {}))
+        own = self.systems.get(system.id)
+        return self.families[system.plant].replace(**own) if own else self.families[system.plant]
 
     def with_family(self, family: str, **changes) -> "WeightTable":
         """A copy whose ``family`` weights take ``changes`` (a system's own values still win)."""
