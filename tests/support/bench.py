@@ -13,11 +13,11 @@ beside its measurement.
 ``sweeps``
     The speed and preview sweeps of the pipeline's systems in one process.
 ``pipeline``
-    Snakemake in a scratch copy: a full rebuild without the PDF, a no-op, and one
-    figure after a plotting-only change; and the ratio of the rebuild's wall time
-    to the same jobs run one after another in one process (their scripts, then the
-    figures; imports paid once: what Snakemake, the job starts and the two cores
-    add or save).
+    Snakemake in a scratch copy, as `make` runs it (plain ``snakemake -c2``): a full
+    rebuild without the PDF, a no-op, and one figure after a plotting-only change;
+    and the ratio of the rebuild's wall time to the same jobs' scripts run one after
+    another in one process (imports paid once: what Snakemake, the job starts and
+    the two cores add or save).
 ``study``
     Car evaluations per second of the first 200 cars of the 1,000-car study under
     Snakemake on 2 cores, at several chunk sizes, as a ratio to the same

@@ -59,22 +59,20 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
 def weights_of(systems):
-    """The weights the designs of ``systems`` (ids) read, as a rule's params: their families' values and their own
-    (halfcar.model.params.WeightTable.document). A rule's jobs take them from there, not from the weights file: an
-    edit of one system's weights reruns only the rules that design it."""
+    """The weights the designs of ``systems`` (ids) read, as params (halfcar.model.params.WeightTable.document): the
+    jobs take them from there, not from the weights file, so an edit reruns only the rules that design its system."""
     return WEIGHTS.document(PLAN.systems[s] for s in systems)
 
 
 def design_params(systems):
-    """The params of the rules whose jobs design ``systems`` (ids): their weights (weights_of) and the file they come
-    from, which messages name."""
+    """The params of the rules whose jobs design ``systems`` (ids): their weights and the file messages name."""
     return {"weights": weights_of(systems), "weights_file": DATA["weights"]}
 
 
 def code_of(script):
     """The code inputs of the rules that run workflow/scripts/<script>.py: the modules of src/halfcar the script
     imports, directly or not, and the data files they read (halfcar.glue.code). An edit reruns only what runs it."""
-    return code_inputs(f"workflow/scripts/{script}.py")
+    return list(code_inputs(f"workflow/scripts/{script}.py"))
 
 
 def figure_job_inputs(job):

@@ -5,8 +5,9 @@
 SWEEP_INPUTS = dict(code=code_of("sweeps"), preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"])
 
 if config["fanout"] == "per_system":
-    SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"))
-    PREVIEW_SWEEP_PARAMS = dict(**CASE, **settings("speed", "preview_times"))
+    ONE_SYSTEM = dict(weights=lambda wc: weights_of([wc.system]), weights_file=DATA["weights"])  # the job's system
+    SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"), **ONE_SYSTEM)
+    PREVIEW_SWEEP_PARAMS = dict(**CASE, **settings("speed", "preview_times"), **ONE_SYSTEM)
 
     rule speed_sweep:
         """RMS of one system against speed, three modes; one design per speed."""
@@ -21,8 +22,6 @@ if config["fanout"] == "per_system":
         params:
             **SPEED_SWEEP_PARAMS,
             sweeps=lambda wc: [("speed", wc.system)],
-            weights=lambda wc: weights_of([wc.system]),
-            weights_file=DATA["weights"],
         log:
             f"{LOGS}/speed_sweep_{{system}}.log",
         conda:
@@ -43,8 +42,6 @@ if config["fanout"] == "per_system":
         params:
             **PREVIEW_SWEEP_PARAMS,
             sweeps=lambda wc: [("preview", wc.system)],
-            weights=lambda wc: weights_of([wc.system]),
-            weights_file=DATA["weights"],
         log:
             f"{LOGS}/preview_sweep_{{system}}.log",
         conda:

@@ -81,11 +81,6 @@ def import_graph(root: str = ".") -> dict[str, frozenset[str]]:
             for module, path in files.items()}
 
 
-@lru_cache(maxsize=None)
-def _data_files(root: str, module: str) -> tuple[str, ...]:
-    return tuple(str(p.relative_to(root)) for pattern in READS.get(module, ()) for p in sorted(Path(root).glob(pattern)))
-
-
 def reached(script: str | Path, root: str = ".") -> set[str]:
     """The package's modules a run of ``script`` imports, directly or not, with the packages they are part of."""
     graph = import_graph(root)
@@ -101,14 +96,10 @@ def reached(script: str | Path, root: str = ".") -> set[str]:
     return seen
 
 
-def code_inputs(script: str | Path, root: str = ".") -> list[str]:
+@lru_cache(maxsize=None)  # the figure rules share one script
+def code_inputs(script: str | Path, root: str = ".") -> tuple[str, ...]:
     """The files a job of ``script`` runs or reads: every module it reaches (:func:`reached`) and their data files
     (:data:`READS`), as sorted paths relative to ``root`` (the project folder)."""
-    return list(_code_inputs(str(script), str(root)))
-
-
-@lru_cache(maxsize=None)
-def _code_inputs(script: str, root: str) -> tuple[str, ...]:  # the figure rules share one script
-    files = module_files(root)
-    modules = reached(script, root)
-    return tuple(sorted({files[m] for m in modules} | {f for m in modules for f in _data_files(root, m)}))
+    files, modules = module_files(root), reached(script, root)
+    data = {str(p.relative_to(root)) for m in modules for pattern in READS.get(m, ()) for p in Path(root).glob(pattern)}
+    return tuple(sorted({files[m] for m in modules} | data))

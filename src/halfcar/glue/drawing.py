@@ -1,14 +1,10 @@
 """The figure jobs: the figures of the figure table (workflow/figures.yaml), drawn by ``workflow/scripts/figure.py``.
 
-A figure job starts a Python with matplotlib and pandas (about a second) to draw figures of a few tenths of a
-second each. With the grouped fan-out (``fanout: grouped``, 2 cores) one job draws every figure whose tables
-come from the same jobs: the figures of the nominal tables in one job, those of the sweeps in another. A target
-such as ``figures/fig6_rsd_vs_speed.png`` still builds only the jobs that figure reads from, and draws the other
-figures of those jobs beside it. With ``fanout: per_system`` (a cluster) each figure is a job of its own.
-
-A job's params are its figures' rows of the figure table with the run settings their titles may name, so that
-an edit of one row reruns that row's job only; its inputs are the tables each row names
-(:meth:`halfcar.glue.dag.Plan.figure_inputs`), by ``<figure id>__<path key>``.
+A figure job starts a Python with matplotlib and pandas (about a second) to draw figures of a few tenths of a second.
+With ``fanout: grouped`` one job draws every figure whose tables come from the same rules (the figures of the nominal
+tables, of the sweeps, ...): a target such as ``figures/fig6_rsd_vs_speed.png`` still builds only the jobs it reads
+from, and draws its neighbours. With ``fanout: per_system`` (a cluster) each figure is a job of its own. A job's params
+are its figures' rows with the run settings their titles name; its inputs, each row's tables by ``<id>__<path key>``.
 """
 
 from __future__ import annotations

@@ -43,12 +43,10 @@ CARS = "cars"  # the kind of study of the populations of cars (monte_carlo, grid
 
 @dataclass(frozen=True)
 class StudyKind:
-    """How rule ``study_<name>`` aggregates a kind of study (``cars``, ``readings`` or ``weights``; the script
-    ``workflow/scripts/study.py``, :func:`halfcar.glue.reporting.write_study`): its chunks (the rule that makes them,
-    and the aggregation's input name -> the chunk files' path key), its template (``report/templates/<template>.j2``),
-    the run settings and data files (config keys) it reads, what its message says, and its table in Snakemake's
-    --report (output name and caption, workflow/report/<caption>). Its outputs are the path table's ``study.*`` and
-    ``<kind>.*`` keys."""
+    """How rule ``study_<name>`` aggregates a kind of study (workflow/scripts/study.py, :func:`halfcar.glue.reporting.write_study`):
+    the rule making its chunks and the chunk files by input name (their path keys), its template (report/templates/<template>.j2),
+    the settings and data files (config keys) it reads, its message, and its table in Snakemake's --report (output name,
+    caption in workflow/report/). Its outputs: the path table's ``study.*`` and ``<kind>.*`` keys."""
 
     chunk_rule: str
     chunks: Mapping[str, str]
@@ -59,11 +57,12 @@ class StudyKind:
     report: tuple[str, str] | None = None
 
 
+CAR_CHUNKS = {"verdicts": "study_verdicts", "cars": "study_cars"}  # rule study_chunk's files
 STUDY_KINDS = {
-    CARS: StudyKind("study_chunk", {"verdicts": "study_verdicts", "cars": "study_cars"}, "study",
+    CARS: StudyKind("study_chunk", CAR_CHUNKS, "study",
                     ("speed", "preview_time", "rho_r_candidates"), DATA_FILE_KEYS, "robustness table, figures and report",
                     ("robustness", "study.rst")),
-    READINGS: StudyKind("study_chunk", {"verdicts": "study_verdicts", "cars": "study_cars"}, "diagnosis",
+    READINGS: StudyKind("study_chunk", CAR_CHUNKS, "diagnosis",
                         ("rho_r_candidates",), DATA_FILE_KEYS,
                         "the diagnosis of every failing row, the rho_R profile, figure and report"),
     WEIGHTS: StudyKind("fronts_chunk", {"chunks": "study_designs"}, "fronts", ("speed", "preview_time"),
