@@ -30,7 +30,8 @@ export MKL_NUM_THREADS := 1
 STEP_STATUS := .snakemake/halfcar/make-$(shell echo $$PPID).status
 step_result = $(eval _status := $(file <$(STEP_STATUS)))$(if $(_status),$(shell rm -f $(STEP_STATUS)))$(if $(filter-out 0,$(firstword \
 	$(_status))),$(error $(wordlist 2,$(words $(_status)),$(_status))))
-SNAKEMAKE = $(BIN)/python -m halfcar.glue.step $(BIN)/snakemake -c$(CORES) --workflow-profile workflow/profiles/default
+# Shorter output than plain snakemake (each rule's message, no reasons; a failing job's log): printing only.
+SNAKEMAKE = $(BIN)/python -m halfcar.glue.step $(BIN)/snakemake -c$(CORES) --quiet host reason --show-failed-logs
 
 all: all-step ## build everything: figures/, report/tables/, report/report.md (+ .tex, .pdf)
 	$(call step_result)
@@ -49,7 +50,7 @@ venv: $(STAMP) ## create .venv from requirements.lock (every other target does i
 
 # A named run: your car (and road, weights, speed) into report/runs/<RUN>/, beside the paper's outputs.
 #   make run VEHICLE=my_car.yaml RUN=my_car [ROAD=rough.yaml] [WEIGHTS=w.yaml] [SPEED=15]
-# It is `.venv/bin/halfcar run` (Snakemake with workflow/profiles/default, target `all` before --config), which checks
+# It is `.venv/bin/halfcar run` (Snakemake with the target `all` before --config), which checks
 # the variables first and names them when it refuses one (RUN=, VEHICLE=, ROAD=, WEIGHTS=, SPEED=).
 run: run-step ## a named run: make run VEHICLE=my_car.yaml RUN=my_car [ROAD=f] [WEIGHTS=f] [SPEED=v] -> report/runs/<RUN>/
 	$(call step_result)

@@ -42,7 +42,7 @@ from halfcar.presentation.styles import UNSTYLED, Style, parse_styles, style
 
 from conftest import DATA, ROOT, copy_project, snakemake
 
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.json"
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 CONFIG = yaml.safe_load((ROOT / "workflow" / "config.yaml").read_text())
 FILE_KEYS = DATA_FILE_KEYS
 MISSING = "<missing>"
@@ -253,6 +253,29 @@ def test_bad_monte_carlo_settings_are_refused_by_the_library(what, changes, key,
     assert_names(info.value, "monte_carlo", f"monte_carlo.{key}", changes[key], allowed)
 
 
+def test_the_config_is_validated_by_snakemake_against_the_yaml_schema(tmp_path, monkeypatch):
+    """snakemake.utils.validate checks the config against workflow/schemas/config.schema.yaml (the real function,
+    watched): it refuses the bad value, and its error becomes the project's message (file, key, value)."""
+    import snakemake.utils
+
+    seen = []
+    real = snakemake.utils.validate
+
+    def watched(data, schema, set_default=True):
+        try:
+            return real(data, schema, set_default)
+        except Exception as exc:
+            seen.append((schema, type(exc).__name__))
+            raise
+
+    monkeypatch.setattr(snakemake.utils, "validate", watched)
+    config, source = _setup(Case("zero speed", "speed", 0.0, config={"speed": 0.0}), tmp_path)
+    with pytest.raises(InputError) as info:
+        check_run_settings(config, SCHEMA, source)
+    assert seen == [(str(SCHEMA), "WorkflowError")] and SCHEMA.suffix == ".yaml"
+    assert_names(info.value, source, "speed", 0.0, "> 0 (nominal speed, m/s)")
+
+
 def test_the_good_settings_pass(tmp_path):
     config, _ = _setup(Case("good", "", None), tmp_path)
     assert check_run_settings(config, SCHEMA, str(tmp_path / "config.yaml")) == Readings()
@@ -372,6 +395,8 @@ PIPELINE_CASES = [
     (["run=my/car"], "run = 'my/car': must be letters, digits, - and _ only"),
     (["run=my car"], "run = 'my car': must be letters, digits, - and _ only"),
     (["speed=15.0"], f"{OVERRIDDEN}: run = 'paper': this run changes speed = 15.0 from the paper's settings"),
+    (["speed=-5"], f"{OVERRIDDEN}: speed = -5: must be > 0 (nominal speed, m/s)"),
+    (["sped=20", "run=mine"], f"{OVERRIDDEN}: sped = 20: unknown key; did you mean 'speed'?"),
 ]
 
 
@@ -551,18 +576,34 @@ def test_check_step_bounds():
         check_step(A, 0.01, "test")
 
 
-@pytest.mark.parametrize("columns", [["text", "x", "n", "flag"], ["text"], ["mixed"], ["nullable"], ["x"], ["empty"]])
-def test_the_csv_writer_writes_what_pandas_writes(columns):
-    """The fast CSV writer against pandas' own, byte for byte: quoting, missing values, signed zero, tiny floats,
-    integers, booleans, a column of mixed objects and pandas' nullable integers (the last two handed to pandas)."""
+def test_the_npz_tables_read_back_exactly_and_are_the_same_bytes_every_time(tmp_path, monkeypatch):
+    """The large intermediates (the PSDs) as .npz: every column back in order, floats bit for bit, text as text; two
+    writes at different clock times are the same bytes (numpy.savez would date each member with the time of
+    writing), and numpy's own loader reads the file."""
+    import time
+    import zipfile
+
     import pandas as pd
 
-    frame = pd.DataFrame({
-        "text": ["a,b", 'say "x"', None, "", "two\nlines"], "x": [1.5, float("nan"), -0.0, 1e-300, 123456789.123456],
-        "n": [1, -2, 3, 4, 5], "flag": [True, False, True, True, False],
-        "mixed": pd.Series(["x", 1.5, None, "y", float("nan")], dtype=object),
-        "nullable": pd.array([1, None, 3, 4, 5], dtype="Int64"), "empty": ["", "", "a", "", ""]})[columns]
-    assert io.csv_text(frame) == frame.to_csv(index=False, float_format=io.FLOAT_FORMAT, lineterminator="\n")
+    from halfcar.model.frames import read_table
+
+    frame = pd.DataFrame({"system": ["passive", "sa_ic_cr_la", "fa_ic"], "mode": ["exact", "paper", "pade"],
+                          "f_hz": [0.1, 1.0 / 3.0, 30.0], "FTD": [1.196343239123e-12, -0.0, 5e-324], "n": [1, 2, 3]})
+    first, second = tmp_path / "a.npz", tmp_path / "b.npz"
+    io.write_table(first, frame)
+    later = time.time() + 86400.0
+    monkeypatch.setattr(time, "time", lambda: later)  # a day later, for whatever reads the clock
+    io.write_table(second, frame)
+    assert first.read_bytes() == second.read_bytes()
+    assert {info.date_time for info in zipfile.ZipFile(first).infolist()} == {(1980, 1, 1, 0, 0, 0)}
+    back = read_table(first)
+    assert list(back.columns) == list(frame.columns) and back["system"].tolist() == frame["system"].tolist()
+    for column in ("f_hz", "FTD", "n"):
+        assert back[column].to_numpy().tobytes() == frame[column].to_numpy().tobytes(), column
+    assert np.load(first)["f_hz"].tolist() == frame["f_hz"].tolist()
+    with pytest.raises(ValueError, match="non-finite"):
+        io.write_table(tmp_path / "c.npz", frame.assign(FTD=[1.0, np.inf, 0.0]))
+    assert not (tmp_path / "c.npz").exists()
 
 
 def test_tables_refuse_nan_and_leave_no_file(tmp_path):
@@ -635,98 +676,3 @@ def test_a_long_job_reports_progress_on_stderr_as_it_goes(tmp_path, capsys, monk
     assert "detail" not in capsys.readouterr().err
     text = (tmp_path / "chunk.log").read_text()
     assert "car 2 of 2" in text and "detail for the log file only" in text
-
-
-EXITING_JOB = """
-import sys
-from halfcar.glue.job import job
-
-class Job:
-    log, rule, wildcards = [sys.argv[1]], "demo", {}
-
-def body(sm, log):
-    with open(sys.argv[2], "w") as fh:
-        fh.write("complete\\n" * 1000)  # closed before the process ends
-    print("to stdout", end="")  # unflushed: the wrapper flushes it
-    log.info("to the log")
-    if sys.argv[3] == "fail":
-        raise ZeroDivisionError("a bug")
-
-job(Job(), body)
-print("after the job")  # never reached when the job ends its process
-"""
-
-
-@pytest.mark.parametrize("exit_after_job", ["1", "0"])
-def test_a_finished_job_ends_its_process_with_its_files_and_log_complete(tmp_path, exit_after_job):
-    """Under HALFCAR_EXIT_AFTER_JOB=1 (the Snakefile's setting for every job) a job that succeeded ends its process at
-    once with status 0: what it wrote, printed and logged is all there, and nothing after job() runs; with 0 the script
-    goes on. A failing job fails either way."""
-    from halfcar.glue.job import EXIT_AFTER_JOB
-
-    env = {**os.environ, EXIT_AFTER_JOB: exit_after_job, "PYTHONPATH": str(ROOT / "src")}
-    run = lambda outcome: subprocess.run(  # noqa: E731
-        [sys.executable, "-c", EXITING_JOB, str(tmp_path / "demo.log"), str(tmp_path / "out.txt"), outcome],
-        cwd=ROOT, env=env, capture_output=True, text=True)
-    proc = run("succeed")
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stdout == ("to stdout" if exit_after_job == "1" else "to stdoutafter the job\n")
-    assert (tmp_path / "out.txt").read_text() == "complete\n" * 1000
-    log = (tmp_path / "demo.log").read_text()
-    assert "INFO to the log" in log and "INFO elapsed" in log
-    proc = run("fail")
-    assert proc.returncode == 1 and "ZeroDivisionError: a bug" in proc.stderr
-    assert "after the job" not in proc.stdout
-
-
-def test_a_job_in_the_snakemake_process_logs_like_a_script_job_and_leaves_nothing_behind(tmp_path, capsys, monkeypatch):
-    """A figure rule's `run:` block (halfcar.glue.drawing) runs in Snakemake's own process, job after job: each gets
-    its log with its timing, bad input is one message and JobFailed (not an exit of Snakemake's process), and no
-    job's log handler stays on to write into the next job's log."""
-    import logging
-
-    from halfcar.glue.job import JobFailed, job_in_process
-
-    monkeypatch.chdir(ROOT)
-
-    def good(sm, log):
-        log.info("drew %s", sm.output[0])
-
-    def bad(sm, log):
-        raise InputError("figures.yaml", "fig6.params", "x", "is bad")
-
-    for name in ("one", "two"):
-        job_in_process(f"figure_{name}", [], [f"{name}.png"], {}, [str(tmp_path / f"{name}.log")], {}, good)
-    assert (tmp_path / "one.log").read_text().splitlines()[0] == "INFO drew one.png"
-    assert "two" not in (tmp_path / "one.log").read_text() and "INFO elapsed" in (tmp_path / "two.log").read_text()
-    assert not logging.getLogger("halfcar.figure_one").handlers and not logging.getLogger("halfcar.figure_two").handlers
-    with pytest.raises(JobFailed, match="figures.yaml: fig6.params = 'x': is bad"):
-        job_in_process("figure_bad", [], [], {}, [str(tmp_path / "bad.log")], {}, bad)
-    assert capsys.readouterr().err.strip().splitlines() == ["halfcar: rule figure_bad: figures.yaml: fig6.params = 'x': is bad"]
-
-
-def test_only_snakemake_s_rescheduling_timers_are_cancelled():
-    """The Snakefile's onsuccess/onerror cancel the scheduler's pending 1 s wake-up timers (the process would wait for
-    them before it exits), and no other timer."""
-    import threading
-
-    from halfcar.glue.job import cancel_rescheduling_timers
-
-    class Scheduler:  # the shape of Snakemake's JobScheduler._schedule_reevalutation
-        def __init__(self):
-            self.woken = threading.Event()
-
-        def _schedule_reevalutation(self, delay):
-            timer = threading.Timer(delay, lambda: self.woken.set())
-            timer.start()
-            return timer
-
-    other_fired = threading.Event()
-    other = threading.Timer(0.2, other_fired.set)
-    other.start()
-    scheduler = Scheduler()
-    pending = scheduler._schedule_reevalutation(5.0)
-    assert cancel_rescheduling_timers() == 1
-    pending.join(timeout=1.0)
-    assert not pending.is_alive() and not scheduler.woken.is_set()
-    assert other_fired.wait(timeout=5.0)

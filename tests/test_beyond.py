@@ -183,14 +183,23 @@ def test_replicates_are_independent():
     assert np.max(np.abs(corr)) < 4 / np.sqrt(n)
 
 
-def test_monte_carlo_is_deterministic(case, designs, systems):
+def test_monte_carlo_is_deterministic_and_its_seeds_are_what_it_draws(case, designs, systems):
+    """The same seeds give the same paths, bit for bit, on either route; another system's seeds give other paths; and
+    each set of eight replicates holds the frequency-domain RMS (the PSD chain) in its pooled 95 % interval, every
+    criterion (with these seeds the largest distance is measured at 0.69 half-widths)."""
     settings = MonteCarloSettings(replicates=8, max_replicates=8)
     setup = _eom_setup(case, designs, "fa_ic_crx_la")
-    a, b = (_run_eom(case, setup, settings, _seeds(systems, "fa_ic_crx_la", "eom")) for _ in range(2))
-    assert np.array_equal(a.mean_squares, b.mean_squares)
+    e, f = (_run_eom(case, setup, settings, _seeds(systems, "fa_ic_crx_la", "eom")) for _ in range(2))
+    assert np.array_equal(e.mean_squares, f.mean_squares)
     loop = _main_loop(case, designs, "fa_ic_crx_la")
     a, b = (_run(case, loop, settings, _seeds(systems, "fa_ic_crx_la", "main")) for _ in range(2))
     assert np.array_equal(a.mean_squares, b.mean_squares)
+    other = _run(case, loop, settings, _seeds(systems, "fa_ic_cr_la", "main"))
+    assert not np.any(np.isclose(other.mean_squares, a.mean_squares, rtol=1e-6, atol=0))
+    exact = _exact_rms(case, designs, systems, "fa_ic_crx_la")
+    for run in (a, other, e):
+        for c, (rms, low, high) in run.pooled(0.95).items():
+            assert abs(rms - exact[c]) <= 0.5 * (high - low), (c, rms, exact[c], low, high)
 
 
 # The EOM route: its equations against the chain's, its integrator, its road, its preview, its estimator.

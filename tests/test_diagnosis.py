@@ -150,14 +150,31 @@ def test_the_reading_search_runs_as_a_study(tmp_path):
     out = project / "report/studies/readings_smoke"
     variants_table = pd.read_csv(out / "variants.csv")
     assert list(variants_table["size"]) == [0, 1, 1, 2] and (variants_table.status == "ok").all()
-    diagnosis = pd.read_csv(out / "diagnosis.csv", keep_default_na=False)
-    assert set(diagnosis["class"]) <= {REPRODUCED, EXPLAINED, UNEXPLAINED}
-    assert diagnosis[diagnosis.verdict != REPRODUCED]["class"].isin([EXPLAINED, UNEXPLAINED]).all()
-    assert (diagnosis.readings_tried == 3).all()  # A3, A4 and their pair, on every row
-    effects = pd.read_csv(out / "diagnosis_readings.csv", keep_default_na=False).set_index("variant")
-    for r in diagnosis[diagnosis["class"] == EXPLAINED].itertuples():  # explained only by a variant that does no harm
-        assert r.explained_by in r.passes_under.split(" | ")
-        assert effects.loc[r.explained_by, "net"] == r.best_net_rows >= 0 and effects.loc[r.explained_by, "eligible"] == "True"
+    # Recounted here from the long verdict table: each variant's counts on the validated rows, and what it fixes and
+    # breaks against the base over every row (the calibrated ones included); each failing row explained exactly when
+    # an eligible variant of net effect >= 0 reproduces it (with these two entries no pair reproduces a row its
+    # parts do not).
+    verdicts = pd.read_csv(out / "verdicts.csv")
+    every = verdicts.pivot(index="id", columns="variant", values="verdict")
+    validated = every.loc[verdicts[(verdicts.variant == "base") & (verdicts.basis == "validated")].id]
+    effects = pd.read_csv(out / "diagnosis_readings.csv").set_index("variant")
+    for name in variants_table.variant:
+        ok, base_ok = validated[name] == REPRODUCED, validated["base"] == REPRODUCED
+        assert effects.loc[name, ["reproduced", "partly", "not_reproduced"]].tolist() == \
+            [int(ok.sum()), int((validated[name] == PARTLY).sum()), int((validated[name] == NOT).sum())], name
+        ok_all, base_all = every[name] == REPRODUCED, every["base"] == REPRODUCED
+        assert (effects.loc[name, "fixes_n"], effects.loc[name, "breaks_n"]) == (int((ok_all & ~base_all).sum()),
+                                                                               int((base_all & ~ok_all).sum()))
+        assert effects.loc[name, "net"] == effects.loc[name, "fixes_n"] - effects.loc[name, "breaks_n"]
+    diagnosis = pd.read_csv(out / "diagnosis.csv").set_index("id")
+    assert list(diagnosis.index) == list(validated.index)
+    assert (diagnosis.verdict == validated["base"]).all()
+    assert (diagnosis.readings_tried == int(effects.drop(index=BASE).eligible.sum())).all()
+    harmless = [n for n in effects.index if n != BASE and effects.loc[n, "eligible"] and effects.loc[n, "net"] >= 0]
+    base_ok = validated["base"] == REPRODUCED
+    explained = (validated[harmless] == REPRODUCED).any(axis=1) & ~base_ok
+    expected = pd.Series(UNEXPLAINED, index=validated.index).where(~explained, EXPLAINED).where(~base_ok, REPRODUCED)
+    assert (diagnosis["class"] == expected).all()
     with open(out / "rho_r_profile.png", "rb") as png:
         assert png.read(8) == b"\x89PNG\r\n\x1a\n"
     assert "reading search" in (out / "report.md").read_text()

@@ -22,6 +22,7 @@ from halfcar.evidence.claims import Tables, check_claims
 from halfcar.evidence.wording import load_rules
 from halfcar.glue.dag import Plan
 from halfcar.glue.provenance import sha256
+from halfcar.glue.settings import DATA_FILE_KEYS
 from halfcar.model.systems import parse_table
 
 pytestmark = pytest.mark.workflow
@@ -34,10 +35,36 @@ def outputs(root: Path) -> dict:
     return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
 
 
+def figure_size(png: Path, pdf: Path) -> tuple[tuple[int, int], tuple[float, float], int]:
+    """The PNG's pixels (its IHDR chunk), the PDF's page size in points (its MediaBox) and its page count."""
+    import re
+    import struct
+
+    head = png.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR", png
+    body = pdf.read_bytes()
+    assert body.startswith(b"%PDF-"), pdf
+    box = re.search(rb"/MediaBox\s*\[\s*0\s+0\s+([\d.]+)\s+([\d.]+)\s*\]", body)
+    return struct.unpack(">II", head[16:24]), (float(box.group(1)), float(box.group(2))), len(re.findall(rb"/Type\s*/Page\b", body))
+
+
 def test_full_build_produces_every_output(built_project):
-    plan = Plan({**yaml.safe_load((built_project / "workflow/config.yaml").read_text())}, str(built_project / "workflow/figures.yaml"))
-    for rel in plan.all_figures() + ["report/report.md", "report/report.tex", "report/provenance.json"]:
-        assert (built_project / rel).stat().st_size > 0, rel
+    """Every figure of the figure table as a PNG and a one-page PDF of the same figure: the report's text width of
+    7.2 in (1080 px at 150 dpi, 518.4 pt), the PNG's height the PDF's at 150 dpi; the report and its provenance, which
+    names every data file with its SHA-256; and the tables' columns."""
+    config = yaml.safe_load((built_project / "workflow/config.yaml").read_text())
+    plan = Plan(config, str(built_project / "workflow/figures.yaml"))
+    assert len(plan.figures) >= 13
+    for f in plan.figures:
+        png, pdf = (built_project / p for p in plan.figure_paths(f))
+        (width, height), (points_w, points_h), pages = figure_size(png, pdf)
+        assert (width, points_w, pages) == (1080, 518.4, 1) and abs(height - points_h * 150 / 72) <= 1, (f.file, height, points_h)
+    assert (built_project / "report/report.md").read_text().startswith("# halfcar-preview")
+    assert (built_project / "report/report.tex").read_text().startswith("\\documentclass")
+    prov = json.loads((built_project / "report/provenance.json").read_text())
+    assert prov["run"] == "paper" and set(prov["data_files"]) == set(DATA_FILE_KEYS)
+    for key, entry in prov["data_files"].items():
+        assert entry == {"path": config[key], "sha256": sha256(built_project / config[key])}, key
     t = built_project / "report/tables"
     assert list(pd.read_csv(t / "table4_passive_modes.csv").columns) == ["mode", "wn_rad_s", "zeta", "real", "imag"]
     t5 = pd.read_csv(t / "table5_passive_rms.csv")
@@ -117,13 +144,20 @@ def test_exact_preview_table_agrees_with_an_independent_implementation(built_pro
             assert ep.loc[(sid, "exact", tp), c] == pytest.approx(value, rel=1e-6), (sid, tp, c)
 
 
-def test_second_clean_build_is_byte_identical(built_project, tmp_path):
+def test_a_second_clean_build_with_the_profile_is_byte_identical(built_project, tmp_path):
+    """The shared build is plain `snakemake -c2` (as make runs it); a second clean build with the local profile
+    (workflow/profiles/default, which sets the cores and a shorter output only) gives the same bytes, and each tree
+    is up to date for the other way of running: the profile changes nothing but what is printed."""
     other = copy_project(tmp_path / "again")
-    snakemake(other, "-c2", "--quiet", "all")
+    proc = snakemake(other, "--workflow-profile", "workflow/profiles/default", "all")
+    assert "Using workflow specific profile workflow/profiles/default" in proc.stdout + proc.stderr
     a, b = outputs(built_project), outputs(other)
-    assert a.keys() == b.keys()
+    assert a.keys() == b.keys() and len(a) > 40
     differing = [k for k in a if a[k] != b[k]]
     assert not differing, differing
+    for tree, profile in ((other, []), (built_project, ["--workflow-profile", "workflow/profiles/default"])):
+        dry = snakemake(tree, "-c2", "-n", *profile)
+        assert "Nothing to be done" in dry.stdout + dry.stderr, (dry.stdout + dry.stderr)[-2000:]
 
 
 # Imported at every Python start in the child processes: records each Riccati solve in $HALFCAR_RICCATI_LOG.
@@ -170,13 +204,17 @@ def test_snakemake_lint_is_clean(tmp_path, config):
 
 
 def test_one_figure_needs_only_its_own_inputs(tmp_path):
-    """A figure is a job of its own: Fig 6 needs the speed sweeps (their job also writes the preview sweeps) and what
-    they need, not Fig 8's RMS table; Fig 9 needs the bump simulation, not the Monte Carlo."""
+    """A figure's job reads only the tables of the jobs it needs: Fig 6 needs the speed sweeps (their job also writes
+    the preview sweeps) and what they need, not Fig 8's RMS table, and its job draws the other figure of the speed
+    sweeps beside it; Fig 9 needs the bump simulation, not the Monte Carlo."""
     root = copy_project(tmp_path / "fig6")
-    jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
-    assert jobs == {"passive", "sweeps", "figure_fig6"}, jobs
+    jobs, text = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2")
+    assert jobs == {"passive", "sweeps", "figures_sweeps"}, jobs
+    assert "figures fig6_rsd_vs_speed, fig_exact_preview_speed" in text
     jobs, _ = dry_run(root, "figures/fig9_bump_response.png", "-c2")
-    assert jobs == {"passive", "simulate", "figure_fig9"}, jobs
+    assert jobs == {"passive", "simulate", "figures_simulate"}, jobs
+    jobs, _ = dry_run(root, "figures/fig6_rsd_vs_speed.png", "-c2", "--config", "fanout=per_system")
+    assert jobs == {"passive", "speed_sweep", "figure_fig6"}, jobs  # on a cluster: a job a figure
 
 
 def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built_project, tmp_path):
@@ -197,7 +235,7 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
     built = built_project / "report/tables"
     sweeps = {kind: sorted(str(p) for p in (built_project / "data/derived/sweeps").glob(f"{kind}_*.csv")) for kind in ("speed", "preview")}
     tables = Tables.from_files(systems, built / "table4_passive_modes.csv", built / "table5_passive_rms.csv",
-                               root / "report/tables/rms_v20.csv", built_project / "data/derived/spectra/psd_v20.csv",
+                               root / "report/tables/rms_v20.csv", built_project / "data/derived/spectra/psd_v20.npz",
                                sweeps["speed"], sweeps["preview"], built / "bump_peaks.csv")
     ledger = check_claims(yaml.safe_load((ROOT / "data/paper/claims.yaml").read_text()), tables,
                           load_rules(ROOT / "data/paper/wording_rules.yaml"))
@@ -207,48 +245,77 @@ def test_a_new_system_row_reaches_the_rms_table_and_changes_no_paper_claim(built
 
 
 def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_project, tmp_path):
-    """The local profile leaves Snakemake's params trigger off (it imports pandas in every run); each rule's settings
-    record (halfcar.glue.rerun) stands for its params among its inputs instead. The rho_R search grid is read by the
-    calibration alone (and by the report, which records every setting): those two rerun, then the PDF."""
+    """Snakemake's params trigger: the rho_R search grid is read by the calibration alone (and by the report, which
+    records every setting): those two rerun, then the PDF; set back, nothing is left to do, and nothing was written
+    by the dry runs."""
     root = tmp_path / "setting"
     shutil.copytree(built_project, root, symlinks=True)
-    assert "params" not in yaml.safe_load((root / "workflow/profiles/default/config.yaml").read_text())["rerun-triggers"]
     config = root / "workflow/config.yaml"
     config.write_text(config.read_text().replace("search_n_freq: 600", "search_n_freq: 500", 1))
+    ours = lambda: sorted(p.relative_to(root) for p in root.rglob("*") if p.relative_to(root).parts[0] != ".snakemake")  # noqa: E731
+    before = ours()
     jobs, _ = dry_run(root, "-c2")
     assert jobs - {"pdf"} == {"calibration", "report", "all"}, jobs
-    folder = root / Plan(CONFIG, str(root / "workflow/figures.yaml")).path("settings_records")
-    records = [p for p in folder.glob("*.json") if "search_n_freq" in json.loads(p.read_text())]  # the calibration's
-    assert sorted(json.loads(p.read_text())["search_n_freq"] for p in records) == [500, 600]
-    assert all(p.stat().st_mtime == 0 for p in records)
-    # and back: the first record is there, dated 1970, and the rules are up to date again
     config.write_text(config.read_text().replace("search_n_freq: 500", "search_n_freq: 600", 1))
     jobs, text = dry_run(root, "-c2")
     assert not jobs and "Nothing to be done" in text, text[-2000:]
+    assert ours() == before and not (root / ".snakemake/halfcar").exists()  # Snakemake's own records aside
 
 
-def test_a_settings_record_is_canonical_and_leaves_out_what_wildcards_give(tmp_path):
-    from halfcar.glue.rerun import settings_record, settings_text
+def test_a_colour_edit_reruns_the_rules_that_import_the_styles(built_project, tmp_path):
+    """styles.yaml is a code input of the rules whose scripts import halfcar.presentation.styles, directly or inside a
+    function (halfcar.glue.code): the figures, and the report and the fair comparison, whose glue modules draw the
+    studies' figures in functions of theirs; then the PDF. No computation."""
+    from halfcar.glue.code import reached
 
-    first = settings_record(tmp_path, {"b": [1, 2], "a": {"y": 1.5, "x": None}, "chunk": lambda wc: int(wc.chunk)})
-    again = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 2]})
-    other = settings_record(tmp_path, {"a": {"x": None, "y": 1.5}, "b": [1, 3]})
-    assert first == again != other
-    assert Path(first).name == hashlib.sha256(Path(first).read_bytes()).hexdigest()[:16] + ".json"  # named by its content
-    assert json.loads(Path(first).read_text()) == {"a": {"x": None, "y": 1.5}, "b": [1, 2]}
-    assert settings_text({"b": 1, "a": 2}) == '{"a":2,"b":1}\n' and Path(other).stat().st_mtime == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted({Path(first).name, Path(other).name})  # no temporary left
-
-
-def test_a_colour_edit_reruns_only_the_figures(built_project, tmp_path):
-    """The figures and the PDF that shows them; not the report's Markdown, which names the figures' files only."""
     root = tmp_path / "colour"
     shutil.copytree(built_project, root, symlinks=True)
     styles = root / "src/halfcar/presentation/styles.yaml"
     styles.write_text(styles.read_text().replace('{id: sa_ic, colour: "#1f77b4"', '{id: sa_ic, colour: "#123456"', 1))
+    everything, _ = dry_run(root, "-c2", "--forceall")
     jobs, text = dry_run(root, "-c2")
-    figure_jobs = {f"figure_{f.id}" for f in Plan(CONFIG, str(root / "workflow/figures.yaml")).figures}
-    assert jobs - {"pdf"} == figure_jobs | {"all"}, jobs
+    importers = {s for s in ("report", "fair_comparison", "nominal", "passive", "sweeps", "simulate", "calibration", "monte_carlo")
+                 if "halfcar.presentation.styles" in reached(root / f"workflow/scripts/{s}.py", str(root))}
+    assert importers == {"report", "fair_comparison"}
+    assert jobs - {"pdf"} == {j for j in everything if j.startswith("figures_")} | importers | {"all"}, jobs
+
+
+def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_project, tmp_path):
+    """The rules' code inputs follow their scripts' imports (halfcar.glue.code): a comment in analysis/fronts.py reruns
+    the fair comparison, the report and the figures, whose scripts import it, then the PDF; no computation of the
+    passive car, the designs, the sweeps, the bump or the Monte Carlo. A comment in model/params.py, which every job
+    imports, reruns every job."""
+    root = tmp_path / "comment"
+    shutil.copytree(built_project, root, symlinks=True)
+    everything, _ = dry_run(root, "-c2", "--forceall")
+    with open(root / "src/halfcar/analysis/fronts.py", "a") as fh:
+        fh.write("# a comment\n")
+    jobs, _ = dry_run(root, "-c2")
+    figure_jobs = {j for j in everything if j.startswith("figures_")}
+    assert len(figure_jobs) >= 5 and jobs == figure_jobs | {"fair_comparison", "report", "pdf", "all"}, jobs
+    assert jobs < everything and not jobs & {"passive", "nominal", "sweeps", "simulate", "calibration", "monte_carlo"}
+    with open(root / "src/halfcar/model/params.py", "a") as fh:
+        fh.write("# a comment\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == everything, everything - jobs
+
+
+def test_one_system_s_own_weights_rerun_only_what_that_system_feeds(built_project, tmp_path):
+    """Each rule's params hold the weights of the systems its jobs design (the weights file is no input of theirs):
+    fa_ic_crx's own rho_R reruns the nominal tables, the sweeps (Crx is swept for a figure), the Monte Carlo, their
+    figures and the report (which records every data file), and not the passive car and its preflight (sa_ic and
+    fa_ic), the bump, the calibration or the fair comparison's snapshot; sa_ic_cr_la's reruns the bump too."""
+    root = tmp_path / "own"
+    shutil.copytree(built_project, root, symlinks=True)
+    weights = root / "data/paper/weights.yaml"
+    paper = weights.read_text()
+    weights.write_text(paper + "systems:\n  fa_ic_crx: {rhoR: 2.0e-4}\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == {"nominal", "sweeps", "monte_carlo", "report", "figures_nominal", "figures_sweeps", "figures_nominal_sweeps",
+                    "figures_monte_carlo", "pdf", "all"}, jobs
+    weights.write_text(paper + "systems:\n  sa_ic_cr_la: {rho1: 1.0e-2}\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert {"simulate", "figures_simulate"} <= jobs and not jobs & {"passive", "calibration", "figures_passive"}, jobs
 
 
 POLE_MAP = '''
@@ -282,8 +349,9 @@ def test_a_new_figure_of_an_existing_table_is_three_files(built_project, tmp_pat
                and before.get(p.relative_to(root)) != p.read_bytes()}
     assert changed == {Path("workflow/figures.yaml"), Path("src/halfcar/presentation/figures.py"),
                        Path("workflow/report/fig_pole_map.rst")}
-    jobs, _ = dry_run(root, "figures/fig_pole_map.png", "-c2")
-    assert jobs == {"figure_poles"}, jobs  # its own figure job; its table is there
+    jobs, text = dry_run(root, "figures/fig_pole_map.png", "-c2")
+    assert jobs == {"figures_nominal"}, jobs  # drawn with the other figures of the nominal tables; its table is there
+    assert "fig_pole_map" in text
     snakemake(root, "figures/fig_pole_map.png", "-c2")
     assert (root / "figures/fig_pole_map.png").stat().st_size > 0 and (root / "figures/fig_pole_map.pdf").stat().st_size > 0
     # the report takes it up with the rest, in its section
@@ -442,3 +510,33 @@ def test_a_named_run_on_a_rough_iso_road_off_the_sweep_grid(tmp_path):
     text = (root / "report/runs/rough/report.md").read_text()
     assert "This run changes no part of the car" in text and "None, as it must be" in text
     assert "differs from the paper's in $\\sigma^2$ only" in text
+
+
+def test_a_named_run_on_a_rough_iso_road_builds_its_ledger_and_register(built_project, tmp_path):
+    """An ISO 8608 class C road (alpha as the paper's, about 19 times its variance) through every computing rule up to
+    the claims ledger and the ambiguity register. The road only scales: every RMS and PSD grows by one factor, the
+    LQR gains do not depend on the road's variance, and so every row of the ledger that compares systems (or reads
+    Table 4, the speeds of a sweep, the bump) has the paper run's verdict and value; only Table 5's levels (m, g)
+    move. The register says which readings cannot be computed on this road."""
+    root = tmp_path / "rough"
+    shutil.copytree(built_project, root, symlinks=True)
+    (root / "class_c.yaml").write_text("alpha: 0.15\niso8608_class: C\n")
+    target = "report/runs/rough/tables/ambiguities.csv"
+    proc = snakemake(root, "-c2", target, "--config", "road=class_c.yaml", "run=rough")
+    assert "Traceback" not in proc.stdout + proc.stderr
+    register = pd.read_csv(root / target).set_index("id")
+    assert "No seat distance 0-2 m behind the CG matches Table 5's HPA in this run" in register.loc["A9", "effect"]
+    t5 = pd.read_csv(root / "report/runs/rough/tables/table5_passive_rms.csv").set_index("criterion").rms
+    paper = pd.read_csv(ROOT / "tests/test_golden/table5_passive_rms.csv").set_index("criterion").rms
+    ratio = np.sqrt(np.pi**2 * 256e-6 * 0.1**2 / 0.15 / 9.0e-6)  # RMS scale with the road's standard deviation
+    assert np.allclose(t5 / paper, ratio, rtol=1e-6), (t5 / paper).to_dict()
+    rough = pd.read_csv(root / "report/runs/rough/tables/claims.csv").set_index("id")
+    ours = pd.read_csv(built_project / "report/tables/claims.csv").set_index("id")
+    assert list(rough.index) == list(ours.index)
+    levels = rough.unit.isin(["m", "g"])
+    assert set(rough.index[levels]) == {"T5-FTD", "T5-RTD", "T5-FSD", "T5-RSD", "T5-HPA"}
+    same = ~levels
+    assert (rough.verdict[same] == ours.verdict[same]).all() and (rough.reproduced_value[same] == ours.reproduced_value[same]).all()
+    assert np.allclose(rough.margin[same].astype(float), ours.margin[same].astype(float), rtol=1e-6, atol=1e-9, equal_nan=True)
+    assert np.allclose(rough.reproduced_value[levels].astype(float) / ours.reproduced_value[levels].astype(float), ratio, rtol=1e-3)
+    assert outputs(root) == outputs(built_project)  # the paper run's outputs, byte for byte

@@ -9,10 +9,6 @@
 #
 # Every table under {tables} is described, column by column, in the data dictionary (workflow/tables.yaml).
 
-# every rule's settings record, <digest>.json (halfcar.glue.rerun): what reruns a job when a setting changes;
-# beside Snakemake's own records, not among the outputs (a run that stops on bad input leaves none of its files)
-settings_records: ".snakemake/halfcar/settings"
-
 # rule passive
 preflight: "{derived}/preflight.json"
 table4: "{tables}/table4_passive_modes.csv"
@@ -22,7 +18,7 @@ table4_compare: "{tables}/table4_compare.csv"
 table5: "{tables}/table5_passive_rms.csv"
 table5_md: "{tables}/table5_passive_rms.md"
 table5_compare: "{tables}/table5_compare.csv"
-passive_psd: "{derived}/spectra/passive_psd.csv"
+passive_psd: "{derived}/spectra/passive_psd.npz"
 cross_check: "{tables}/passive_cross_check.csv"
 # rule road
 road_psd: "{derived}/spectra/road_psd.csv"
@@ -36,7 +32,7 @@ road_effect: "{tables}/road_effect.csv"
 # rule nominal
 rms: "{tables}/rms_v{v}.csv"
 rms_md: "{tables}/rms_v{v}.md"
-psd_nominal: "{derived}/spectra/psd_v{v}.csv"
+psd_nominal: "{derived}/spectra/psd_v{v}.npz"
 eigenvalues: "{tables}/closed_loop_eigenvalues.csv"
 design_checks: "{tables}/design_checks.csv"
 exact_preview: "{tables}/exact_preview_v{v}.csv"
@@ -87,10 +83,36 @@ report_tex: "{report}/report.tex"
 report_pdf: "{report}/report.pdf"
 provenance: "{report}/provenance.json"
 datapackage: "{tables}/datapackage.json"
-# rules study_chunk, fronts_chunk, study_<name>: a study's chunks, and the folder of its results (its files are named there)
-study_folder: "report/studies/{study}"
+# rules study_chunk (populations of cars, the reading search), fronts_chunk (weights studies): a study's chunks
 study_verdicts: "{derived}/studies/{study}/chunk_{chunk}_verdicts.csv"
 study_designs: "{derived}/studies/{study}/chunk_{chunk}_designs.csv"
 study_cars: "{derived}/studies/{study}/chunk_{chunk}_cars.csv"
+# rule study_<name>: a study's results in report/studies/<name>/, by output name: study.* for every study, then
+# <kind>.* for its kind (halfcar.glue.studies.STUDY_KINDS: cars, readings or weights)
+study.md: "report/studies/{study}/report.md"
+study.provenance: "report/studies/{study}/provenance.json"
+cars.robustness: "report/studies/{study}/claims_robustness.csv"
+cars.cars: "report/studies/{study}/cars.csv"
+cars.distributions: "report/studies/{study}/distributions.csv"
+cars.convergence: "report/studies/{study}/convergence.csv"
+cars.png: "report/studies/{study}/fractions.png"
+cars.pdf: "report/studies/{study}/fractions.pdf"
+cars.dist_png: "report/studies/{study}/distributions.png"
+cars.dist_pdf: "report/studies/{study}/distributions.pdf"
+readings.diagnosis: "report/studies/{study}/diagnosis.csv"
+readings.effects: "report/studies/{study}/diagnosis_readings.csv"
+readings.profile: "report/studies/{study}/rho_r_profile.csv"
+readings.joint: "report/studies/{study}/rho_r_joint.csv"
+readings.variants: "report/studies/{study}/variants.csv"
+readings.verdicts: "report/studies/{study}/verdicts.csv"
+readings.png: "report/studies/{study}/rho_r_profile.png"
+readings.pdf: "report/studies/{study}/rho_r_profile.pdf"
+weights.pareto: "report/studies/{study}/pareto_v{v}.csv"
+weights.points: "report/studies/{study}/points_v{v}.csv"
+weights.designs: "report/studies/{study}/designs.csv"
+weights.convergence: "report/studies/{study}/convergence.csv"
+weights.resolution: "report/studies/{study}/resolution.csv"
+weights.png: "report/studies/{study}/fronts.png"
+weights.pdf: "report/studies/{study}/fronts.pdf"
 # every rule's log
 logs: "{derived}/logs"

@@ -1,4 +1,4 @@
-MONTE_CARLO_PARAMS = dict(**CASE, **NOMINAL, monte_carlo=config["monte_carlo"])
+MONTE_CARLO_PARAMS = dict(**CASE, **NOMINAL, monte_carlo=config["monte_carlo"], **design_params(PLAN.systems))
 
 
 rule monte_carlo:
@@ -9,12 +9,10 @@ rule monte_carlo:
     message:
         "time-domain Monte Carlo (two routes)"
     input:
-        settings_record=rule_settings(MONTE_CARLO_PARAMS),
-        code=COMPUTE_CODE,
+        code=code_of("monte_carlo"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
         rms=REPORT_TABLES["rms"],
     output:
         table=report(REPORT_TABLES["monte_carlo"], caption="../report/monte_carlo.rst", category="Beyond the paper"),

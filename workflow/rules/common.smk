@@ -5,12 +5,13 @@ import os
 import sys
 import shutil
 
+from halfcar.glue.code import code_inputs
 from halfcar.glue.dag import Plan
-from halfcar.glue.drawing import draw_in_process, figure_params, figure_settings
+from halfcar.glue.drawing import SEPARATOR, figure_jobs, figure_params, figure_settings
 from halfcar.glue.provenance import edited_files, git_state
-from halfcar.glue.rerun import settings_record
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
-from halfcar.model.params import load_vehicle, read_yaml_document, speed_caveat
+from halfcar.model.params import load_vehicle, load_weights, read_yaml_document, speed_caveat
+from halfcar.model.systems import PREFLIGHT_SYSTEMS
 
 PLAN = Plan(config)
 # Any speed > 0 is computed (the sweeps keep their grid, the nominal point is this speed); one outside the paper's
@@ -24,36 +25,16 @@ DATA = {key: config[key] for key in DATA_FILE_KEYS}
 PAPER_DATA = "data/paper/"  # the paper's own data files, as the config names them
 LOGS = PLAN.path("logs")
 PREFLIGHT = PLAN.path("preflight")
-SETTINGS_RECORDS = PLAN.path("settings_records")
+WEIGHTS = load_weights(DATA["weights"])
 
-# The config values a rule reads, as its params (a change of one reruns exactly the rules that read it, through
-# the rule's settings record: rule_settings).
+# The config values a rule reads, as its params (Snakemake's params trigger reruns exactly the rules whose params
+# change).
 settings = lambda *keys: {key: config[key] for key in keys}  # noqa: E731
 CASE = settings("band_hz", "n_freq", "readings")
 NOMINAL = settings("speed", "preview_time")
 BUMP = settings("bump_speed", "bump_preview_time", "bump_duration")
 # The run's settings as provenance records them; the job layout (LAYOUT_ONLY: run name, fan-out) is not one.
 SETTINGS = {k: v for k, v in config.items() if k not in DATA_FILE_KEYS and k not in LAYOUT_ONLY}
-
-# The code each wing runs, as the inputs of the rules (editing the science reruns the computations,
-# editing the plotting reruns only the figures).
-LIB = "src/halfcar"
-# The ISO 8608 road classes and ISO 2631-1's Wk are the science's reference data (halfcar.model.params.load_road,
-# halfcar.model.iso2631 read them).
-SCIENCE_CODE = sorted(glob.glob(f"{LIB}/*.py") + [p for pkg in ("model", "control", "analysis") for p in glob.glob(f"{LIB}/{pkg}/*.py")]
-                      + [f"{LIB}/model/systems.yaml"] + glob.glob(f"{LIB}/model/schemas/*.json")
-                      + ["data/standards/iso8608.yaml", "data/standards/iso2631_wk.yaml"])
-# (The command line, glue/cli.py, runs no job: editing it reruns nothing.)
-GLUE_CODE = sorted(p for p in glob.glob(f"{LIB}/glue/*.py") if os.path.basename(p) != "cli.py")
-EVIDENCE_CODE = sorted(glob.glob(f"{LIB}/evidence/*.py"))
-# What every computing job runs of the glue: the job wrapper and the atomic writes.
-COMPUTE_CODE = SCIENCE_CODE + [f"{LIB}/glue/__init__.py", f"{LIB}/glue/io.py", f"{LIB}/glue/job.py"]
-# (A figure's row of workflow/figures.yaml reaches its job as params: editing one row reruns that figure only.)
-PLOT_CODE = [f"{LIB}/presentation/__init__.py", f"{LIB}/presentation/figures.py", f"{LIB}/presentation/styles.py",
-             f"{LIB}/presentation/styles.yaml", f"{LIB}/model/__init__.py", f"{LIB}/model/criteria.py",
-             f"{LIB}/model/systems.py", f"{LIB}/model/systems.yaml", f"{LIB}/model/params.py", f"{LIB}/glue/io.py",
-             f"{LIB}/glue/job.py", f"{LIB}/glue/drawing.py"]
-REPORT_CODE = sorted(glob.glob(f"{LIB}/presentation/*.py")) + GLUE_CODE
 
 # The tables of the report (and of `snakemake --report`), by key of workflow/paths.yaml.
 REPORT_TABLES = {key: PLAN.path(key) for key in (
@@ -91,17 +72,48 @@ REPORT_TABLES.update(FRONTS_TABLES)
 
 
 # Helpers of the rules (kept here, apart from the rules: snakemake --lint).
-def rule_settings(params):
-    """The settings record that stands for a rule's params among its inputs: a setting it reads that changes
-    reruns it (halfcar.glue.rerun; the local profile leaves Snakemake's params trigger off)."""
-    return settings_record(SETTINGS_RECORDS, params)
+def weights_of(systems):
+    """The weights the designs of ``systems`` (ids) read, as params (halfcar.model.params.WeightTable.document): the
+    jobs take them from there, not from the weights file, so an edit reruns only the rules that design its system."""
+    return WEIGHTS.document(PLAN.systems[s] for s in systems)
 
 
-def figure_outputs(figure):
-    png, pdf = PLAN.figure_paths(figure)
-    return {"png": report(png, caption=f"../report/{figure.file}.rst", category="Figures"), "pdf": pdf}
+def design_params(systems):
+    """The params of the rules whose jobs design ``systems`` (ids): their weights and the file messages name."""
+    return {"weights": weights_of(systems), "weights_file": DATA["weights"]}
 
 
-def study_chunks(name, what):
-    """The chunk files (``what``: a path key suffix, study_<what>) of study ``name``."""
-    return [PLAN.path(f"study_{what}", study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
+def code_of(script):
+    """The code inputs of the rules that run workflow/scripts/<script>.py: the modules of src/halfcar the script
+    imports, directly or not, and the data files they read (halfcar.glue.code). An edit reruns only what runs it."""
+    return list(code_inputs(f"workflow/scripts/{script}.py"))
+
+
+def figure_job_inputs(job):
+    """A figure job's input tables, by ``<figure id>__<path key>``."""
+    return {f"{f.id}{SEPARATOR}{key}": files for f in job.figures for key, files in PLAN.figure_inputs(f.file).items()}
+
+
+def figure_job_outputs(job):
+    """A figure job's PNGs (in Snakemake's --report, with their captions) and PDFs, by ``<figure id>__png`` and ``__pdf``."""
+    out = {}
+    for f in job.figures:
+        png, pdf = PLAN.figure_paths(f)
+        out[f"{f.id}{SEPARATOR}png"] = report(png, caption=f"../report/{f.file}.rst", category="Figures")
+        out[f"{f.id}{SEPARATOR}pdf"] = pdf
+    return out
+
+
+def study_chunks(name, key):
+    """The chunk files of study ``name`` (``key``: their path key)."""
+    return [PLAN.path(key, study=name, chunk=i) for i in range(STUDIES[name]["chunks"])]
+
+
+def study_outputs(name, how):
+    """What study_<name> writes for a study of its kind, its table in Snakemake's --report marked (``how``, the kind's
+    halfcar.glue.studies.StudyKind)."""
+    out = PLAN.study_outputs(STUDY_KIND[name], name)
+    if how.report:
+        key, caption = how.report
+        out[key] = report(out[key], caption=f"../report/{caption}", category="Studies")
+    return out

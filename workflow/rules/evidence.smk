@@ -17,20 +17,20 @@ REPORT_TABLES.update(DIAGNOSIS_TABLES)
 EVIDENCE_FILES = dict(claims=DATA["claims"], wording_rules=DATA["wording_rules"])
 
 
-CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_freq"), candidates=config["rho_r_candidates"])
+CALIBRATION_PARAMS = dict(**settings("band_hz", "readings", "speeds", "search_n_freq"), candidates=config["rho_r_candidates"],
+                          **design_params(PLAN.calibration_systems))
 
 
 rule calibration:
     """Fit the slow-active rho_R to the calibration claims, and the held-out check (ambiguity A1)."""
+    priority: 10  # the longest job the report waits for: before the figure jobs, which nothing waits for
     message:
         "rho_R calibration (ambiguity A1)"
     input:
-        settings_record=rule_settings(CALIBRATION_PARAMS),
-        code=COMPUTE_CODE + EVIDENCE_CODE,
+        code=code_of("calibration"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
         **EVIDENCE_FILES,
     output:
         search=REPORT_TABLES["rho_search"],

@@ -1,31 +1,28 @@
-# One rule per figure of the figure table (workflow/figures.yaml): rule figure_<id> draws figures/<file>.png and
-# .pdf from its tables; its caption is workflow/report/<file>.rst (the report templates read it too).
-# `snakemake -c2 figures/<file>.png` draws that figure and builds what it needs.
-# The figures are drawn in the Snakemake process (a `run:` block, halfcar.glue.drawing): no job start, matplotlib
-# imported once. That needs the local profile's force-use-threads; the `drawing` resource (1 in that profile)
-# keeps a figure waiting for the drawing lock from holding a core. A `run:` block takes no `conda:` environment:
-# with --software-deployment-method conda the figures are drawn by the Python that runs Snakemake.
+# The figure rules, from the figure table (workflow/figures.yaml): each draws figures/<file>.png and .pdf of its rows
+# (captions: workflow/report/<file>.rst); figures_<rules> draws the figures whose tables those rules write (fanout:
+# grouped), figure_<id> one figure (per_system); halfcar.glue.drawing. Included after the rules whose tables they read.
 FIGURE_SETTINGS = figure_settings(config)
+PRODUCER = {str(f): r.name for r in workflow.rules for f in r.output}  # file -> the rule that writes it
+FIGURE_JOBS = figure_jobs(PLAN.figures, lambda f: [p for files in PLAN.figure_inputs(f.file).values() for p in files],
+                          PRODUCER.get, config["fanout"] == "grouped")
 
-for _figure in PLAN.figures:
-    _params = {"figure": figure_params(_figure, FIGURE_SETTINGS)}
+for _job in FIGURE_JOBS:
 
     rule:
         name:
-            f"figure_{_figure.id}"
+            _job.name
         message:
-            f"figure {_figure.file}"
+            "figures " + ", ".join(f.file for f in _job.figures)
         input:
-            settings_record=rule_settings(_params),
-            code=PLOT_CODE,
-            **PLAN.figure_inputs(_figure.file),
+            code=code_of("figure"),
+            **figure_job_inputs(_job),
         output:
-            **figure_outputs(_figure),
+            **figure_job_outputs(_job),
         params:
-            **_params,
+            figures=[figure_params(f, FIGURE_SETTINGS) for f in _job.figures],
         log:
-            f"{LOGS}/figure_{_figure.id}.log",
-        resources:
-            drawing=1,
-        run:
-            draw_in_process(rule, input, output, params, log, wildcards)
+            f"{LOGS}/{_job.name}.log",
+        conda:
+            CONDA_ENV
+        script:
+            "../scripts/figure.py"

@@ -1,4 +1,4 @@
-NOMINAL_PARAMS = dict(**CASE, **NOMINAL, pade_orders=config["pade_orders"])
+NOMINAL_PARAMS = dict(**CASE, **NOMINAL, pade_orders=config["pade_orders"], **design_params(PLAN.systems))
 
 
 rule nominal:
@@ -10,12 +10,10 @@ rule nominal:
     message:
         f"every system at {config['speed']:g} m/s: designs, RMS, PSDs"
     input:
-        settings_record=rule_settings(NOMINAL_PARAMS),
-        code=COMPUTE_CODE,
+        code=code_of("nominal"),
         preflight=PREFLIGHT,
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
     output:
         rms=report(REPORT_TABLES["rms"], caption="../report/rms.rst", category="Tables"),
         rms_md=PLAN.path("rms_md"),

@@ -7,12 +7,10 @@ rule road:
     message:
         "road PSD: paper filter and ISO 8608 line"
     input:
-        settings_record=rule_settings(ROAD_PARAMS),
-        code=COMPUTE_CODE,
+        code=code_of("road"),
         preflight=PREFLIGHT,  # like every computing job: nothing is built for input the preflight refuses
         vehicle=DATA["vehicle"],
         road=DATA["road"],
-        weights=DATA["weights"],
     output:
         psd=PLAN.path("road_psd"),
         table=PLAN.path("road"),
@@ -42,8 +40,7 @@ if config["run"] != PAPER_RUN:
         message:
             "the paper's car on this run's road, for comparison"
         input:
-            settings_record=rule_settings(PAPER_CAR_PARAMS),
-            code=sorted(set(COMPUTE_CODE + EVIDENCE_CODE)),
+            code=code_of("paper_car"),
             preflight=PREFLIGHT,
             **PAPER_CAR_FILES,
         output:

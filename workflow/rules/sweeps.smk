@@ -2,18 +2,18 @@
 # fanout: per_system gives one job per system and sweep (a cluster, the SLURM profile); grouped one job for
 # all (each sweep job took about a second, and every reader of one, Fig 6's and Fig 8's figure jobs and the ledger,
 # reads both). params.sweeps lists (kind, system) in the order of the outputs.
-SWEEP_INPUTS = dict(code=COMPUTE_CODE, preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"], weights=DATA["weights"])
+SWEEP_INPUTS = dict(code=code_of("sweeps"), preflight=PREFLIGHT, vehicle=DATA["vehicle"], road=DATA["road"])
 
 if config["fanout"] == "per_system":
-    SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"))
-    PREVIEW_SWEEP_PARAMS = dict(**CASE, **settings("speed", "preview_times"))
+    ONE_SYSTEM = dict(weights=lambda wc: weights_of([wc.system]), weights_file=DATA["weights"])  # the job's system
+    SPEED_SWEEP_PARAMS = dict(**CASE, **settings("speeds", "preview_time"), **ONE_SYSTEM)
+    PREVIEW_SWEEP_PARAMS = dict(**CASE, **settings("speed", "preview_times"), **ONE_SYSTEM)
 
     rule speed_sweep:
         """RMS of one system against speed, three modes; one design per speed."""
         message:
             "speed sweep of {wildcards.system}"
         input:
-            settings_record=rule_settings(SPEED_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("speed_sweeps"),
@@ -34,7 +34,6 @@ if config["fanout"] == "per_system":
         message:
             "preview-time sweep of {wildcards.system}"
         input:
-            settings_record=rule_settings(PREVIEW_SWEEP_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.path("preview_sweeps"),
@@ -52,7 +51,8 @@ if config["fanout"] == "per_system":
 
 else:
     SWEEPS_PARAMS = dict(**CASE, **settings("speed", "speeds", "preview_time", "preview_times"),
-                         sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems])
+                         sweeps=[("speed", s) for s in PLAN.speed_systems] + [("preview", s) for s in PLAN.preview_systems],
+                         **design_params(dict.fromkeys(PLAN.speed_systems + PLAN.preview_systems)))
 
     rule sweeps:
         """RMS of every swept system against speed and of every look-ahead system against preview time, three
@@ -61,7 +61,6 @@ else:
             "speed and preview-time sweeps"
         priority: 10  # started with rule nominal: the head of the other long chain (the sweeps' figures, the report)
         input:
-            settings_record=rule_settings(SWEEPS_PARAMS),
             **SWEEP_INPUTS,
         output:
             PLAN.files("speed_sweeps") + PLAN.files("preview_sweeps"),

@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..evidence.claims_file import swept_systems
+from ..evidence.claims_file import calibration_systems, swept_systems
+from ..model.frames import NPZ
 from ..model.params import InputError, read_yaml_document, table_rows
 from ..model.systems import System, load_systems
 from .settings import PAPER_RUN, Layout, speed_tag
@@ -31,6 +32,7 @@ FIGURE_KEYS = {"id", "file", "function", "inputs", "section", "params"}
 # systems: the systems it shows (ids of the systems table, or all), drawn in the systems table's order.
 FIGURE_OPTIONAL = ("runs", "systems")
 FIGURE_RUNS = ("all", "named", "paper")
+TABLE_SUFFIXES = (".csv", NPZ)  # what a figure may read: tables, and the large intermediates (halfcar.model.frames)
 SECTIONS = ("table5", "fig45", "fig6", "fig78", "fig9", "beyond", "fair")
 # Tables the paper run copies from a tracked snapshot (report/snapshots/study_<name>/<file>), by path key:
 # the weights study's fronts (make fronts).
@@ -74,8 +76,8 @@ def load_figures(path: str | Path, paths: Mapping[str, str], systems: Mapping[st
     out = []
     for where, r in table_rows(rows, source, FIGURE_KEYS, "figure rows", optional=FIGURE_OPTIONAL):
         for key in r["inputs"]:
-            if key not in paths or not paths[key].endswith(".csv"):
-                tables = [k for k, p in paths.items() if p.endswith(".csv")]
+            if key not in paths or not paths[key].endswith(TABLE_SUFFIXES):
+                tables = [k for k, p in paths.items() if p.endswith(TABLE_SUFFIXES)]
                 raise InputError(source, f"{where}.inputs", key, f"must be a table key of {PATHS_FILE}: {tables}")
         if r["section"] not in SECTIONS:
             raise InputError(source, f"{where}.section", r["section"], f"must be one of {list(SECTIONS)}")
@@ -115,7 +117,8 @@ class Plan:
                         if f.runs == "all" or (f.runs == "named" and named)
                         or (f.runs == "paper" and not named and (self.has_fronts or not set(f.inputs) & set(SNAPSHOT_KEYS)))]
         # the systems the claims read from the sweeps and the bump runs, whatever the figures show
-        claimed = swept_systems(read_yaml_document(config["claims"], "claims"))
+        document = read_yaml_document(config["claims"], "claims")
+        claimed = swept_systems(document)
         speed, preview, bump = list(claimed["speed"]), list(claimed["preview"]), list(claimed["bump"])
         for f in self.figures:
             if "speed_sweeps" in f.inputs:
@@ -127,6 +130,8 @@ class Plan:
         self.speed_systems = [s for s in self.systems if s in speed]
         self.preview_systems = [s for s in self.systems if s in preview]
         self.bump_systems = [s for s in self.systems if s in bump]
+        # the systems the rho_R search designs (rule calibration)
+        self.calibration_systems = [s for s in self.systems if s in calibration_systems(document)]
 
     # ------------------------------------------------------------------ paths
     def path(self, key: str, **wildcards: Any) -> str:
@@ -146,6 +151,12 @@ class Plan:
         if "{system}" not in self.paths[key]:
             return [self.path(key)]
         return [self.path(key, system=s) for s in self.members(key) if systems is None or s in systems]
+
+    def study_outputs(self, kind: str, study: str) -> dict[str, str]:
+        """The files rule ``study_<study>`` writes for a study of ``kind``: the path table's ``study.*`` and
+        ``<kind>.*`` keys, by the name after the dot."""
+        keys = [key for key in self.paths if key.split(".")[0] in ("study", kind) and "." in key]
+        return {key.split(".", 1)[1]: self.path(key, study=study) for key in keys}
 
     def snapshot_file(self, key: str) -> str:
         """The tracked snapshot file a snapshot table key is copied from (:data:`SNAPSHOT_KEYS`)."""

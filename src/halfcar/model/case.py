@@ -9,7 +9,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .params import InputError, Road, Vehicle, Weights, check_speed, load_road, load_vehicle, load_weights
+from .params import InputError, Road, Vehicle, Weights, WeightTable, check_speed, load_road, load_vehicle, load_weights
 from .readings import Readings
 from .road import RoadMode, pade_road
 
@@ -52,8 +52,10 @@ class Case:
         The car (Table 1, SI units).
     road : Road
         The road (Table 2: alpha in 1/m, sigma2 in m^2).
-    weights : dict of str to Weights
-        The LQR weights of both families, ``{"slow_active": Weights, "fully_active": Weights}`` (Table 6).
+    weights : WeightTable or dict of str to Weights
+        The LQR weights of both families (Table 6) and any system's own (the weights file's ``systems`` section,
+        :meth:`weights_of`); a plain ``{"slow_active": Weights, "fully_active": Weights}`` becomes a
+        :class:`halfcar.model.params.WeightTable`.
     readings : Readings, optional
         The reading of each ambiguous passage of the paper (the documented defaults).
     omega : numpy.ndarray, optional
@@ -66,6 +68,10 @@ class Case:
     weights: Mapping[str, Weights]
     readings: Readings = Readings()
     omega: np.ndarray = field(default_factory=frequency_grid)
+
+    def __post_init__(self):
+        if not isinstance(self.weights, WeightTable):
+            object.__setattr__(self, "weights", WeightTable(dict(self.weights)))
 
     @classmethod
     def from_files(cls, vehicle: str | Path, road: str | Path, weights: str | Path, readings: Readings = Readings(),
@@ -110,7 +116,8 @@ class Case:
         return replace(self, **changes)
 
     def with_weight(self, family: str, **changes) -> "Case":
-        """A copy in which one family's weights take ``changes``.
+        """A copy in which one family's weights take ``changes`` (a system's own values, :attr:`WeightTable.systems`,
+        still win).
 
         Parameters
         ----------
@@ -123,9 +130,16 @@ class Case:
         -------
         Case
         """
-        weights = dict(self.weights)
-        weights[family] = weights[family].replace(**changes)
-        return replace(self, weights=weights)
+        return replace(self, weights=self.weights.with_family(family, **changes))
+
+    def with_own_weights(self, system_id: str, **values) -> "Case":
+        """A copy in which system ``system_id`` is designed with ``values`` (any of rho1..rhoR) over its family's."""
+        return replace(self, weights=self.weights.with_system(system_id, **values))
+
+    def weights_of(self, system) -> Weights:
+        """The weights ``system`` (a :class:`halfcar.model.systems.System`) is designed with: its family's, with
+        its own values of the weights file's ``systems`` section."""
+        return self.weights.of(system)
 
     @property
     def band_hz(self) -> tuple[float, float]:

@@ -172,39 +172,55 @@ def validate(data: Any, kind: str | Mapping, source: str) -> None:
     structural = [e for e in errors if e.validator in ("required", "additionalProperties")]
     structural.sort(key=lambda e: (len(e.path), [str(p) for p in e.path]))
     if structural:
-        err = structural[0]
-        prefix = _key(err.path)
-        if err.validator == "required":
-            missing = [k for k in err.validator_value if k not in err.instance]
-            key = ".".join(filter(None, [prefix, missing[0]]))
-            raise InputError(source, key, "<missing>", "required key is missing")
-        allowed = set(err.schema.get("properties", {}))
-        extra = sorted(set(err.instance) - allowed, key=str)
-        key = ".".join(filter(None, [prefix, str(extra[0])]))
-        raise InputError(source, key, err.instance[extra[0]], unknown_key(extra[0], allowed))
+        raise schema_error(structural[0], source)
     for err in errors:
         if err.validator == "oneOf" and not err.path:
-            # A choice of keys ({"required": [key], "description": ...} each): exactly one must be given.
-            alternatives = {a["required"][0]: a.get("description") for a in err.validator_value}
-            keys = list(alternatives)
-            given = [k for k in keys if k in err.instance]
-            names = ", ".join(keys[:-1]) + f" or {keys[-1]}"
-            if not given:
-                described = [f"{k} ({d})" if d else k for k, d in alternatives.items()]
-                raise InputError(source, keys[0], "<missing>",
-                                 f"required: exactly one of {', '.join(described[:-1])} or {described[-1]}")
-            raise InputError(source, given[1], err.instance[given[1]], f"give exactly one of {names}; "
-                             f"this file also gives {given[0]} = {err.instance[given[0]]!r}")
-    bad = _non_finite(data)
+            raise schema_error(err, source)
+    bad = non_finite_error(data, source)
     if bad:
-        raise InputError(source, _key(bad[0]) or "<file>", bad[1], "must be a finite number (not NaN or infinity)")
+        raise bad
     if not errors:
         return
     # The error on the first key in the schema's (or the file's) order, deepest cause first.
     order = {k: i for i, k in enumerate((schema(kind) if isinstance(kind, str) else kind).get("properties", {}))}
     errors.sort(key=lambda e: (order.get(e.path[0], len(order)) if e.path else -1, [str(p) for p in e.path]))
-    err = errors[0]
-    raise InputError(source, _key(err.path) or "<file>", err.instance, _describe(err))
+    raise schema_error(errors[0], source)
+
+
+FINITE = "must be a finite number (not NaN or infinity)"
+
+
+def non_finite_error(data: Any, source: str) -> InputError | None:
+    """The :class:`InputError` of the first NaN or infinite number in ``data`` (nested mappings and lists), or ``None``:
+    no JSON schema bound refuses them."""
+    bad = _non_finite(data)
+    return InputError(source, _key(bad[0]) or "<file>", bad[1], FINITE) if bad else None
+
+
+def schema_error(err, source: str) -> InputError:
+    """One JSON schema error (``jsonschema.ValidationError``) of the data of ``source`` as an :class:`InputError`
+    naming the key, the value and what is allowed: a missing key, an unknown key (with the key it resembles), a
+    choice of keys given twice or not at all, a type, a bound, a list length, a choice of values."""
+    prefix = _key(err.path)
+    if err.validator == "required":
+        missing = [k for k in err.validator_value if k not in err.instance]
+        return InputError(source, ".".join(filter(None, [prefix, missing[0]])), "<missing>", "required key is missing")
+    if err.validator == "additionalProperties":
+        allowed = set(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - allowed, key=str)
+        return InputError(source, ".".join(filter(None, [prefix, str(extra[0])])), err.instance[extra[0]], unknown_key(extra[0], allowed))
+    if err.validator == "oneOf" and not err.path:
+        # A choice of keys ({"required": [key], "description": ...} each): exactly one must be given.
+        alternatives = {a["required"][0]: a.get("description") for a in err.validator_value}
+        keys = list(alternatives)
+        given = [k for k in keys if k in err.instance]
+        names = ", ".join(keys[:-1]) + f" or {keys[-1]}"
+        if not given:
+            described = [f"{k} ({d})" if d else k for k, d in alternatives.items()]
+            return InputError(source, keys[0], "<missing>", f"required: exactly one of {', '.join(described[:-1])} or {described[-1]}")
+        return InputError(source, given[1], err.instance[given[1]], f"give exactly one of {names}; "
+                          f"this file also gives {given[0]} = {err.instance[given[0]]!r}")
+    return InputError(source, prefix or "<file>", err.instance, _describe(err))
 
 
 class _UniqueKeyLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
@@ -464,7 +480,7 @@ class Bump:
 class Weights:
     """The LQR weighting factors of eqs 73-74 for one family of designs (Table 6), checked on construction.
 
-    :func:`load_weights` gives ``{"slow_active": Weights, "fully_active": Weights}``.
+    :func:`load_weights` gives a :class:`WeightTable`: both families, and any system's own values.
 
     Parameters
     ----------
@@ -500,6 +516,49 @@ class Weights:
 
 
 FAMILIES = ("slow_active", "fully_active")
+WEIGHT_KEYS = ("rho1", "rho2", "rho3", "rho4", "rhoR")
+
+
+@dataclass(frozen=True)
+class WeightTable(Mapping):
+    """The weights of a weights file: each family's :class:`Weights` (``table["slow_active"]``: Table 6, the
+    defaults) and, by system id, the values a system sets for itself (``systems``: any of rho1..rhoR, over its
+    family's). :meth:`of` gives a system's weights in force."""
+
+    families: Mapping[str, Weights]
+    systems: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    source: str = "weights"  # the file, for messages
+
+    def __getitem__(self, family: str) -> Weights:
+        return self.families[family]
+
+    def __iter__(self):
+        return iter(self.families)
+
+    def __len__(self) -> int:
+        return len(self.families)
+
+    def of(self, system) -> Weights:
+        """The weights of ``system`` (a :class:`halfcar.model.systems.System`): its family's, with its own values."""
+        own = self.systems.get(system.id)
+        return self.families[system.plant].replace(**own) if own else self.families[system.plant]
+
+    def with_family(self, family: str, **changes) -> "WeightTable":
+        """A copy whose ``family`` weights take ``changes`` (a system's own values still win)."""
+        return WeightTable({**self.families, family: self.families[family].replace(**changes)}, self.systems, self.source)
+
+    def with_system(self, system_id: str, **values) -> "WeightTable":
+        """A copy in which system ``system_id`` sets ``values`` (any of rho1..rhoR) for itself."""
+        own = {**self.systems, system_id: {**self.systems.get(system_id, {}), **values}}
+        return WeightTable(self.families, own, self.source)
+
+    def document(self, systems) -> dict:
+        """What of this table the designs of ``systems`` read, in the weights file's form (plain numbers): their
+        families' values and their own (a rule's params: an edit reruns the rules whose systems it touches)."""
+        systems = list(systems)
+        families = [f for f in FAMILIES if any(s.plant == f for s in systems)]
+        own = {s.id: dict(self.systems[s.id]) for s in systems if s.id in self.systems}
+        return {**{f: asdict(self.families[f]) for f in families}, **({"systems": own} if own else {})}
 
 
 def load_vehicle(path: str | Path) -> Vehicle:
@@ -567,26 +626,59 @@ def load_bump(path: str | Path) -> Bump:
     return Bump(**read_yaml(path, "bump"))
 
 
-def load_weights(path: str | Path) -> dict[str, Weights]:
-    """The Table 6 weights of both families.
+def load_weights(path: str | Path) -> WeightTable:
+    """The weights of a weights file: Table 6's values of both families, and a system's own values.
 
     Parameters
     ----------
     path : str or pathlib.Path
-        A YAML file with the keys of ``data/paper/weights.yaml``.
+        A YAML file with the keys of ``data/paper/weights.yaml``: ``slow_active`` and ``fully_active``, and an
+        optional ``systems`` section of a system's own values (any of rho1..rhoR, over its family's).
 
     Returns
     -------
-    dict of str to Weights
-        ``{"slow_active": Weights, "fully_active": Weights}``.
+    WeightTable
+        Both families' :class:`Weights`, and each system's own values.
 
     Raises
     ------
     InputError
-        A missing, misspelt or out-of-bounds key.
+        A missing, misspelt or out-of-bounds key, or a system that is not a controlled system.
     """
-    data = read_yaml(path, "weights")
-    return {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES}
+    return weights_from_mapping(read_yaml(path, "weights"), str(path))
+
+
+def weights_from_mapping(data: Mapping[str, Any], source: str) -> WeightTable:
+    """The :class:`WeightTable` of a weights file's content, checked.
+
+    Parameters
+    ----------
+    data : mapping
+        A weights file's content, or :meth:`WeightTable.document`; the families it gives.
+    source : str
+        The file named in an error.
+
+    Returns
+    -------
+    WeightTable
+        The families' weights and each system's own values.
+
+    Raises
+    ------
+    InputError
+        A system of ``systems`` that is not a controlled system of the systems table.
+    """
+    from .systems import load_systems  # the systems table reads this module
+
+    families = {fam: Weights(**{k: v for k, v in data[fam].items() if k != "source"}) for fam in FAMILIES if fam in data}
+    known = load_systems()
+    own = {}
+    for sid, values in (data.get("systems") or {}).items():
+        if sid not in known or not known[sid].controlled:
+            raise InputError(source, f"systems.{sid}", values,
+                             f"must be a controlled system of the systems table: {[s for s in known if known[s].controlled]}")
+        own[sid] = {k: v for k, v in values.items() if k != "source"}
+    return WeightTable(families, own, source)
 
 
 # The speeds the paper evaluates (Fig 6 sweeps 5-30 m/s; section 4 reads 10 and 20 m/s): the model's range of

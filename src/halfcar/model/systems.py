@@ -37,6 +37,11 @@ LABEL_PARTS = {
 PLANT_PARTS = {"passive": "Passive", "slow_active": "SA", "fully_active": "FA"}
 WHEELBASE_PARTS = {"none": None, "pade": "Cr", "exact": "Crx"}
 
+# The systems the numerical preflight designs (halfcar.control.preflight), one a family: the look-ahead preview does
+# not change the Riccati problem and the wheelbase preview only adds stable exogenous states, so the design without
+# preview stands for its family.
+PREFLIGHT_SYSTEMS = ("sa_ic", "fa_ic")
+
 
 @dataclass(frozen=True)
 class System:
