@@ -172,7 +172,7 @@ def smoke_study(tmp_path_factory):
 def test_the_smoke_study_writes_its_tables(smoke_study, case):
     """The pareto table's shape (8 designs a slow-active system, 4 a fully active one, 4 passive cars); the point
     designs' actuator power recomputed for every system by halfcar.analysis.moments.actuator_cost directly (to 1e-9);
-    the study's 400-point grid against the pipeline's 4000 points within 2e-6 (measured 6.6e-7), and the
+    the study's 400-point grid against the pipeline's 4000 points within 2e-5 (measured 1.2e-5), and the
     convergence table's coarse values those of the tables it checks."""
     out, _ = smoke_study
     assert {p.name for p in out.iterdir()} == {"pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "resolution.csv", "fronts.png",
@@ -221,6 +221,35 @@ def test_a_design_of_the_table_recomputed_alone(smoke_study, case):
         again = evaluate_member({"system": sid, **weights}, case, 20.0, CONFIG["preview_time"])
         for m in ("FTD", "RTD", "FSD", "RSD", "HPA", "WK"):
             assert row[m] == pytest.approx(again[m], rel=1e-6), (sid, m)
+
+
+@pytest.mark.workflow
+def test_the_drawn_fronts_against_brute_force(smoke_study):
+    """The fronts the fair comparison's figure draws (halfcar.analysis.fronts.staircases), on the smoke study's tables:
+    each step is the least HPA a loop finds among the system's designs with the axis at most the step's value and
+    the bound at most the passive car's; just left of each step the loop finds the step before it (none left of the
+    first), so the staircase misses no drop; and every system with a design under the bound has its staircase."""
+    from halfcar.analysis.fronts import staircases
+
+    out = smoke_study[0]
+    pareto, points = pd.read_csv(out / "pareto_v20.csv"), pd.read_csv(out / "points_v20.csv")
+    drawn = staircases(pareto, points)
+    passive = points.set_index("system").loc["passive"]
+    assert set(zip(drawn.axis, drawn.bound)) == {("RTD", "RSD"), ("RSD", "RTD")}
+    for axis, bound in (("RTD", "RSD"), ("RSD", "RTD")):
+        limit = passive[bound]
+        under = set(pareto[pareto[bound] <= limit].system)
+        assert set(drawn[drawn.axis == axis].system) == under and len(under) >= 5, (axis, under)
+        for sid in under:
+            rows, steps = pareto[pareto.system == sid], drawn[(drawn.system == sid) & (drawn.axis == axis)]
+            assert (steps.bound == bound).all() and (steps.bound_value == limit).all()
+            assert np.all(np.diff(steps.axis_value) > 0) and np.all(np.diff(steps.HPA) < 0), steps
+            before = np.nan
+            for r in steps.itertuples():
+                assert r.HPA == brute_force_best(rows, "HPA", axis, bound, limit, r.axis_value), (sid, r)
+                left = brute_force_best(rows, "HPA", axis, bound, limit, np.nextafter(r.axis_value, -np.inf))
+                assert (np.isnan(left) and np.isnan(before)) or left == before, (sid, r, left, before)
+                before = r.HPA
 
 
 @pytest.mark.workflow

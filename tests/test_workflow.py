@@ -282,22 +282,46 @@ def test_a_colour_edit_reruns_the_rules_that_import_the_styles(built_project, tm
 
 def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_project, tmp_path):
     """The rules' code inputs follow their scripts' imports (halfcar.glue.code): a comment in analysis/fronts.py reruns
-    the fair comparison, the report and the figures, whose scripts import it, then the PDF; no computation of the
-    passive car, the designs, the sweeps, the bump or the Monte Carlo. A comment in model/params.py, which every job
-    imports, reruns every job."""
+    the fair comparison and the report, whose scripts import it, the figure job that draws the fair comparison's
+    table (it needs the rerun's outputs), then the PDF; no computation of the passive car, the designs, the sweeps,
+    the bump or the Monte Carlo, and no other figure. A comment in model/params.py, which every job imports, reruns
+    every job."""
     root = tmp_path / "comment"
     shutil.copytree(built_project, root, symlinks=True)
     everything, _ = dry_run(root, "-c2", "--forceall")
     with open(root / "src/halfcar/analysis/fronts.py", "a") as fh:
         fh.write("# a comment\n")
     jobs, _ = dry_run(root, "-c2")
-    figure_jobs = {j for j in everything if j.startswith("figures_")}
-    assert len(figure_jobs) >= 5 and jobs == figure_jobs | {"fair_comparison", "report", "pdf", "all"}, jobs
-    assert jobs < everything and not jobs & {"passive", "nominal", "sweeps", "simulate", "calibration", "monte_carlo"}
+    assert jobs == {"fair_comparison", "figures_fair_comparison", "report", "pdf", "all"}, jobs
+    assert jobs < everything and not {j for j in jobs if "passive" in j}
     with open(root / "src/halfcar/model/params.py", "a") as fh:
         fh.write("# a comment\n")
     jobs, _ = dry_run(root, "-c2")
     assert jobs == everything, everything - jobs
+
+
+def test_a_new_snapshot_reruns_its_readers_and_a_fresh_clone_s_dates_do_not(built_project, tmp_path):
+    """The tracked snapshots are ancient() inputs (a fresh clone's file dates rerun nothing) whose SHA-256 are their
+    readers' params: new content in the weights study's snapshot reruns the fair comparison and what reads it; a
+    new reading-search snapshot (its provenance) reruns the report; newer dates alone rerun nothing."""
+    root = tmp_path / "snap"
+    shutil.copytree(built_project, root, symlinks=True)
+    snapshots = root / "report/snapshots"
+    if not (snapshots / "study_fronts/resolution.csv").is_file():
+        pytest.skip("no weights-study snapshot in this checkout (make fronts)")
+    for f in snapshots.rglob("*"):
+        os.utime(f)  # every snapshot file newer than every output
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == set(), jobs
+    resolution = snapshots / "study_fronts/resolution.csv"
+    resolution.write_text(resolution.read_text() + "\n")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == {"fair_comparison", "figures_fair_comparison", "report", "pdf", "all"}, jobs
+    resolution.write_text(resolution.read_text()[:-1])
+    provenance = snapshots / "study_readings/provenance.json"
+    provenance.write_text(provenance.read_text() + " ")
+    jobs, _ = dry_run(root, "-c2")
+    assert jobs == {"report", "pdf", "all"}, jobs
 
 
 def test_one_system_s_own_weights_rerun_only_what_that_system_feeds(built_project, tmp_path):

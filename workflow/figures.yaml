@@ -106,7 +106,7 @@
 - id: fronts
   file: fig_fronts
   function: fronts
-  inputs: [pareto, pareto_points]
+  inputs: [pareto_fronts, pareto_points]
   section: fair
   runs: paper
   systems: all

@@ -73,6 +73,7 @@ pareto: "{tables}/pareto_v{v}.csv"
 pareto_points: "{tables}/pareto_points_v{v}.csv"
 pareto_convergence: "{tables}/pareto_convergence_v{v}.csv"
 pareto_resolution: "{tables}/pareto_resolution_v{v}.csv"
+pareto_fronts: "{tables}/pareto_fronts_v{v}.csv"
 fair_comparison: "{tables}/fair_comparison_v{v}.csv"
 # rules figure_<id>: one PNG and one PDF per row of workflow/figures.yaml
 figure_png: "{figures}/{name}.png"

@@ -145,6 +145,14 @@ tables:
       holds_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the test holds"}
       holds_at_weights: {type: boolean, unit: "-", description: "whether the test holds between the Table 6 point designs"}
       at_most_share: {type: number, unit: "-", description: "share of the common range (in log of the axis) on which the candidate's front lies on or below the reference's (gain >= 0)"}
+  pareto_fronts_v{v}.csv:
+    description: "the fronts the fair comparison's figure draws: for each system and panel the designs no other beats on both the axis and HPA, with the bounded criterion at most the passive car's"
+    columns:
+      axis: {type: string, unit: "-", description: "the criterion on the horizontal axis: RTD or RSD"}
+      bound: {type: string, unit: "-", description: "the criterion held at most at the passive car's value: RSD or RTD"}
+      bound_value: {type: number, unit: m, description: "the passive car's value of the bounded criterion"}
+      axis_value: {type: number, unit: m, description: "the design's value of the axis criterion, rising along the front"}
+      HPA: {type: number, unit: g, description: "the design's human-perceived acceleration RMS, falling along the front"}
   pareto_resolution_v{v}.csv:
     description: "how far a finer search moves the fully active and slow-active fronts where the fair comparison reads them: the least HPA at the slow-active point design's RTD, RSD at most the passive car's"
     columns:

@@ -8,7 +8,7 @@ import shutil
 from halfcar.glue.code import code_inputs
 from halfcar.glue.dag import Plan
 from halfcar.glue.drawing import SEPARATOR, figure_jobs, figure_params, figure_settings
-from halfcar.glue.provenance import edited_files, git_state
+from halfcar.glue.provenance import edited_files, git_state, sha256
 from halfcar.glue.settings import DATA_FILE_KEYS, LAYOUT_ONLY, PAPER_RUN
 from halfcar.model.params import load_vehicle, load_weights, read_yaml_document, speed_caveat
 from halfcar.model.systems import PREFLIGHT_SYSTEMS
@@ -66,7 +66,8 @@ if GIT["edited"]:
 CONDA_ENV = "../envs/halfcar.yaml"
 # The weights study's tracked snapshot (make fronts): the paper run copies its pareto table and point designs into
 # its tables (rule fair_comparison) and answers the fair comparison from them; without the snapshot there is none.
-FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "pareto_resolution", "fair_comparison")
+FRONTS_TABLES = {key: PLAN.path(key) for key in ("pareto", "pareto_points", "pareto_convergence", "pareto_resolution", "pareto_fronts",
+                                              "fair_comparison")
                  } if PLAN.has_fronts else {}
 REPORT_TABLES.update(FRONTS_TABLES)
 
@@ -76,6 +77,13 @@ def weights_of(systems):
     """The weights the designs of ``systems`` (ids) read, as params (halfcar.model.params.WeightTable.document): the
     jobs take them from there, not from the weights file, so an edit reruns only the rules that design its system."""
     return WEIGHTS.document(PLAN.systems[s] for s in systems)
+
+
+def tracked(files):
+    """The SHA-256 of the tracked files a rule reads as ancient() inputs (the snapshots, the benchmarks), as its params:
+    a fresh clone's file dates rerun nothing, and a new snapshot reruns its readers (Snakemake's params trigger)."""
+    flat = sorted({f for item in files for f in ([item] if isinstance(item, str) else item)})
+    return {f: sha256(f) for f in flat}
 
 
 def design_params(systems):

@@ -4,6 +4,10 @@ from halfcar.glue.dag import FRONTS_SNAPSHOT
 
 if FRONTS_TABLES:
 
+    FRONTS_SNAPSHOT_FILES = dict(pareto=PLAN.snapshot_file("pareto"), points=PLAN.snapshot_file("pareto_points"),
+                                 convergence=f"{FRONTS_SNAPSHOT}/convergence.csv", resolution=f"{FRONTS_SNAPSHOT}/resolution.csv",
+                                 provenance=f"{FRONTS_SNAPSHOT}/provenance.json")
+
     rule fair_comparison:
         """The weights study's snapshot in the paper run: its pareto table and point designs copied into the tables,
         and the fair comparison's answers computed from them (the wording rules' thresholds)."""
@@ -13,11 +17,7 @@ if FRONTS_TABLES:
         input:
             code=code_of("fair_comparison"),
             preflight=PREFLIGHT,
-            pareto=ancient(PLAN.snapshot_file("pareto")),
-            points=ancient(PLAN.snapshot_file("pareto_points")),
-            convergence=ancient(f"{FRONTS_SNAPSHOT}/convergence.csv"),
-            resolution=ancient(f"{FRONTS_SNAPSHOT}/resolution.csv"),
-            provenance=ancient(f"{FRONTS_SNAPSHOT}/provenance.json"),
+            **{key: ancient(path) for key, path in FRONTS_SNAPSHOT_FILES.items()},
             wording_rules=DATA["wording_rules"],
         output:
             pareto=FRONTS_TABLES["pareto"],
@@ -25,6 +25,9 @@ if FRONTS_TABLES:
             convergence=FRONTS_TABLES["pareto_convergence"],
             resolution=FRONTS_TABLES["pareto_resolution"],
             answers=FRONTS_TABLES["fair_comparison"],
+            fronts=FRONTS_TABLES["pareto_fronts"],
+        params:
+            snapshot=tracked(FRONTS_SNAPSHOT_FILES.values()),
         log:
             f"{LOGS}/fair_comparison.log",
         conda:

@@ -52,6 +52,16 @@ REPORT_PARAMS = dict(
 )
 
 
+# The tracked files the report quotes (the benchmarks, the studies' snapshots), by input name.
+REPORT_SNAPSHOT_FILES = dict(
+    bench=glob.glob("report/benchmarks/*.json"),
+    study=glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv"),
+    study_provenance=glob.glob(f"{STUDY_SNAPSHOT}/provenance.json"),
+    snapshots=glob.glob("report/snapshots/*/provenance.json"),
+    **({"snap_figure": f"{READINGS_SNAPSHOT}/rho_r_profile.png"} if DIAGNOSIS_TABLES else {}),
+)
+
+
 rule report:
     """The claims ledger (our value and a computed verdict for every checkable statement of the paper) and the
     ambiguity register (generated effects, the HPA readings, the sensitivity runs), then the Markdown and LaTeX
@@ -70,11 +80,7 @@ rule report:
         run_template="report/templates/run.j2",
         dictionary="workflow/tables.yaml",
         captions=[f"workflow/report/{f.file}.rst" for f in PLAN.figures],
-        bench=ancient(glob.glob("report/benchmarks/*.json")),
-        study=ancient(glob.glob(f"{STUDY_SNAPSHOT}/claims_robustness.csv")),
-        study_provenance=ancient(glob.glob(f"{STUDY_SNAPSHOT}/provenance.json")),
-        snapshots=ancient(glob.glob("report/snapshots/*/provenance.json")),
-        **({"snap_figure": ancient(f"{READINGS_SNAPSHOT}/rho_r_profile.png")} if DIAGNOSIS_TABLES else {}),
+        **{key: ancient(files) for key, files in REPORT_SNAPSHOT_FILES.items()},
     output:
         **EVIDENCE_OUTPUTS,
         md=PLAN.path("report_md"),
@@ -83,6 +89,7 @@ rule report:
         datapackage=PLAN.path("datapackage"),
     params:
         **REPORT_PARAMS,
+        snapshots_read=tracked(REPORT_SNAPSHOT_FILES.values()),
     log:
         f"{LOGS}/report.log",
     conda:

@@ -174,6 +174,40 @@ def front_2d(table: pd.DataFrame, ride: str, axis: str, bound: tuple[str, float]
     return rows.sort_values([axis, ride]).drop_duplicates([axis, ride])
 
 
+# The fronts the fair comparison draws: (axis, bound), each bound at most the passive car's value.
+STAIRCASE_PANELS = (("RTD", "RSD"), ("RSD", "RTD"))
+STAIRCASE_COLUMNS = ["system", "axis", "bound", "bound_value", "axis_value", "HPA"]
+
+
+def staircases(pareto: pd.DataFrame, points: pd.DataFrame, ride: str = "HPA") -> pd.DataFrame:
+    """Every system's two-dimensional fronts of the fair comparison (:data:`STAIRCASE_COLUMNS`).
+
+    Parameters
+    ----------
+    pareto : pandas.DataFrame
+        The weights study's designs: a ``system`` column and the criteria (m; HPA in g).
+    points : pandas.DataFrame
+        The point designs, by ``system``; the passive car's row bounds each panel (none without it).
+    ride : str
+        The criterion minimised, HPA (g).
+
+    Returns
+    -------
+    pandas.DataFrame
+        For each panel of :data:`STAIRCASE_PANELS` and each system (in table order), the designs of its front
+        (:func:`front_2d`) with ``bound`` at most ``bound_value`` (m): ``axis_value`` (m) rising, ``ride`` falling.
+    """
+    at = points.set_index("system")
+    out = []
+    for axis, bound in STAIRCASE_PANELS:
+        limit = float(at.loc["passive", bound]) if "passive" in at.index else np.inf
+        for sid in dict.fromkeys(pareto.system):
+            f = front_2d(pareto[pareto.system == sid], ride, axis, (bound, limit))
+            out.append(pd.DataFrame({"system": sid, "axis": axis, "bound": bound, "bound_value": limit,
+                                     "axis_value": f[axis].to_numpy(), ride: f[ride].to_numpy()}))
+    return pd.concat(out, ignore_index=True).reindex(columns=STAIRCASE_COLUMNS[:-1] + [ride])
+
+
 def best_ride(front: pd.DataFrame, ride: str, axis: str, at: np.ndarray) -> np.ndarray:
     """The front's best ride among designs whose ``axis`` is at most each of ``at`` (NaN below the front's start):
     a step function, falling at each design of the front."""

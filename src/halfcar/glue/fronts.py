@@ -125,7 +125,7 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     case, fine = grids_of(params, files, study["n_freq"])  # the data files read and checked once
     points = point_designs(chosen, case, fine, params)
     grid = convergence(evaluated, points, case, fine, params)
-    from ..analysis.fronts import resolution
+    from ..analysis.fronts import resolution, staircases
 
     finer = resolution(pareto, points, load_systems(), case, params["speed"], params["preview_time"],
                        study["population"].get("search_evaluations", 0))
@@ -136,7 +136,8 @@ def write_fronts_report(inputs, params, outputs, log) -> None:
     write_csv(outputs.convergence, grid, allow_missing=True)
     systems = load_systems()
     title = f"Study {params.name}: trade-off fronts at {params.speed:g} m/s on the exact-delay road"
-    fig = FIGURES["fronts"]({"pareto": pareto, "pareto_points": points}, [systems[s] for s in ["passive", *chosen]],
+    fig = FIGURES["fronts"]({"pareto_fronts": staircases(pareto, points), "pareto_points": points},
+                            [systems[s] for s in ["passive", *chosen]],
                             {"title": title})
     save_figure(fig, [outputs.png, outputs.pdf])
     record = study_record(params.name, inputs, params, study)
@@ -156,11 +157,11 @@ def fair_thresholds(rules) -> dict[str, float]:
 
 def write_fair_comparison(inputs, outputs, log) -> None:
     """The paper run's fair comparison: the weights study's pareto table, point designs and grid check (from its tracked
-    snapshot) copied into the run's tables, and every question of :func:`halfcar.analysis.fronts.questions` answered from them, with the
+    snapshot) copied into the run's tables, the fronts its figure draws, and every question of :func:`halfcar.analysis.fronts.questions` answered from them, with the
     thresholds of the wording rules (the tie of 'better', 'significant', 'comparable')."""
     import pandas as pd
 
-    from ..analysis.fronts import answers
+    from ..analysis.fronts import answers, staircases
     from ..evidence.wording import load_rules
     from ..model.systems import load_systems
     from .io import write_csv
@@ -172,4 +173,5 @@ def write_fair_comparison(inputs, outputs, log) -> None:
     write_csv(outputs.convergence, pd.read_csv(inputs.convergence), allow_missing=True)
     write_csv(outputs.resolution, pd.read_csv(inputs.resolution), allow_missing=True)
     write_csv(outputs.answers, table, allow_missing=True)
+    write_csv(outputs.fronts, staircases(pareto, points), allow_missing=True)
     log.info("%d designs, %d questions", len(pareto), len(table))

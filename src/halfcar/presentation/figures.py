@@ -493,28 +493,25 @@ def fronts(data, systems, params):
     against RTD with RSD at most the passive car's (left), and against RSD with RTD at most the passive car's
     (right): one staircase per system of the weights study (the passive car's over its springs and dampers in
     every panel), the paper's point designs (Table 6's weights, Table 1's passive car) marked."""
-    from ..analysis.fronts import front_2d
-
-    pareto, points = data["pareto"], data["pareto_points"].set_index("system")
-    present = set(pareto.system)
+    fronts_of, points = data["pareto_fronts"], data["pareto_points"].set_index("system")
+    present = set(fronts_of.system)
     shown = [s for s in systems if s.id in present]
     passive = [s for s in shown if not s.controlled]
     plants = [p for p in ("slow_active", "fully_active") if any(s.plant == p for s in shown)]
-    panels = (("RTD", "RSD"), ("RSD", "RTD"))
+    panels = list(dict.fromkeys(zip(fronts_of.axis, fronts_of.bound)))  # (axis, bound)
     fig, axes = grid(len(plants), 2, 2.2 * len(plants) + 0.9, params, bottom=0.9, hspace=0.5, wspace=0.2, left=0.08)
     names = {"slow_active": "slow-active", "fully_active": "fully active"}
     for i, plant in enumerate(plants):
         members = passive + [s for s in shown if s.plant == plant]
         for j, (axis, bound) in enumerate(panels):
             ax = axes[i, j]
-            limit = float(points.loc["passive", bound]) if "passive" in points.index else np.inf
             ref_x = float(points.loc["passive", axis]) if "passive" in points.index else None
             top = 0.0
             for s in members:
-                f = front_2d(pareto[pareto.system == s.id], "HPA", axis, (bound, limit))
+                f = fronts_of[(fronts_of.system == s.id) & (fronts_of.axis == axis)]
                 if f.empty:
                     continue
-                x, y = f[axis].to_numpy() * 1e3, f["HPA"].to_numpy()
+                x, y = f.axis_value.to_numpy() * 1e3, f["HPA"].to_numpy()
                 top = max(top, float(y.max()), float(points.loc[s.id, "HPA"]) if s.id in points.index else 0.0)
                 right = max(x[-1], (ref_x or 0) * 1e3 * 1.6)
                 look = style(s.id)
