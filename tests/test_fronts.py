@@ -42,10 +42,11 @@ def brute_force_front(rows: list[tuple[float, ...]]) -> list[bool]:
     return out
 
 
-def brute_force_best(rows: pd.DataFrame, ride: str, axis: str, bound: str, limit: float, x: float) -> float:
-    """The least ride among the rows with axis <= x and bound <= limit (a loop), NaN if none."""
+def brute_force_best(rows, ride: str, axis: str, bound: str, limit: float, x: float) -> float:
+    """The least ride among the rows (a DataFrame, or its records) with axis <= x and bound <= limit (a loop), NaN if
+    none."""
     best = np.nan
-    for r in rows.to_dict("records"):
+    for r in (rows.to_dict("records") if isinstance(rows, pd.DataFrame) else rows):
         if r[axis] <= x and r[bound] <= limit and not r[ride] >= best:
             best = r[ride]
     return best
@@ -275,9 +276,9 @@ def test_the_answers_against_brute_force(smoke_study):
         assert r.gain_points_pct == pytest.approx(100 * (1 - pts.loc[r.candidate, r.criterion] / pts.loc[r.reference, r.criterion]))
         if np.isfinite(r.gain_min_pct) and r.range_hi > r.range_lo:  # the share (in log of the axis) of the common range
             xs = np.geomspace(r.range_lo, r.range_hi, 402)[1:-1]                # where the test holds, by sampling it
-            gains = np.array([100 * (1 - brute_force_best(rows[rows.system == r.candidate], r.criterion, r.axis, r.bound, limit, x)
-                                     / brute_force_best(rows[rows.system == r.reference], r.criterion, r.axis, r.bound, limit, x))
-                              for x in xs])
+            cand, ref = (rows[rows.system == s].to_dict("records") for s in (r.candidate, r.reference))
+            gains = np.array([100 * (1 - brute_force_best(cand, r.criterion, r.axis, r.bound, limit, x)
+                                     / brute_force_best(ref, r.criterion, r.axis, r.bound, limit, x)) for x in xs])
             holds = {"better": lambda g: g > r.threshold_pct, "significant": lambda g: g >= r.threshold_pct,
                      "comparable": lambda g: abs(g) <= r.threshold_pct}[r.test]
             assert r.holds_share == pytest.approx(np.mean(holds(gains)), abs=0.02), r

@@ -80,8 +80,8 @@ def weights_of(systems):
 
 
 def tracked(files):
-    """The SHA-256 of the tracked files a rule reads as ancient() inputs (the snapshots, the benchmarks), as its params:
-    a fresh clone's file dates rerun nothing, and a new snapshot reruns its readers (Snakemake's params trigger)."""
+    """The SHA-256 of tracked files read as ancient() inputs (the snapshots, the benchmarks), as params. A fresh
+    clone's file dates rerun nothing, and a new snapshot reruns its readers (Snakemake's params trigger)."""
     flat = sorted({f for item in files for f in ([item] if isinstance(item, str) else item)})
     return {f: sha256(f) for f in flat}
 

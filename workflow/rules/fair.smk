@@ -16,7 +16,6 @@ if FRONTS_TABLES:
             "the fair comparison: fronts from the weights study's snapshot"
         input:
             code=code_of("fair_comparison"),
-            preflight=PREFLIGHT,
             **{key: ancient(path) for key, path in FRONTS_SNAPSHOT_FILES.items()},
             wording_rules=DATA["wording_rules"],
         output:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any, Iterable, Mapping
 
 from ..model.criteria import CRITERIA
-from ..model.params import InputError, did_you_mean, unknown_key
+from ..model.params import InputError, check_keys, did_you_mean, unknown_key
 from ..model.systems import System
 from .wording import RULE_PARAMETERS, Rules
 
@@ -106,12 +106,7 @@ def check_document(document: Any, rules: Rules, systems: Mapping[str, System], s
         where = f"calibrations[{i}]"
         if not isinstance(cal, Mapping):
             raise InputError(source, where, cal, "must be a mapping with keys " + ", ".join(sorted(CALIBRATION_KEYS)))
-        for key in cal:
-            if key not in CALIBRATION_KEYS:
-                raise InputError(source, f"{where}.{key}", cal[key], unknown_key(key, CALIBRATION_KEYS))
-        for key in ("entry", "parameter", "how", "fit"):
-            if key not in cal:
-                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
+        check_keys(cal, source, where, CALIBRATION_KEYS, ("entry", "parameter", "how", "fit"))
         for key in ("fit", "held_out"):
             for cid in cal.get(key, []):
                 if cid not in seen:

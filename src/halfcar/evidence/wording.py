@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from ..model.params import InputError, read_yaml_document, unknown_key
+from ..model.params import InputError, check_keys, read_yaml_document, unknown_key
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
 VERDICTS = (REPRODUCED, PARTLY, NOT)
@@ -90,12 +90,7 @@ def _history(entries: Any, source: str) -> int:
         where = f"history[{i}]"
         if not isinstance(entry, Mapping):
             raise InputError(source, where, entry, "must be a mapping {date, revision, change, known}")
-        for key in entry:
-            if key not in HISTORY_KEYS:
-                raise InputError(source, f"{where}.{key}", entry[key], unknown_key(key, HISTORY_KEYS))
-        for key in ("date", "revision", "change", "known"):
-            if key not in entry:
-                raise InputError(source, f"{where}.{key}", "<missing>", "required key is missing")
+        check_keys(entry, source, where, HISTORY_KEYS, ("date", "revision", "change", "known"))
         revision = entry["revision"]
         if not (isinstance(revision, int) and not isinstance(revision, bool) and revision == last + 1):
             raise InputError(source, f"{where}.revision", revision, f"must be {last + 1}: revisions are numbered 1, 2, ... in order")
