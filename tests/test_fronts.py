@@ -14,7 +14,8 @@ from halfcar.analysis.fronts import (FRONT_CRITERIA, POWER, answers, compare, do
                                      on_front, questions)
 from halfcar.model.population import log_grid
 from halfcar.evidence.wording import load_rules
-from halfcar.glue.fronts import PARETO_COLUMNS, fair_thresholds
+from halfcar.glue.fair import fair_thresholds
+from halfcar.glue.fronts import PARETO_COLUMNS
 from halfcar.glue.studies import load_study
 from halfcar.analysis.moments import actuator_cost
 from halfcar.model.params import InputError
@@ -171,10 +172,11 @@ def smoke_study(tmp_path_factory):
 
 @pytest.mark.workflow
 def test_the_smoke_study_writes_its_tables(smoke_study, case):
-    """The pareto table's shape (8 designs a slow-active system, 4 a fully active one, 4 passive cars); the point
-    designs' actuator power recomputed for every system by halfcar.analysis.moments.actuator_cost directly (to 1e-9);
-    the study's 400-point grid against the pipeline's 4000 points within 2e-5 (measured 1.2e-5), and the
-    convergence table's coarse values those of the tables it checks."""
+    """The pareto table's shape (4 designs a slow-active system, 6 a fully active one with rho1 in {0, 100, 1000},
+    4 passive cars); the point designs' actuator power recomputed for every system by
+    halfcar.analysis.moments.actuator_cost directly (to 1e-9); the study's 400-point grid against the pipeline's
+    4000 points within 2e-5 (measured 1.2e-5) on every checked design, none failing; and the convergence table's
+    coarse values of the point designs those of the points table (evaluated on the study's grid)."""
     out, _ = smoke_study
     assert {p.name for p in out.iterdir()} == {"pareto_v20.csv", "points_v20.csv", "designs.csv", "convergence.csv", "resolution.csv", "fronts.png",
                                                "fronts.pdf", "report.md", "provenance.json"}
@@ -193,8 +195,14 @@ def test_the_smoke_study_writes_its_tables(smoke_study, case):
         assert points.loc[sid, POWER] == pytest.approx(sum(r["power_abs_mean_W"] for r in actuator_cost(case.at(20.0), d, tp)),
                                                        rel=1e-9), sid
     grid = pd.read_csv(out / "convergence.csv")
+    assert grid.rel_diff.notna().all() and grid.note.isna().all(), grid[grid.rel_diff.isna()]
     assert grid.rel_diff.abs().max() < 2e-5  # 1.2e-5 measured: the fully active least-HPA designs (rho1 = 1000), RTD
     assert np.allclose(grid.rel_diff, grid.rms_coarse / grid.rms_fine - 1.0, rtol=0, atol=1e-9)  # two values of 10 digits
+    at_points = grid[grid.design == "point design"]
+    assert set(at_points.system) == set(points.index)
+    for r in at_points.itertuples():
+        assert points.loc[r.system, "n_freq"] == SMOKE["n_freq"], r.system  # the point designs converge on the study's grid
+        assert r.rms_coarse == pytest.approx(points.loc[r.system, r.metric], rel=1e-9), (r.system, r.metric)
 
 
 @pytest.mark.workflow

@@ -12,7 +12,8 @@ import time
 
 import pytest
 
-from halfcar.glue.step import INTERRUPT_MESSAGE, INTERRUPTED, Relay, program, run
+from halfcar.glue import INTERRUPTED
+from halfcar.glue.step import INTERRUPT_MESSAGE, Relay, program, run
 from support.project import ROOT
 
 

@@ -218,3 +218,10 @@ def test_own_weights_with_no_usable_design_are_bad_input_naming_the_system(case,
         assert info.value.key == "systems.sa_ic_cr" and info.value.value == {"rhoR": 1.0e-30}
         assert "no usable LQR design" in str(info.value)
     design("sa_ic", mine.at(20.0))  # the family's own systems are untouched
+    # values set in code (a weights study's member), not the file's: a failure is no input error of the file
+    member = case.with_own_weights("sa_ic_cr", rhoR=1.0e-30)
+    with pytest.raises(SynthesisError) as raised:
+        design("sa_ic_cr", member.at(20.0))
+    assert not isinstance(raised.value, InputError)
+    with pytest.raises(SynthesisError):
+        design("sa_ic_cr", mine.with_own_weights("sa_ic_cr", rhoR=1.0e-30).at(20.0))

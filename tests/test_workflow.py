@@ -125,7 +125,7 @@ def test_the_second_route_differs_from_a_pade_designs_own_road_by_the_pade_error
     half = (pade.design_road_gap_eom_high - pade.design_road_gap_eom_low) / 2
     assert ((pade.design_road_gap - pade.design_road_gap_eom).abs() <= 1.8 * half).all()
     large = pade[pade.design_road_gap.abs() > 2 * half]
-    assert len(large) >= 6 and ((large.design_road_gap_eom_low > 0) | (large.design_road_gap_eom_high < 0)).all(), large
+    assert len(large) == 8 and ((large.design_road_gap_eom_low > 0) | (large.design_road_gap_eom_high < 0)).all(), large
 
 
 def test_exact_preview_table_agrees_with_an_independent_implementation(built_project):
@@ -264,8 +264,8 @@ def test_a_changed_setting_reruns_the_rules_that_read_it_and_no_other(built_proj
 
 def test_a_colour_edit_reruns_the_rules_that_import_the_styles(built_project, tmp_path):
     """styles.yaml is a code input of the rules whose scripts import halfcar.presentation.styles, directly or inside a
-    function (halfcar.glue.code): the figures, and the report and the fair comparison, whose glue modules draw the
-    studies' figures in functions of theirs; then the PDF. No computation."""
+    function (halfcar.glue.code): the figures, then the PDF. No computation, and neither the report nor the fair
+    comparison, which draw nothing (the studies' figures are drawn by halfcar.glue.study_reports, apart)."""
     from halfcar.glue.code import reached
 
     root = tmp_path / "colour"
@@ -276,8 +276,8 @@ def test_a_colour_edit_reruns_the_rules_that_import_the_styles(built_project, tm
     jobs, text = dry_run(root, "-c2")
     importers = {s for s in ("report", "fair_comparison", "nominal", "passive", "sweeps", "simulate", "calibration", "monte_carlo")
                  if "halfcar.presentation.styles" in reached(root / f"workflow/scripts/{s}.py", str(root))}
-    assert importers == {"report", "fair_comparison"}
-    assert jobs - {"pdf"} == {j for j in everything if j.startswith("figures_")} | importers | {"all"}, jobs
+    assert importers == set()
+    assert jobs == {j for j in everything if j.startswith("figures_")} | {"pdf", "all"}, jobs
 
 
 def test_a_comment_in_a_module_reruns_only_the_rules_that_import_it(built_project, tmp_path):

@@ -5,7 +5,7 @@ from halfcar.glue.dag import FRONTS_SNAPSHOT
 if FRONTS_TABLES:
 
     FRONTS_SNAPSHOT_FILES = dict(pareto=PLAN.snapshot_file("pareto"), points=PLAN.snapshot_file("pareto_points"),
-                                 convergence=f"{FRONTS_SNAPSHOT}/convergence.csv", resolution=f"{FRONTS_SNAPSHOT}/resolution.csv",
+                                 convergence=f"{FRONTS_SNAPSHOT}/convergence.csv", resolution=PLAN.snapshot_file("pareto_resolution"),
                                  provenance=f"{FRONTS_SNAPSHOT}/provenance.json")
 
     rule fair_comparison:

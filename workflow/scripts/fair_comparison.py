@@ -1,5 +1,5 @@
 """The weights study's snapshot in the paper run: its tables copied, and the fair comparison's answers."""
-from halfcar.glue.fronts import write_fair_comparison
+from halfcar.glue.fair import write_fair_comparison
 from halfcar.glue.job import job
 
 

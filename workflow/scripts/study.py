@@ -1,6 +1,6 @@
 """Aggregate a study of any kind (cars, readings, weights): its tables, figures, report and provenance."""
 from halfcar.glue.job import job
-from halfcar.glue.reporting import write_study
+from halfcar.glue.study_reports import write_study
 
 
 def main(sm, log):

@@ -186,11 +186,12 @@ class Design:
 
 
 def own_weights_error(sys: System, point: OperatingPoint, exc: SynthesisError) -> Exception:
-    """A failed design of a system with weights of its own (the weights file's ``systems.<id>``): bad input, an
-    :class:`InputError` naming the file, the system and its values; of any other system, ``exc`` itself (the
-    family's weights are checked by the preflight, :mod:`halfcar.control.preflight`)."""
+    """A failed design of a system with weights of its own read from the weights file (``systems.<id>``): bad
+    input, an :class:`InputError` naming the file, the system and its values; of any other system (or of values
+    set in code, as a weights study's members), ``exc`` itself (the family's weights are checked by the preflight,
+    :mod:`halfcar.control.preflight`)."""
     weights = point.case.weights
-    if sys.id not in weights.systems:
+    if sys.id not in weights.from_file:
         return exc
     return InputError(weights.source, f"systems.{sys.id}", dict(weights.systems[sys.id]),
                       f"these weights give no usable LQR design for this vehicle ({exc}); rho4 and rhoR must be > 0")

@@ -16,7 +16,8 @@ from typing import Any, Sequence
 import click
 
 from ..model.params import InputError, did_you_mean, read_yaml_document
-from .step import INTERRUPTED, STATUS_VARIABLE, write_status
+from . import INTERRUPTED
+from .step import STATUS_VARIABLE, write_status
 
 # The checkout this package belongs to (src/halfcar/glue/cli.py -> the project folder).
 CHECKOUT = Path(__file__).resolve().parents[3]

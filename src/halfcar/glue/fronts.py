@@ -7,7 +7,7 @@ car's springs (k1, k2) and dampers (c1, c2). Its members are ``(system, weights)
 they fan out in chunks like the cars of a population (rule ``fronts_chunk``), each evaluated on the
 exact-delay road at the run's nominal speed (look-ahead at its nominal preview time) by
 :func:`halfcar.analysis.fronts.evaluate_member`, on the study's coarser grid (``n_freq``) or, for a design whose
-spectrum has not converged there, on the pipeline's. The aggregation (:func:`write_fronts_report`) writes
+spectrum has not converged there, on the pipeline's. The aggregation (:func:`halfcar.glue.study_reports.write_fronts_report`) writes
 ``pareto_v<speed>.csv`` (every evaluated design, ``on_front`` by brute force), the paper's point designs
 (``points_v<speed>.csv``: Table 6's weights, Table 1's passive car), the grid's convergence against the
 pipeline's on a few designs, every member with its status (``designs.csv``), the fronts figure and a report.
@@ -26,7 +26,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..analysis.fronts import PASSIVE_SCALES, POWER, WEIGHT_KEYS, evaluate_on_grids
-from .weights_study import DATA_KEYS
+from ..model.systems import get
 
 PARETO_COLUMNS = ["system", *WEIGHT_KEYS, "FTD", "RTD", "FSD", "RSD", "HPA", "WK", POWER, "on_front"]
 # designs.csv: every member, what it is and how its evaluation went (its numbers are in the pareto table)
@@ -76,16 +76,10 @@ def point_designs(systems, case, fine, params: Mapping[str, Any]):
     rows = []
     for sid in ["passive", *systems]:
         member = ({"system": sid, "spring_scale": 1.0, "damper_scale": 1.0} if sid == "passive" else
-                  {"system": sid, **{k: float(getattr(case.weights_of(_system(sid)), k)) for k in WEIGHT_KEYS}})
+                  {"system": sid, **{k: float(getattr(case.weights_of(get(sid)), k)) for k in WEIGHT_KEYS}})
         row = evaluate_on_grids(member, case, fine, params["speed"], params["preview_time"])
         rows.append({"system": sid, **{k: member.get(k, np.nan) for k in WEIGHT_KEYS}, **row})
     return pd.DataFrame(rows)
-
-
-def _system(sid: str):
-    from ..model.systems import get
-
-    return get(sid)
 
 
 def convergence(evaluated, points, case, fine, params: Mapping[str, Any]):
@@ -104,74 +98,3 @@ def pareto_table(designs):
     table = ok.reindex(columns=[c for c in PARETO_COLUMNS if c != "on_front"])
     table["on_front"] = on_front(table)
     return table, ok.assign(on_front=table.on_front)
-
-
-def write_fronts_report(inputs, params, outputs, log) -> None:
-    """Aggregate a weights study: the pareto table, the point designs, the grid check, the members, figure, report."""
-    from ..presentation.document import render
-    from ..presentation.figures import FIGURES
-    from ..presentation.fronts import fronts_context
-    from ..model.systems import load_systems
-    from .io import read_tables, save_figure, write_csv, write_json, write_text
-    from .reporting import study_record
-    from .studies import load_study
-
-    files = {k: inputs[k] for k in DATA_KEYS}
-    study = load_study(inputs.study, {**params, **files})
-    designs = read_tables(inputs.chunks)
-    designs["reason"] = designs["reason"].astype(object).where(designs["reason"].notna(), "")
-    pareto, evaluated = pareto_table(designs)
-    chosen = study["population"]["systems"]
-    case, fine = grids_of(params, files, study["n_freq"])  # the data files read and checked once
-    points = point_designs(chosen, case, fine, params)
-    grid = convergence(evaluated, points, case, fine, params)
-    from ..analysis.fronts import resolution, staircases
-
-    finer = resolution(pareto, points, load_systems(), case, params["speed"], params["preview_time"],
-                       study["population"].get("search_evaluations", 0))
-    write_csv(outputs.resolution, finer, allow_missing=True)
-    write_csv(outputs.designs, designs.reindex(columns=[c for c in MEMBER_COLUMNS if c in designs]), allow_missing=True)
-    write_csv(outputs.pareto, pareto, allow_missing=True)
-    write_csv(outputs.points, points, allow_missing=True)
-    write_csv(outputs.convergence, grid, allow_missing=True)
-    systems = load_systems()
-    title = f"Study {params.name}: trade-off fronts at {params.speed:g} m/s on the exact-delay road"
-    fig = FIGURES["fronts"]({"pareto_fronts": staircases(pareto, points), "pareto_points": points},
-                            [systems[s] for s in ["passive", *chosen]],
-                            {"title": title})
-    save_figure(fig, [outputs.png, outputs.pdf])
-    record = study_record(params.name, inputs, params, study)
-    write_json(outputs.provenance, record)
-    doc = render(inputs.template, fronts_context(params.name, study, designs, pareto, points, grid, record, systems, finer),
-                 f"halfcar-preview study {params.name}")
-    write_text(outputs.md, doc.markdown())
-    log.info("%d designs, %d on a front, %d failed", len(pareto), int(pareto.on_front.sum()), int((designs.status != "ok").sum()))
-
-
-def fair_thresholds(rules) -> dict[str, float]:
-    """The wording rules' thresholds the fair comparison's answers use (%, of :class:`~halfcar.evidence.wording.Rules`):
-    the tie of 'better', the threshold of 'significant', the tolerance of 'comparable'."""
-    return {"better": rules.tie_pct, "significant": rules["significant"]["threshold_pct"],
-            "comparable": rules["comparable"]["tolerance_pct"]}
-
-
-def write_fair_comparison(inputs, outputs, log) -> None:
-    """The paper run's fair comparison: the weights study's pareto table, point designs and grid check (from its tracked
-    snapshot) copied into the run's tables, the fronts its figure draws, and every question of :func:`halfcar.analysis.fronts.questions` answered from them, with the
-    thresholds of the wording rules (the tie of 'better', 'significant', 'comparable')."""
-    import pandas as pd
-
-    from ..analysis.fronts import answers, staircases
-    from ..evidence.wording import load_rules
-    from ..model.systems import load_systems
-    from .io import write_csv
-
-    pareto, points = pd.read_csv(inputs.pareto), pd.read_csv(inputs.points)
-    table = answers(pareto, points, fair_thresholds(load_rules(inputs.wording_rules)), load_systems())
-    write_csv(outputs.pareto, pareto, allow_missing=True)
-    write_csv(outputs.points, points, allow_missing=True)
-    write_csv(outputs.convergence, pd.read_csv(inputs.convergence), allow_missing=True)
-    write_csv(outputs.resolution, pd.read_csv(inputs.resolution), allow_missing=True)
-    write_csv(outputs.answers, table, allow_missing=True)
-    write_csv(outputs.fronts, staircases(pareto, points), allow_missing=True)
-    log.info("%d designs, %d questions", len(pareto), len(table))

@@ -18,6 +18,8 @@ import time
 from pathlib import Path
 from typing import Callable
 
+from . import INTERRUPTED
+
 
 class WrongCheckout(RuntimeError):
     """The job would import a halfcar other than the checkout's."""
@@ -88,16 +90,11 @@ def job(snakemake, body: Callable[[object, logging.Logger], None]) -> None:
         print(f"halfcar: rule {snakemake.rule}: {exc}", file=sys.stderr)
         raise SystemExit(1) from None
     except KeyboardInterrupt:  # Ctrl-C reaches every job: Snakemake reports the interrupted run, not each job's stack
-        from .step import INTERRUPTED
-
         logger.error("interrupted")
         raise SystemExit(INTERRUPTED) from None
     except Exception as exc:
         logger.exception("%s: %s", type(exc).__name__, exc)
         print(f"halfcar: rule {snakemake.rule} failed: {type(exc).__name__}: {exc}", file=sys.stderr)
-        raise
-    except KeyboardInterrupt:
-        logger.error("interrupted (Ctrl-C)")
         raise
     finally:
         logger.info("elapsed %.3f s", time.perf_counter() - start)

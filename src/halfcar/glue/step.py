@@ -23,11 +23,11 @@ import signal
 import subprocess
 import sys
 from collections.abc import Sequence
+from . import INTERRUPTED
 
 # (What a no-op `make` pays for this module is its imports: no dataclasses, pathlib or typing here, 40 ms of them.)
 
 STATUS_VARIABLE = "HALFCAR_MAKE_STATUS"
-INTERRUPTED = 130  # the shell's status of a command ended by Ctrl-C (128 + SIGINT)
 OURS = b"halfcar: "
 # Snakemake's first line, naming the profile make passes anyway.
 DROPPED = (b"Using workflow specific profile", b"Using profile")

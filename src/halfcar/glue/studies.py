@@ -44,7 +44,7 @@ CARS = "cars"  # the kind of study of the populations of cars (monte_carlo, grid
 
 @dataclass(frozen=True)
 class StudyKind:
-    """How rule ``study_<name>`` aggregates a kind of study (workflow/scripts/study.py, :func:`halfcar.glue.reporting.write_study`):
+    """How rule ``study_<name>`` aggregates a kind of study (workflow/scripts/study.py, :func:`halfcar.glue.study_reports.write_study`):
     the rule making its chunks and the chunk files by input name (their path keys), its template (report/templates/<template>.j2),
     the settings and data files (config keys) it reads, its message, and its table in Snakemake's --report (output name,
     caption in workflow/report/). Its outputs: the path table's ``study.*`` and ``<kind>.*`` keys."""

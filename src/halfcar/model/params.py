@@ -516,7 +516,6 @@ class Weights:
 
 
 FAMILIES = ("slow_active", "fully_active")
-WEIGHT_KEYS = ("rho1", "rho2", "rho3", "rho4", "rhoR")
 
 
 @dataclass(frozen=True)
@@ -528,6 +527,9 @@ class WeightTable(Mapping):
     families: Mapping[str, Weights]
     systems: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     source: str = "weights"  # the file, for messages
+    # The systems whose own values are the file's (not changed since in code, as a weights study's members are):
+    # a design of one that fails is the file's bad input.
+    from_file: frozenset = frozenset()
 
     def __getitem__(self, family: str) -> Weights:
         return self.families[family]
@@ -545,12 +547,13 @@ class WeightTable(Mapping):
 
     def with_family(self, family: str, **changes) -> "WeightTable":
         """A copy whose ``family`` weights take ``changes`` (a system's own values still win)."""
-        return WeightTable({**self.families, family: self.families[family].replace(**changes)}, self.systems, self.source)
+        return WeightTable({**self.families, family: self.families[family].replace(**changes)}, self.systems, self.source,
+                           self.from_file)
 
     def with_system(self, system_id: str, **values) -> "WeightTable":
         """A copy in which system ``system_id`` sets ``values`` (any of rho1..rhoR) for itself."""
         own = {**self.systems, system_id: {**self.systems.get(system_id, {}), **values}}
-        return WeightTable(self.families, own, self.source)
+        return WeightTable(self.families, own, self.source, self.from_file - {system_id})
 
     def document(self, systems) -> dict:
         """What of this table the designs of ``systems`` read, in the weights file's form (plain numbers): their
@@ -678,7 +681,7 @@ def weights_from_mapping(data: Mapping[str, Any], source: str) -> WeightTable:
             raise InputError(source, f"systems.{sid}", values,
                              f"must be a controlled system of the systems table: {[s for s in known if known[s].controlled]}")
         own[sid] = {k: v for k, v in values.items() if k != "source"}
-    return WeightTable(families, own, source)
+    return WeightTable(families, own, source, frozenset(own))
 
 
 # The speeds the paper evaluates (Fig 6 sweeps 5-30 m/s; section 4 reads 10 and 20 m/s): the model's range of

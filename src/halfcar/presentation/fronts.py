@@ -12,6 +12,8 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
+from ..analysis.fronts import POWER, front_at
+from ..model.systems import get
 from .document import Column, Figure, Table
 from .formats import labeller, pct, provenance_tables, sig
 
@@ -46,7 +48,7 @@ def answers_table(answers: pd.DataFrame, label, questions: tuple[str, ...] | Non
     t = t.copy()
     t["pair"] = [f"{label(c)} vs {label(r)}" for c, r in zip(t.candidate, t.reference)]
     t["what"] = [f"{c} at {a}" for c, a in zip(t.criterion, t.axis)]
-    scale = {"HPA": (1.0, " g"), POWER_COLUMN: (1.0, " W")}  # the deflections in mm
+    scale = {"HPA": (1.0, " g"), POWER: (1.0, " W")}  # the deflections in mm
     t["range"] = [f"{lo * scale.get(a, (1e3,))[0]:.3g}-{hi * scale.get(a, (1e3,))[0]:.3g}" + scale.get(a, (1e3, " mm"))[1]
                   if np.isfinite(lo) else "–" for lo, hi, a in zip(t.range_lo, t.range_hi, t.axis)]
     t["test_words"] = [f"{TEST_WORDS[x]} {sig(v, 2)} %" for x, v in zip(t.test, t.threshold_pct)]
@@ -83,11 +85,9 @@ def least_power(pareto: pd.DataFrame, system: str, points: pd.DataFrame, referen
     """The least mean absolute actuator power (W) with which ``system`` rides at least as well as ``reference``'s point
     design at its road holding: HPA and RTD at most the point design's, RSD at most the passive car's (NaN: never)."""
     p = points.loc[reference]
-    rows = pareto[(pareto.system == system) & (pareto.HPA <= p.HPA) & (pareto.RTD <= p.RTD) & (pareto.RSD <= points.loc["passive", "RSD"])]
-    return float(rows[POWER_COLUMN].min()) if len(rows) else np.nan
+    return front_at(pareto[pareto.system == system], POWER, "HPA", p.HPA, {"RTD": p.RTD, "RSD": points.loc["passive", "RSD"]})[0]
 
 
-POWER_COLUMN = "power_abs_mean_W"
 EXACT_MODEL = ("none", "exact")  # wheelbase previews whose design model is the road the fronts are judged on
 
 
@@ -106,7 +106,7 @@ def resolution_summary(finer: pd.DataFrame, ride: pd.DataFrame, label) -> dict:
                      "holds": bool(fa.grid <= sa.grid * (1 + resolution / 100)), "fa_search": fa.search, "sa_search": sa.search,
                      "fa_apart": fa.apart, "sa_apart": sa.apart, "fa_ftd": 1e3 * fa.apart_FTD, "below_x": float(shares.get(pair, np.nan)),
                      "below": share_text(shares.get(pair, np.nan)),
-                     "exact": not pair.endswith("_cr")})
+                     "exact": get(pair).wheelbase in EXACT_MODEL})
     t = pd.DataFrame(rows)
     exact = t[t.exact]
     return {"table": Table(t, (Column("pair", "fully active vs slow-active", width="2.9cm"), Column("fa", "FA", ".4g"),
@@ -173,8 +173,8 @@ def fair_summary(tables: Mapping[str, pd.DataFrame], label, snapshot: Mapping[st
     finer = tables.get("pareto_resolution")
     physics = resolution_summary(finer, q["fa_buys_ride"], label) if finer is not None else None
     comp, rs = q["comparable"], q["rear_station"]
-    pade = rs[rs.candidate.map(lambda sid: "crx" not in sid)]  # Padé (Cr) against the exact delay (Crx)
-    exact = rs[rs.candidate.map(lambda sid: "crx" in sid)]
+    exact = rs[rs.candidate.map(lambda sid: get(sid).wheelbase == "exact")]
+    pade = rs.drop(exact.index)  # Padé (Cr) against the exact delay (Crx)
     front = pareto[pareto.on_front.astype(bool) & (pareto.system != "passive")]
     edge = on_grid_edge(pareto)[front.index]
     grid = grid_summary(tables["pareto_convergence"], label) if "pareto_convergence" in tables else {"gap": "–", "designs": 0}
