@@ -272,7 +272,7 @@ def test_the_config_is_validated_by_snakemake_against_the_yaml_schema(tmp_path, 
     config, source = _setup(Case("zero speed", "speed", 0.0, config={"speed": 0.0}), tmp_path)
     with pytest.raises(InputError) as info:
         check_run_settings(config, SCHEMA, source)
-    assert seen == [(str(SCHEMA), "WorkflowError")] and SCHEMA.suffix == ".yaml"
+    assert seen == [(str(SCHEMA), "WorkflowError")]
     assert_names(info.value, source, "speed", 0.0, "> 0 (nominal speed, m/s)")
 
 

@@ -196,6 +196,8 @@ def test_monte_carlo_is_deterministic_and_its_seeds_are_what_it_draws(case, desi
     assert np.array_equal(a.mean_squares, b.mean_squares)
     other = _run(case, loop, settings, _seeds(systems, "fa_ic_cr_la", "main"))
     assert not np.any(np.isclose(other.mean_squares, a.mean_squares, rtol=1e-6, atol=0))
+    other_eom = _run_eom(case, setup, settings, _seeds(systems, "fa_ic_cr_la", "eom"))
+    assert not np.any(np.isclose(other_eom.mean_squares, e.mean_squares, rtol=1e-6, atol=0))
     exact = _exact_rms(case, designs, systems, "fa_ic_crx_la")
     for run in (a, other, e):
         for c, (rms, low, high) in run.pooled(0.95).items():
@@ -204,15 +206,11 @@ def test_monte_carlo_is_deterministic_and_its_seeds_are_what_it_draws(case, desi
 
 # The EOM route: its equations against the chain's, its integrator, its road, its preview, its estimator.
 
-@pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx"])
-def test_the_typed_equations_give_the_chains_closed_loop(case, designs, systems, sid):
-    """Two codes for one car: the EOM route's rates, typed from the parameters (imports nothing of halfcar), against
-    the PSD chain's closed loop assembled from halfcar.model and halfcar.control.augment, state by state by name.
-    The road under each wheel is the route's input and the chain's state: its columns are the chain's road columns.
-    Each plant, each wheelbase kind, with and without look-ahead; measured to rounding (1e-12)."""
-    s, d = systems[sid], designs.get(sid)
-    truth = truth_model(s if s.controlled else None, case.at(SPEED))
-    mine = eom.linear_system(_eom_setup(case, designs, sid))
+def _assert_typed_loop_is_the_chains(system, d, point, setup):
+    """The EOM route's linear system (``setup``: :func:`halfcar.analysis.montecarlo.eom_setup`) against the PSD chain's
+    closed loop of ``system`` with design ``d`` (None: passive) at ``point``, state by state by name, to rounding."""
+    truth = truth_model(system if system.controlled else None, point)
+    mine = eom.linear_system(setup)
     Cx, Cu, _ = truth.output_matrices(CRITERIA)
     A, C = (truth.A, Cx) if d is None else (truth.A - truth.B @ d.K1, Cx - Cu @ d.K1)
     rows = [truth.states.index(n) for n in mine.states]
@@ -226,16 +224,21 @@ def test_the_typed_equations_give_the_chains_closed_loop(case, designs, systems,
         assert close(mine.B[:, 3:], -truth.B[rows])
 
 
+@pytest.mark.parametrize("sid", ["passive", "sa_ic", "sa_ic_cr_la", "fa_ic_cr", "sa_ic_crx_la", "fa_ic_crx"])
+def test_the_typed_equations_give_the_chains_closed_loop(case, designs, systems, sid):
+    """Two codes for one car: the EOM route's rates, typed from the parameters (imports nothing of halfcar), against
+    the PSD chain's closed loop assembled from halfcar.model and halfcar.control.augment, state by state by name.
+    The road under each wheel is the route's input and the chain's state: its columns are the chain's road columns.
+    Each plant, each wheelbase kind, with and without look-ahead; measured to rounding (1e-12)."""
+    _assert_typed_loop_is_the_chains(systems[sid], designs.get(sid), case.at(SPEED), _eom_setup(case, designs, sid))
+
+
 def test_the_typed_equations_follow_the_readings(case, systems):
-    """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's loop."""
+    """Another driver's side, the actuator stroke integrated and a third-order Padé model: still the chain's loop,
+    every matrix."""
     other = case.replace(readings=Readings(driver_side="front", integral_signal="actuator_stroke", pade_order=3))
     d = design(systems["sa_ic_cr_la"], other.at(SPEED))
-    truth = truth_model(systems["sa_ic_cr_la"], other.at(SPEED))
-    mine = eom.linear_system(mc.eom_setup(d, other.at(SPEED), 0.2))
-    rows = [truth.states.index(n) for n in mine.states]
-    A = truth.A - truth.B @ d.K1
-    assert np.max(np.abs(mine.A - A[np.ix_(rows, rows)])) <= 1e-12 * np.max(np.abs(A))
-    assert np.max(np.abs(mine.B[:, 2] - truth.D[rows, 0])) <= 1e-12 * np.max(np.abs(truth.D))
+    _assert_typed_loop_is_the_chains(systems["sa_ic_cr_la"], d, other.at(SPEED), mc.eom_setup(d, other.at(SPEED), 0.2))
 
 
 @pytest.mark.parametrize("order", range(1, 7))
@@ -405,10 +408,11 @@ def test_the_eom_route_sees_the_pade_error_on_the_true_delay(case, designs, syst
     sid = "fa_ic_cr_la"
     exact, paper = _exact_rms(case, designs, systems, sid), _exact_rms(case, designs, systems, sid, mode="paper")
     r = _run_eom(case, _eom_setup(case, designs, sid), MonteCarloSettings(), _seeds(systems, sid, "eom"))
+    pade_error = {"RTD": 0.85, "RSD": 0.38, "HPA": 0.49}  # exact / paper - 1, measured 0.847, 0.375, 0.493
     for c, (rms, low, high) in r.pooled(0.999).items():
-        assert low - paper[c] <= exact[c] - paper[c] <= high - paper[c], (c, rms, exact[c], paper[c])
-        if c in ("RTD", "RSD", "HPA"):
-            assert exact[c] / paper[c] - 1 > 0.3 and not low <= paper[c] <= high, c
+        assert low <= exact[c] <= high, (c, rms, exact[c], paper[c])
+        if c in pade_error:
+            assert exact[c] / paper[c] - 1 == pytest.approx(pade_error[c], abs=0.01) and not low <= paper[c] <= high, c
 
 
 @pytest.mark.slow

@@ -11,6 +11,7 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from conftest import DATA, ROOT, copy_project
@@ -245,8 +246,9 @@ def test_run_with_a_bad_car_is_one_message_before_snakemake_starts(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "halfcar", "run", "my_car.yaml", "--name", "mine"], cwd=project,
                           capture_output=True, text=True, env={**os.environ, **ENV}, timeout=120)
     assert proc.returncode == 1 and proc.stdout == "", proc.stdout + proc.stderr
+    keys = sorted(yaml.safe_load((DATA / "vehicle.yaml").read_text()))  # the allowed keys are the paper car's
     assert proc.stderr.splitlines() == ["halfcar run: VEHICLE 'my_car.yaml': kt_2 = 155900.0: unknown key; did you mean 'kt2'? "
-                                        + proc.stderr.split("did you mean 'kt2'? ", 1)[1].strip()]
+                                        f"allowed keys are {keys}"]
     assert not (project / "report/runs").exists() and not (project / "data/derived").exists()
 
 

@@ -34,13 +34,13 @@ def test_constant_road_rise_lifts_every_body_equally(vehicle, builder):
 
 def test_passive_eigenvalues_are_the_hand_typed_model_s(vehicle):
     """The passive model's 8 eigenvalues against tests/support/independent.py's hand-typed matrix of eqs 2-11: four
-    stable oscillatory pairs, equal to 1e-12 relative (measured 7e-16 at the paper's car)."""
+    stable oscillatory pairs, equal to 1e-13 relative (measured 7e-16 at the paper's car)."""
     from dataclasses import asdict
 
     from support import independent as ind
 
     ours, theirs = ind.matched_eigenvalues(passive(vehicle).A, ind.rigid(asdict(vehicle))[0])
-    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-12
+    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-13
     assert np.all(ours.real < 0) and np.sum(ours.imag > 0) == 4
 
 

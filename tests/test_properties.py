@@ -69,9 +69,9 @@ def case_of(car, case):
 @given(car=vehicles)
 def test_passive_car_is_stable_with_the_hand_typed_model_s_eigenvalues(car):
     """Any car within +-40 % of the paper's: stable, and its eigenvalues those of tests/support/independent.py's
-    hand-typed matrix to 1e-12 relative (measured 4.5e-15 at worst over 300 such cars)."""
+    hand-typed matrix to 1e-13 relative (measured 4.5e-15 at worst over 300 such cars)."""
     ours, theirs = ind.matched_eigenvalues(passive(car).A, ind.rigid(asdict(car))[0])
-    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-12
+    assert np.max(np.abs(ours - theirs) / np.abs(theirs)) < 1e-13
     assert ours.real.max() < 0
 
 
